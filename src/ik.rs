@@ -212,7 +212,8 @@ fn closed_form<const N: usize, R: Robot<N>>(
                 s1: u.s1,
                 s4: u.s4,
                 s5: u.s5,
-                tool: u.tool,
+                base_inv: u.base_inv,
+                tool_inv: u.tool_inv,
             };
             ik_ur::<N>(&table, &robot.limits(), &t)
         }
@@ -222,8 +223,10 @@ fn closed_form<const N: usize, R: Robot<N>>(
                 d: w.d,
                 a2: w.a2,
                 a3: w.a3,
+                prismatic3: w.prismatic3,
                 s: w.s,
-                tool: w.tool,
+                base_inv: w.base_inv,
+                tool_inv: w.tool_inv,
             };
             let limits: [[f64; 2]; 6] = std::array::from_fn(|i| robot.limits()[i.min(N - 1)]);
             let sols = ik_wrist(&table, &limits, &t);

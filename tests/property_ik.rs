@@ -1,8 +1,10 @@
-//! Property test of the closed-form family: random robots of the UR type (6R)
-//! and of the paper's five-joint type, any dimensions, any alpha signs, any
-//! joint offsets, are recognised from their DH table, and the closed-form
-//! solver (the runtime's copy of the emitted template) round-trips random
-//! configurations through the reference model's fk.
+//! Property tests of the closed-form families: random robots of the UR type
+//! (6R), of the paper's five-joint type, of the spherical-wrist types (PUMA
+//! RRR and Stanford RRP) and planar chains, any dimensions, any alpha signs,
+//! any joint offsets, in standard DH and rewritten in modified DH with a
+//! random base twist and offset, are recognised from their DH table, and the
+//! closed-form solver (the runtime's copy of the emitted template)
+//! round-trips random configurations through the reference model's fk.
 
 mod common;
 
@@ -16,15 +18,16 @@ use std::f64::consts::FRAC_PI_2;
 
 fn robot(n: usize, lengths: &[f64], signs: [bool; 3], offsets: &[f64], tool_d: f64) -> Robot {
     let sign = |b: bool| if b { FRAC_PI_2 } else { -FRAC_PI_2 };
+    // Row 6's a and alpha are free (they move into the tool frame).
     let alpha = [
         sign(signs[0]),
         0.0,
         0.0,
         sign(signs[1]),
         sign(signs[2]),
-        0.0,
+        offsets[0] - offsets[1],
     ];
-    let a = [0.0, lengths[0], lengths[1], 0.0, 0.0, 0.0];
+    let a = [0.0, lengths[0], lengths[1], 0.0, 0.0, lengths[2] - lengths[3]];
     let d = [
         lengths[2], lengths[3], lengths[4], lengths[5], lengths[6], lengths[7],
     ];
@@ -59,23 +62,60 @@ fn robot(n: usize, lengths: &[f64], signs: [bool; 3], offsets: &[f64], tool_d: f
     }
 }
 
-/// The reference model of a standard-DH revolute robot with the given tool row.
-fn chain_of<const N: usize>(r: &Robot, tool: [f64; 4]) -> DhChain<N> {
+/// The reference model of `r`, straight from its description (any
+/// convention, any joint kinds): independent of the IK tables.
+fn chain_of<const N: usize>(r: &Robot) -> DhChain<N> {
     let rows = std::array::from_fn(|i| {
         let j = r.joints[i].dh;
         [j.alpha, j.a, j.d, j.theta]
     });
-    DhChain::<N>::new(false, rows, [false; N], tool)
+    let prismatic = std::array::from_fn(|i| r.joints[i].kind == JointKind::Prismatic);
+    let t = r.tool.unwrap_or(DhRow {
+        alpha: 0.0,
+        a: 0.0,
+        d: 0.0,
+        theta: 0.0,
+    });
+    DhChain::<N>::new(
+        r.convention == Convention::Modified,
+        rows,
+        prismatic,
+        [t.alpha, t.a, t.d, t.theta],
+    )
 }
 
-/// True when one of `sols` equals `q` up to whole turns (1e-7 rad).
-fn contains<const N: usize>(sols: &[[f64; N]], q: &[f64; N]) -> bool {
-    let wrap = |d: f64| {
+/// The same robot in modified DH (Craig), its chain behind a fixed
+/// `Rx(alpha0) Tx(a0)`: row i holds alpha_{i-1}, a_{i-1}, d_i, theta_i, the
+/// tool row alpha_n, a_n and the standard tool's d and theta. Standard rows
+/// regroup into modified ones exactly when the tool row has a = alpha = 0
+/// (`Rz Tz Tx Rx` per row, `Tx Rx` carried forward).
+fn to_modified(r: &Robot, alpha0: f64, a0: f64) -> Robot {
+    let tool = r.tool.expect("a tool row");
+    assert!(tool.a == 0.0 && tool.alpha == 0.0);
+    let mut m = r.clone();
+    m.convention = Convention::Modified;
+    let (mut alpha, mut a) = (alpha0, a0);
+    for j in &mut m.joints {
+        let (next_alpha, next_a) = (j.dh.alpha, j.dh.a);
+        j.dh.alpha = alpha;
+        j.dh.a = a;
+        (alpha, a) = (next_alpha, next_a);
+    }
+    m.tool = Some(DhRow { alpha, a, ..tool });
+    m
+}
+
+/// True when one of `sols` equals `q` (1e-7), revolute joints up to whole turns.
+fn contains<const N: usize>(r: &Robot, sols: &[[f64; N]], q: &[f64; N]) -> bool {
+    let diff = |i: usize, d: f64| {
+        if r.joints[i].kind == JointKind::Prismatic {
+            return d.abs();
+        }
         let d = d.rem_euclid(2.0 * std::f64::consts::PI);
         d.min(2.0 * std::f64::consts::PI - d)
     };
     sols.iter()
-        .any(|s| s.iter().zip(q).all(|(a, b)| wrap(a - b) < 1e-7))
+        .any(|s| (0..N).all(|i| diff(i, s[i] - q[i]) < 1e-7))
 }
 
 fn round_trip<const N: usize>(r: &Robot, q: &[f64]) -> Result<(), String> {
@@ -99,9 +139,10 @@ fn round_trip<const N: usize>(r: &Robot, q: &[f64]) -> Result<(), String> {
         s1: t.s1,
         s4: t.s4,
         s5: t.s5,
-        tool: t.tool,
+        base_inv: t.base_inv,
+        tool_inv: t.tool_inv,
     };
-    let chain = chain_of::<N>(r, [0.0, 0.0, t.tool[2], t.tool[3]]);
+    let chain = chain_of::<N>(r);
     let qv = SVector::<f64, N>::from_fn(|i, _| q[i]);
     let m = chain.fk(&qv);
     let target: [[f64; 4]; 4] = std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)]));
@@ -118,7 +159,7 @@ fn round_trip<const N: usize>(r: &Robot, q: &[f64]) -> Result<(), String> {
         }
     }
     let near_singular = q[4].sin().abs() < 1e-6 || q[2].sin().abs() < 1e-6;
-    if !near_singular && !contains(sols.as_slice(), &std::array::from_fn::<f64, N, _>(|i| q[i])) {
+    if !near_singular && !contains(r, sols.as_slice(), &std::array::from_fn::<f64, N, _>(|i| q[i])) {
         return Err(format!("q = {q:?} not among {:?}", sols.as_slice()));
     }
     Ok(())
@@ -134,12 +175,16 @@ proptest! {
         signs in any::<[bool; 3]>(),
         offsets in prop::collection::vec(prop_oneof![(-2i32..=2).prop_map(|k| f64::from(k) * FRAC_PI_2), -3.0f64..3.0], 6),
         qs in prop::collection::vec(prop::collection::vec(-3.1f64..3.1, 6), 20),
+        base in (-3.0f64..3.0, -0.5f64..0.5),
     ) {
         let n = if six { 6 } else { 5 };
-        let r = robot(n, &lengths, signs, &offsets, lengths[7]);
-        for q in &qs {
-            let res = by_dof!(n, round_trip(&r, q));
-            prop_assert!(res.is_ok(), "{}", res.unwrap_err());
+        let standard = robot(n, &lengths, signs, &offsets, lengths[7]);
+        let modified = to_modified(&standard, base.0, base.1);
+        for r in [&standard, &modified] {
+            for q in &qs {
+                let res = by_dof!(n, round_trip(r, q));
+                prop_assert!(res.is_ok(), "{:?}: {}", r.convention, res.unwrap_err());
+            }
         }
     }
 }
@@ -151,8 +196,12 @@ fn other_geometries_are_reported_numeric_only_with_a_reason() {
     r.joints[1].dh.alpha = 0.3;
     let why = recognise(&r).unwrap_err();
     assert!(why.contains("parallel"), "{why}");
-    r.convention = Convention::Modified;
-    assert!(recognise(&r).unwrap_err().contains("standard"));
+    let mut p = planar_robot(3, &[0.3, 0.2, 0.1], &[0.0; 3], (0.0, 0.0, 0.0));
+    p.convention = Convention::Modified;
+    p.joints[0].dh.a = 0.2;
+    assert!(recognise(&p).unwrap_err().contains("base transform"));
+    r.joints[1].kind = JointKind::Prismatic;
+    assert!(recognise(&r).unwrap_err().contains("revolute"));
 }
 
 /// A planar chain of `n` joints with random lengths, offsets and tool row.
@@ -198,7 +247,7 @@ fn planar_round_trip<const N: usize>(r: &Robot, q: &[f64]) -> Result<(), String>
         a: p.a,
         tool: p.tool,
     };
-    let chain = chain_of::<N>(r, p.tool);
+    let chain = chain_of::<N>(r);
     let fk = |q: &[f64; N]| {
         let m = chain.fk(&SVector::from(*q));
         std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)]))
@@ -212,7 +261,7 @@ fn planar_round_trip<const N: usize>(r: &Robot, q: &[f64]) -> Result<(), String>
         &target,
     );
     let near_singular = q[1].sin().abs() < 1e-6;
-    if !near_singular && !contains(sols.as_slice(), &qa) {
+    if !near_singular && !contains(r, sols.as_slice(), &qa) {
         return Err(format!("q = {q:?} not among {:?}", sols.as_slice()));
     }
     if N == 3 && !near_singular && sols.len() != 2 {
@@ -241,18 +290,22 @@ proptest! {
     }
 }
 
-/// A PUMA-type arm: spherical wrist, random lengths, offsets and twist signs.
-fn wrist_robot(lengths: &[f64], signs: [bool; 4], offsets: &[f64]) -> Robot {
+/// A spherical-wrist arm with random lengths, offsets and twist signs: PUMA
+/// type (RRR), or Stanford type (RRP: joint 3 slides along z2) when
+/// `stanford`. Row 6's a and alpha are random too.
+fn wrist_robot(lengths: &[f64], signs: [bool; 4], offsets: &[f64], stanford: bool) -> Robot {
     let sign = |b: bool| if b { FRAC_PI_2 } else { -FRAC_PI_2 };
-    let alpha = [
-        sign(signs[0]),
-        0.0,
-        sign(signs[1]),
-        sign(signs[2]),
-        sign(signs[3]),
-        0.0,
-    ];
-    let a = [0.0, lengths[0], lengths[1], 0.0, 0.0, 0.0];
+    let (alpha, a) = if stanford {
+        (
+            [sign(signs[0]), sign(signs[1]), 0.0, sign(signs[2]), sign(signs[3]), offsets[1]],
+            [0.0, 0.0, 0.0, 0.0, 0.0, lengths[1]],
+        )
+    } else {
+        (
+            [sign(signs[0]), 0.0, sign(signs[1]), sign(signs[2]), sign(signs[3]), offsets[1]],
+            [0.0, lengths[0], lengths[1], 0.0, 0.0, lengths[0]],
+        )
+    };
     let d = [
         lengths[2], lengths[3], lengths[4], lengths[5], 0.0, lengths[6],
     ];
@@ -265,9 +318,12 @@ fn wrist_robot(lengths: &[f64], signs: [bool; 4], offsets: &[f64]) -> Robot {
             theta: offsets[i],
         };
     }
+    if stanford {
+        r.joints[2].kind = JointKind::Prismatic;
+    }
     r.tool = Some(DhRow {
-        alpha: 0.3,
-        a: 0.05,
+        alpha: 0.0,
+        a: 0.0,
         d: 0.1,
         theta: offsets[5],
     });
@@ -279,15 +335,26 @@ fn wrist_round_trip(r: &Robot, q: &[f64]) -> Result<(), String> {
     let Solver::Wrist(w) = solver else {
         return Err(format!("{family:?}"));
     };
+    let stanford = r.joints[2].kind == JointKind::Prismatic;
+    let want = if stanford {
+        Family::StanfordWrist
+    } else {
+        Family::SphericalWrist
+    };
+    if family != want {
+        return Err(format!("{family:?}"));
+    }
     let table = IkWristTable {
         theta: w.theta,
         d: w.d,
         a2: w.a2,
         a3: w.a3,
+        prismatic3: w.prismatic3,
         s: w.s,
-        tool: w.tool,
+        base_inv: w.base_inv,
+        tool_inv: w.tool_inv,
     };
-    let chain = chain_of::<6>(r, w.tool);
+    let chain = chain_of::<6>(r);
     let qa: [f64; 6] = std::array::from_fn(|i| q[i]);
     let m = chain.fk(&SVector::from(qa));
     let target: [[f64; 4]; 4] = std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)]));
@@ -298,8 +365,11 @@ fn wrist_round_trip(r: &Robot, q: &[f64]) -> Result<(), String> {
             return Err(format!("solution {s:?} off by {:e}", (f - m).amax()));
         }
     }
-    let near = q[4].sin().abs() < 1e-6;
-    if !near && !contains(sols.as_slice(), &qa) {
+    // Singular: the wrist (sin theta5 = 0) and, Stanford type, the wrist centre
+    // on the axis of joint 2 (extension q3 + d3 + d4 = 0).
+    let extension = q[2] + w.d[2] + w.d[3];
+    let near = q[4].sin().abs() < 1e-6 || (stanford && extension.abs() < 1e-6);
+    if !near && !contains(r, sols.as_slice(), &qa) {
         return Err(format!("q = {q:?} not among {:?}", sols.as_slice()));
     }
     Ok(())
@@ -310,15 +380,20 @@ proptest! {
 
     #[test]
     fn random_spherical_wrist_arms_round_trip(
+        stanford in any::<bool>(),
         lengths in prop::collection::vec(prop_oneof![0.05f64..1.0, -1.0f64..-0.05], 7),
         signs in any::<[bool; 4]>(),
         offsets in prop::collection::vec(prop_oneof![(-2i32..=2).prop_map(|k| f64::from(k) * FRAC_PI_2), -3.0f64..3.0], 6),
         qs in prop::collection::vec(prop::collection::vec(-3.1f64..3.1, 6), 20),
+        base in (-3.0f64..3.0, -0.5f64..0.5),
     ) {
-        let r = wrist_robot(&lengths, signs, &offsets);
-        for q in &qs {
-            let res = wrist_round_trip(&r, q);
-            prop_assert!(res.is_ok(), "{}", res.unwrap_err());
+        let standard = wrist_robot(&lengths, signs, &offsets, stanford);
+        let modified = to_modified(&standard, base.0, base.1);
+        for r in [&standard, &modified] {
+            for q in &qs {
+                let res = wrist_round_trip(r, q);
+                prop_assert!(res.is_ok(), "{:?}: {}", r.convention, res.unwrap_err());
+            }
         }
     }
 }

@@ -2,27 +2,42 @@
 //! table (the structure, not the robot's name), and the constants the
 //! emitted solver needs.
 //!
-//! Families recognised (standard DH, revolute joints):
-//! - **UR type**, six joints: `a1 = 0`, `|sin alpha1| = 1`,
-//!   `alpha2 = alpha3 = 0` (three parallel middle axes), `a4 = a5 = a6 = 0`,
-//!   `|sin alpha4| = |sin alpha5| = 1`, `alpha6 = 0`, `a2, a3 != 0`, any
-//!   tool row: 8 branches;
+//! A modified-DH table is first rewritten as a standard one: `Rx(alpha_{i-1})
+//! Tx(a_{i-1}) Rz(theta_i) Tz(d_i)` regrouped as a fixed base transform
+//! `Rx(alpha_0) Tx(a_0)`, standard rows `(theta_i, d_i, a_i, alpha_i)` (the
+//! last row taking the tool row's `a` and `alpha`) and a standard tool row
+//! `Rz(theta_t) Tz(d_t)`. The families below are stated for standard rows.
+//! For six joints, row 6's `a` and `alpha` are constant and move into the
+//! tool frame.
+//!
+//! Families recognised:
+//! - **UR type**, six revolute joints: `a1 = 0`, `|sin alpha1| = 1`,
+//!   `alpha2 = alpha3 = 0` (three parallel middle axes), `a4 = a5 = 0`,
+//!   `|sin alpha4| = |sin alpha5| = 1`, `a2, a3 != 0`, any tool: 8 branches;
 //! - **the seed paper's five-joint arm**: the same first five rows and a
-//!   tool row along z5 (`alpha = a = 0`): a 5-D target (tool point and tool
+//!   tool along z5 (`alpha = a = 0`): a 5-D target (tool point and tool
 //!   axis), 8 branches;
-//! - **spherical wrist, PUMA type** (Pieper): six joints, `a1 = 0`,
-//!   `|sin alpha1| = 1`, `alpha2 = 0`, `|sin alpha3| = 1`, `a4 = a5 = a6 = 0`,
-//!   `d5 = 0`, `|sin alpha4| = |sin alpha5| = 1`, `alpha6 = 0`: 8 branches;
+//! - **spherical wrist** (Pieper), six joints, rows 4-6 revolute with
+//!   `a4 = a5 = 0`, `d5 = 0`, `|sin alpha4| = |sin alpha5| = 1`, and the
+//!   first three joints either **PUMA type** (RRR: `a1 = 0`,
+//!   `|sin alpha1| = 1`, `alpha2 = 0`, `a2 != 0`, `|sin alpha3| = 1`) or
+//!   **Stanford type** (RRP: `a1 = a2 = a3 = 0`, `|sin alpha1| =
+//!   |sin alpha2| = 1`, `alpha3 = 0`, joint 3 prismatic): 8 branches;
 //! - **planar** 2R and 3R chains: every twist 0, a tool row in the plane
-//!   (`alpha = 0`): 2 branches (3R), the pose-consistent branch (2R).
+//!   (`alpha = 0`), no base transform: 2 branches (3R), the pose-consistent
+//!   branch (2R).
 //!
 //! Everything else gets the numeric solver only, and `dhgen check` says why.
 //! Equalities hold to `TOLERANCE` (1e-9 rad or m).
 
-use crate::description::{Convention, JointKind, Robot};
+use crate::description::{Convention, DhRow, JointKind, Robot};
 
 /// Tolerance of the structural tests.
 pub const TOLERANCE: f64 = 1e-9;
+
+/// A rigid transform as the top three rows of its 4x4 matrix (the solvers'
+/// `IkFrame`).
+pub type Frame = [[f64; 4]; 3];
 
 /// A recognised closed-form family.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -31,10 +46,35 @@ pub enum Family {
     UrType,
     /// The paper's five-joint excavator geometry.
     PaperFiveJoint,
-    /// Six joints, the last three axes meeting in a point, PUMA-type arm.
+    /// Six joints, the last three axes meeting in a point, PUMA-type arm (RRR).
     SphericalWrist,
+    /// Six joints, a spherical wrist on a Stanford-type arm (RRP).
+    StanfordWrist,
     /// A planar chain of two or three revolute joints.
     Planar,
+}
+
+/// The constants of the UR-family solver (`templates/ik_ur.rs`'s `IkUrTable`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct UrTable {
+    /// Joint angle offsets.
+    pub theta: [f64; 6],
+    /// d_i.
+    pub d: [f64; 6],
+    /// a_2, a_3.
+    pub a2: f64,
+    /// See `a2`.
+    pub a3: f64,
+    /// sin alpha_1, sin alpha_4, sin alpha_5.
+    pub s1: f64,
+    /// See `s1`.
+    pub s4: f64,
+    /// See `s1`.
+    pub s5: f64,
+    /// Inverse of the base transform of the standard chain.
+    pub base_inv: Frame,
+    /// Inverse of the transform from the last standard frame to the tool.
+    pub tool_inv: Frame,
 }
 
 /// The constants of the spherical-wrist solver (`templates/ik_wrist.rs`'s `IkWristTable`).
@@ -48,10 +88,14 @@ pub struct WristTable {
     pub a2: f64,
     /// See `a2`.
     pub a3: f64,
-    /// sin alpha_1, sin alpha_3, sin alpha_4, sin alpha_5.
+    /// Joint 3 prismatic (Stanford type).
+    pub prismatic3: bool,
+    /// sin alpha_1; sin alpha_3 (PUMA) or sin alpha_2 (Stanford); sin alpha_4; sin alpha_5.
     pub s: [f64; 4],
-    /// The tool row.
-    pub tool: [f64; 4],
+    /// Inverse of the base transform of the standard chain.
+    pub base_inv: Frame,
+    /// Inverse of the transform from the last standard frame to the tool.
+    pub tool_inv: Frame,
 }
 
 /// The constants of the planar solver (`templates/ik_planar.rs`'s `IkPlanarTable`).
@@ -89,30 +133,144 @@ impl Family {
             Family::SphericalWrist => {
                 "spherical wrist, PUMA type (6R, last three axes intersect; Pieper): closed form, 8 branches"
             }
+            Family::StanfordWrist => {
+                "spherical wrist, Stanford type (RRP arm, last three axes intersect; Pieper): closed form, 8 branches"
+            }
             Family::Planar => "planar chain (all twists 0): closed form, elbow up and down",
         }
     }
 }
 
-/// The constants of the UR-family solver (`templates/ik_ur.rs`'s `IkUrTable`).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct UrTable {
-    /// Joint angle offsets.
-    pub theta: [f64; 6],
-    /// d_i.
-    pub d: [f64; 6],
-    /// a_2, a_3.
-    pub a2: f64,
-    /// See `a2`.
-    pub a3: f64,
-    /// sin alpha_1, sin alpha_4, sin alpha_5.
-    pub s1: f64,
-    /// See `s1`.
-    pub s4: f64,
-    /// See `s1`.
-    pub s5: f64,
-    /// The tool row `[alpha, a, d, theta]`.
-    pub tool: [f64; 4],
+type M4 = [[f64; 4]; 4];
+
+const IDENTITY: M4 = [
+    [1.0, 0.0, 0.0, 0.0],
+    [0.0, 1.0, 0.0, 0.0],
+    [0.0, 0.0, 1.0, 0.0],
+    [0.0, 0.0, 0.0, 1.0],
+];
+
+fn mul(a: &M4, b: &M4) -> M4 {
+    core::array::from_fn(|i| core::array::from_fn(|j| (0..4).map(|k| a[i][k] * b[k][j]).sum()))
+}
+
+/// `Rx(alpha) Tx(a)` (the two commute).
+fn x_screw(alpha: f64, a: f64) -> M4 {
+    let (s, c) = alpha.sin_cos();
+    [
+        [1.0, 0.0, 0.0, a],
+        [0.0, c, -s, 0.0],
+        [0.0, s, c, 0.0],
+        [0.0, 0.0, 0.0, 1.0],
+    ]
+}
+
+/// `Rz(theta) Tz(d)` (the two commute).
+fn z_screw(theta: f64, d: f64) -> M4 {
+    let (s, c) = theta.sin_cos();
+    [
+        [c, -s, 0.0, 0.0],
+        [s, c, 0.0, 0.0],
+        [0.0, 0.0, 1.0, d],
+        [0.0, 0.0, 0.0, 1.0],
+    ]
+}
+
+/// The inverse of a rigid transform, top three rows.
+fn inverse_frame(t: &M4) -> Frame {
+    core::array::from_fn(|i| {
+        let mut row = [t[0][i], t[1][i], t[2][i], 0.0];
+        row[3] = -(0..3).map(|k| t[k][i] * t[k][3]).sum::<f64>();
+        row
+    })
+}
+
+fn is_identity(t: &M4) -> bool {
+    t.iter()
+        .flatten()
+        .zip(IDENTITY.iter().flatten())
+        .all(|(a, b)| (a - b).abs() < TOLERANCE)
+}
+
+/// A robot's chain in standard DH form: rows and joint kinds, the fixed base
+/// transform and the standard tool row (`Rz Tz Tx Rx`).
+struct StandardChain {
+    rows: Vec<DhRow>,
+    kinds: Vec<JointKind>,
+    base: M4,
+    tool: DhRow,
+}
+
+const NO_TOOL: DhRow = DhRow {
+    alpha: 0.0,
+    a: 0.0,
+    d: 0.0,
+    theta: 0.0,
+};
+
+/// The regrouping of the module documentation: modified rows become a base
+/// transform, standard rows and a standard tool row.
+fn standard_chain(robot: &Robot) -> StandardChain {
+    let kinds = robot.joints.iter().map(|j| j.kind).collect();
+    let tool = robot.tool.unwrap_or(NO_TOOL);
+    match robot.convention {
+        Convention::Standard => StandardChain {
+            rows: robot.joints.iter().map(|j| j.dh).collect(),
+            kinds,
+            base: IDENTITY,
+            tool,
+        },
+        Convention::Modified => {
+            let n = robot.dof();
+            let rows = (0..n)
+                .map(|i| {
+                    let next = robot.joints.get(i + 1).map_or(tool, |j| j.dh);
+                    DhRow {
+                        alpha: next.alpha,
+                        a: next.a,
+                        d: robot.joints[i].dh.d,
+                        theta: robot.joints[i].dh.theta,
+                    }
+                })
+                .collect();
+            let first = robot.joints[0].dh;
+            StandardChain {
+                rows,
+                kinds,
+                base: x_screw(first.alpha, first.a),
+                tool: DhRow {
+                    alpha: 0.0,
+                    a: 0.0,
+                    d: tool.d,
+                    theta: tool.theta,
+                },
+            }
+        }
+    }
+}
+
+impl StandardChain {
+    /// The base and tool frames the 5R/6R solvers take (inverted); for six
+    /// joints row 6's `Tx(a6) Rx(alpha6)` joins the tool.
+    fn frames(&self) -> (Frame, Frame) {
+        let n = self.rows.len();
+        let t = self.tool;
+        let mut tool = mul(&z_screw(t.theta, t.d), &x_screw(t.alpha, t.a));
+        if n == 6 {
+            tool = mul(&x_screw(self.rows[5].alpha, self.rows[5].a), &tool);
+        }
+        (inverse_frame(&self.base), inverse_frame(&tool))
+    }
+
+    fn offsets(&self) -> ([f64; 6], [f64; 6]) {
+        let mut theta = [0.0; 6];
+        let mut d = [0.0; 6];
+        for (i, r) in self.rows.iter().enumerate().take(6) {
+            theta[i] = r.theta;
+            d[i] = r.d;
+        }
+        (theta, d)
+    }
 }
 
 fn zero(x: f64) -> bool {
@@ -130,22 +288,39 @@ fn no_twist(x: f64) -> bool {
 /// The family of `robot` and its solver, or why it has none.
 pub fn recognise(robot: &Robot) -> Result<(Family, Solver), String> {
     let n = robot.dof();
-    if robot.convention != Convention::Standard {
-        return Err("closed forms are derived for standard DH tables only".into());
-    }
-    if robot.joints.iter().any(|j| j.kind != JointKind::Revolute) {
-        return Err("it has a prismatic joint (no closed-form family for that yet)".into());
-    }
+    let chain = standard_chain(robot);
     if n == 2 || n == 3 {
-        return planar(robot);
+        if chain.kinds.iter().any(|k| *k != JointKind::Revolute) {
+            return Err("a 2- or 3-joint chain with a prismatic joint (the planar family is revolute)".into());
+        }
+        if !is_identity(&chain.base) {
+            return Err("a planar chain with a base transform (alpha0 or a0 != 0)".into());
+        }
+        return planar(&chain);
     }
     if !(n == 5 || n == 6) {
         return Err(format!(
             "{n} joints: the families are planar 2R/3R, 5R and 6R"
         ));
     }
-    let row = |i: usize| robot.joints[i].dh;
+    let ur = ur(&chain);
+    if n == 5 {
+        return ur.map_err(|why| format!("not the paper's geometry: {why}"));
+    }
+    ur.or_else(|why| {
+        wrist(&chain).map_err(|w| {
+            format!("not the UR geometry ({why}) nor a spherical wrist ({w})")
+        })
+    })
+}
+
+fn ur(chain: &StandardChain) -> Result<(Family, Solver), String> {
+    let n = chain.rows.len();
+    let row = |i: usize| chain.rows[i];
     let mut why = Vec::new();
+    if chain.kinds.iter().any(|k| *k != JointKind::Revolute) {
+        why.push("a prismatic joint");
+    }
     if !zero(row(0).a) {
         why.push("a1 != 0");
     }
@@ -167,35 +342,14 @@ pub fn recognise(robot: &Robot) -> Result<(Family, Solver), String> {
     if s4.is_none() || s5.is_none() {
         why.push("alpha4 or alpha5 is not +-90");
     }
-    let tool = robot.tool.unwrap_or(crate::description::DhRow {
-        alpha: 0.0,
-        a: 0.0,
-        d: 0.0,
-        theta: 0.0,
-    });
-    if n == 6 && (!zero(row(5).a) || !no_twist(row(5).alpha)) {
-        why.push("a6 != 0 or alpha6 != 0");
-    }
-    if n == 5 && (!zero(tool.a) || !no_twist(tool.alpha)) {
+    if n == 5 && (!zero(chain.tool.a) || !no_twist(chain.tool.alpha)) {
         why.push("the tool row is not along z5 (alpha = a = 0)");
     }
     if !why.is_empty() {
-        if n == 6 {
-            return wrist(robot).map_err(|w| {
-                format!(
-                    "not the UR geometry ({}) nor a PUMA-type spherical wrist ({w})",
-                    why.join("; ")
-                )
-            });
-        }
-        return Err(format!("not the paper's geometry: {}", why.join("; ")));
+        return Err(why.join("; "));
     }
-    let mut theta = [0.0; 6];
-    let mut d = [0.0; 6];
-    for (i, j) in robot.joints.iter().enumerate() {
-        theta[i] = j.dh.theta;
-        d[i] = j.dh.d;
-    }
+    let (theta, d) = chain.offsets();
+    let (base_inv, tool_inv) = chain.frames();
     let family = if n == 6 {
         Family::UrType
     } else {
@@ -211,85 +365,91 @@ pub fn recognise(robot: &Robot) -> Result<(Family, Solver), String> {
             s1: s1.unwrap_or(1.0),
             s4: s4.unwrap_or(1.0),
             s5: s5.unwrap_or(1.0),
-            tool: [tool.alpha, tool.a, tool.d, tool.theta],
+            base_inv,
+            tool_inv,
         }),
     ))
 }
 
-fn wrist(robot: &Robot) -> Result<(Family, Solver), String> {
-    let row = |i: usize| robot.joints[i].dh;
+fn wrist(chain: &StandardChain) -> Result<(Family, Solver), String> {
+    let row = |i: usize| chain.rows[i];
+    let revolute = |i: usize| chain.kinds[i] == JointKind::Revolute;
     let mut why = Vec::new();
     let s1 = right_angle(row(0).alpha);
-    let s3 = right_angle(row(2).alpha);
     let s4 = right_angle(row(3).alpha);
     let s5 = right_angle(row(4).alpha);
+    if !(0..6).all(|i| i == 2 || revolute(i)) {
+        why.push("joints 1, 2, 4, 5, 6 must be revolute");
+    }
     if !zero(row(0).a) || s1.is_none() {
         why.push("a1 != 0 or alpha1 not +-90");
     }
-    if !no_twist(row(1).alpha) || zero(row(1).a) {
-        why.push("alpha2 != 0 or a2 = 0");
+    if s4.is_none() || s5.is_none() {
+        why.push("alpha4 or alpha5 not +-90");
     }
-    if s3.is_none() || s4.is_none() || s5.is_none() {
-        why.push("alpha3, alpha4 or alpha5 not +-90");
+    if !zero(row(3).a) || !zero(row(4).a) || !zero(row(4).d) {
+        why.push("the last three axes do not meet (a4, a5, d5 must be 0)");
     }
-    if !zero(row(3).a)
-        || !zero(row(4).a)
-        || !zero(row(5).a)
-        || !zero(row(4).d)
-        || !no_twist(row(5).alpha)
-    {
-        why.push("the last three axes do not meet (a4, a5, a6, d5, alpha6 must be 0)");
-    }
+    let prismatic3 = !revolute(2);
+    let sm = if prismatic3 {
+        // Stanford type: axes 1 and 2 meet at right angles, joint 3 slides along z2.
+        if !zero(row(1).a) || !zero(row(2).a) || !no_twist(row(2).alpha) {
+            why.push("Stanford type (joint 3 prismatic) needs a2 = a3 = 0 and alpha3 = 0");
+        }
+        right_angle(row(1).alpha).or_else(|| {
+            why.push("Stanford type needs alpha2 = +-90");
+            None
+        })
+    } else {
+        if !no_twist(row(1).alpha) || zero(row(1).a) {
+            why.push("alpha2 != 0 or a2 = 0");
+        }
+        right_angle(row(2).alpha).or_else(|| {
+            why.push("alpha3 not +-90");
+            None
+        })
+    };
     if !why.is_empty() {
         return Err(why.join("; "));
     }
-    let tool = robot.tool.unwrap_or(crate::description::DhRow {
-        alpha: 0.0,
-        a: 0.0,
-        d: 0.0,
-        theta: 0.0,
-    });
-    let mut theta = [0.0; 6];
-    let mut d = [0.0; 6];
-    for (i, j) in robot.joints.iter().enumerate() {
-        theta[i] = j.dh.theta;
-        d[i] = j.dh.d;
-    }
+    let (theta, d) = chain.offsets();
+    let (base_inv, tool_inv) = chain.frames();
     let one = |s: Option<f64>| s.unwrap_or(1.0);
     Ok((
-        Family::SphericalWrist,
+        if prismatic3 {
+            Family::StanfordWrist
+        } else {
+            Family::SphericalWrist
+        },
         Solver::Wrist(WristTable {
             theta,
             d,
             a2: row(1).a,
             a3: row(2).a,
-            s: [one(s1), one(s3), one(s4), one(s5)],
-            tool: [tool.alpha, tool.a, tool.d, tool.theta],
+            prismatic3,
+            s: [one(s1), one(sm), one(s4), one(s5)],
+            base_inv,
+            tool_inv,
         }),
     ))
 }
 
-fn planar(robot: &Robot) -> Result<(Family, Solver), String> {
-    if robot.joints.iter().any(|j| !no_twist(j.dh.alpha)) {
+fn planar(chain: &StandardChain) -> Result<(Family, Solver), String> {
+    if chain.rows.iter().any(|r| !no_twist(r.alpha)) {
         return Err("a 2R/3R chain whose twists are not all 0 (not planar)".into());
     }
-    let tool = robot.tool.unwrap_or(crate::description::DhRow {
-        alpha: 0.0,
-        a: 0.0,
-        d: 0.0,
-        theta: 0.0,
-    });
+    let tool = chain.tool;
     if !no_twist(tool.alpha) {
         return Err("the tool row leaves the plane (alpha != 0)".into());
     }
-    if robot.joints.iter().take(2).any(|j| zero(j.dh.a)) {
+    if chain.rows.iter().take(2).any(|r| zero(r.a)) {
         return Err("a planar chain with a1 or a2 = 0".into());
     }
     let mut theta = [0.0; 3];
     let mut a = [0.0; 3];
-    for (i, j) in robot.joints.iter().enumerate() {
-        theta[i] = j.dh.theta;
-        a[i] = j.dh.a;
+    for (i, r) in chain.rows.iter().enumerate() {
+        theta[i] = r.theta;
+        a[i] = r.a;
     }
     Ok((
         Family::Planar,

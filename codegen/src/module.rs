@@ -166,14 +166,12 @@ fn ik_closed_form_items(solver: &crate::ik::Solver, opts: EmitOptions) -> TokenS
         quote! {
             fn ik_sin(x: f64) -> f64 { libm::sin(x) }
             fn ik_cos(x: f64) -> f64 { libm::cos(x) }
-            fn ik_acos(x: f64) -> f64 { libm::acos(x) }
             fn ik_round(x: f64) -> f64 { libm::round(x) }
         }
     } else {
         quote! {
             fn ik_sin(x: f64) -> f64 { x.sin() }
             fn ik_cos(x: f64) -> f64 { x.cos() }
-            fn ik_acos(x: f64) -> f64 { x.acos() }
             fn ik_round(x: f64) -> f64 { x.round() }
         }
     };
@@ -181,12 +179,20 @@ fn ik_closed_form_items(solver: &crate::ik::Solver, opts: EmitOptions) -> TokenS
         |text: &str| -> TokenStream { text.parse().expect("the IK templates are valid Rust") };
     let solutions = parse(include_str!("templates/ik_solutions.rs"));
     let lits = |v: &[f64]| v.iter().map(|&x| emit::literal(x)).collect::<Vec<_>>();
+    let frame = |f: &crate::ik::Frame| {
+        let rows = f.iter().map(|r| {
+            let r = lits(r);
+            quote!([#(#r),*])
+        });
+        quote!([#(#rows),*])
+    };
     let allow = emit::allow_attrs();
     let specific = match solver {
         crate::ik::Solver::Ur(t) => {
             let rotations = parse(include_str!("templates/ik_rotations.rs"));
             let ur = parse(include_str!("templates/ik_ur.rs"));
-            let (theta, d, tool) = (lits(&t.theta), lits(&t.d), lits(&t.tool));
+            let (theta, d) = (lits(&t.theta), lits(&t.d));
+            let (base_inv, tool_inv) = (frame(&t.base_inv), frame(&t.tool_inv));
             let [a2, a3, s1, s4, s5] = [t.a2, t.a3, t.s1, t.s4, t.s5].map(emit::literal);
             quote! {
                 #rotations
@@ -194,7 +200,8 @@ fn ik_closed_form_items(solver: &crate::ik::Solver, opts: EmitOptions) -> TokenS
                 /// This robot's constants for the closed-form solver.
                 #allow
                 pub const IK_TABLE: IkUrTable = IkUrTable {
-                    theta: [#(#theta),*], d: [#(#d),*], a2: #a2, a3: #a3, s1: #s1, s4: #s4, s5: #s5, tool: [#(#tool),*],
+                    theta: [#(#theta),*], d: [#(#d),*], a2: #a2, a3: #a3, s1: #s1, s4: #s4, s5: #s5,
+                    base_inv: #base_inv, tool_inv: #tool_inv,
                 };
                 /// Closed-form inverse kinematics: every branch (see [`ik_ur`]).
                 #[must_use]
@@ -206,15 +213,18 @@ fn ik_closed_form_items(solver: &crate::ik::Solver, opts: EmitOptions) -> TokenS
         crate::ik::Solver::Wrist(t) => {
             let rotations = parse(include_str!("templates/ik_rotations.rs"));
             let wrist = parse(include_str!("templates/ik_wrist.rs"));
-            let (theta, d, tool, sg) = (lits(&t.theta), lits(&t.d), lits(&t.tool), lits(&t.s));
+            let (theta, d, sg) = (lits(&t.theta), lits(&t.d), lits(&t.s));
+            let (base_inv, tool_inv) = (frame(&t.base_inv), frame(&t.tool_inv));
             let [a2, a3] = [t.a2, t.a3].map(emit::literal);
+            let prismatic3 = t.prismatic3;
             quote! {
                 #rotations
                 #wrist
                 /// This robot's constants for the closed-form solver.
                 #allow
                 pub const IK_WRIST_TABLE: IkWristTable = IkWristTable {
-                    theta: [#(#theta),*], d: [#(#d),*], a2: #a2, a3: #a3, s: [#(#sg),*], tool: [#(#tool),*],
+                    theta: [#(#theta),*], d: [#(#d),*], a2: #a2, a3: #a3, prismatic3: #prismatic3, s: [#(#sg),*],
+                    base_inv: #base_inv, tool_inv: #tool_inv,
                 };
                 /// Closed-form inverse kinematics: every branch (see [`ik_wrist`]).
                 #[must_use]

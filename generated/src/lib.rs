@@ -183,7 +183,8 @@ macro_rules! closed_form_ik {
                     s1: t.s1,
                     s4: t.s4,
                     s5: t.s5,
-                    tool: t.tool,
+                    base_inv: t.base_inv,
+                    tool_inv: t.tool_inv,
                 };
                 dhgen_runtime::ik::ik_ur(&table, &$module::LIMITS, &$crate::rows(target))
             }
@@ -201,8 +202,10 @@ macro_rules! closed_form_ik {
                     d: t.d,
                     a2: t.a2,
                     a3: t.a3,
+                    prismatic3: t.prismatic3,
                     s: t.s,
-                    tool: t.tool,
+                    base_inv: t.base_inv,
+                    tool_inv: t.tool_inv,
                 };
                 dhgen_runtime::ik::ik_wrist(&table, &$module::LIMITS, &$crate::rows(target))
             }

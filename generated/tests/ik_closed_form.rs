@@ -187,39 +187,56 @@ fn planar2_round_trip() {
     assert!(misses as f64 <= 1e-4 * CONFIGS as f64);
 }
 
-#[test]
-fn puma560_round_trip() {
-    use dhgen_generated::puma560;
-    let mut rng = SplitMix64::new(0x0c4);
+/// Round trip of a spherical-wrist arm over `CONFIGS` configurations within
+/// its limits: every solution reproduces the pose, and q is among them except
+/// at the wrist singularity.
+fn spherical_wrist_round_trip(
+    name: &str,
+    seed: u64,
+    limits: &[[f64; 2]; 6],
+    fk: fn(&[f64; 6]) -> [[f64; 4]; 4],
+    ik: fn(&[[f64; 4]; 4]) -> Vec<[f64; 6]>,
+) {
+    let mut rng = SplitMix64::new(seed);
     let mut misses = 0;
     let mut count = 0;
     for _ in 0..CONFIGS {
-        let q = rng.within(&puma560::LIMITS, 2.0 * std::f64::consts::PI);
-        let target = puma560::fk(&q);
-        let sols = puma560::ik(&target);
+        let q = rng.within(limits, 2.0 * std::f64::consts::PI);
+        let target = fk(&q);
+        let sols = ik(&target);
         count += sols.len();
-        for s in sols.as_slice() {
-            assert!(
-                max_diff(&puma560::fk(s), &target, 0..4) < 1e-9,
-                "{s:?} for {q:?}"
-            );
+        for s in &sols {
+            assert!(max_diff(&fk(s), &target, 0..4) < 1e-9, "{s:?} for {q:?}");
         }
         if !sols
-            .as_slice()
             .iter()
             .any(|s| s.iter().zip(&q).all(|(a, b)| angle_diff(*a, *b) < 1e-7))
         {
-            assert!(
-                q[4].sin().abs() < 1e-6,
-                "misses {q:?}: {:?}",
-                sols.as_slice()
-            );
+            assert!(q[4].sin().abs() < 1e-6, "misses {q:?}: {sols:?}");
             misses += 1;
         }
     }
     eprintln!(
-        "puma560: {misses} misses in {CONFIGS}; {:.2} solutions per target",
+        "{name}: {misses} misses in {CONFIGS}; {:.2} solutions per target",
         count as f64 / CONFIGS as f64
     );
     assert!(misses as f64 <= 1e-4 * CONFIGS as f64);
+}
+
+#[test]
+fn puma560_round_trip() {
+    use dhgen_generated::puma560;
+    spherical_wrist_round_trip("puma560", 0x0c4, &puma560::LIMITS, puma560::fk, |t| {
+        puma560::ik(t).as_slice().to_vec()
+    });
+}
+
+/// The RX-90 is described in modified DH: its closed form goes through the
+/// rewriting as a standard chain.
+#[test]
+fn rx90_round_trip() {
+    use dhgen_generated::rx90;
+    spherical_wrist_round_trip("rx90", 0x90, &rx90::LIMITS, rx90::fk, |t| {
+        rx90::ik(t).as_slice().to_vec()
+    });
 }

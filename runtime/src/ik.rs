@@ -24,10 +24,6 @@ fn ik_cos(x: f64) -> f64 {
     libm::cos(x)
 }
 
-fn ik_acos(x: f64) -> f64 {
-    libm::acos(x)
-}
-
 fn ik_round(x: f64) -> f64 {
     libm::round(x)
 }

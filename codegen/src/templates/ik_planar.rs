@@ -56,7 +56,8 @@ pub fn ik_planar<const N: usize>(
     if c2.abs() > 1.0 + 1e-12 || l1 == 0.0 || l2 == 0.0 {
         return out;
     }
-    let a2 = ik_acos(c2.clamp(-1.0, 1.0));
+    let c2 = c2.clamp(-1.0, 1.0);
+    let a2 = ik_atan2(ik_sqrt((1.0 - c2 * c2).max(0.0)), c2);
     let roots = if a2 == 0.0 { 1 } else { 2 };
     for k in 0..roots {
         let g = if k == 0 { a2 } else { -a2 };

@@ -103,9 +103,15 @@ impl<const N: usize> IkSolutionSet<N> {
 /// representative nearest the middle), otherwise into (-pi, pi].
 fn ik_wrap(t: f64, lo: f64, hi: f64) -> f64 {
     let two_pi = 2.0 * core::f64::consts::PI;
+    let finite = lo.is_finite() && hi.is_finite();
+    let mid = 0.5 * (lo + hi);
+    // Fast path: t is already the representative the slow path would pick.
+    let centred = if finite { (t - mid).abs() < core::f64::consts::PI } else { t.abs() < core::f64::consts::PI };
+    if centred && (!finite || (t >= lo && t <= hi)) {
+        return t;
+    }
     let mut x = t - two_pi * ik_round(t / two_pi);
-    if lo.is_finite() && hi.is_finite() {
-        let mid = 0.5 * (lo + hi);
+    if finite {
         x += two_pi * ik_round((mid - x) / two_pi);
         while x > hi && x - two_pi >= lo {
             x -= two_pi;

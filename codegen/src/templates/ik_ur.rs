@@ -1,9 +1,10 @@
 // Closed-form inverse kinematics of the UR family (standard DH: a1 = 0,
 // |sin alpha1| = 1, alpha2 = alpha3 = 0, a4 = a5 = 0, |sin alpha4| =
-// |sin alpha5| = 1, and for six joints a6 = alpha6 = 0) and of the seed
-// paper's five-joint arm (the same first five rows, a tool row along z5):
+// |sin alpha5| = 1; row 6's a and alpha live in the tool frame) and of the
+// seed paper's five-joint arm (the same first five rows, a tool along z5):
 // Hawkins' method as in the paper (eqs. 2-3 to 2-16), with the sign
-// conventions read off the table instead of assumed. Written once: dhgen
+// conventions read off the table instead of assumed. Angles travel as
+// (cos, sin) pairs; atan2 runs once per output angle. Written once: dhgen
 // pastes it into every module of a recognised robot, with that robot's
 // `IkUrTable`; the runtime includes it for property tests. It builds on the
 // solution set of `ik_solutions.rs`, the rotations of `ik_rotations.rs` and
@@ -26,8 +27,12 @@ pub struct IkUrTable {
     pub s4: f64,
     /// See `s1`.
     pub s5: f64,
-    /// The tool row `[alpha, a, d, theta]` (five joints: alpha = a = 0).
-    pub tool: [f64; 4],
+    /// The inverse of the fixed transform from the robot's base to the base
+    /// of the standard chain (identity for a standard DH table).
+    pub base_inv: IkFrame,
+    /// The inverse of the fixed transform from the last standard DH frame to
+    /// the tool frame.
+    pub tool_inv: IkFrame,
 }
 
 /// The closed-form solutions for a target pose (row-major, base to tool).
@@ -39,98 +44,55 @@ pub struct IkUrTable {
 /// and put the whole wrist rotation on theta4; five joints choose the wrist
 /// angle theta2 + theta3 + theta4 that matches the target's roll (its x axis),
 /// so the answer is a valid configuration.
-#[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
+#[allow(clippy::needless_range_loop)] // index loops over small fixed arrays
 pub fn ik_ur<const N: usize>(t: &IkUrTable, limits: &[[f64; 2]; N], target: &[[f64; 4]; 4]) -> IkSolutionSet<N> {
     let mut out = IkSolutionSet::empty();
     if !(N == 5 || N == 6) || !ik_is_rigid(target) {
         return out;
     }
-    // Frame n of the target: T_n = T_target * TOOL^-1, TOOL = Rz(th) Tz(d) Tx(a) Rx(al).
-    let [tal, ta, td, tth] = t.tool;
-    let rt = ik_mat3(&ik_rz(tth), &ik_rx(tal));
-    let pt = [ta * ik_cos(tth), ta * ik_sin(tth), td];
-    let rtar: IkM3 = core::array::from_fn(|i| core::array::from_fn(|j| target[i][j]));
-    let rn = ik_mat3(&rtar, &ik_transpose(&rt));
-    let rpt = ik_apply(&rn, pt);
-    let pn: [f64; 3] = core::array::from_fn(|i| target[i][3] - rpt[i]);
-    let z = [rn[0][2], rn[1][2], rn[2][2]];
+    let (rn, pn) = ik_chain_pose(&t.base_inv, target, &t.tool_inv);
+    let (xn, z) = (ik_column(&rn, 0), ik_column(&rn, 2));
     // Wrist point o5 (eq. 2-3): six joints o5 = p6 - d6 z; five joints o5 = p5.
     let c: [f64; 3] = if N == 6 { core::array::from_fn(|i| pn[i] - t.d[5] * z[i]) } else { pn };
     // theta1 (2-4..2-6): in frame 1 the wrist point sits at height d2 + d3 + d4
     // above the arm plane: s1 (sin th1 x - cos th1 y) = d2 + d3 + d4.
     let h = t.d[1] + t.d[2] + t.d[3];
     let (th1s, n1) = ik_trig(-c[1], c[0], h / t.s1);
+    // Five joints: no joint 6, and the roll stays free (c of the wrist is the roll error).
+    let c_singular = if N == 6 { -t.theta[5] } else { 0.0 };
     for (i1, &(th1, c1, sn1)) in th1s[..n1].iter().enumerate() {
-        let r01 = ik_mat3(&ik_rz_cs(c1, sn1), &ik_rx_quarter(t.s1));
-        let o1 = [0.0, 0.0, t.d[0]];
-        // Tool axis in frame 1; its z component is -s4 s5 cos th5 (2-7, 2-8).
-        let v = ik_apply(&ik_transpose(&r01), z);
-        let g = -v[2] / (t.s4 * t.s5);
-        if g.abs() > 1.0 + 1e-12 {
-            continue;
-        }
-        let a5 = ik_acos(g.clamp(-1.0, 1.0));
-        let roots = if a5 == 0.0 { 1 } else { 2 };
-        for i5 in 0..roots {
-            let th5 = if i5 == 0 { a5 } else { -a5 };
-            let k1 = ik_rx_quarter(t.s4);
-            let k2 = ik_rx_quarter(t.s5);
-            let (cos5, sin5) = (g.clamp(-1.0, 1.0), ik_sqrt((1.0 - g * g).max(0.0)));
-            let k = ik_mat3(&ik_mat3(&k1, &ik_rz_cs(cos5, if i5 == 0 { sin5 } else { -sin5 })), &k2);
-            // u = K1 Rz(th5) K2 e_z, and v = Rz(psi) u gives psi = th2 + th3 + th4.
-            let u = [k[0][2], k[1][2], k[2][2]];
-            let singular = ik_sqrt(u[0] * u[0] + u[1] * u[1]) < 1e-10;
-            let r16 = ik_mat3(&ik_transpose(&r01), &rn);
-            let (psi, th6) = if N == 6 {
-                if singular {
-                    // Joint 6 at 0; Rz(psi) = R16 (K Rz(th6))^T.
-                    let th6 = -t.theta[5];
-                    let m = ik_mat3(&r16, &ik_transpose(&ik_mat3(&k, &ik_rz(th6))));
-                    (ik_atan2(m[1][0], m[0][0]), th6)
-                } else {
-                    let psi = ik_atan2(v[1], v[0]) - ik_atan2(u[1], u[0]);
-                    let m = ik_mat3(&ik_transpose(&ik_mat3(&ik_rz(psi), &k)), &r16);
-                    (psi, ik_atan2(m[1][0], m[0][0]))
-                }
-            } else if singular {
-                // The tool axis is along +-z1: keep the azimuth of x5 instead.
-                (ik_atan2(r16[1][0], r16[0][0]) - ik_atan2(k[1][0], k[0][0]), 0.0)
-            } else {
-                (ik_atan2(v[1], v[0]) - ik_atan2(u[1], u[0]), 0.0)
-            };
-            // o4 = o5 - d5 z4, z4 = R01 Rz(psi) K1 e_z; in frame 1 the planar 2R
-            // (2-12..2-16): (x, y) = a2 (c2, s2) + a3 (c23, s23).
-            let z4 = ik_apply(&ik_mat3(&r01, &ik_mat3(&ik_rz(psi), &k1)), [0.0, 0.0, 1.0]);
-            let o4: [f64; 3] = core::array::from_fn(|i| c[i] - t.d[4] * z4[i] - o1[i]);
-            let p1 = ik_apply(&ik_transpose(&r01), o4);
-            let (x, y) = (p1[0], p1[1]);
+        // Into frame 1: R01 = Rz(th1) Rx(s1 90), o1 = (0, 0, d1).
+        let to1 = |v: [f64; 3]| ik_rx_quarter_t(t.s1, ik_rz_t(c1, sn1, v));
+        let w1 = to1([c[0], c[1], c[2] - t.d[0]]);
+        // R16 = Rz(psi) Rx(s4) Rz(th5) Rx(s5) Rz(th6), psi = th2 + th3 + th4 (2-7..2-11).
+        let (wrists, n5) = ik_wrist_angles(to1(z), to1(xn), t.s4, t.s5, c_singular);
+        for (i5, wr) in wrists[..n5].iter().enumerate() {
+            // o4 = o5 - d5 z4, z4 = Rz(psi) Rx(s4) e_z in frame 1; then the planar
+            // 2R (2-12..2-16): (x, y) = a2 (c2, s2) + a3 (c23, s23).
+            let x = w1[0] - t.d[4] * t.s4 * wr.sa;
+            let y = w1[1] + t.d[4] * t.s4 * wr.ca;
             let c3 = (x * x + y * y - t.a2 * t.a2 - t.a3 * t.a3) / (2.0 * t.a2 * t.a3);
-            if c3.abs() > 1.0 + 1e-12 {
+            if !(c3.abs() <= 1.0 + 1e-12) {
                 continue;
             }
-            let a3 = ik_acos(c3.clamp(-1.0, 1.0));
-            let roots3 = if a3 == 0.0 { 1 } else { 2 };
-            for i3 in 0..roots3 {
-                let th3 = if i3 == 0 { a3 } else { -a3 };
-                let th2 = ik_atan2(y, x) - ik_atan2(t.a3 * ik_sin(th3), t.a2 + t.a3 * ik_cos(th3));
-                let th4 = psi - th2 - th3;
-                let dh = [th1, th2, th3, th4, th5, th6];
+            let c3 = c3.clamp(-1.0, 1.0);
+            let s3 = ik_sqrt((1.0 - c3 * c3).max(0.0));
+            let th3 = ik_atan2(s3, c3);
+            let phi = ik_atan2(y, x);
+            let beta = ik_atan2(t.a3 * s3, t.a2 + t.a3 * c3);
+            for i3 in 0..(if s3 == 0.0 { 1 } else { 2 }) {
+                let sign = if i3 == 0 { 1.0 } else { -1.0 };
+                let th2 = phi - sign * beta;
+                let th4 = wr.a - th2 - sign * th3;
+                let th6 = if N == 6 { wr.c } else { 0.0 };
+                let dh = [th1, th2, sign * th3, th4, wr.b, th6];
                 let mut q = [0.0; N];
                 let mut within = true;
                 for j in 0..N {
                     q[j] = ik_wrap(dh[j] - t.theta[j], limits[j][0], limits[j][1]);
                     within &= q[j] >= limits[j][0] && q[j] <= limits[j][1];
                 }
-                let roll = if N == 5 {
-                    // Target x_n against the solution's x5 about the common z axis.
-                    let r05 = ik_mat3(&r01, &ik_mat3(&ik_rz(psi), &k));
-                    let xs = [r05[0][0], r05[1][0], r05[2][0]];
-                    let xt = [rn[0][0], rn[1][0], rn[2][0]];
-                    let cr = [xs[1] * xt[2] - xs[2] * xt[1], xs[2] * xt[0] - xs[0] * xt[2], xs[0] * xt[1] - xs[1] * xt[0]];
-                    ik_atan2(cr[0] * z[0] + cr[1] * z[1] + cr[2] * z[2], xs[0] * xt[0] + xs[1] * xt[1] + xs[2] * xt[2])
-                } else {
-                    0.0
-                };
+                let roll = if N == 5 { wr.c } else { 0.0 };
                 let branch = IkBranch { shoulder: i1 == 1, wrist: i5 == 1, elbow: i3 == 1 };
                 out.push(q, branch, roll, within);
             }

@@ -1,97 +1,141 @@
-// Closed-form inverse kinematics of 6R arms with a spherical wrist of the
-// PUMA type (Pieper's decoupling; standard DH: a1 = 0, |sin alpha1| = 1,
-// alpha2 = 0, |sin alpha3| = 1, a4 = a5 = a6 = 0, d5 = 0, |sin alpha4| =
-// |sin alpha5| = 1, alpha6 = 0): the wrist centre gives theta1 (lateral
-// offset d2 + d3) and the planar elbow theta2, theta3; the wrist rotation
-// R36 gives theta4, theta5, theta6. 8 branches. Written once: dhgen pastes it
-// into the module of a recognised robot with its `IkWristTable`; the runtime
-// includes it. It builds on `ik_solutions.rs`, `ik_rotations.rs` and
-// `ik_solver.rs` (`ik_is_rigid`).
+// Closed-form inverse kinematics of 6-joint arms with a spherical wrist
+// (Pieper's decoupling; standard DH, rows 4-6 revolute with a4 = a5 = 0,
+// d5 = 0, |sin alpha4| = |sin alpha5| = 1; row 6's a and alpha live in the
+// tool frame). The wrist centre o4 = o6 - d6 z6 depends on the first three
+// joints only, of one of two kinds:
+// - PUMA type, RRR: a1 = 0, |sin alpha1| = 1, alpha2 = 0, |sin alpha3| = 1;
+//   theta1 from the lateral offset d2 + d3, then a planar elbow;
+// - Stanford type, RRP: a1 = a2 = a3 = 0, |sin alpha1| = |sin alpha2| = 1,
+//   alpha3 = 0, joint 3 prismatic; theta1 from the lateral offset d2, then
+//   theta2 and the extension d3 from the wrist centre's direction and distance.
+// The wrist rotation R36 then gives theta4, theta5, theta6. 8 branches. Angles
+// travel as (cos, sin) pairs; atan2 runs once per output angle. Written once:
+// dhgen pastes it into the module of a recognised robot with its
+// `IkWristTable`; the runtime includes it. It builds on `ik_solutions.rs`,
+// `ik_rotations.rs` and `ik_solver.rs` (`ik_is_rigid`).
 
 /// The constants of the spherical-wrist solver, read off the DH table.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct IkWristTable {
     /// Joint angle offsets theta_i.
     pub theta: [f64; 6],
-    /// d_i.
+    /// d_i (for the prismatic joint 3, the constant part of d3).
     pub d: [f64; 6],
-    /// a_2, a_3.
+    /// a_2, a_3 (PUMA type; 0 for the Stanford type).
     pub a2: f64,
     /// See `a2`.
     pub a3: f64,
-    /// sin alpha_1, sin alpha_3, sin alpha_4, sin alpha_5 (each +1 or -1).
+    /// Joint 3 is prismatic (the Stanford type) rather than revolute (PUMA type).
+    pub prismatic3: bool,
+    /// sin alpha_1; sin alpha_3 (PUMA type) or sin alpha_2 (Stanford type);
+    /// sin alpha_4; sin alpha_5 (each +1 or -1).
     pub s: [f64; 4],
-    /// The tool row `[alpha, a, d, theta]`.
-    pub tool: [f64; 4],
+    /// The inverse of the fixed transform from the robot's base to the base
+    /// of the standard chain (identity for a standard DH table).
+    pub base_inv: IkFrame,
+    /// The inverse of the fixed transform from the last standard DH frame to
+    /// the tool frame.
+    pub tool_inv: IkFrame,
+}
+
+/// The arm (first three joints) of one branch: its joint values, and the
+/// rotation `R03^T` it gives, applied to the target's z and x axes.
+struct IkArm {
+    q: [f64; 3],
+    z3: [f64; 3],
+    x3: [f64; 3],
+}
+
+/// `(a + ib)(c + id)`.
+fn ik_cmul(x: (f64, f64), y: (f64, f64)) -> (f64, f64) {
+    (x.0 * y.0 - x.1 * y.1, x.0 * y.1 + x.1 * y.0)
+}
+
+/// `(a, b) / |(a, b)|`, or `(1, 0)` for the zero vector.
+fn ik_unit(a: f64, b: f64) -> (f64, f64) {
+    let n = ik_sqrt(a * a + b * b);
+    if n == 0.0 { (1.0, 0.0) } else { (a / n, b / n) }
 }
 
 /// Every closed-form solution for a target pose (base to tool, row-major).
 /// At the wrist singularity (sin theta5 = 0) joint 6 is held at 0 and the
-/// wrist rotation goes to theta4.
+/// wrist rotation goes to theta4. A Stanford-type wrist centre on the axis of
+/// joint 2 leaves theta2 free: it is held at q2 = 0.
 #[allow(clippy::needless_range_loop)] // index loops over small fixed arrays
 pub fn ik_wrist(t: &IkWristTable, limits: &[[f64; 2]; 6], target: &[[f64; 4]; 4]) -> IkSolutionSet<6> {
     let mut out = IkSolutionSet::empty();
     if !ik_is_rigid(target) {
         return out;
     }
-    let [s1, s3, s4, s5] = t.s;
-    // Frame 6 of the target, then the wrist centre o4 = o5 = o6 - d6 z6.
-    let [tal, ta, td, tth] = t.tool;
-    let rt = ik_mat3(&ik_rz(tth), &ik_rx(tal));
-    let pt = [ta * ik_cos(tth), ta * ik_sin(tth), td];
-    let rtar: IkM3 = core::array::from_fn(|i| core::array::from_fn(|j| target[i][j]));
-    let r6 = ik_mat3(&rtar, &ik_transpose(&rt));
-    let rpt = ik_apply(&r6, pt);
-    let p6: [f64; 3] = core::array::from_fn(|i| target[i][3] - rpt[i]);
-    let c: [f64; 3] = core::array::from_fn(|i| p6[i] - t.d[5] * r6[i][2]);
-    // theta1: the wrist centre's height above the arm plane in frame 1 is d2 + d3.
-    let (th1s, n1) = ik_trig(-c[1], c[0], (t.d[1] + t.d[2]) / s1);
-    let k1 = ik_rx_quarter(s4);
-    let k2 = ik_rx_quarter(s5);
+    let [s1, sm, s4, s5] = t.s;
+    let (r6, p6) = ik_chain_pose(&t.base_inv, target, &t.tool_inv);
+    let (x6, z6) = (ik_column(&r6, 0), ik_column(&r6, 2));
+    let c: [f64; 3] = core::array::from_fn(|i| p6[i] - t.d[5] * z6[i]);
+    // theta1: the wrist centre's height above the arm plane in frame 1 is
+    // d2 + d3 (PUMA type) or d2 (Stanford type).
+    let lateral = if t.prismatic3 { t.d[1] } else { t.d[1] + t.d[2] };
+    let (th1s, n1) = ik_trig(-c[1], c[0], lateral / s1);
+    // PUMA type: the forearm, frame 3 to the wrist centre, is (a3, -s3 d4) in the arm plane.
+    let (lx, ly) = (t.a3, -sm * t.d[3]);
+    let l2 = ik_sqrt(lx * lx + ly * ly);
+    let eb = ik_unit(lx, -ly); // e^{-i beta}, beta = atan2(ly, lx)
+    let beta = ik_atan2(ly, lx);
+    // Stanford type: the constant rotation Rz(theta3) after joint 3.
+    let (ct3, st3) = if t.prismatic3 { (ik_cos(t.theta[2]), ik_sin(t.theta[2])) } else { (1.0, 0.0) };
     for (i1, &(th1, c1, sn1)) in th1s[..n1].iter().enumerate() {
-        let r01 = ik_mat3(&ik_rz_cs(c1, sn1), &ik_rx_quarter(s1));
-        let w = ik_apply(&ik_transpose(&r01), [c[0], c[1], c[2] - t.d[0]]);
-        // Planar elbow: w_xy = a2 e^{i th2} + e^{i (th2 + th3)} (a3, -s3 d4).
-        let (lx, ly) = (t.a3, -s3 * t.d[3]);
-        let l2 = ik_sqrt(lx * lx + ly * ly);
-        let beta = ik_atan2(ly, lx);
-        let c3 = (w[0] * w[0] + w[1] * w[1] - t.a2 * t.a2 - l2 * l2) / (2.0 * t.a2 * l2);
-        if c3.abs() > 1.0 + 1e-12 {
-            continue;
-        }
-        let g0 = ik_acos(c3.clamp(-1.0, 1.0));
-        for i3 in 0..(if g0 == 0.0 { 1 } else { 2 }) {
-            let g = if i3 == 0 { g0 } else { -g0 };
-            let th2 = ik_atan2(w[1], w[0]) - ik_atan2(l2 * ik_sin(g), t.a2 + l2 * ik_cos(g));
-            let th3 = g - beta;
-            // R03 = R01 Rz(th2 + th3) Rx(alpha3); the wrist: R36 = Rz(th4) K1 Rz(th5) K2 Rz(th6).
-            let r03 = ik_mat3(&r01, &ik_mat3(&ik_rz(th2 + th3), &ik_rx_quarter(s3)));
-            let r36 = ik_mat3(&ik_transpose(&r03), &r6);
-            let v = [r36[0][2], r36[1][2], r36[2][2]];
-            let gz = -v[2] / (s4 * s5);
-            if gz.abs() > 1.0 + 1e-12 {
+        // Into frame 1: R01 = Rz(th1) Rx(s1 90), o1 = (0, 0, d1).
+        let to1 = |v: [f64; 3]| ik_rx_quarter_t(s1, ik_rz_t(c1, sn1, v));
+        let w = to1([c[0], c[1], c[2] - t.d[0]]);
+        let (z1, x1) = (to1(z6), to1(x6));
+        let mut arms: [Option<IkArm>; 2] = [None, None];
+        if t.prismatic3 {
+            // w = (L s2 sin t2, -L s2 cos t2, d2) with the extension L = q3 + d3 + d4.
+            let rho = ik_sqrt(w[0] * w[0] + w[1] * w[1]);
+            for i3 in 0..(if rho < 1e-12 { 1 } else { 2 }) {
+                let l = if i3 == 0 { rho } else { -rho };
+                let (ct2, st2) = if rho < 1e-12 {
+                    (ik_cos(t.theta[1]), ik_sin(t.theta[1]))
+                } else {
+                    (-sm * w[1] / l, sm * w[0] / l)
+                };
+                let back = |v: [f64; 3]| ik_rz_t(ct3, st3, ik_rx_quarter_t(sm, ik_rz_t(ct2, st2, v)));
+                let q = [th1 - t.theta[0], ik_atan2(st2, ct2) - t.theta[1], l - t.d[2] - t.d[3]];
+                arms[i3] = Some(IkArm { q, z3: back(z1), x3: back(x1) });
+            }
+        } else {
+            // Planar elbow: w_xy = a2 e^{i th2} + l2 e^{i (th2 + th3 + beta)}.
+            let c3 = (w[0] * w[0] + w[1] * w[1] - t.a2 * t.a2 - l2 * l2) / (2.0 * t.a2 * l2);
+            if !(c3.abs() <= 1.0 + 1e-12) {
                 continue;
             }
-            let a5 = ik_acos(gz.clamp(-1.0, 1.0));
-            for i5 in 0..(if a5 == 0.0 { 1 } else { 2 }) {
-                let th5 = if i5 == 0 { a5 } else { -a5 };
-                let (cos5, sin5) = (gz.clamp(-1.0, 1.0), ik_sqrt((1.0 - gz * gz).max(0.0)));
-                let k = ik_mat3(&ik_mat3(&k1, &ik_rz_cs(cos5, if i5 == 0 { sin5 } else { -sin5 })), &k2);
-                let u = [k[0][2], k[1][2], k[2][2]];
-                let (th4, th6) = if ik_sqrt(u[0] * u[0] + u[1] * u[1]) < 1e-10 {
-                    let th6 = -t.theta[5];
-                    let m = ik_mat3(&r36, &ik_transpose(&ik_mat3(&k, &ik_rz(th6))));
-                    (ik_atan2(m[1][0], m[0][0]), th6)
-                } else {
-                    let th4 = ik_atan2(v[1], v[0]) - ik_atan2(u[1], u[0]);
-                    let m = ik_mat3(&ik_transpose(&ik_mat3(&ik_rz(th4), &k)), &r36);
-                    (th4, ik_atan2(m[1][0], m[0][0]))
-                };
-                let dh = [th1, th2, th3, th4, th5, th6];
+            let cg = c3.clamp(-1.0, 1.0);
+            let sg0 = ik_sqrt((1.0 - cg * cg).max(0.0));
+            let g0 = ik_atan2(sg0, cg);
+            let phi = ik_atan2(w[1], w[0]);
+            let ephi = ik_unit(w[0], w[1]);
+            let gamma0 = ik_atan2(l2 * sg0, t.a2 + l2 * cg);
+            let egamma = ik_unit(t.a2 + l2 * cg, l2 * sg0);
+            for i3 in 0..(if sg0 == 0.0 { 1 } else { 2 }) {
+                let sign = if i3 == 0 { 1.0 } else { -1.0 };
+                // th2 = phi - sign gamma, th3 = sign g - beta, both as angles and as e^{i(th2 + th3)}.
+                let th2 = phi - sign * gamma0;
+                let th3 = sign * g0 - beta;
+                let e23 = ik_cmul(ik_cmul(ephi, (egamma.0, -sign * egamma.1)), ik_cmul((cg, sign * sg0), eb));
+                let back = |v: [f64; 3]| ik_rx_quarter_t(sm, ik_rz_t(e23.0, e23.1, v));
+                let q = [th1 - t.theta[0], th2 - t.theta[1], th3 - t.theta[2]];
+                arms[i3] = Some(IkArm { q, z3: back(z1), x3: back(x1) });
+            }
+        }
+        for (i3, arm) in arms.iter().enumerate() {
+            let Some(arm) = arm else { continue };
+            // R36 = Rz(th4) Rx(s4 90) Rz(th5) Rx(s5 90) Rz(th6).
+            let (wrists, n5) = ik_wrist_angles(arm.z3, arm.x3, s4, s5, -t.theta[5]);
+            for (i5, wr) in wrists[..n5].iter().enumerate() {
+                let raw = [arm.q[0], arm.q[1], arm.q[2], wr.a - t.theta[3], wr.b - t.theta[4], wr.c - t.theta[5]];
                 let mut q = [0.0; 6];
                 let mut within = true;
                 for j in 0..6 {
-                    q[j] = ik_wrap(dh[j] - t.theta[j], limits[j][0], limits[j][1]);
+                    q[j] = if j == 2 && t.prismatic3 { raw[j] } else { ik_wrap(raw[j], limits[j][0], limits[j][1]) };
                     within &= q[j] >= limits[j][0] && q[j] <= limits[j][1];
                 }
                 out.push(q, IkBranch { shoulder: i1 == 1, wrist: i5 == 1, elbow: i3 == 1 }, 0.0, within);
