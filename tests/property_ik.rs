@@ -27,7 +27,14 @@ fn robot(n: usize, lengths: &[f64], signs: [bool; 3], offsets: &[f64], tool_d: f
         sign(signs[2]),
         offsets[0] - offsets[1],
     ];
-    let a = [0.0, lengths[0], lengths[1], 0.0, 0.0, lengths[2] - lengths[3]];
+    let a = [
+        0.0,
+        lengths[0],
+        lengths[1],
+        0.0,
+        0.0,
+        lengths[2] - lengths[3],
+    ];
     let d = [
         lengths[2], lengths[3], lengths[4], lengths[5], lengths[6], lengths[7],
     ];
@@ -105,6 +112,21 @@ fn to_modified(r: &Robot, alpha0: f64, a0: f64) -> Robot {
     m
 }
 
+/// Near a singular configuration: the geometric Jacobian's smallest singular
+/// value below 1e-5 (m or rad per unit of joint motion). There the pose pins
+/// q down only to about 1e-16 / sigma_min, and a round trip to 1e-7 cannot be
+/// asked for (the shoulder of a Stanford arm whose extension is 5e-5 m, for one).
+fn near_singular<const N: usize>(chain: &DhChain<N>, q: &[f64; N]) -> bool {
+    let j = chain.jacobian(&SVector::from(*q));
+    let jtj = j.transpose() * j;
+    // J^T J padded to 6 x 6 with ones: its smallest eigenvalue is sigma_min^2.
+    let m = dhgen_runtime::nalgebra::Matrix6::<f64>::from_fn(|r, c| match (r < N, c < N) {
+        (true, true) => jtj[(r, c)],
+        _ => f64::from(u8::from(r == c)),
+    });
+    m.symmetric_eigen().eigenvalues.min() < 1e-10
+}
+
 /// True when one of `sols` equals `q` (1e-7), revolute joints up to whole turns.
 fn contains<const N: usize>(r: &Robot, sols: &[[f64; N]], q: &[f64; N]) -> bool {
     let diff = |i: usize, d: f64| {
@@ -158,8 +180,16 @@ fn round_trip<const N: usize>(r: &Robot, q: &[f64]) -> Result<(), String> {
             }
         }
     }
-    let near_singular = q[4].sin().abs() < 1e-6 || q[2].sin().abs() < 1e-6;
-    if !near_singular && !contains(r, sols.as_slice(), &std::array::from_fn::<f64, N, _>(|i| q[i])) {
+    let qa: [f64; N] = std::array::from_fn(|i| q[i]);
+    let near_singular =
+        q[4].sin().abs() < 1e-6 || q[2].sin().abs() < 1e-6 || near_singular(&chain, &qa);
+    if !near_singular
+        && !contains(
+            r,
+            sols.as_slice(),
+            &std::array::from_fn::<f64, N, _>(|i| q[i]),
+        )
+    {
         return Err(format!("q = {q:?} not among {:?}", sols.as_slice()));
     }
     Ok(())
@@ -297,12 +327,26 @@ fn wrist_robot(lengths: &[f64], signs: [bool; 4], offsets: &[f64], stanford: boo
     let sign = |b: bool| if b { FRAC_PI_2 } else { -FRAC_PI_2 };
     let (alpha, a) = if stanford {
         (
-            [sign(signs[0]), sign(signs[1]), 0.0, sign(signs[2]), sign(signs[3]), offsets[1]],
+            [
+                sign(signs[0]),
+                sign(signs[1]),
+                0.0,
+                sign(signs[2]),
+                sign(signs[3]),
+                offsets[1],
+            ],
             [0.0, 0.0, 0.0, 0.0, 0.0, lengths[1]],
         )
     } else {
         (
-            [sign(signs[0]), 0.0, sign(signs[1]), sign(signs[2]), sign(signs[3]), offsets[1]],
+            [
+                sign(signs[0]),
+                0.0,
+                sign(signs[1]),
+                sign(signs[2]),
+                sign(signs[3]),
+                offsets[1],
+            ],
             [0.0, lengths[0], lengths[1], 0.0, 0.0, lengths[0]],
         )
     };
@@ -368,7 +412,9 @@ fn wrist_round_trip(r: &Robot, q: &[f64]) -> Result<(), String> {
     // Singular: the wrist (sin theta5 = 0) and, Stanford type, the wrist centre
     // on the axis of joint 2 (extension q3 + d3 + d4 = 0).
     let extension = q[2] + w.d[2] + w.d[3];
-    let near = q[4].sin().abs() < 1e-6 || (stanford && extension.abs() < 1e-6);
+    let near = q[4].sin().abs() < 1e-6
+        || (stanford && extension.abs() < 1e-6)
+        || near_singular(&chain, &qa);
     if !near && !contains(r, sols.as_slice(), &qa) {
         return Err(format!("q = {q:?} not among {:?}", sols.as_slice()));
     }

@@ -291,7 +291,10 @@ pub fn recognise(robot: &Robot) -> Result<(Family, Solver), String> {
     let chain = standard_chain(robot);
     if n == 2 || n == 3 {
         if chain.kinds.iter().any(|k| *k != JointKind::Revolute) {
-            return Err("a 2- or 3-joint chain with a prismatic joint (the planar family is revolute)".into());
+            return Err(
+                "a 2- or 3-joint chain with a prismatic joint (the planar family is revolute)"
+                    .into(),
+            );
         }
         if !is_identity(&chain.base) {
             return Err("a planar chain with a base transform (alpha0 or a0 != 0)".into());
@@ -308,9 +311,8 @@ pub fn recognise(robot: &Robot) -> Result<(Family, Solver), String> {
         return ur.map_err(|why| format!("not the paper's geometry: {why}"));
     }
     ur.or_else(|why| {
-        wrist(&chain).map_err(|w| {
-            format!("not the UR geometry ({why}) nor a spherical wrist ({w})")
-        })
+        wrist(&chain)
+            .map_err(|w| format!("not the UR geometry ({why}) nor a spherical wrist ({w})"))
     })
 }
 

@@ -52,3 +52,68 @@ pub fn ik_numeric<const N: usize, R: Robot<N> + ?Sized>(
     };
     ik_solve(fk, jacobian, &robot.limits(), &t, &(*seed).into()).map(SVector::from)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::{IK_MAX_ANGLES, IkAngles};
+    use crate::rng::SplitMix64;
+
+    /// The closed-form solvers' batched atan2 against libm's, on random
+    /// directions over 61 decades of magnitude, the octant and reduction
+    /// boundaries, and the special values (zeros, infinities, NaN, huge).
+    #[test]
+    fn batched_atan2_matches_the_library() {
+        let mut rng = SplitMix64::new(7);
+        let mut worst = 0.0f64;
+        let mut pairs = Vec::new();
+        for i in 0..1_000_000 {
+            let scale = 10f64.powi((i % 61) - 30);
+            pairs.push((
+                rng.uniform(-1.0, 1.0) * scale,
+                rng.uniform(-1.0, 1.0) * scale,
+            ));
+        }
+        for k in 0..=8 {
+            let t = 0.125 * f64::from(k);
+            pairs.extend([(t, 1.0), (1.0, t), (-t, -1.0), (-1.0, t)]);
+        }
+        let special = [
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+            1e305,
+            -1e-310,
+        ];
+        for &y in &special {
+            for &x in &special {
+                pairs.push((y, x));
+            }
+        }
+        for chunk in pairs.chunks(IK_MAX_ANGLES) {
+            let mut batch = IkAngles::new();
+            let idx: Vec<usize> = chunk.iter().map(|&(y, x)| batch.add(y, x)).collect();
+            let out = batch.solve();
+            for (&(y, x), &i) in chunk.iter().zip(&idx) {
+                let want = libm::atan2(y, x);
+                let got = out[i];
+                assert!(
+                    want.is_nan() == got.is_nan(),
+                    "atan2({y}, {x}): {got} vs {want}"
+                );
+                if !want.is_nan() {
+                    assert!(
+                        got.is_sign_negative() == want.is_sign_negative() || got == 0.0,
+                        "sign of atan2({y}, {x})"
+                    );
+                    worst = worst.max((got - want).abs());
+                }
+            }
+        }
+        eprintln!("batched atan2: largest difference from libm {worst:e}");
+        assert!(worst < 1e-15, "largest difference {worst:e}");
+    }
+}

@@ -54,55 +54,138 @@ fn ik_column(r: &IkM3, j: usize) -> [f64; 3] {
     [r[0][j], r[1][j], r[2][j]]
 }
 
-/// `a cos t + b sin t = k`: up to two roots `(t, cos t, sin t)`, merged when
+/// Most atan2 evaluations of one closed-form query: the spherical wrist
+/// needs 33 (beta, 2 for theta1, 3 per theta1 for the elbow, 3 per wrist
+/// root of each of the 4 arms), the UR family 26.
+const IK_MAX_ANGLES: usize = 36;
+
+/// `atan(k / 4)` for k = 1..4 (correctly rounded), as increments.
+const IK_ATAN_STEPS: [f64; 4] = [
+    0.24497866312686414,
+    0.4636476090008061 - 0.24497866312686414,
+    0.6435011087932844 - 0.4636476090008061,
+    core::f64::consts::FRAC_PI_4 - 0.6435011087932844,
+];
+
+/// The atan2 arguments of one query, evaluated together at the end. In these
+/// solvers every angle is a leaf: what follows it needs only its (cos, sin)
+/// pair, so the angles can wait for one branch-free loop that the compiler
+/// vectorises, instead of a chain of library calls.
+struct IkAngles {
+    y: [f64; IK_MAX_ANGLES],
+    x: [f64; IK_MAX_ANGLES],
+    len: usize,
+}
+
+impl IkAngles {
+    fn new() -> Self {
+        Self { y: [0.0; IK_MAX_ANGLES], x: [1.0; IK_MAX_ANGLES], len: 0 }
+    }
+
+    /// Queues `atan2(y, x)`; its index in `solve`'s result.
+    fn add(&mut self, y: f64, x: f64) -> usize {
+        let i = self.len.min(IK_MAX_ANGLES - 1);
+        self.y[i] = y;
+        self.x[i] = x;
+        self.len = i + 1;
+        i
+    }
+
+    /// Every queued angle. One lane: the octant by comparisons, `atan(n / d)`
+    /// with `n / d` in [0, 1] reduced by the nearest `c = k / 4` to
+    /// `t = (n - c d) / (d + c n)`, `|t| <= 1/8`, one division for both, and
+    /// the Taylor series of `atan t / t` to `t^16` (the first term left out is
+    /// below 3e-18 relative). Zero, huge, infinite and NaN arguments go to the
+    /// library's `atan2` afterwards. The runtime's tests hold it to the
+    /// library's within 1e-15 (2 ulp of pi).
+    #[allow(clippy::needless_range_loop)] // lanes of three parallel arrays
+    fn solve(&self) -> [f64; IK_MAX_ANGLES] {
+        let mut out = [0.0; IK_MAX_ANGLES];
+        for i in 0..self.len {
+            let (y, x) = (self.y[i], self.x[i]);
+            let (ax, ay) = (x.abs(), y.abs());
+            let swap = ay > ax;
+            let n = if swap { ax } else { ay };
+            let d = if swap { ay } else { ax };
+            let f = |b: bool| if b { 1.0 } else { 0.0 };
+            let (f1, f2, f3, f4) = (f(n > 0.125 * d), f(n > 0.375 * d), f(n > 0.625 * d), f(n > 0.875 * d));
+            let c = 0.25 * (f1 + f2 + f3 + f4);
+            let base = f1 * IK_ATAN_STEPS[0] + f2 * IK_ATAN_STEPS[1] + f3 * IK_ATAN_STEPS[2] + f4 * IK_ATAN_STEPS[3];
+            let t = (n - c * d) / (d + c * n);
+            let z = t * t;
+            // atan t = t (1 - z/3 + z^2/5 - ... + z^8/17), by Estrin's scheme.
+            let z2 = z * z;
+            let z4 = z2 * z2;
+            let p01 = 1.0 - z * (1.0 / 3.0);
+            let p23 = 1.0 / 5.0 - z * (1.0 / 7.0);
+            let p45 = 1.0 / 9.0 - z * (1.0 / 11.0);
+            let p67 = 1.0 / 13.0 - z * (1.0 / 15.0);
+            let p = (p01 + z2 * p23) + z4 * ((p45 + z2 * p67) + z4 * (1.0 / 17.0));
+            let r = base + t * p;
+            let r = if swap { core::f64::consts::FRAC_PI_2 - r } else { r };
+            let r = if x < 0.0 { core::f64::consts::PI - r } else { r };
+            out[i] = r.copysign(y);
+        }
+        for i in 0..self.len {
+            let d = self.x[i].abs().max(self.y[i].abs());
+            if !(d > 0.0 && d < 1e300) {
+                out[i] = ik_atan2(self.y[i], self.x[i]);
+            }
+        }
+        out
+    }
+}
+
+/// `a cos t + b sin t = k`: up to two roots `(cos t, sin t)`, merged when
 /// tangent. With `phi = atan2(b, a)` and `delta = acos(k / r)` the roots are
 /// `phi +- delta`; their cosines and sines come from the angle-sum formulas.
-fn ik_trig(a: f64, b: f64, k: f64) -> ([(f64, f64, f64); 2], usize) {
+fn ik_trig(a: f64, b: f64, k: f64) -> ([(f64, f64); 2], usize) {
     let r = ik_sqrt(a * a + b * b);
-    if r < 1e-12 || k.abs() > r * (1.0 + 1e-12) {
-        return ([(0.0, 1.0, 0.0); 2], 0);
+    if r < 1e-12 || k.abs() > r * (1.0 + 1e-12) || k.is_nan() {
+        return ([(1.0, 0.0); 2], 0);
     }
     let (cp, sp) = (a / r, b / r);
     let cd = (k / r).clamp(-1.0, 1.0);
     let sd = ik_sqrt((1.0 - cd * cd).max(0.0));
-    let (c1, s1) = (cp * cd - sp * sd, sp * cd + cp * sd);
-    let (c2, s2) = (cp * cd + sp * sd, sp * cd - cp * sd);
-    ([(ik_atan2(s1, c1), c1, s1), (ik_atan2(s2, c2), c2, s2)], if sd == 0.0 { 1 } else { 2 })
+    let plus = (cp * cd - sp * sd, sp * cd + cp * sd);
+    let minus = (cp * cd + sp * sd, sp * cd - cp * sd);
+    ([plus, minus], if sd == 0.0 { 1 } else { 2 })
 }
 
-/// One solution of a wrist rotation: the angles and `(cos a, sin a)`.
+/// One solution of a wrist rotation, every angle as a pair: `(cos a, sin a)`,
+/// `(cos b, sin b)` and `(x, y)` with `c = atan2(y, x)`.
 #[derive(Clone, Copy, Debug, Default)]
-#[allow(dead_code)] // the spherical-wrist solver needs the angles only
-struct IkWristAngles {
-    a: f64,
+struct IkWristRoot {
     ca: f64,
     sa: f64,
-    b: f64,
-    c: f64,
+    cb: f64,
+    sb: f64,
+    cx: f64,
+    cy: f64,
 }
 
 /// The rotation `R = Rz(a) Rx(s4 90) Rz(b) Rx(s5 90) Rz(c)` (`s4, s5 = +-1`)
 /// from its z column `v = R e_z` and x column `w = R e_x`: up to two
-/// solutions, `b >= 0` first. From `R e_z = Rz(a) (s5 sin b, 0, -s4 s5 cos b)`
+/// solutions, `sin b >= 0` first. From `R e_z = Rz(a) (s5 sin b, 0, -s4 s5 cos b)`
 /// come `cos b` and `a`; `Rz(c) e_x = (Rx Rz(b) Rx)^T Rz(-a) w` gives `c`.
 /// Where `|sin b| < 1e-10` (the wrist singularity) `c` is `c_singular` and
 /// `a` takes the whole rotation about the common axis.
-fn ik_wrist_angles(v: [f64; 3], w: [f64; 3], s4: f64, s5: f64, c_singular: f64) -> ([IkWristAngles; 2], usize) {
-    let mut out = [IkWristAngles::default(); 2];
+fn ik_wrist_angles(v: [f64; 3], w: [f64; 3], s4: f64, s5: f64, c_singular: f64) -> ([IkWristRoot; 2], usize) {
+    let mut out = [IkWristRoot::default(); 2];
     let cb = -s4 * s5 * v[2];
-    if !(cb.abs() <= 1.0 + 1e-12) {
+    if cb.abs() > 1.0 + 1e-12 || cb.is_nan() {
         return (out, 0);
     }
     let cb = cb.clamp(-1.0, 1.0);
-    let sb0 = ik_sqrt((1.0 - cb * cb).max(0.0));
-    let b0 = ik_atan2(sb0, cb);
-    let singular = sb0 < 1e-10;
+    // |sin b| = |v_xy|: accurate near the singularity, where sqrt(1 - cos^2 b)
+    // turns a rounding error of 1e-16 in cos b into 1e-8.
     let rho = ik_sqrt(v[0] * v[0] + v[1] * v[1]);
+    let sb0 = rho;
+    let singular = sb0 < 1e-10;
     let mut len = 0;
     for i in 0..(if sb0 == 0.0 { 1 } else { 2 }) {
-        let sign = if i == 0 { 1.0 } else { -1.0 };
-        let sb = sign * sb0;
-        let (ca, sa, c) = if singular || rho == 0.0 {
+        let sb = if i == 0 { sb0 } else { -sb0 };
+        let root = if singular || rho == 0.0 {
             // Rz(a) e_x = R Rz(-c) K^T e_x, K^T e_x = (cos b, 0, s5 sin b).
             let (cc, sc) = (ik_cos(c_singular), ik_sin(c_singular));
             let m = [cc * cb, -sc * cb, s5 * sb];
@@ -113,15 +196,16 @@ fn ik_wrist_angles(v: [f64; 3], w: [f64; 3], s4: f64, s5: f64, c_singular: f64) 
             if n == 0.0 {
                 continue;
             }
-            (x0 / n, x1 / n, c_singular)
+            IkWristRoot { ca: x0 / n, sa: x1 / n, cb, sb, cx: cc, cy: sc }
         } else {
-            let k = s5 * sign / rho;
+            // v_xy = Rz(a) (s5 sin b, 0).
+            let k = if i == 0 { s5 / rho } else { -s5 / rho };
             let (ca, sa) = (k * v[0], k * v[1]);
             // Rz(c) e_x = Rx(s5)^T Rz(-b) Rx(s4)^T Rz(-a) w.
             let e = ik_rx_quarter_t(s5, ik_rz_t(cb, sb, ik_rx_quarter_t(s4, ik_rz_t(ca, sa, w))));
-            (ca, sa, ik_atan2(e[1], e[0]))
+            IkWristRoot { ca, sa, cb, sb, cx: e[0], cy: e[1] }
         };
-        out[len] = IkWristAngles { a: ik_atan2(sa, ca), ca, sa, b: sign * b0, c };
+        out[len] = root;
         len += 1;
     }
     (out, len)

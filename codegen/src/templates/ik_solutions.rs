@@ -100,19 +100,26 @@ impl<const N: usize> IkSolutionSet<N> {
 }
 
 /// `t` moved by whole turns into `[lo, hi]` where that is possible (the
-/// representative nearest the middle), otherwise into (-pi, pi].
+/// representative nearest the middle), otherwise into [-pi, pi].
 fn ik_wrap(t: f64, lo: f64, hi: f64) -> f64 {
-    let two_pi = 2.0 * core::f64::consts::PI;
+    let pi = core::f64::consts::PI;
+    let two_pi = 2.0 * pi;
     let finite = lo.is_finite() && hi.is_finite();
-    let mid = 0.5 * (lo + hi);
-    // Fast path: t is already the representative the slow path would pick.
-    let centred = if finite { (t - mid).abs() < core::f64::consts::PI } else { t.abs() < core::f64::consts::PI };
-    if centred && (!finite || (t >= lo && t <= hi)) {
-        return t;
+    let mid = if finite { 0.5 * (lo + hi) } else { 0.0 };
+    let mut x = t;
+    // The representative nearest the middle, in [mid - pi, mid + pi]: a few
+    // whole turns by subtraction (the solvers' angles are sums of at most
+    // three atan2 values), a division and a rounding beyond that.
+    if (x - mid).abs() > 8.0 * pi {
+        x -= two_pi * ik_round((x - mid) / two_pi);
     }
-    let mut x = t - two_pi * ik_round(t / two_pi);
+    while x - mid > pi {
+        x -= two_pi;
+    }
+    while x - mid < -pi {
+        x += two_pi;
+    }
     if finite {
-        x += two_pi * ik_round((mid - x) / two_pi);
         while x > hi && x - two_pi >= lo {
             x -= two_pi;
         }
@@ -122,4 +129,3 @@ fn ik_wrap(t: f64, lo: f64, hi: f64) -> f64 {
     }
     x
 }
-

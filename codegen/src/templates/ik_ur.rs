@@ -60,7 +60,15 @@ pub fn ik_ur<const N: usize>(t: &IkUrTable, limits: &[[f64; 2]; N], target: &[[f
     let (th1s, n1) = ik_trig(-c[1], c[0], h / t.s1);
     // Five joints: no joint 6, and the roll stays free (c of the wrist is the roll error).
     let c_singular = if N == 6 { -t.theta[5] } else { 0.0 };
-    for (i1, &(th1, c1, sn1)) in th1s[..n1].iter().enumerate() {
+    // First every angle as an atan2 argument pair, then all the atan2 at once.
+    let mut ang = IkAngles::new();
+    // Per (theta1, theta5) candidate: branch flags, the indices of th1, psi,
+    // th5, th6 (or the roll), th3, phi = atan2(y, x) and beta, and whether
+    // the elbow has two roots.
+    let mut cands = [[0usize; 9]; 4];
+    let mut nc = 0;
+    for (i1, &(c1, sn1)) in th1s[..n1].iter().enumerate() {
+        let k1 = ang.add(sn1, c1);
         // Into frame 1: R01 = Rz(th1) Rx(s1 90), o1 = (0, 0, d1).
         let to1 = |v: [f64; 3]| ik_rx_quarter_t(t.s1, ik_rz_t(c1, sn1, v));
         let w1 = to1([c[0], c[1], c[2] - t.d[0]]);
@@ -72,30 +80,43 @@ pub fn ik_ur<const N: usize>(t: &IkUrTable, limits: &[[f64; 2]; N], target: &[[f
             let x = w1[0] - t.d[4] * t.s4 * wr.sa;
             let y = w1[1] + t.d[4] * t.s4 * wr.ca;
             let c3 = (x * x + y * y - t.a2 * t.a2 - t.a3 * t.a3) / (2.0 * t.a2 * t.a3);
-            if !(c3.abs() <= 1.0 + 1e-12) {
+            if c3.abs() > 1.0 + 1e-12 || c3.is_nan() {
                 continue;
             }
             let c3 = c3.clamp(-1.0, 1.0);
             let s3 = ik_sqrt((1.0 - c3 * c3).max(0.0));
-            let th3 = ik_atan2(s3, c3);
-            let phi = ik_atan2(y, x);
-            let beta = ik_atan2(t.a3 * s3, t.a2 + t.a3 * c3);
-            for i3 in 0..(if s3 == 0.0 { 1 } else { 2 }) {
-                let sign = if i3 == 0 { 1.0 } else { -1.0 };
-                let th2 = phi - sign * beta;
-                let th4 = wr.a - th2 - sign * th3;
-                let th6 = if N == 6 { wr.c } else { 0.0 };
-                let dh = [th1, th2, sign * th3, th4, wr.b, th6];
-                let mut q = [0.0; N];
-                let mut within = true;
-                for j in 0..N {
-                    q[j] = ik_wrap(dh[j] - t.theta[j], limits[j][0], limits[j][1]);
-                    within &= q[j] >= limits[j][0] && q[j] <= limits[j][1];
-                }
-                let roll = if N == 5 { wr.c } else { 0.0 };
-                let branch = IkBranch { shoulder: i1 == 1, wrist: i5 == 1, elbow: i3 == 1 };
-                out.push(q, branch, roll, within);
+            cands[nc] = [
+                i1 + 2 * i5,
+                k1,
+                ang.add(wr.sa, wr.ca),
+                ang.add(wr.sb, wr.cb),
+                ang.add(wr.cy, wr.cx),
+                ang.add(s3, c3),
+                ang.add(y, x),
+                ang.add(t.a3 * s3, t.a2 + t.a3 * c3),
+                usize::from(s3 != 0.0) + 1,
+            ];
+            nc += 1;
+        }
+    }
+    let a = ang.solve();
+    for &[flags, k1, kpsi, k5, k6, k3, kphi, kbeta, roots3] in &cands[..nc] {
+        for i3 in 0..roots3 {
+            let sign = if i3 == 0 { 1.0 } else { -1.0 };
+            let th2 = a[kphi] - sign * a[kbeta];
+            let th3 = sign * a[k3];
+            let th4 = a[kpsi] - th2 - th3;
+            let th6 = if N == 6 { a[k6] } else { 0.0 };
+            let dh = [a[k1], th2, th3, th4, a[k5], th6];
+            let mut q = [0.0; N];
+            let mut within = true;
+            for j in 0..N {
+                q[j] = ik_wrap(dh[j] - t.theta[j], limits[j][0], limits[j][1]);
+                within &= q[j] >= limits[j][0] && q[j] <= limits[j][1];
             }
+            let roll = if N == 5 { a[k6] } else { 0.0 };
+            let branch = IkBranch { shoulder: flags & 1 == 1, wrist: flags & 2 == 2, elbow: i3 == 1 };
+            out.push(q, branch, roll, within);
         }
     }
     out

@@ -38,10 +38,22 @@ pub struct IkWristTable {
     pub tool_inv: IkFrame,
 }
 
-/// The arm (first three joints) of one branch: its joint values, and the
-/// rotation `R03^T` it gives, applied to the target's z and x axes.
+/// The arm (first three joints) of one branch: its branch flags, the atan2
+/// indices it needs, and the rotation `R03^T` it gives, applied to the
+/// target's z and x axes.
+#[derive(Clone, Copy, Default)]
 struct IkArm {
-    q: [f64; 3],
+    shoulder: bool,
+    elbow: bool,
+    /// theta1.
+    k1: usize,
+    /// PUMA type: phi, gamma and g (th2 = phi - sign gamma, th3 = sign g -
+    /// beta); Stanford type: theta2 first.
+    k: [usize; 3],
+    /// PUMA type: the elbow root's sign.
+    sign: f64,
+    /// Stanford type: q3.
+    d3: f64,
     z3: [f64; 3],
     x3: [f64; 3],
 }
@@ -75,19 +87,23 @@ pub fn ik_wrist(t: &IkWristTable, limits: &[[f64; 2]; 6], target: &[[f64; 4]; 4]
     // d2 + d3 (PUMA type) or d2 (Stanford type).
     let lateral = if t.prismatic3 { t.d[1] } else { t.d[1] + t.d[2] };
     let (th1s, n1) = ik_trig(-c[1], c[0], lateral / s1);
+    // First every angle as an atan2 argument pair, then all the atan2 at once.
+    let mut ang = IkAngles::new();
     // PUMA type: the forearm, frame 3 to the wrist centre, is (a3, -s3 d4) in the arm plane.
     let (lx, ly) = (t.a3, -sm * t.d[3]);
     let l2 = ik_sqrt(lx * lx + ly * ly);
     let eb = ik_unit(lx, -ly); // e^{-i beta}, beta = atan2(ly, lx)
-    let beta = ik_atan2(ly, lx);
+    let kbeta = ang.add(ly, lx);
     // Stanford type: the constant rotation Rz(theta3) after joint 3.
     let (ct3, st3) = if t.prismatic3 { (ik_cos(t.theta[2]), ik_sin(t.theta[2])) } else { (1.0, 0.0) };
-    for (i1, &(th1, c1, sn1)) in th1s[..n1].iter().enumerate() {
+    let mut arms = [IkArm::default(); 4];
+    let mut na = 0;
+    for (i1, &(c1, sn1)) in th1s[..n1].iter().enumerate() {
+        let k1 = ang.add(sn1, c1);
         // Into frame 1: R01 = Rz(th1) Rx(s1 90), o1 = (0, 0, d1).
         let to1 = |v: [f64; 3]| ik_rx_quarter_t(s1, ik_rz_t(c1, sn1, v));
         let w = to1([c[0], c[1], c[2] - t.d[0]]);
         let (z1, x1) = (to1(z6), to1(x6));
-        let mut arms: [Option<IkArm>; 2] = [None, None];
         if t.prismatic3 {
             // w = (L s2 sin t2, -L s2 cos t2, d2) with the extension L = q3 + d3 + d4.
             let rho = ik_sqrt(w[0] * w[0] + w[1] * w[1]);
@@ -99,47 +115,64 @@ pub fn ik_wrist(t: &IkWristTable, limits: &[[f64; 2]; 6], target: &[[f64; 4]; 4]
                     (-sm * w[1] / l, sm * w[0] / l)
                 };
                 let back = |v: [f64; 3]| ik_rz_t(ct3, st3, ik_rx_quarter_t(sm, ik_rz_t(ct2, st2, v)));
-                let q = [th1 - t.theta[0], ik_atan2(st2, ct2) - t.theta[1], l - t.d[2] - t.d[3]];
-                arms[i3] = Some(IkArm { q, z3: back(z1), x3: back(x1) });
+                let k = [ang.add(st2, ct2), 0, 0];
+                let d3 = l - t.d[2] - t.d[3];
+                arms[na] = IkArm { shoulder: i1 == 1, elbow: i3 == 1, k1, k, sign: 1.0, d3, z3: back(z1), x3: back(x1) };
+                na += 1;
             }
         } else {
-            // Planar elbow: w_xy = a2 e^{i th2} + l2 e^{i (th2 + th3 + beta)}.
+            // Planar elbow: w_xy = a2 e^{i th2} + l2 e^{i (th2 + th3 + beta)};
+            // th2 = phi - sign gamma, th3 = sign g - beta.
             let c3 = (w[0] * w[0] + w[1] * w[1] - t.a2 * t.a2 - l2 * l2) / (2.0 * t.a2 * l2);
-            if !(c3.abs() <= 1.0 + 1e-12) {
+            if c3.abs() > 1.0 + 1e-12 || c3.is_nan() {
                 continue;
             }
             let cg = c3.clamp(-1.0, 1.0);
             let sg0 = ik_sqrt((1.0 - cg * cg).max(0.0));
-            let g0 = ik_atan2(sg0, cg);
-            let phi = ik_atan2(w[1], w[0]);
             let ephi = ik_unit(w[0], w[1]);
-            let gamma0 = ik_atan2(l2 * sg0, t.a2 + l2 * cg);
             let egamma = ik_unit(t.a2 + l2 * cg, l2 * sg0);
+            let k = [ang.add(w[1], w[0]), ang.add(l2 * sg0, t.a2 + l2 * cg), ang.add(sg0, cg)];
             for i3 in 0..(if sg0 == 0.0 { 1 } else { 2 }) {
                 let sign = if i3 == 0 { 1.0 } else { -1.0 };
-                // th2 = phi - sign gamma, th3 = sign g - beta, both as angles and as e^{i(th2 + th3)}.
-                let th2 = phi - sign * gamma0;
-                let th3 = sign * g0 - beta;
                 let e23 = ik_cmul(ik_cmul(ephi, (egamma.0, -sign * egamma.1)), ik_cmul((cg, sign * sg0), eb));
                 let back = |v: [f64; 3]| ik_rx_quarter_t(sm, ik_rz_t(e23.0, e23.1, v));
-                let q = [th1 - t.theta[0], th2 - t.theta[1], th3 - t.theta[2]];
-                arms[i3] = Some(IkArm { q, z3: back(z1), x3: back(x1) });
+                arms[na] = IkArm { shoulder: i1 == 1, elbow: i3 == 1, k1, k, sign, d3: 0.0, z3: back(z1), x3: back(x1) };
+                na += 1;
             }
         }
-        for (i3, arm) in arms.iter().enumerate() {
-            let Some(arm) = arm else { continue };
-            // R36 = Rz(th4) Rx(s4 90) Rz(th5) Rx(s5 90) Rz(th6).
-            let (wrists, n5) = ik_wrist_angles(arm.z3, arm.x3, s4, s5, -t.theta[5]);
-            for (i5, wr) in wrists[..n5].iter().enumerate() {
-                let raw = [arm.q[0], arm.q[1], arm.q[2], wr.a - t.theta[3], wr.b - t.theta[4], wr.c - t.theta[5]];
-                let mut q = [0.0; 6];
-                let mut within = true;
-                for j in 0..6 {
-                    q[j] = if j == 2 && t.prismatic3 { raw[j] } else { ik_wrap(raw[j], limits[j][0], limits[j][1]) };
-                    within &= q[j] >= limits[j][0] && q[j] <= limits[j][1];
-                }
-                out.push(q, IkBranch { shoulder: i1 == 1, wrist: i5 == 1, elbow: i3 == 1 }, 0.0, within);
+    }
+    // The wrist of every arm: R36 = Rz(th4) Rx(s4 90) Rz(th5) Rx(s5 90) Rz(th6).
+    let mut wrists = [[IkWristRoot::default(); 2]; 4];
+    let mut nw = [0usize; 4];
+    let mut kw = [[[0usize; 3]; 2]; 4];
+    for i in 0..na {
+        let (roots, n5) = ik_wrist_angles(arms[i].z3, arms[i].x3, s4, s5, -t.theta[5]);
+        wrists[i] = roots;
+        nw[i] = n5;
+        for i5 in 0..n5 {
+            let r = roots[i5];
+            kw[i][i5] = [ang.add(r.sa, r.ca), ang.add(r.sb, r.cb), ang.add(r.cy, r.cx)];
+        }
+    }
+    let a = ang.solve();
+    for i in 0..na {
+        let arm = arms[i];
+        let [kphi, kgamma, kg] = arm.k;
+        let (q2, q3) = if t.prismatic3 {
+            (a[kphi] - t.theta[1], arm.d3)
+        } else {
+            (a[kphi] - arm.sign * a[kgamma] - t.theta[1], arm.sign * a[kg] - a[kbeta] - t.theta[2])
+        };
+        for i5 in 0..nw[i] {
+            let [k4, k5, k6] = kw[i][i5];
+            let raw = [a[arm.k1] - t.theta[0], q2, q3, a[k4] - t.theta[3], a[k5] - t.theta[4], a[k6] - t.theta[5]];
+            let mut q = [0.0; 6];
+            let mut within = true;
+            for j in 0..6 {
+                q[j] = if j == 2 && t.prismatic3 { raw[j] } else { ik_wrap(raw[j], limits[j][0], limits[j][1]) };
+                within &= q[j] >= limits[j][0] && q[j] <= limits[j][1];
             }
+            out.push(q, IkBranch { shoulder: arm.shoulder, wrist: i5 == 1, elbow: arm.elbow }, 0.0, within);
         }
     }
     out
