@@ -27,8 +27,12 @@ fn ik_rx_quarter_t(sigma: f64, v: [f64; 3]) -> [f64; 3] {
 /// last DH frame of the standard chain in its base frame, as (R, p).
 #[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
 fn ik_chain_pose(base_inv: &IkFrame, target: &[[f64; 4]; 4], tool_inv: &IkFrame) -> (IkM3, [f64; 3]) {
-    // T F^-1 first, then B^-1 (T F^-1).
+    // T F^-1 first, then B^-1 (T F^-1); identities skipped (a constant test
+    // once the table is inlined).
     let mut tf = [[0.0; 4]; 3];
+    if *tool_inv == IK_IDENTITY {
+        tf.copy_from_slice(&target[..3]);
+    } else {
     for i in 0..3 {
         for j in 0..4 {
             let mut x = target[i][0] * tool_inv[0][j] + target[i][1] * tool_inv[1][j] + target[i][2] * tool_inv[2][j];
@@ -38,8 +42,16 @@ fn ik_chain_pose(base_inv: &IkFrame, target: &[[f64; 4]; 4], tool_inv: &IkFrame)
             tf[i][j] = x;
         }
     }
+    }
     let mut r = [[0.0; 3]; 3];
     let mut p = [0.0; 3];
+    if *base_inv == IK_IDENTITY {
+        for i in 0..3 {
+            r[i] = [tf[i][0], tf[i][1], tf[i][2]];
+            p[i] = tf[i][3];
+        }
+        return (r, p);
+    }
     for i in 0..3 {
         for j in 0..3 {
             r[i][j] = base_inv[i][0] * tf[0][j] + base_inv[i][1] * tf[1][j] + base_inv[i][2] * tf[2][j];
@@ -152,25 +164,50 @@ fn ik_trig(a: f64, b: f64, k: f64) -> ([(f64, f64); 2], usize) {
     ([plus, minus], if sd == 0.0 { 1 } else { 2 })
 }
 
-/// One solution of a wrist rotation, every angle as a pair: `(cos a, sin a)`,
-/// `(cos b, sin b)` and `(x, y)` with `c = atan2(y, x)`.
+/// One solution of a wrist rotation: `(cos a, sin a)` and the lanes of
+/// `a`, `b`, `c` in the query's `IkAngles` batch.
 #[derive(Clone, Copy, Debug, Default)]
 struct IkWristRoot {
+    #[allow(dead_code)] // the UR family reads them, the spherical wrist does not
     ca: f64,
+    #[allow(dead_code)] // see `ca`
     sa: f64,
-    cb: f64,
-    sb: f64,
-    cx: f64,
-    cy: f64,
+    lanes: [usize; 3],
+    /// The twin `(a + pi, -b, c + pi)` of the first root, read off its lanes.
+    twin: bool,
+}
+
+impl IkWristRoot {
+    /// `[a, b, c]` from the evaluated batch.
+    fn angles(&self, angle: &[f64; IK_MAX_ANGLES]) -> [f64; 3] {
+        let [a, b, c] = self.lanes.map(|k| angle[k]);
+        if self.twin {
+            let pi = core::f64::consts::PI;
+            let flip = |x: f64| if x > 0.0 { x - pi } else { x + pi };
+            [flip(a), -b, flip(c)]
+        } else {
+            [a, b, c]
+        }
+    }
 }
 
 /// The rotation `R = Rz(a) Rx(s4 90) Rz(b) Rx(s5 90) Rz(c)` (`s4, s5 = +-1`)
 /// from its z column `v = R e_z` and x column `w = R e_x`: up to two
-/// solutions, `sin b >= 0` first. From `R e_z = Rz(a) (s5 sin b, 0, -s4 s5 cos b)`
-/// come `cos b` and `a`; `Rz(c) e_x = (Rx Rz(b) Rx)^T Rz(-a) w` gives `c`.
-/// Where `|sin b| < 1e-10` (the wrist singularity) `c` is `c_singular` and
-/// `a` takes the whole rotation about the common axis.
-fn ik_wrist_angles(v: [f64; 3], w: [f64; 3], s4: f64, s5: f64, c_singular: f64) -> ([IkWristRoot; 2], usize) {
+/// solutions, `sin b >= 0` first, their atan2 arguments queued in `angles`.
+/// From `R e_z = Rz(a) (s5 sin b, 0, -s4 s5 cos b)` come `b` and `a`;
+/// `Rz(c) e_x = (Rx Rz(b) Rx)^T Rz(-a) w` gives `c`. The second solution is
+/// the twin `(a + pi, -b, c + pi)`, since `Rz(pi) Rx(s4 90) Rz(-b) Rx(s5 90)
+/// Rz(pi) = Rx(s4 90) Rz(b) Rx(s5 90)`. Where `|sin b| < 1e-10` (the wrist
+/// singularity) `c` is `c_singular` and `a` takes the whole rotation about
+/// the common axis.
+fn ik_wrist_angles(
+    v: [f64; 3],
+    w: [f64; 3],
+    s4: f64,
+    s5: f64,
+    c_singular: f64,
+    angles: &mut IkAngles,
+) -> ([IkWristRoot; 2], usize) {
     let mut out = [IkWristRoot::default(); 2];
     let cb = -s4 * s5 * v[2];
     if cb.abs() > 1.0 + 1e-12 || cb.is_nan() {
@@ -180,32 +217,33 @@ fn ik_wrist_angles(v: [f64; 3], w: [f64; 3], s4: f64, s5: f64, c_singular: f64) 
     // |sin b| = |v_xy|: accurate near the singularity, where sqrt(1 - cos^2 b)
     // turns a rounding error of 1e-16 in cos b into 1e-8.
     let rho = ik_sqrt(v[0] * v[0] + v[1] * v[1]);
-    let sb0 = rho;
-    let singular = sb0 < 1e-10;
+    if rho >= 1e-10 {
+        // v_xy = Rz(a) (s5 sin b, 0).
+        let k = s5 / rho;
+        let (ca, sa) = (k * v[0], k * v[1]);
+        // Rz(c) e_x = Rx(s5)^T Rz(-b) Rx(s4)^T Rz(-a) w.
+        let e = ik_rx_quarter_t(s5, ik_rz_t(cb, rho, ik_rx_quarter_t(s4, ik_rz_t(ca, sa, w))));
+        let lanes = [angles.add(sa, ca), angles.add(rho, cb), angles.add(e[1], e[0])];
+        out[0] = IkWristRoot { ca, sa, lanes, twin: false };
+        out[1] = IkWristRoot { ca: -ca, sa: -sa, lanes, twin: true };
+        return (out, 2);
+    }
     let mut len = 0;
-    for i in 0..(if sb0 == 0.0 { 1 } else { 2 }) {
-        let sb = if i == 0 { sb0 } else { -sb0 };
-        let root = if singular || rho == 0.0 {
-            // Rz(a) e_x = R Rz(-c) K^T e_x, K^T e_x = (cos b, 0, s5 sin b).
-            let (cc, sc) = (ik_cos(c_singular), ik_sin(c_singular));
-            let m = [cc * cb, -sc * cb, s5 * sb];
-            let y = [v[1] * w[2] - v[2] * w[1], v[2] * w[0] - v[0] * w[2], v[0] * w[1] - v[1] * w[0]];
-            let x0 = m[0] * w[0] + m[1] * y[0] + m[2] * v[0];
-            let x1 = m[0] * w[1] + m[1] * y[1] + m[2] * v[1];
-            let n = ik_sqrt(x0 * x0 + x1 * x1);
-            if n == 0.0 {
-                continue;
-            }
-            IkWristRoot { ca: x0 / n, sa: x1 / n, cb, sb, cx: cc, cy: sc }
-        } else {
-            // v_xy = Rz(a) (s5 sin b, 0).
-            let k = if i == 0 { s5 / rho } else { -s5 / rho };
-            let (ca, sa) = (k * v[0], k * v[1]);
-            // Rz(c) e_x = Rx(s5)^T Rz(-b) Rx(s4)^T Rz(-a) w.
-            let e = ik_rx_quarter_t(s5, ik_rz_t(cb, sb, ik_rx_quarter_t(s4, ik_rz_t(ca, sa, w))));
-            IkWristRoot { ca, sa, cb, sb, cx: e[0], cy: e[1] }
-        };
-        out[len] = root;
+    for i in 0..(if rho == 0.0 { 1 } else { 2 }) {
+        let sb = if i == 0 { rho } else { -rho };
+        // Rz(a) e_x = R Rz(-c) K^T e_x, K^T e_x = (cos b, 0, s5 sin b).
+        let (cc, sc) = (ik_cos(c_singular), ik_sin(c_singular));
+        let m = [cc * cb, -sc * cb, s5 * sb];
+        let y = [v[1] * w[2] - v[2] * w[1], v[2] * w[0] - v[0] * w[2], v[0] * w[1] - v[1] * w[0]];
+        let x0 = m[0] * w[0] + m[1] * y[0] + m[2] * v[0];
+        let x1 = m[0] * w[1] + m[1] * y[1] + m[2] * v[1];
+        let n = ik_sqrt(x0 * x0 + x1 * x1);
+        if n == 0.0 {
+            continue;
+        }
+        let (ca, sa) = (x0 / n, x1 / n);
+        let lanes = [angles.add(sa, ca), angles.add(sb, cb), angles.add(sc, cc)];
+        out[len] = IkWristRoot { ca, sa, lanes, twin: false };
         len += 1;
     }
     (out, len)

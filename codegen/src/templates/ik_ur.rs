@@ -62,10 +62,10 @@ pub fn ik_ur<const N: usize>(t: &IkUrTable, limits: &[[f64; 2]; N], target: &[[f
     let c_singular = if N == 6 { -t.theta[5] } else { 0.0 };
     // First every angle as an atan2 argument pair, then all the atan2 at once.
     let mut ang = IkAngles::new();
-    // Per (theta1, theta5) candidate: branch flags, the indices of th1, psi,
-    // th5, th6 (or the roll), th3, phi = atan2(y, x) and beta, and whether
-    // the elbow has two roots.
-    let mut cands = [[0usize; 9]; 4];
+    // Per (theta1, theta5) candidate: branch flags, theta1's lane, the wrist
+    // root, the lanes of th3, phi = atan2(y, x) and beta, and the number of
+    // elbow roots.
+    let mut cands = [(0usize, 0usize, IkWristRoot::default(), [0usize; 3], 0usize); 4];
     let mut nc = 0;
     for (i1, &(c1, sn1)) in th1s[..n1].iter().enumerate() {
         let k1 = ang.add(sn1, c1);
@@ -73,7 +73,7 @@ pub fn ik_ur<const N: usize>(t: &IkUrTable, limits: &[[f64; 2]; N], target: &[[f
         let to1 = |v: [f64; 3]| ik_rx_quarter_t(t.s1, ik_rz_t(c1, sn1, v));
         let w1 = to1([c[0], c[1], c[2] - t.d[0]]);
         // R16 = Rz(psi) Rx(s4) Rz(th5) Rx(s5) Rz(th6), psi = th2 + th3 + th4 (2-7..2-11).
-        let (wrists, n5) = ik_wrist_angles(to1(z), to1(xn), t.s4, t.s5, c_singular);
+        let (wrists, n5) = ik_wrist_angles(to1(z), to1(xn), t.s4, t.s5, c_singular, &mut ang);
         for (i5, wr) in wrists[..n5].iter().enumerate() {
             // o4 = o5 - d5 z4, z4 = Rz(psi) Rx(s4) e_z in frame 1; then the planar
             // 2R (2-12..2-16): (x, y) = a2 (c2, s2) + a3 (c23, s23).
@@ -85,36 +85,27 @@ pub fn ik_ur<const N: usize>(t: &IkUrTable, limits: &[[f64; 2]; N], target: &[[f
             }
             let c3 = c3.clamp(-1.0, 1.0);
             let s3 = ik_sqrt((1.0 - c3 * c3).max(0.0));
-            cands[nc] = [
-                i1 + 2 * i5,
-                k1,
-                ang.add(wr.sa, wr.ca),
-                ang.add(wr.sb, wr.cb),
-                ang.add(wr.cy, wr.cx),
-                ang.add(s3, c3),
-                ang.add(y, x),
-                ang.add(t.a3 * s3, t.a2 + t.a3 * c3),
-                usize::from(s3 != 0.0) + 1,
-            ];
+            let lanes = [ang.add(s3, c3), ang.add(y, x), ang.add(t.a3 * s3, t.a2 + t.a3 * c3)];
+            cands[nc] = (i1 + 2 * i5, k1, *wr, lanes, usize::from(s3 != 0.0) + 1);
             nc += 1;
         }
     }
     let a = ang.solve();
-    for &[flags, k1, kpsi, k5, k6, k3, kphi, kbeta, roots3] in &cands[..nc] {
+    for &(flags, k1, wr, [k3, kphi, kbeta], roots3) in &cands[..nc] {
+        let [psi, th5, th6] = wr.angles(&a);
         for i3 in 0..roots3 {
             let sign = if i3 == 0 { 1.0 } else { -1.0 };
             let th2 = a[kphi] - sign * a[kbeta];
             let th3 = sign * a[k3];
-            let th4 = a[kpsi] - th2 - th3;
-            let th6 = if N == 6 { a[k6] } else { 0.0 };
-            let dh = [a[k1], th2, th3, th4, a[k5], th6];
+            let th4 = psi - th2 - th3;
+            let dh = [a[k1], th2, th3, th4, th5, if N == 6 { th6 } else { 0.0 }];
             let mut q = [0.0; N];
             let mut within = true;
             for j in 0..N {
                 q[j] = ik_wrap(dh[j] - t.theta[j], limits[j][0], limits[j][1]);
                 within &= q[j] >= limits[j][0] && q[j] <= limits[j][1];
             }
-            let roll = if N == 5 { a[k6] } else { 0.0 };
+            let roll = if N == 5 { th6 } else { 0.0 };
             let branch = IkBranch { shoulder: flags & 1 == 1, wrist: flags & 2 == 2, elbow: i3 == 1 };
             out.push(q, branch, roll, within);
         }

@@ -142,17 +142,9 @@ pub fn ik_wrist(t: &IkWristTable, limits: &[[f64; 2]; 6], target: &[[f64; 4]; 4]
         }
     }
     // The wrist of every arm: R36 = Rz(th4) Rx(s4 90) Rz(th5) Rx(s5 90) Rz(th6).
-    let mut wrists = [[IkWristRoot::default(); 2]; 4];
-    let mut nw = [0usize; 4];
-    let mut kw = [[[0usize; 3]; 2]; 4];
+    let mut wrists = [([IkWristRoot::default(); 2], 0usize); 4];
     for i in 0..na {
-        let (roots, n5) = ik_wrist_angles(arms[i].z3, arms[i].x3, s4, s5, -t.theta[5]);
-        wrists[i] = roots;
-        nw[i] = n5;
-        for i5 in 0..n5 {
-            let r = roots[i5];
-            kw[i][i5] = [ang.add(r.sa, r.ca), ang.add(r.sb, r.cb), ang.add(r.cy, r.cx)];
-        }
+        wrists[i] = ik_wrist_angles(arms[i].z3, arms[i].x3, s4, s5, -t.theta[5], &mut ang);
     }
     let a = ang.solve();
     for i in 0..na {
@@ -163,9 +155,10 @@ pub fn ik_wrist(t: &IkWristTable, limits: &[[f64; 2]; 6], target: &[[f64; 4]; 4]
         } else {
             (a[kphi] - arm.sign * a[kgamma] - t.theta[1], arm.sign * a[kg] - a[kbeta] - t.theta[2])
         };
-        for i5 in 0..nw[i] {
-            let [k4, k5, k6] = kw[i][i5];
-            let raw = [a[arm.k1] - t.theta[0], q2, q3, a[k4] - t.theta[3], a[k5] - t.theta[4], a[k6] - t.theta[5]];
+        let (roots, n5) = wrists[i];
+        for (i5, root) in roots[..n5].iter().enumerate() {
+            let [th4, th5, th6] = root.angles(&a);
+            let raw = [a[arm.k1] - t.theta[0], q2, q3, th4 - t.theta[3], th5 - t.theta[4], th6 - t.theta[5]];
             let mut q = [0.0; 6];
             let mut within = true;
             for j in 0..6 {
