@@ -166,13 +166,11 @@ fn ik_closed_form_items(solver: &crate::ik::Solver, opts: EmitOptions) -> TokenS
         quote! {
             fn ik_sin(x: f64) -> f64 { libm::sin(x) }
             fn ik_cos(x: f64) -> f64 { libm::cos(x) }
-            fn ik_round(x: f64) -> f64 { libm::round(x) }
         }
     } else {
         quote! {
             fn ik_sin(x: f64) -> f64 { x.sin() }
             fn ik_cos(x: f64) -> f64 { x.cos() }
-            fn ik_round(x: f64) -> f64 { x.round() }
         }
     };
     let parse =

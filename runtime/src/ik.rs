@@ -24,10 +24,6 @@ fn ik_cos(x: f64) -> f64 {
     libm::cos(x)
 }
 
-fn ik_round(x: f64) -> f64 {
-    libm::round(x)
-}
-
 include!("../../codegen/src/templates/ik_solver.rs");
 include!("../../codegen/src/templates/ik_solutions.rs");
 include!("../../codegen/src/templates/ik_rotations.rs");

@@ -102,23 +102,17 @@ impl<const N: usize> IkSolutionSet<N> {
 /// `t` moved by whole turns into `[lo, hi]` where that is possible (the
 /// representative nearest the middle), otherwise into [-pi, pi].
 fn ik_wrap(t: f64, lo: f64, hi: f64) -> f64 {
-    let pi = core::f64::consts::PI;
-    let two_pi = 2.0 * pi;
+    let two_pi = 2.0 * core::f64::consts::PI;
     let finite = lo.is_finite() && hi.is_finite();
     let mid = if finite { 0.5 * (lo + hi) } else { 0.0 };
-    let mut x = t;
-    // The representative nearest the middle, in [mid - pi, mid + pi]: a few
-    // whole turns by subtraction (the solvers' angles are sums of at most
-    // three atan2 values), a division and a rounding beyond that.
-    if (x - mid).abs() > 8.0 * pi {
-        x -= two_pi * ik_round((x - mid) / two_pi);
-    }
-    while x - mid > pi {
-        x -= two_pi;
-    }
-    while x - mid < -pi {
-        x += two_pi;
-    }
+    // The representative nearest the middle, t - 2 pi k with k the integer
+    // nearest (t - mid) / 2 pi: adding and subtracting 1.5 * 2^52 rounds a
+    // double of magnitude below 2^51 to an integer, without a branch or a
+    // library call. Larger or non-finite values stay as they are.
+    let v = (t - mid) * (1.0 / two_pi);
+    const ROUND: f64 = 6_755_399_441_055_744.0;
+    let k = if v.abs() < 1e15 { (v + ROUND) - ROUND } else { 0.0 };
+    let mut x = t - two_pi * k;
     if finite {
         while x > hi && x - two_pi >= lo {
             x -= two_pi;
