@@ -1,5 +1,5 @@
 //! Inverse kinematics: dhgen's closed form (all branches) for ur5, the
-//! five-joint excavator and puma560 (spherical wrist), rs-opw-kinematics' analytic solver on a comparable
+//! five-joint excavator, puma560 and rx90 (spherical wrist; rx90 in modified DH), rs-opw-kinematics' analytic solver on a comparable
 //! 6R arm (its ABB IRB 2400 parameters: a spherical wrist, which OPW covers),
 //! and numeric IK from a near and a far seed against k's JacobianIkSolver on
 //! a k chain built from the same UR5 DH table, with the same tolerance.
@@ -9,7 +9,7 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use dhgen_generated::{excavator5, puma560, ur5};
+use dhgen_generated::{excavator5, puma560, rx90, ur5};
 use k::nalgebra as kna;
 use rs_opw_kinematics::kinematic_traits::Kinematics;
 
@@ -42,6 +42,11 @@ fn closed_form(c: &mut Criterion) {
     g.bench_function("dhgen_puma560", |b| {
         b.iter(|| puma560::ik(black_box(&target_p)))
     });
+    // The RX-90 is described in modified DH: the same solver behind a rewriting.
+    let qr = [0.4, 0.6, -0.3, 0.5, 0.7, 0.9];
+    let target_r = rx90::fk(&qr);
+    assert_eq!(rx90::ik(&target_r).len(), 8);
+    g.bench_function("dhgen_rx90", |b| b.iter(|| rx90::ik(black_box(&target_r))));
     g.bench_function("rs_opw_irb2400", |b| {
         b.iter(|| opw.inverse(black_box(&pose)))
     });
