@@ -10,8 +10,7 @@
 //! - the regressor: column k is the inverse dynamics at `p = e_k` (exact,
 //!   since tau is linear in p with no constant term); constant folding makes
 //!   each column cost only what depends on that parameter;
-//! - D(q): column j is the inverse dynamics at `qd = 0, qdd = e_j`, no gravity
-//!   and no friction (the unit-vector method), mirrored from its lower half;
+//! - D(q): the composite-rigid-body algorithm (`crate::crba`);
 //! - C(q, qd): Christoffel symbols of D,
 //!   `C_ij = sum_k 1/2 (dD_ij/dq_k + dD_ik/dq_j - dD_jk/dq_i) qd_k`,
 //!   with dD/dq by symbolic differentiation (measured cheaper here than
@@ -67,26 +66,26 @@ pub fn standard_params(robot: &Robot) -> Option<Vec<f64>> {
     Some(p)
 }
 
-type V3 = [Id; 3];
+pub(crate) type V3 = [Id; 3];
 
-fn add3(g: &mut Graph, a: V3, b: V3) -> V3 {
+pub(crate) fn add3(g: &mut Graph, a: V3, b: V3) -> V3 {
     [g.add(a[0], b[0]), g.add(a[1], b[1]), g.add(a[2], b[2])]
 }
 
-fn scale3(g: &mut Graph, a: V3, s: Id) -> V3 {
+pub(crate) fn scale3(g: &mut Graph, a: V3, s: Id) -> V3 {
     [g.mul(a[0], s), g.mul(a[1], s), g.mul(a[2], s)]
 }
 
-fn cross3(g: &mut Graph, a: V3, b: V3) -> V3 {
+pub(crate) fn cross3(g: &mut Graph, a: V3, b: V3) -> V3 {
     crate::kinematics::cross(g, &a, &b)
 }
 
-fn dot3(g: &mut Graph, a: V3, b: V3) -> Id {
+pub(crate) fn dot3(g: &mut Graph, a: V3, b: V3) -> Id {
     g.dot(&a, &b)
 }
 
 /// `R^T v` for a rotation given row-major.
-fn rot_t(g: &mut Graph, r: &[[Id; 3]; 3], v: V3) -> V3 {
+pub(crate) fn rot_t(g: &mut Graph, r: &[[Id; 3]; 3], v: V3) -> V3 {
     std::array::from_fn(|j| {
         let col = [r[0][j], r[1][j], r[2][j]];
         g.dot(&col, &v)
@@ -94,8 +93,53 @@ fn rot_t(g: &mut Graph, r: &[[Id; 3]; 3], v: V3) -> V3 {
 }
 
 /// `R v`.
-fn rot(g: &mut Graph, r: &[[Id; 3]; 3], v: V3) -> V3 {
+pub(crate) fn rot(g: &mut Graph, r: &[[Id; 3]; 3], v: V3) -> V3 {
     std::array::from_fn(|i| g.dot(&r[i], &v))
+}
+
+/// The geometry of one link in its own frame, as the recursions use it.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct LinkGeometry {
+    /// Rotation of frame i in frame i-1 (row-major).
+    pub r: [[Id; 3]; 3],
+    /// Standard DH: `o_i - o_{i-1}` in frame i; modified: `o_i` in frame i-1.
+    pub offset: V3,
+    /// The joint axis in frame i.
+    pub axis: V3,
+    /// The position of `o_i` in frame i-1.
+    pub origin_in_parent: V3,
+}
+
+/// Per link: the rotation from frame i-1, the origin offset and the joint
+/// axis, for either convention (standard DH: the axis of joint i is z_{i-1}
+/// and o_{i-1} lies on it; modified: the axis is z_i through o_i).
+pub(crate) fn link_geometry(g: &mut Graph, robot: &Robot, q: &[Id]) -> Vec<LinkGeometry> {
+    let (z0, one) = (g.zero(), g.one());
+    let standard = robot.convention == Convention::Standard;
+    robot
+        .joints
+        .iter()
+        .enumerate()
+        .map(|(i, joint)| {
+            let f = dh_transform(g, robot.convention, &joint.dh, joint.kind, Some(q[i]));
+            if standard {
+                // In frame i: joint axis z_{i-1} = third row of R, o_i - o_{i-1} = R^T p.
+                LinkGeometry {
+                    r: f.r,
+                    offset: rot_t(g, &f.r, f.p),
+                    axis: f.r[2],
+                    origin_in_parent: f.p,
+                }
+            } else {
+                LinkGeometry {
+                    r: f.r,
+                    offset: f.p,
+                    axis: [z0, z0, one],
+                    origin_in_parent: f.p,
+                }
+            }
+        })
+        .collect()
 }
 
 /// The inputs of one Newton-Euler evaluation, as graph nodes (constants fold).
@@ -120,26 +164,11 @@ pub struct NeInputs {
 pub fn newton_euler(g: &mut Graph, robot: &Robot, x: &NeInputs) -> Vec<Id> {
     let n = robot.dof();
     let z0 = g.zero();
-    let one = g.one();
     let standard = robot.convention == Convention::Standard;
-    // Per link, in its own frame: rotation (frame i-1 -> i), offset of o_i from
-    // the previous origin, axis of joint i.
-    let mut rots = Vec::with_capacity(n);
-    let mut offsets = Vec::with_capacity(n);
-    let mut axes = Vec::with_capacity(n);
-    for (i, joint) in robot.joints.iter().enumerate() {
-        let f = dh_transform(g, robot.convention, &joint.dh, joint.kind, Some(x.q[i]));
-        rots.push(f.r);
-        if standard {
-            // In frame i: joint axis z_{i-1} = third row of R, o_i - o_{i-1} = R^T p.
-            axes.push(f.r[2]);
-            offsets.push(rot_t(g, &f.r, f.p));
-        } else {
-            // Modified: the joint axis is z_i; o_i is p, in frame i-1 coordinates.
-            axes.push([z0, z0, one]);
-            offsets.push(f.p);
-        }
-    }
+    let links = link_geometry(g, robot, &x.q);
+    let rots: Vec<[[Id; 3]; 3]> = links.iter().map(|l| l.r).collect();
+    let offsets: Vec<V3> = links.iter().map(|l| l.offset).collect();
+    let axes: Vec<V3> = links.iter().map(|l| l.axis).collect();
     // Forward recursion: angular velocity w, angular acceleration dw, linear
     // acceleration a of the frame origin, all in the link's own frame.
     let mut w = [z0; 3];
@@ -233,11 +262,7 @@ pub fn newton_euler(g: &mut Graph, robot: &Robot, x: &NeInputs) -> Vec<Id> {
             let rf = rot(g, &r, f_next);
             let rn = rot(g, &r, n_next);
             // Position of o_{i+1} in frame i.
-            let p_next = if standard {
-                rot(g, &r, offsets[i + 1])
-            } else {
-                offsets[i + 1]
-            };
+            let p_next = links[i + 1].origin_in_parent;
             let pxf = cross3(g, p_next, rf);
             f = add3(g, f, rf);
             let s = add3(g, m, rn);
@@ -275,37 +300,6 @@ fn friction(g: &mut Graph, qd: Id, fv: Id, fc: Id) -> Id {
     let s = g.sign(qd);
     let c = g.mul(fc, s);
     g.add(v, c)
-}
-
-/// D(q) for the parameters of `x` by unit accelerations (qd = 0, no gravity,
-/// no friction), the lower half mirrored so that it is exactly symmetric.
-fn mass_matrix_of(g: &mut Graph, robot: &Robot, x: &NeInputs) -> Vec<Vec<Id>> {
-    let n = robot.dof();
-    let (zero, one) = (g.zero(), g.one());
-    let columns: Vec<Vec<Id>> = (0..n)
-        .map(|j| {
-            let mut e = vec![zero; n];
-            e[j] = one;
-            newton_euler(
-                g,
-                robot,
-                &NeInputs {
-                    qd: vec![zero; n],
-                    qdd: e,
-                    gravity: [zero; 3],
-                    friction: false,
-                    ..x.clone()
-                },
-            )
-        })
-        .collect();
-    (0..n)
-        .map(|i| {
-            (0..n)
-                .map(|j| if i >= j { columns[j][i] } else { columns[i][j] })
-                .collect()
-        })
-        .collect()
 }
 
 /// The Christoffel-symbol Coriolis matrix of `d`:
@@ -468,7 +462,7 @@ pub fn derive(g: &mut Graph, robot: &Robot) -> Dynamics {
             )
         })
         .collect();
-    let mass_matrix = mass_matrix_of(g, robot, &full);
+    let mass_matrix = crate::crba::mass_matrix(g, robot, &q, &p);
     let coriolis_matrix = christoffel(g, &mass_matrix, &q, &qd);
     // Slotine-Li by polarisation. The Christoffel symbols are symmetric in
     // their last two indices, so with n(x, y) = D y + h(x) (Newton-Euler without

@@ -18,6 +18,7 @@
 pub mod analysis;
 pub mod base_params;
 pub mod builder;
+pub mod crba;
 pub mod description;
 pub mod diagnostic;
 pub mod dynamics;
