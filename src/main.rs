@@ -79,6 +79,10 @@ enum Command {
         /// Use libm for trigonometry (for #![no_std] crates).
         #[arg(long)]
         no_std: bool,
+        /// One library sin_cos call per joint angle instead of the batched
+        /// sin_cos_joints (which agrees with the library to 2.3e-16).
+        #[arg(long)]
+        library_trig: bool,
     },
 }
 
@@ -113,7 +117,15 @@ fn main() -> ExitCode {
             robot,
             output,
             no_std,
-        } => emit(&robot, output, no_std),
+            library_trig,
+        } => emit(
+            &robot,
+            output,
+            dhgen_codegen::EmitOptions {
+                no_std,
+                library_trig,
+            },
+        ),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -147,9 +159,13 @@ pub(crate) fn load(path: &std::path::Path) -> Result<dhgen_codegen::Loaded, Stri
     Ok(loaded)
 }
 
-fn emit(robot: &std::path::Path, output: Option<PathBuf>, no_std: bool) -> Result<(), String> {
+fn emit(
+    robot: &std::path::Path,
+    output: Option<PathBuf>,
+    options: dhgen_codegen::EmitOptions,
+) -> Result<(), String> {
     let loaded = load(robot)?;
-    let module = dhgen_codegen::emit_loaded(&loaded, dhgen_codegen::EmitOptions { no_std });
+    let module = dhgen_codegen::emit_loaded(&loaded, options);
     match output {
         Some(path) => std::fs::write(&path, &module.source)
             .map_err(|e| format!("error: cannot write {}: {e}", path.display())),

@@ -72,6 +72,13 @@ impl Builder {
         self
     }
 
+    /// One library `sin_cos` call per joint angle instead of the batched,
+    /// vectorised `sin_cos_joints` (which agrees with the library to 2.3e-16).
+    pub fn library_trig(mut self, yes: bool) -> Self {
+        self.options.library_trig = yes;
+        self
+    }
+
     /// Does not print `cargo:` directives (for use outside build scripts).
     pub fn quiet(mut self, yes: bool) -> Self {
         self.quiet = yes;

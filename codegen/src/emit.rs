@@ -16,6 +16,9 @@ use crate::sym::{Graph, Id, Node, OpCounts};
 pub struct EmitOptions {
     /// Use `libm` for trigonometry (for `#![no_std]` crates).
     pub no_std: bool,
+    /// One library `sin_cos` call per joint angle instead of the batched,
+    /// vectorisable `sin_cos_joints` (within 2.3e-16 of the library).
+    pub library_trig: bool,
 }
 
 /// What one emitted function costs.
@@ -107,6 +110,16 @@ pub fn body(g: &Graph, outputs: &[Id], opts: EmitOptions) -> Body {
         id
     };
     let mut stmts = Vec::new();
+    if !opts.library_trig {
+        batch_sin_cos(
+            g,
+            &materialized,
+            &partner,
+            &mut names,
+            &mut counter,
+            &mut stmts,
+        );
+    }
     for i in 0..n {
         if !materialized[i] || names[i].is_some() {
             continue;
@@ -143,6 +156,67 @@ pub fn body(g: &Graph, outputs: &[Id], opts: EmitOptions) -> Body {
         outputs: outputs_tokens,
         ops: g.count_ops(outputs),
     }
+}
+
+/// Every sine and cosine whose argument is a leaf or a sum of two leaves (a
+/// joint angle and its offset) in one `sin_cos_joints` call at the top.
+fn batch_sin_cos(
+    g: &Graph,
+    materialized: &[bool],
+    partner: &[Option<usize>],
+    names: &mut [Option<Ident>],
+    counter: &mut usize,
+    stmts: &mut Vec<TokenStream>,
+) {
+    let is_leaf = |id: Id| matches!(g.node(id), Node::Const(_) | Node::Var(_));
+    let simple =
+        |x: Id| is_leaf(x) || matches!(g.node(x), Node::Add(a, b) if is_leaf(a) && is_leaf(b));
+    // (argument, sine node, cosine node)
+    let mut lanes: Vec<(Id, Option<usize>, Option<usize>)> = Vec::new();
+    for i in 0..materialized.len() {
+        if !materialized[i] {
+            continue;
+        }
+        let (x, is_sin) = match g.node(node_id(g, i)) {
+            Node::Sin(x) => (x, true),
+            Node::Cos(x) => (x, false),
+            _ => continue,
+        };
+        if !simple(x) || (!is_sin && partner[i].is_some()) {
+            continue;
+        }
+        let (s, c) = if is_sin {
+            (Some(i), partner[i])
+        } else {
+            (None, Some(i))
+        };
+        lanes.push((x, s, c));
+    }
+    if lanes.is_empty() {
+        return;
+    }
+    let mut fresh = |slot: Option<usize>, names: &mut [Option<Ident>]| match slot {
+        Some(i) => {
+            let id = format_ident!("t{}", *counter);
+            *counter += 1;
+            names[i] = Some(id.clone());
+            quote!(#id)
+        }
+        None => quote!(_),
+    };
+    let args: Vec<TokenStream> = lanes
+        .iter()
+        .map(|&(x, _, _)| match g.node(x) {
+            Node::Add(a, b) => {
+                let (a, b) = (operand(g, a, names), operand(g, b, names));
+                quote!(#a + #b)
+            }
+            _ => operand(g, x, names),
+        })
+        .collect();
+    let sines: Vec<TokenStream> = lanes.iter().map(|&(_, s, _)| fresh(s, names)).collect();
+    let cosines: Vec<TokenStream> = lanes.iter().map(|&(_, _, c)| fresh(c, names)).collect();
+    stmts.push(quote!(let ([#(#sines),*], [#(#cosines),*]) = sin_cos_joints([#(#args),*]);));
 }
 
 fn node_id(g: &Graph, i: usize) -> Id {
@@ -270,7 +344,14 @@ mod tests {
         assert!(text.contains("sin_cos"), "{text}");
         assert!(text.contains(" - "), "{text}");
         assert_eq!(b.stmts.len(), 2);
-        let b = body(&g, &[d], EmitOptions { no_std: true });
+        let b = body(
+            &g,
+            &[d],
+            EmitOptions {
+                no_std: true,
+                library_trig: true,
+            },
+        );
         assert!(b.stmts[0].to_string().contains("libm :: sincos"));
     }
 

@@ -44,6 +44,9 @@ pub fn generate(robot: &Robot, origin: Origin<'_>, opts: EmitOptions) -> Module 
         },
     ];
 
+    if !opts.library_trig {
+        items.push(sin_cos_items(opts));
+    }
     let tool = kin.tool.entries();
     items.push(function(
         &g,
@@ -126,6 +129,24 @@ pub fn generate(robot: &Robot, origin: Origin<'_>, opts: EmitOptions) -> Module 
         source,
         functions,
         base_params,
+    }
+}
+
+/// The batched sine and cosine of the joint angles
+/// (`templates/sin_cos.rs`) and its library fallback.
+fn sin_cos_items(opts: EmitOptions) -> TokenStream {
+    let library = if opts.no_std {
+        quote!(libm::sincos(x))
+    } else {
+        quote!(x.sin_cos())
+    };
+    let batch: TokenStream = include_str!("templates/sin_cos.rs")
+        .parse()
+        .expect("the sin_cos template is valid Rust");
+    quote! {
+        #[allow(dead_code)]
+        fn sin_cos_library(x: f64) -> (f64, f64) { #library }
+        #batch
     }
 }
 

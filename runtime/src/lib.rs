@@ -21,6 +21,7 @@ pub mod reference_robot;
 pub mod rng;
 pub mod robot;
 pub mod sim;
+mod sin_cos;
 pub mod trajectory;
 
 pub use nalgebra;
