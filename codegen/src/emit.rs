@@ -63,6 +63,14 @@ pub fn literal_or_infinity(value: f64) -> TokenStream {
     }
 }
 
+/// Functions with at least this many additions and multiplications take
+/// their sines and cosines from one `sin_cos_joints` batch. Below it (fk and
+/// the Jacobian of a 6-joint arm: about 90 and 115) the per-joint library
+/// calls overlap with the chain of frame products and are faster (measured:
+/// excavator5 fk 52 ns with library calls, 61-66 ns batched; inverse
+/// dynamics 110 ns with library calls, 97-100 ns batched).
+pub const BATCH_TRIG_MIN_OPS: usize = 200;
+
 /// Emits the statements that compute `outputs`.
 ///
 /// Variables are written as their names (`q[3]`); every non-leaf node that is
@@ -110,7 +118,8 @@ pub fn body(g: &Graph, outputs: &[Id], opts: EmitOptions) -> Body {
         id
     };
     let mut stmts = Vec::new();
-    if !opts.library_trig {
+    let ops = g.count_ops(outputs);
+    if !opts.library_trig && ops.add + ops.mul >= BATCH_TRIG_MIN_OPS {
         batch_sin_cos(
             g,
             &materialized,
@@ -154,7 +163,7 @@ pub fn body(g: &Graph, outputs: &[Id], opts: EmitOptions) -> Body {
     Body {
         stmts,
         outputs: outputs_tokens,
-        ops: g.count_ops(outputs),
+        ops,
     }
 }
 
