@@ -221,6 +221,7 @@ fn closed_form<const N: usize, R: Robot<N>>(
             let table = IkWristTable {
                 theta: w.theta,
                 d: w.d,
+                a1: w.a1,
                 a2: w.a2,
                 a3: w.a3,
                 prismatic3: w.prismatic3,

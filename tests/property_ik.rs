@@ -322,7 +322,7 @@ proptest! {
 
 /// A spherical-wrist arm with random lengths, offsets and twist signs: PUMA
 /// type (RRR), or Stanford type (RRP: joint 3 slides along z2) when
-/// `stanford`. Row 6's a and alpha are random too.
+/// `stanford`. The shoulder offset a1 and row 6's a and alpha are random too.
 fn wrist_robot(lengths: &[f64], signs: [bool; 4], offsets: &[f64], stanford: bool) -> Robot {
     let sign = |b: bool| if b { FRAC_PI_2 } else { -FRAC_PI_2 };
     let (alpha, a) = if stanford {
@@ -335,7 +335,7 @@ fn wrist_robot(lengths: &[f64], signs: [bool; 4], offsets: &[f64], stanford: boo
                 sign(signs[3]),
                 offsets[1],
             ],
-            [0.0, 0.0, 0.0, 0.0, 0.0, lengths[1]],
+            [lengths[2] - lengths[4], 0.0, 0.0, 0.0, 0.0, lengths[1]],
         )
     } else {
         (
@@ -347,7 +347,14 @@ fn wrist_robot(lengths: &[f64], signs: [bool; 4], offsets: &[f64], stanford: boo
                 sign(signs[3]),
                 offsets[1],
             ],
-            [0.0, lengths[0], lengths[1], 0.0, 0.0, lengths[0]],
+            [
+                lengths[2] - lengths[4],
+                lengths[0],
+                lengths[1],
+                0.0,
+                0.0,
+                lengths[0],
+            ],
         )
     };
     let d = [
@@ -391,6 +398,7 @@ fn wrist_round_trip(r: &Robot, q: &[f64]) -> Result<(), String> {
     let table = IkWristTable {
         theta: w.theta,
         d: w.d,
+        a1: w.a1,
         a2: w.a2,
         a3: w.a3,
         prismatic3: w.prismatic3,

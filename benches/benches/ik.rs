@@ -4,12 +4,15 @@
 //! and numeric IK from a near and a far seed against k's JacobianIkSolver on
 //! a k chain built from the same UR5 DH table, with the same tolerance.
 //!
+//! The same arm on both sides, too: robots/irb2400.yaml is rs-opw's IRB
+//! 2400 written as a DH table (fk checked equal before timing).
+//!
 //! `cargo bench -p dhgen-benches --bench ik`
 
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use dhgen_generated::{excavator5, puma560, rx90, ur5};
+use dhgen_generated::{excavator5, irb2400, puma560, rx90, ur5};
 use k::nalgebra as kna;
 use rs_opw_kinematics::kinematic_traits::Kinematics;
 
@@ -17,6 +20,67 @@ fn iso(t: &[[f64; 4]; 4]) -> kna::Isometry3<f64> {
     let m = kna::Matrix3::from_fn(|r, c| t[r][c]);
     let rot = kna::UnitQuaternion::from_rotation_matrix(&kna::Rotation3::from_matrix_unchecked(m));
     kna::Isometry3::from_parts(kna::Translation3::new(t[0][3], t[1][3], t[2][3]), rot)
+}
+
+/// rs-opw's pose as a row-major 4x4 matrix (rotation from its unit quaternion).
+fn opw_matrix(p: &rs_opw_kinematics::kinematic_traits::Pose) -> [[f64; 4]; 4] {
+    let (x, y, z, w) = (p.rotation.x, p.rotation.y, p.rotation.z, p.rotation.w);
+    let t = p.translation;
+    [
+        [
+            1.0 - 2.0 * (y * y + z * z),
+            2.0 * (x * y - z * w),
+            2.0 * (x * z + y * w),
+            t.x,
+        ],
+        [
+            2.0 * (x * y + z * w),
+            1.0 - 2.0 * (x * x + z * z),
+            2.0 * (y * z - x * w),
+            t.y,
+        ],
+        [
+            2.0 * (x * z - y * w),
+            2.0 * (y * z + x * w),
+            1.0 - 2.0 * (x * x + y * y),
+            t.z,
+        ],
+        [0.0, 0.0, 0.0, 1.0],
+    ]
+}
+
+/// The same arm on both sides: dhgen's irb2400 (robots/irb2400.yaml, the OPW
+/// parameters as a DH table) against rs-opw's `irb2400_10`, forward and
+/// inverse kinematics, after checking that their forward kinematics agree.
+fn same_arm(c: &mut Criterion) {
+    let opw = rs_opw_kinematics::kinematics_impl::OPWKinematics::new(
+        rs_opw_kinematics::parameters::opw_kinematics::Parameters::irb2400_10(),
+    );
+    let mut rng = dhgen_runtime::rng::SplitMix64::new(2400);
+    for _ in 0..100 {
+        let q: [f64; 6] = rng.array(-3.0, 3.0);
+        let (a, b) = (irb2400::fk(&q), opw_matrix(&opw.forward(&q)));
+        let err = (0..3)
+            .flat_map(|r| (0..4).map(move |k| (r, k)))
+            .map(|(r, k)| (a[r][k] - b[r][k]).abs())
+            .fold(0.0, f64::max);
+        assert!(err < 1e-12, "dhgen and rs-opw disagree by {err:e} at {q:?}");
+    }
+    let q = [0.4, 0.6, -0.3, 0.5, 0.7, 0.9];
+    let target = irb2400::fk(&q);
+    let pose = opw.forward(&q);
+    assert_eq!(irb2400::ik(&target).len(), 8);
+    assert_eq!(opw.inverse(&pose).len(), 8);
+    let mut g = c.benchmark_group("irb2400");
+    g.bench_function("fk/dhgen", |b| b.iter(|| irb2400::fk(black_box(&q))));
+    g.bench_function("fk/rs_opw", |b| b.iter(|| opw.forward(black_box(&q))));
+    g.bench_function("ik_all_branches/dhgen", |b| {
+        b.iter(|| irb2400::ik(black_box(&target)))
+    });
+    g.bench_function("ik_all_branches/rs_opw", |b| {
+        b.iter(|| opw.inverse(black_box(&pose)))
+    });
+    g.finish();
 }
 
 fn closed_form(c: &mut Criterion) {
@@ -105,5 +169,5 @@ fn numeric(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, closed_form, numeric);
+criterion_group!(benches, same_arm, closed_form, numeric);
 criterion_main!(benches);

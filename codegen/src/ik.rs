@@ -19,10 +19,11 @@
 //!   axis), 8 branches;
 //! - **spherical wrist** (Pieper), six joints, rows 4-6 revolute with
 //!   `a4 = a5 = 0`, `d5 = 0`, `|sin alpha4| = |sin alpha5| = 1`, and the
-//!   first three joints either **PUMA type** (RRR: `a1 = 0`,
-//!   `|sin alpha1| = 1`, `alpha2 = 0`, `a2 != 0`, `|sin alpha3| = 1`) or
-//!   **Stanford type** (RRP: `a1 = a2 = a3 = 0`, `|sin alpha1| =
-//!   |sin alpha2| = 1`, `alpha3 = 0`, joint 3 prismatic): 8 branches;
+//!   first three joints either **PUMA type** (RRR: `|sin alpha1| = 1`,
+//!   `alpha2 = 0`, `a2 != 0`, `|sin alpha3| = 1`, any shoulder offset `a1`,
+//!   as on ABB's and KUKA's arms) or **Stanford type** (RRP: `a2 = a3 = 0`,
+//!   `|sin alpha1| = |sin alpha2| = 1`, `alpha3 = 0`, joint 3 prismatic): 8
+//!   branches;
 //! - **planar** 2R and 3R chains: every twist 0, a tool row in the plane
 //!   (`alpha = 0`), no base transform: 2 branches (3R), the pose-consistent
 //!   branch (2R).
@@ -88,6 +89,8 @@ pub struct WristTable {
     pub a2: f64,
     /// See `a2`.
     pub a3: f64,
+    /// a_1, the shoulder offset.
+    pub a1: f64,
     /// Joint 3 prismatic (Stanford type).
     pub prismatic3: bool,
     /// sin alpha_1; sin alpha_3 (PUMA) or sin alpha_2 (Stanford); sin alpha_4; sin alpha_5.
@@ -383,8 +386,8 @@ fn wrist(chain: &StandardChain) -> Result<(Family, Solver), String> {
     if !(0..6).all(|i| i == 2 || revolute(i)) {
         why.push("joints 1, 2, 4, 5, 6 must be revolute");
     }
-    if !zero(row(0).a) || s1.is_none() {
-        why.push("a1 != 0 or alpha1 not +-90");
+    if s1.is_none() {
+        why.push("alpha1 not +-90");
     }
     if s4.is_none() || s5.is_none() {
         why.push("alpha4 or alpha5 not +-90");
@@ -426,6 +429,7 @@ fn wrist(chain: &StandardChain) -> Result<(Family, Solver), String> {
         Solver::Wrist(WristTable {
             theta,
             d,
+            a1: row(0).a,
             a2: row(1).a,
             a3: row(2).a,
             prismatic3,

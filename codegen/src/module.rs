@@ -234,7 +234,7 @@ fn ik_closed_form_items(solver: &crate::ik::Solver, opts: EmitOptions) -> TokenS
             let wrist = parse(include_str!("templates/ik_wrist.rs"));
             let (theta, d, sg) = (lits(&t.theta), lits(&t.d), lits(&t.s));
             let (base_inv, tool_inv) = (frame(&t.base_inv), frame(&t.tool_inv));
-            let [a2, a3] = [t.a2, t.a3].map(emit::literal);
+            let [a1, a2, a3] = [t.a1, t.a2, t.a3].map(emit::literal);
             let prismatic3 = t.prismatic3;
             quote! {
                 #rotations
@@ -242,7 +242,7 @@ fn ik_closed_form_items(solver: &crate::ik::Solver, opts: EmitOptions) -> TokenS
                 /// This robot's constants for the closed-form solver.
                 #allow
                 pub const IK_WRIST_TABLE: IkWristTable = IkWristTable {
-                    theta: [#(#theta),*], d: [#(#d),*], a2: #a2, a3: #a3, prismatic3: #prismatic3, s: [#(#sg),*],
+                    theta: [#(#theta),*], d: [#(#d),*], a1: #a1, a2: #a2, a3: #a3, prismatic3: #prismatic3, s: [#(#sg),*],
                     base_inv: #base_inv, tool_inv: #tool_inv,
                 };
                 /// Closed-form inverse kinematics: every branch (see [`ik_wrist`]).

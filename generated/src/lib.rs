@@ -200,6 +200,7 @@ macro_rules! closed_form_ik {
                 let table = dhgen_runtime::ik::IkWristTable {
                     theta: t.theta,
                     d: t.d,
+                    a1: t.a1,
                     a2: t.a2,
                     a3: t.a3,
                     prismatic3: t.prismatic3,

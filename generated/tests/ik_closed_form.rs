@@ -240,3 +240,12 @@ fn rx90_round_trip() {
         rx90::ik(t).as_slice().to_vec()
     });
 }
+
+/// ABB's IRB 2400: a spherical wrist with a shoulder offset a1 = 0.1 m.
+#[test]
+fn irb2400_round_trip() {
+    use dhgen_generated::irb2400;
+    spherical_wrist_round_trip("irb2400", 0x2400, &irb2400::LIMITS, irb2400::fk, |t| {
+        irb2400::ik(t).as_slice().to_vec()
+    });
+}

@@ -3,9 +3,10 @@
 // d5 = 0, |sin alpha4| = |sin alpha5| = 1; row 6's a and alpha live in the
 // tool frame). The wrist centre o4 = o6 - d6 z6 depends on the first three
 // joints only, of one of two kinds:
-// - PUMA type, RRR: a1 = 0, |sin alpha1| = 1, alpha2 = 0, |sin alpha3| = 1;
-//   theta1 from the lateral offset d2 + d3, then a planar elbow;
-// - Stanford type, RRP: a1 = a2 = a3 = 0, |sin alpha1| = |sin alpha2| = 1,
+// - PUMA type, RRR: |sin alpha1| = 1, alpha2 = 0, |sin alpha3| = 1 (a1, the
+//   shoulder offset of the ABB and KUKA arms, free); theta1 from the lateral
+//   offset d2 + d3, then a planar elbow;
+// - Stanford type, RRP: a2 = a3 = 0, |sin alpha1| = |sin alpha2| = 1,
 //   alpha3 = 0, joint 3 prismatic; theta1 from the lateral offset d2, then
 //   theta2 and the extension d3 from the wrist centre's direction and distance.
 // The wrist rotation R36 then gives theta4, theta5, theta6. 8 branches. Angles
@@ -21,6 +22,8 @@ pub struct IkWristTable {
     pub theta: [f64; 6],
     /// d_i (for the prismatic joint 3, the constant part of d3).
     pub d: [f64; 6],
+    /// a_1, the shoulder offset.
+    pub a1: f64,
     /// a_2, a_3 (PUMA type; 0 for the Stanford type).
     pub a2: f64,
     /// See `a2`.
@@ -100,9 +103,10 @@ pub fn ik_wrist(t: &IkWristTable, limits: &[[f64; 2]; 6], target: &[[f64; 4]; 4]
     let mut na = 0;
     for (i1, &(c1, sn1)) in th1s[..n1].iter().enumerate() {
         let k1 = ang.add(sn1, c1);
-        // Into frame 1: R01 = Rz(th1) Rx(s1 90), o1 = (0, 0, d1).
+        // Into frame 1: R01 = Rz(th1) Rx(s1 90), o1 = (a1 cos th1, a1 sin th1, d1)
+        // (a1 lies in the arm plane, so the lateral equation above holds).
         let to1 = |v: [f64; 3]| ik_rx_quarter_t(s1, ik_rz_t(c1, sn1, v));
-        let w = to1([c[0], c[1], c[2] - t.d[0]]);
+        let w = to1([c[0] - t.a1 * c1, c[1] - t.a1 * sn1, c[2] - t.d[0]]);
         let (z1, x1) = (to1(z6), to1(x6));
         if t.prismatic3 {
             // w = (L s2 sin t2, -L s2 cos t2, d2) with the extension L = q3 + d3 + d4.
