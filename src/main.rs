@@ -83,6 +83,10 @@ enum Command {
         /// sin_cos_joints (which agrees with the library to 2.3e-16).
         #[arg(long)]
         library_trig: bool,
+        /// Leave out coriolis_matrix and regressor_slotine_li (the two largest
+        /// functions; most of the build time).
+        #[arg(long)]
+        lean: bool,
     },
 }
 
@@ -118,12 +122,14 @@ fn main() -> ExitCode {
             output,
             no_std,
             library_trig,
+            lean,
         } => emit(
             &robot,
             output,
             dhgen_codegen::EmitOptions {
                 no_std,
                 library_trig,
+                lean,
             },
         ),
     };

@@ -79,6 +79,14 @@ impl Builder {
         self
     }
 
+    /// Leaves out `coriolis_matrix` and `regressor_slotine_li`, the two
+    /// largest functions (most of the release build time of a module; the
+    /// adaptive controllers of the runtime need them, the rest does not).
+    pub fn lean(mut self, yes: bool) -> Self {
+        self.options.lean = yes;
+        self
+    }
+
     /// Does not print `cargo:` directives (for use outside build scripts).
     pub fn quiet(mut self, yes: bool) -> Self {
         self.quiet = yes;

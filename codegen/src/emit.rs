@@ -19,6 +19,10 @@ pub struct EmitOptions {
     /// One library `sin_cos` call per joint angle instead of the batched,
     /// vectorisable `sin_cos_joints` (within 2.3e-16 of the library).
     pub library_trig: bool,
+    /// Leave out the two largest dynamics functions, `coriolis_matrix` and
+    /// `regressor_slotine_li`, whose compilation dominates the build time
+    /// (inverse dynamics, D, G and the regressor do not need them).
+    pub lean: bool,
 }
 
 /// What one emitted function costs.
@@ -359,6 +363,7 @@ mod tests {
             EmitOptions {
                 no_std: true,
                 library_trig: true,
+                lean: false,
             },
         );
         assert!(b.stmts[0].to_string().contains("libm :: sincos"));

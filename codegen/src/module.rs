@@ -469,6 +469,9 @@ fn dynamics_items(
         ),
     ];
     for (name, doc, args, ret, outputs, shape) in specs {
+        if opts.lean && matches!(name, "coriolis_matrix" | "regressor_slotine_li") {
+            continue;
+        }
         items.push(function(
             g,
             functions,

@@ -1,0 +1,70 @@
+//! What the emit options change in a module: `lean` leaves out exactly the
+//! Coriolis matrix and the Slotine-Li regressor, `library_trig` the batched
+//! sine and cosine; the default batches the trigonometry of large functions
+//! only.
+
+use dhgen_codegen::{EmitOptions, emit_loaded, load};
+
+fn ur5(options: EmitOptions) -> String {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../robots/ur5.yaml");
+    emit_loaded(&load(path).unwrap(), options).source
+}
+
+/// The text of `pub fn name`, up to its closing brace in column 0.
+fn body<'a>(source: &'a str, name: &str) -> &'a str {
+    let start = source
+        .find(&format!("pub fn {name}("))
+        .unwrap_or_else(|| panic!("no {name}"));
+    let rest = &source[start..];
+    &rest[..rest.find("\n}\n").expect("a closing brace") + 2]
+}
+
+#[test]
+fn lean_leaves_out_the_coriolis_matrix_and_the_slotine_li_regressor_only() {
+    let full = ur5(EmitOptions::default());
+    let lean = ur5(EmitOptions {
+        lean: true,
+        ..EmitOptions::default()
+    });
+    for f in ["coriolis_matrix", "regressor_slotine_li"] {
+        assert!(full.contains(&format!("pub fn {f}(")), "{f}");
+        assert!(!lean.contains(&format!("pub fn {f}(")), "{f}");
+    }
+    for f in [
+        "fk",
+        "jacobian",
+        "mass_matrix",
+        "gravity_torques",
+        "inverse_dynamics",
+        "regressor",
+        "base_regressor",
+        "forward_dynamics",
+        "ik",
+        "ik_numeric",
+    ] {
+        assert_eq!(body(&full, f), body(&lean, f), "{f}");
+    }
+    // The two functions are about 45 % of the ur5 module.
+    assert!(
+        lean.len() * 10 < full.len() * 6,
+        "{} vs {}",
+        lean.len(),
+        full.len()
+    );
+}
+
+#[test]
+fn trigonometry_is_batched_in_large_functions_unless_asked_not_to() {
+    let batched = ur5(EmitOptions::default());
+    assert!(body(&batched, "inverse_dynamics").contains("sin_cos_joints("));
+    assert!(body(&batched, "mass_matrix").contains("sin_cos_joints("));
+    // fk and the Jacobian keep one library call per joint.
+    assert!(!body(&batched, "fk").contains("sin_cos_joints("));
+    assert!(body(&batched, "fk").contains("sin_cos("));
+    let library = ur5(EmitOptions {
+        library_trig: true,
+        ..EmitOptions::default()
+    });
+    assert!(!library.contains("sin_cos_joints"));
+    assert!(body(&library, "inverse_dynamics").contains("sin_cos("));
+}
