@@ -103,17 +103,28 @@ impl IkAngles {
         i
     }
 
-    /// Every queued angle. One lane: the octant by comparisons, `atan(n / d)`
-    /// with `n / d` in [0, 1] reduced by the nearest `c = k / 4` to
-    /// `t = (n - c d) / (d + c n)`, `|t| <= 1/8`, one division for both, and
-    /// the Taylor series of `atan t / t` to `t^16` (the first term left out is
-    /// below 3e-18 relative). Zero, huge, infinite and NaN arguments go to the
-    /// library's `atan2` afterwards. The runtime's tests hold it to the
-    /// library's within 1e-15 (2 ulp of pi).
+    /// Every queued angle, written over its `y`. One lane: the octant by
+    /// comparisons, `atan(n / d)` with `n / d` in [0, 1] reduced by the
+    /// nearest `c = k / 4` to `t = (n - c d) / (d + c n)`, `|t| <= 1/8`, one
+    /// division for both, and the Taylor series of `atan t / t` to `t^16`
+    /// (the first term left out is below 3e-18 relative). A batch with a
+    /// zero, huge, infinite or NaN argument (the singular configurations)
+    /// goes to the library's `atan2` as a whole. The runtime's tests hold it
+    /// to the library's within 1e-15 (2 ulp of pi).
     #[allow(clippy::needless_range_loop)] // lanes of three parallel arrays
-    fn solve(&self) -> [f64; IK_MAX_ANGLES] {
-        let mut out = [0.0; IK_MAX_ANGLES];
-        for i in 0..self.len {
+    fn solve(&mut self) -> &[f64; IK_MAX_ANGLES] {
+        let n = self.len;
+        let special = self.y[..n].iter().zip(&self.x[..n]).any(|(y, x)| {
+            let d = x.abs().max(y.abs());
+            !(d > 0.0 && d < 1e300)
+        });
+        if special {
+            for i in 0..n {
+                self.y[i] = ik_atan2(self.y[i], self.x[i]);
+            }
+            return &self.y;
+        }
+        for i in 0..n {
             let (y, x) = (self.y[i], self.x[i]);
             let (ax, ay) = (x.abs(), y.abs());
             let swap = ay > ax;
@@ -136,15 +147,9 @@ impl IkAngles {
             let r = base + t * p;
             let r = if swap { core::f64::consts::FRAC_PI_2 - r } else { r };
             let r = if x < 0.0 { core::f64::consts::PI - r } else { r };
-            out[i] = r.copysign(y);
+            self.y[i] = r.copysign(y);
         }
-        for i in 0..self.len {
-            let d = self.x[i].abs().max(self.y[i].abs());
-            if !(d > 0.0 && d < 1e300) {
-                out[i] = ik_atan2(self.y[i], self.x[i]);
-            }
-        }
-        out
+        &self.y
     }
 }
 

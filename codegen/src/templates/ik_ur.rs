@@ -92,7 +92,7 @@ pub fn ik_ur<const N: usize>(t: &IkUrTable, limits: &[[f64; 2]; N], target: &[[f
     }
     let a = ang.solve();
     for &(flags, k1, wr, [k3, kphi, kbeta], roots3) in &cands[..nc] {
-        let [psi, th5, th6] = wr.angles(&a);
+        let [psi, th5, th6] = wr.angles(a);
         for i3 in 0..roots3 {
             let sign = if i3 == 0 { 1.0 } else { -1.0 };
             let th2 = a[kphi] - sign * a[kbeta];

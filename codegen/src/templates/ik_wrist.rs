@@ -161,7 +161,7 @@ pub fn ik_wrist(t: &IkWristTable, limits: &[[f64; 2]; 6], target: &[[f64; 4]; 4]
         };
         let (roots, n5) = wrists[i];
         for (i5, root) in roots[..n5].iter().enumerate() {
-            let [th4, th5, th6] = root.angles(&a);
+            let [th4, th5, th6] = root.angles(a);
             let raw = [a[arm.k1] - t.theta[0], q2, q3, th4 - t.theta[3], th5 - t.theta[4], th6 - t.theta[5]];
             let mut q = [0.0; 6];
             let mut within = true;
