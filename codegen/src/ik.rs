@@ -36,9 +36,9 @@ use crate::description::{Convention, DhRow, JointKind, Robot};
 /// Tolerance of the structural tests.
 pub const TOLERANCE: f64 = 1e-9;
 
-/// A rigid transform as the top three rows of its 4x4 matrix (the solvers'
-/// `IkFrame`).
-pub type Frame = [[f64; 4]; 3];
+// The solvers' tables (`IkFrame`, `IkUrTable`, `IkWristTable`): the same
+// definitions the emitted modules and the runtime use.
+include!("templates/ik_tables.rs");
 
 /// A recognised closed-form family.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -53,52 +53,6 @@ pub enum Family {
     StanfordWrist,
     /// A planar chain of two or three revolute joints.
     Planar,
-}
-
-/// The constants of the UR-family solver (`templates/ik_ur.rs`'s `IkUrTable`).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct UrTable {
-    /// Joint angle offsets.
-    pub theta: [f64; 6],
-    /// d_i.
-    pub d: [f64; 6],
-    /// a_2, a_3.
-    pub a2: f64,
-    /// See `a2`.
-    pub a3: f64,
-    /// sin alpha_1, sin alpha_4, sin alpha_5.
-    pub s1: f64,
-    /// See `s1`.
-    pub s4: f64,
-    /// See `s1`.
-    pub s5: f64,
-    /// Inverse of the base transform of the standard chain.
-    pub base_inv: Frame,
-    /// Inverse of the transform from the last standard frame to the tool.
-    pub tool_inv: Frame,
-}
-
-/// The constants of the spherical-wrist solver (`templates/ik_wrist.rs`'s `IkWristTable`).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct WristTable {
-    /// Joint angle offsets.
-    pub theta: [f64; 6],
-    /// d_i.
-    pub d: [f64; 6],
-    /// a_2, a_3.
-    pub a2: f64,
-    /// See `a2`.
-    pub a3: f64,
-    /// a_1, the shoulder offset.
-    pub a1: f64,
-    /// Joint 3 prismatic (Stanford type).
-    pub prismatic3: bool,
-    /// sin alpha_1; sin alpha_3 (PUMA) or sin alpha_2 (Stanford); sin alpha_4; sin alpha_5.
-    pub s: [f64; 4],
-    /// Inverse of the base transform of the standard chain.
-    pub base_inv: Frame,
-    /// Inverse of the transform from the last standard frame to the tool.
-    pub tool_inv: Frame,
 }
 
 /// The constants of the planar solver (`templates/ik_planar.rs`'s `IkPlanarTable`).
@@ -116,9 +70,9 @@ pub struct PlanarTable {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Solver {
     /// The UR / paper solver.
-    Ur(UrTable),
+    Ur(IkUrTable),
     /// The spherical-wrist solver.
-    Wrist(WristTable),
+    Wrist(IkWristTable),
     /// The planar solver.
     Planar(PlanarTable),
 }
@@ -180,7 +134,7 @@ fn z_screw(theta: f64, d: f64) -> M4 {
 }
 
 /// The inverse of a rigid transform, top three rows.
-fn inverse_frame(t: &M4) -> Frame {
+fn inverse_frame(t: &M4) -> IkFrame {
     core::array::from_fn(|i| {
         let mut row = [t[0][i], t[1][i], t[2][i], 0.0];
         row[3] = -(0..3).map(|k| t[k][i] * t[k][3]).sum::<f64>();
@@ -255,7 +209,7 @@ fn standard_chain(robot: &Robot) -> StandardChain {
 impl StandardChain {
     /// The base and tool frames the 5R/6R solvers take (inverted); for six
     /// joints row 6's `Tx(a6) Rx(alpha6)` joins the tool.
-    fn frames(&self) -> (Frame, Frame) {
+    fn frames(&self) -> (IkFrame, IkFrame) {
         let n = self.rows.len();
         let t = self.tool;
         let mut tool = mul(&z_screw(t.theta, t.d), &x_screw(t.alpha, t.a));
@@ -362,7 +316,7 @@ fn ur(chain: &StandardChain) -> Result<(Family, Solver), String> {
     };
     Ok((
         family,
-        Solver::Ur(UrTable {
+        Solver::Ur(IkUrTable {
             theta,
             d,
             a2: row(1).a,
@@ -426,7 +380,7 @@ fn wrist(chain: &StandardChain) -> Result<(Family, Solver), String> {
         } else {
             Family::SphericalWrist
         },
-        Solver::Wrist(WristTable {
+        Solver::Wrist(IkWristTable {
             theta,
             d,
             a1: row(0).a,

@@ -198,7 +198,7 @@ fn ik_closed_form_items(solver: &crate::ik::Solver, opts: EmitOptions) -> TokenS
         |text: &str| -> TokenStream { text.parse().expect("the IK templates are valid Rust") };
     let solutions = parse(include_str!("templates/ik_solutions.rs"));
     let lits = |v: &[f64]| v.iter().map(|&x| emit::literal(x)).collect::<Vec<_>>();
-    let frame = |f: &crate::ik::Frame| {
+    let frame = |f: &crate::ik::IkFrame| {
         let rows = f.iter().map(|r| {
             let r = lits(r);
             quote!([#(#r),*])
@@ -208,12 +208,14 @@ fn ik_closed_form_items(solver: &crate::ik::Solver, opts: EmitOptions) -> TokenS
     let allow = emit::allow_attrs();
     let specific = match solver {
         crate::ik::Solver::Ur(t) => {
+            let tables = parse(include_str!("templates/ik_tables.rs"));
             let rotations = parse(include_str!("templates/ik_rotations.rs"));
             let ur = parse(include_str!("templates/ik_ur.rs"));
             let (theta, d) = (lits(&t.theta), lits(&t.d));
             let (base_inv, tool_inv) = (frame(&t.base_inv), frame(&t.tool_inv));
             let [a2, a3, s1, s4, s5] = [t.a2, t.a3, t.s1, t.s4, t.s5].map(emit::literal);
             quote! {
+                #tables
                 #rotations
                 #ur
                 /// This robot's constants for the closed-form solver.
@@ -230,6 +232,7 @@ fn ik_closed_form_items(solver: &crate::ik::Solver, opts: EmitOptions) -> TokenS
             }
         }
         crate::ik::Solver::Wrist(t) => {
+            let tables = parse(include_str!("templates/ik_tables.rs"));
             let rotations = parse(include_str!("templates/ik_rotations.rs"));
             let wrist = parse(include_str!("templates/ik_wrist.rs"));
             let (theta, d, sg) = (lits(&t.theta), lits(&t.d), lits(&t.s));
@@ -237,6 +240,7 @@ fn ik_closed_form_items(solver: &crate::ik::Solver, opts: EmitOptions) -> TokenS
             let [a1, a2, a3] = [t.a1, t.a2, t.a3].map(emit::literal);
             let prismatic3 = t.prismatic3;
             quote! {
+                #tables
                 #rotations
                 #wrist
                 /// This robot's constants for the closed-form solver.

@@ -26,6 +26,7 @@ fn ik_cos(x: f64) -> f64 {
 
 include!("../../codegen/src/templates/ik_solver.rs");
 include!("../../codegen/src/templates/ik_solutions.rs");
+include!("../../codegen/src/templates/ik_tables.rs");
 include!("../../codegen/src/templates/ik_rotations.rs");
 include!("../../codegen/src/templates/ik_ur.rs");
 include!("../../codegen/src/templates/ik_wrist.rs");

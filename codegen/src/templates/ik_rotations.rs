@@ -7,8 +7,6 @@
 
 type IkM3 = [[f64; 3]; 3];
 
-/// A rigid transform as the top three rows of its 4x4 matrix.
-pub type IkFrame = [[f64; 4]; 3];
 
 /// The identity `IkFrame`.
 pub const IK_IDENTITY: IkFrame = [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0]];

@@ -7,33 +7,8 @@
 // (cos, sin) pairs; atan2 runs once per output angle. Written once: dhgen
 // pastes it into every module of a recognised robot, with that robot's
 // `IkUrTable`; the runtime includes it for property tests. It builds on the
-// solution set of `ik_solutions.rs`, the rotations of `ik_rotations.rs` and
-// `ik_is_rigid` of `ik_solver.rs`.
-
-/// The constants the closed-form solver needs, read off the DH table.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct IkUrTable {
-    /// Joint angle offsets theta_i (q_i + theta_i is the DH angle).
-    pub theta: [f64; 6],
-    /// d_i.
-    pub d: [f64; 6],
-    /// a_2 and a_3 (the two parallel links).
-    pub a2: f64,
-    /// See `a2`.
-    pub a3: f64,
-    /// sin alpha_1, sin alpha_4, sin alpha_5 (each +1 or -1).
-    pub s1: f64,
-    /// See `s1`.
-    pub s4: f64,
-    /// See `s1`.
-    pub s5: f64,
-    /// The inverse of the fixed transform from the robot's base to the base
-    /// of the standard chain (identity for a standard DH table).
-    pub base_inv: IkFrame,
-    /// The inverse of the fixed transform from the last standard DH frame to
-    /// the tool frame.
-    pub tool_inv: IkFrame,
-}
+// solution set of `ik_solutions.rs`, the table of `ik_tables.rs`, the
+// rotations of `ik_rotations.rs` and `ik_is_rigid` of `ik_solver.rs`.
 
 /// The closed-form solutions for a target pose (row-major, base to tool).
 /// Six joints: the full pose; five joints: the tool position and the tool z

@@ -12,34 +12,8 @@
 // The wrist rotation R36 then gives theta4, theta5, theta6. 8 branches. Angles
 // travel as (cos, sin) pairs; atan2 runs once per output angle. Written once:
 // dhgen pastes it into the module of a recognised robot with its
-// `IkWristTable`; the runtime includes it. It builds on `ik_solutions.rs`,
-// `ik_rotations.rs` and `ik_solver.rs` (`ik_is_rigid`).
-
-/// The constants of the spherical-wrist solver, read off the DH table.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct IkWristTable {
-    /// Joint angle offsets theta_i.
-    pub theta: [f64; 6],
-    /// d_i (for the prismatic joint 3, the constant part of d3).
-    pub d: [f64; 6],
-    /// a_1, the shoulder offset.
-    pub a1: f64,
-    /// a_2, a_3 (PUMA type; 0 for the Stanford type).
-    pub a2: f64,
-    /// See `a2`.
-    pub a3: f64,
-    /// Joint 3 is prismatic (the Stanford type) rather than revolute (PUMA type).
-    pub prismatic3: bool,
-    /// sin alpha_1; sin alpha_3 (PUMA type) or sin alpha_2 (Stanford type);
-    /// sin alpha_4; sin alpha_5 (each +1 or -1).
-    pub s: [f64; 4],
-    /// The inverse of the fixed transform from the robot's base to the base
-    /// of the standard chain (identity for a standard DH table).
-    pub base_inv: IkFrame,
-    /// The inverse of the fixed transform from the last standard DH frame to
-    /// the tool frame.
-    pub tool_inv: IkFrame,
-}
+// `IkWristTable` (`ik_tables.rs`); the runtime includes it. It builds on
+// `ik_solutions.rs`, `ik_rotations.rs` and `ik_solver.rs` (`ik_is_rigid`).
 
 /// The arm (first three joints) of one branch: its branch flags, the atan2
 /// indices it needs, and the rotation `R03^T` it gives, applied to the
