@@ -193,10 +193,18 @@ fn planar2_round_trip() {
 fn spherical_wrist_round_trip(
     name: &str,
     seed: u64,
-    limits: &[[f64; 2]; 6],
+    (limits, prismatic): (&[[f64; 2]; 6], &[bool; 6]),
     fk: fn(&[f64; 6]) -> [[f64; 4]; 4],
     ik: fn(&[[f64; 4]; 4]) -> Vec<[f64; 6]>,
 ) {
+    // Revolute joints compare up to whole turns, prismatic ones as lengths.
+    let diff = |j: usize, a: f64, b: f64| {
+        if prismatic[j] {
+            (a - b).abs()
+        } else {
+            angle_diff(a, b)
+        }
+    };
     let mut rng = SplitMix64::new(seed);
     let mut misses = 0;
     let mut count = 0;
@@ -210,7 +218,7 @@ fn spherical_wrist_round_trip(
         }
         if !sols
             .iter()
-            .any(|s| s.iter().zip(&q).all(|(a, b)| angle_diff(*a, *b) < 1e-7))
+            .any(|s| (0..6).all(|j| diff(j, s[j], q[j]) < 1e-7))
         {
             assert!(q[4].sin().abs() < 1e-6, "misses {q:?}: {sols:?}");
             misses += 1;
@@ -226,9 +234,13 @@ fn spherical_wrist_round_trip(
 #[test]
 fn puma560_round_trip() {
     use dhgen_generated::puma560;
-    spherical_wrist_round_trip("puma560", 0x0c4, &puma560::LIMITS, puma560::fk, |t| {
-        puma560::ik(t).as_slice().to_vec()
-    });
+    spherical_wrist_round_trip(
+        "puma560",
+        0x0c4,
+        (&puma560::LIMITS, &puma560::PRISMATIC),
+        puma560::fk,
+        |t| puma560::ik(t).as_slice().to_vec(),
+    );
 }
 
 /// The RX-90 is described in modified DH: its closed form goes through the
@@ -236,16 +248,37 @@ fn puma560_round_trip() {
 #[test]
 fn rx90_round_trip() {
     use dhgen_generated::rx90;
-    spherical_wrist_round_trip("rx90", 0x90, &rx90::LIMITS, rx90::fk, |t| {
-        rx90::ik(t).as_slice().to_vec()
-    });
+    spherical_wrist_round_trip(
+        "rx90",
+        0x90,
+        (&rx90::LIMITS, &rx90::PRISMATIC),
+        rx90::fk,
+        |t| rx90::ik(t).as_slice().to_vec(),
+    );
 }
 
 /// ABB's IRB 2400: a spherical wrist with a shoulder offset a1 = 0.1 m.
 #[test]
 fn irb2400_round_trip() {
     use dhgen_generated::irb2400;
-    spherical_wrist_round_trip("irb2400", 0x2400, &irb2400::LIMITS, irb2400::fk, |t| {
-        irb2400::ik(t).as_slice().to_vec()
-    });
+    spherical_wrist_round_trip(
+        "irb2400",
+        0x2400,
+        (&irb2400::LIMITS, &irb2400::PRISMATIC),
+        irb2400::fk,
+        |t| irb2400::ik(t).as_slice().to_vec(),
+    );
+}
+
+/// The Stanford arm: a spherical wrist on an RRP arm (joint 3 prismatic).
+#[test]
+fn stanford_round_trip() {
+    use dhgen_generated::stanford;
+    spherical_wrist_round_trip(
+        "stanford",
+        0x57a,
+        (&stanford::LIMITS, &stanford::PRISMATIC),
+        stanford::fk,
+        |t| stanford::ik(t).as_slice().to_vec(),
+    );
 }
