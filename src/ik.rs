@@ -6,9 +6,7 @@
 use std::fmt::Write as _;
 
 use dhgen_codegen::ik::Solver;
-use dhgen_runtime::ik::{
-    IkBranch, IkPlanarTable, IkUrTable, IkWristTable, ik_is_rigid, ik_planar, ik_ur, ik_wrist,
-};
+use dhgen_runtime::ik::{IkBranch, ik_is_rigid, ik_planar, ik_ur, ik_wrist};
 use dhgen_runtime::nalgebra::{Matrix4, Rotation3, SVector};
 use dhgen_runtime::{Robot, SplitMix64};
 
@@ -204,31 +202,11 @@ fn closed_form<const N: usize, R: Robot<N>>(
     }
     let sols = match solver {
         Solver::Ur(u) => {
-            let table = IkUrTable {
-                theta: u.theta,
-                d: u.d,
-                a2: u.a2,
-                a3: u.a3,
-                s1: u.s1,
-                s4: u.s4,
-                s5: u.s5,
-                base_inv: u.base_inv,
-                tool_inv: u.tool_inv,
-            };
+            let table = dhgen_runtime::ik_table!(IkUrTable, u);
             ik_ur::<N>(&table, &robot.limits(), &t)
         }
         Solver::Wrist(w) => {
-            let table = IkWristTable {
-                theta: w.theta,
-                d: w.d,
-                a1: w.a1,
-                a2: w.a2,
-                a3: w.a3,
-                prismatic3: w.prismatic3,
-                s: w.s,
-                base_inv: w.base_inv,
-                tool_inv: w.tool_inv,
-            };
+            let table = dhgen_runtime::ik_table!(IkWristTable, w);
             let limits: [[f64; 2]; 6] = std::array::from_fn(|i| robot.limits()[i.min(N - 1)]);
             let sols = ik_wrist(&table, &limits, &t);
             let mut out = String::new();
@@ -244,11 +222,7 @@ fn closed_form<const N: usize, R: Robot<N>>(
             return Ok(out);
         }
         Solver::Planar(p) => {
-            let table = IkPlanarTable {
-                theta: p.theta,
-                a: p.a,
-                tool: p.tool,
-            };
+            let table = dhgen_runtime::ik_table!(IkPlanarTable, p);
             let fk = |q: &[f64; N]| {
                 let m = robot.fk(&SVector::from(*q));
                 std::array::from_fn(|r| std::array::from_fn(|c| m[(r, c)]))

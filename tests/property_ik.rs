@@ -11,7 +11,7 @@ mod common;
 use dhgen_codegen::description::{Actuator, Convention, DhRow, Joint, JointKind, Robot};
 use dhgen_codegen::ik::{Family, Solver, recognise};
 use dhgen_runtime::DhChain;
-use dhgen_runtime::ik::{IkPlanarTable, IkUrTable, IkWristTable, ik_planar, ik_ur, ik_wrist};
+use dhgen_runtime::ik::{ik_planar, ik_ur, ik_wrist};
 use dhgen_runtime::nalgebra::SVector;
 use proptest::prelude::*;
 use std::f64::consts::FRAC_PI_2;
@@ -153,17 +153,7 @@ fn round_trip<const N: usize>(r: &Robot, q: &[f64]) -> Result<(), String> {
     if family != want {
         return Err(format!("{family:?}"));
     }
-    let table = IkUrTable {
-        theta: t.theta,
-        d: t.d,
-        a2: t.a2,
-        a3: t.a3,
-        s1: t.s1,
-        s4: t.s4,
-        s5: t.s5,
-        base_inv: t.base_inv,
-        tool_inv: t.tool_inv,
-    };
+    let table = dhgen_runtime::ik_table!(IkUrTable, t);
     let chain = chain_of::<N>(r);
     let qv = SVector::<f64, N>::from_fn(|i, _| q[i]);
     let m = chain.fk(&qv);
@@ -272,11 +262,7 @@ fn planar_round_trip<const N: usize>(r: &Robot, q: &[f64]) -> Result<(), String>
     let Solver::Planar(p) = solver else {
         return Err(format!("{family:?}"));
     };
-    let table = IkPlanarTable {
-        theta: p.theta,
-        a: p.a,
-        tool: p.tool,
-    };
+    let table = dhgen_runtime::ik_table!(IkPlanarTable, p);
     let chain = chain_of::<N>(r);
     let fk = |q: &[f64; N]| {
         let m = chain.fk(&SVector::from(*q));
@@ -395,17 +381,7 @@ fn wrist_round_trip(r: &Robot, q: &[f64]) -> Result<(), String> {
     if family != want {
         return Err(format!("{family:?}"));
     }
-    let table = IkWristTable {
-        theta: w.theta,
-        d: w.d,
-        a1: w.a1,
-        a2: w.a2,
-        a3: w.a3,
-        prismatic3: w.prismatic3,
-        s: w.s,
-        base_inv: w.base_inv,
-        tool_inv: w.tool_inv,
-    };
+    let table = dhgen_runtime::ik_table!(IkWristTable, w);
     let chain = chain_of::<6>(r);
     let qa: [f64; 6] = std::array::from_fn(|i| q[i]);
     let m = chain.fk(&SVector::from(qa));

@@ -13,7 +13,7 @@
 
 use crate::description::{Convention, JointKind, Robot};
 use crate::dynamics::{
-    LinkGeometry, PARAMS_PER_JOINT, V3, add3, cross3, dot3, link_geometry, rot, scale3,
+    PARAMS_PER_JOINT, V3, add3, cross3, dot3, joint_torque, link_geometry, rot, scale3, to_parent,
 };
 use crate::sym::{Graph, Id};
 
@@ -94,29 +94,13 @@ fn transform(g: &mut Graph, c: &Composite, r: &[[Id; 3]; 3], p: V3) -> Composite
     }
 }
 
-/// The moment about the joint axis (revolute) or the force along it
-/// (prismatic) that a force `f` and moment `n` about o_i in frame i exert on
-/// joint i.
-fn joint_torque(g: &mut Graph, robot: &Robot, link: &LinkGeometry, i: usize, f: V3, n: V3) -> Id {
-    match (robot.joints[i].kind, robot.convention) {
-        // Standard DH: the moment about o_{i-1} = n + (o_i - o_{i-1}) x f.
-        (JointKind::Revolute, Convention::Standard) => {
-            let rxf = cross3(g, link.offset, f);
-            let m = add3(g, n, rxf);
-            dot3(g, link.axis, m)
-        }
-        (JointKind::Revolute, Convention::Modified) => dot3(g, link.axis, n),
-        (JointKind::Prismatic, _) => dot3(g, link.axis, f),
-    }
-}
-
 /// D(q) for the parameters `p` (13 per joint), exactly symmetric.
 pub fn mass_matrix(g: &mut Graph, robot: &Robot, q: &[Id], p: &[Id]) -> Vec<Vec<Id>> {
     let n = robot.dof();
     let links = link_geometry(g, robot, q);
     let zero = g.zero();
-    // Composite bodies, from the tip.
-    let mut comp: Vec<Option<Composite>> = vec![None; n];
+    // Composite bodies, from the tip (built reversed, then put in joint order).
+    let mut comp: Vec<Composite> = Vec::with_capacity(n);
     for i in (0..n).rev() {
         let pk = &p[PARAMS_PER_JOINT * i..PARAMS_PER_JOINT * (i + 1)];
         let mut c = Composite {
@@ -128,17 +112,18 @@ pub fn mass_matrix(g: &mut Graph, robot: &Robot, q: &[Id], p: &[Id]) -> Vec<Vec<
                 [pk[2], pk[4], pk[5]],
             ],
         };
-        if let Some(next) = comp.get(i + 1).copied().flatten() {
-            let t = transform(g, &next, &links[i + 1].r, links[i + 1].origin_in_parent);
+        if let Some(next) = comp.last() {
+            let t = transform(g, next, &links[i + 1].r, links[i + 1].origin_in_parent);
             c.m = g.add(c.m, t.m);
             c.h = add3(g, c.h, t.h);
             c.j = add_sym(g, &c.j, &t.j);
         }
-        comp[i] = Some(c);
+        comp.push(c);
     }
+    comp.reverse();
     let mut d = vec![vec![zero; n]; n];
     for j in 0..n {
-        let c = comp[j].expect("every composite is set");
+        let c = comp[j];
         let link = links[j];
         let z = link.axis;
         // Force and moment about o_j (frame j) that C_j needs for a unit
@@ -167,12 +152,7 @@ pub fn mass_matrix(g: &mut Graph, robot: &Robot, q: &[Id], p: &[Id]) -> Vec<Vec<
         d[j][j] = g.add(own, pk[10]);
         // Carried down the chain: f_i = R f, n_i = R n + p x (R f).
         for i in (0..j).rev() {
-            let next = links[i + 1];
-            let rf = rot(g, &next.r, f);
-            let rn = rot(g, &next.r, m);
-            let pxf = cross3(g, next.origin_in_parent, rf);
-            f = rf;
-            m = add3(g, rn, pxf);
+            (f, m) = to_parent(g, &links[i + 1], f, m);
             d[i][j] = joint_torque(g, robot, &links[i], i, f, m);
             d[j][i] = d[i][j];
         }

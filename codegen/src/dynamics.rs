@@ -142,6 +142,38 @@ pub(crate) fn link_geometry(g: &mut Graph, robot: &Robot, q: &[Id]) -> Vec<LinkG
         .collect()
 }
 
+/// A force `f` and moment `n` about `o_{i+1}` in frame i+1, as force and
+/// moment about `o_i` in frame i: `R f` and `R n + p x (R f)`, with `(R, p)`
+/// the pose of frame i+1 in frame i (the backward pass of Newton-Euler).
+pub(crate) fn to_parent(g: &mut Graph, next: &LinkGeometry, f: V3, n: V3) -> (V3, V3) {
+    let rf = rot(g, &next.r, f);
+    let rn = rot(g, &next.r, n);
+    let pxf = cross3(g, next.origin_in_parent, rf);
+    (rf, add3(g, rn, pxf))
+}
+
+/// What a force `f` and moment `n` about o_i (frame i) load joint i with: the
+/// moment about its axis (revolute) or the force along it (prismatic).
+pub(crate) fn joint_torque(
+    g: &mut Graph,
+    robot: &Robot,
+    link: &LinkGeometry,
+    i: usize,
+    f: V3,
+    n: V3,
+) -> Id {
+    match (robot.joints[i].kind, robot.convention) {
+        // Standard DH: the moment about o_{i-1} = n + (o_i - o_{i-1}) x f.
+        (JointKind::Revolute, Convention::Standard) => {
+            let rxf = cross3(g, link.offset, f);
+            let m = add3(g, n, rxf);
+            dot3(g, link.axis, m)
+        }
+        (JointKind::Revolute, Convention::Modified) => dot3(g, link.axis, n),
+        (JointKind::Prismatic, _) => dot3(g, link.axis, f),
+    }
+}
+
 /// The inputs of one Newton-Euler evaluation, as graph nodes (constants fold).
 #[derive(Clone, Debug)]
 pub struct NeInputs {
@@ -166,9 +198,6 @@ pub fn newton_euler(g: &mut Graph, robot: &Robot, x: &NeInputs) -> Vec<Id> {
     let z0 = g.zero();
     let standard = robot.convention == Convention::Standard;
     let links = link_geometry(g, robot, &x.q);
-    let rots: Vec<[[Id; 3]; 3]> = links.iter().map(|l| l.r).collect();
-    let offsets: Vec<V3> = links.iter().map(|l| l.offset).collect();
-    let axes: Vec<V3> = links.iter().map(|l| l.axis).collect();
     // Forward recursion: angular velocity w, angular acceleration dw, linear
     // acceleration a of the frame origin, all in the link's own frame.
     let mut w = [z0; 3];
@@ -180,7 +209,12 @@ pub fn newton_euler(g: &mut Graph, robot: &Robot, x: &NeInputs) -> Vec<Id> {
     ];
     let mut forces = Vec::with_capacity(n);
     for i in 0..n {
-        let (r, z, off) = (rots[i], axes[i], offsets[i]);
+        let LinkGeometry {
+            r,
+            offset: off,
+            axis: z,
+            ..
+        } = links[i];
         let revolute = robot.joints[i].kind == JointKind::Revolute;
         let (qd, qdd) = (x.qd[i], x.qdd[i]);
         if !standard {
@@ -258,27 +292,11 @@ pub fn newton_euler(g: &mut Graph, robot: &Robot, x: &NeInputs) -> Vec<Id> {
         let (force, moment) = forces[i];
         let (mut f, mut m) = (force, moment);
         if i + 1 < n {
-            let r = rots[i + 1];
-            let rf = rot(g, &r, f_next);
-            let rn = rot(g, &r, n_next);
-            // Position of o_{i+1} in frame i.
-            let p_next = links[i + 1].origin_in_parent;
-            let pxf = cross3(g, p_next, rf);
+            let (rf, rn) = to_parent(g, &links[i + 1], f_next, n_next);
             f = add3(g, f, rf);
-            let s = add3(g, m, rn);
-            m = add3(g, s, pxf);
+            m = add3(g, m, rn);
         }
-        let z = axes[i];
-        tau[i] = match (robot.joints[i].kind, standard) {
-            // Standard DH: the moment about o_{i-1} = n_i + (o_i - o_{i-1}) x f_i.
-            (JointKind::Revolute, true) => {
-                let rxf = cross3(g, offsets[i], f);
-                let mm = add3(g, m, rxf);
-                dot3(g, z, mm)
-            }
-            (JointKind::Revolute, false) => dot3(g, z, m),
-            (JointKind::Prismatic, _) => dot3(g, z, f),
-        };
+        tau[i] = joint_torque(g, robot, &links[i], i, f, m);
         f_next = f;
         n_next = m;
     }

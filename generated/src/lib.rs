@@ -175,17 +175,7 @@ macro_rules! closed_form_ik {
                 target: &dhgen_runtime::nalgebra::Matrix4<f64>,
             ) -> dhgen_runtime::ik::IkSolutionSet<{ $module::DOF }> {
                 let t = $module::IK_TABLE;
-                let table = dhgen_runtime::ik::IkUrTable {
-                    theta: t.theta,
-                    d: t.d,
-                    a2: t.a2,
-                    a3: t.a3,
-                    s1: t.s1,
-                    s4: t.s4,
-                    s5: t.s5,
-                    base_inv: t.base_inv,
-                    tool_inv: t.tool_inv,
-                };
+                let table = dhgen_runtime::ik_table!(IkUrTable, t);
                 dhgen_runtime::ik::ik_ur(&table, &$module::LIMITS, &$crate::rows(target))
             }
         }
@@ -197,17 +187,7 @@ macro_rules! closed_form_ik {
                 target: &dhgen_runtime::nalgebra::Matrix4<f64>,
             ) -> dhgen_runtime::ik::IkSolutionSet<6> {
                 let t = $module::IK_WRIST_TABLE;
-                let table = dhgen_runtime::ik::IkWristTable {
-                    theta: t.theta,
-                    d: t.d,
-                    a1: t.a1,
-                    a2: t.a2,
-                    a3: t.a3,
-                    prismatic3: t.prismatic3,
-                    s: t.s,
-                    base_inv: t.base_inv,
-                    tool_inv: t.tool_inv,
-                };
+                let table = dhgen_runtime::ik_table!(IkWristTable, t);
                 dhgen_runtime::ik::ik_wrist(&table, &$module::LIMITS, &$crate::rows(target))
             }
         }
@@ -219,11 +199,7 @@ macro_rules! closed_form_ik {
                 target: &dhgen_runtime::nalgebra::Matrix4<f64>,
             ) -> dhgen_runtime::ik::IkSolutionSet<{ $module::DOF }> {
                 let t = $module::IK_PLANAR_TABLE;
-                let table = dhgen_runtime::ik::IkPlanarTable {
-                    theta: t.theta,
-                    a: t.a,
-                    tool: t.tool,
-                };
+                let table = dhgen_runtime::ik_table!(IkPlanarTable, t);
                 dhgen_runtime::ik::ik_planar(
                     &table,
                     &$module::LIMITS,

@@ -32,6 +32,52 @@ include!("../../codegen/src/templates/ik_ur.rs");
 include!("../../codegen/src/templates/ik_wrist.rs");
 include!("../../codegen/src/templates/ik_planar.rs");
 
+/// The runtime's copy of a closed-form table from any value with the same
+/// fields: codegen's table (`dhgen_codegen::ik::Solver`) or a generated
+/// module's `IK_TABLE` / `IK_WRIST_TABLE` / `IK_PLANAR_TABLE`. All come from
+/// one template text but are distinct types, one per crate.
+/// `ik_table!(IkUrTable, t)`, `ik_table!(IkWristTable, t)`,
+/// `ik_table!(IkPlanarTable, t)`.
+#[macro_export]
+macro_rules! ik_table {
+    (IkUrTable, $t:expr) => {{
+        let t = $t;
+        $crate::ik::IkUrTable {
+            theta: t.theta,
+            d: t.d,
+            a2: t.a2,
+            a3: t.a3,
+            s1: t.s1,
+            s4: t.s4,
+            s5: t.s5,
+            base_inv: t.base_inv,
+            tool_inv: t.tool_inv,
+        }
+    }};
+    (IkWristTable, $t:expr) => {{
+        let t = $t;
+        $crate::ik::IkWristTable {
+            theta: t.theta,
+            d: t.d,
+            a1: t.a1,
+            a2: t.a2,
+            a3: t.a3,
+            prismatic3: t.prismatic3,
+            s: t.s,
+            base_inv: t.base_inv,
+            tool_inv: t.tool_inv,
+        }
+    }};
+    (IkPlanarTable, $t:expr) => {{
+        let t = $t;
+        $crate::ik::IkPlanarTable {
+            theta: t.theta,
+            a: t.a,
+            tool: t.tool,
+        }
+    }};
+}
+
 /// Numeric IK of `robot` from `seed` towards `target` (see [`ik_solve`]).
 pub fn ik_numeric<const N: usize, R: Robot<N> + ?Sized>(
     robot: &R,
