@@ -94,6 +94,7 @@ impl IkAngles {
 
     /// Queues `atan2(y, x)`; its index in `solve`'s result.
     fn add(&mut self, y: f64, x: f64) -> usize {
+        debug_assert!(self.len < IK_MAX_ANGLES, "more atan2 lanes than IK_MAX_ANGLES");
         let i = self.len.min(IK_MAX_ANGLES - 1);
         self.y[i] = y;
         self.x[i] = x;
