@@ -21,6 +21,8 @@ pub struct IkPlanarTable {
 /// the position and the orientation in the plane (two branches), 2R the
 /// position, keeping the branches that reproduce the whole pose.
 #[allow(clippy::needless_range_loop)] // index loops over small fixed arrays
+// Inlined into the module's `ik`, so the constant table folds into the code.
+#[inline(always)]
 pub fn ik_planar<const N: usize>(
     t: &IkPlanarTable,
     limits: &[[f64; 2]; N],

@@ -168,6 +168,12 @@ fn ik_trig(a: f64, b: f64, k: f64) -> ([(f64, f64); 2], usize) {
     ([plus, minus], if sd == 0.0 { 1 } else { 2 })
 }
 
+/// `atan2(-y, -x)` from `atan2(y, x)`: the angle plus or minus pi, in (-pi, pi].
+fn ik_flip(x: f64) -> f64 {
+    let pi = core::f64::consts::PI;
+    if x > 0.0 { x - pi } else { x + pi }
+}
+
 /// One solution of a wrist rotation: `(cos a, sin a)` and the lanes of
 /// `a`, `b`, `c` in the query's `IkAngles` batch.
 #[derive(Clone, Copy, Debug, Default)]
@@ -186,9 +192,7 @@ impl IkWristRoot {
     fn angles(&self, angle: &[f64; IK_MAX_ANGLES]) -> [f64; 3] {
         let [a, b, c] = self.lanes.map(|k| angle[k]);
         if self.twin {
-            let pi = core::f64::consts::PI;
-            let flip = |x: f64| if x > 0.0 { x - pi } else { x + pi };
-            [flip(a), -b, flip(c)]
+            [ik_flip(a), -b, ik_flip(c)]
         } else {
             [a, b, c]
         }

@@ -112,14 +112,18 @@ fn ik_wrap(t: f64, lo: f64, hi: f64) -> f64 {
     let v = (t - mid) * (1.0 / two_pi);
     const ROUND: f64 = 6_755_399_441_055_744.0;
     let k = if v.abs() < 1e15 { (v + ROUND) - ROUND } else { 0.0 };
-    let mut x = t - two_pi * k;
-    if finite {
-        while x > hi && x - two_pi >= lo {
-            x -= two_pi;
-        }
-        while x < lo && x + two_pi <= hi {
-            x += two_pi;
-        }
+    let x = t - two_pi * k;
+    // x is now within pi of the middle (to rounding). A representative in
+    // [lo, hi] is within half the width of the middle: it is x itself if the
+    // width is below 2 pi, and x or (at an end, after rounding) its
+    // neighbour otherwise. One step each way covers both.
+    if !finite {
+        x
+    } else if x > hi && x - two_pi >= lo {
+        x - two_pi
+    } else if x < lo && x + two_pi <= hi {
+        x + two_pi
+    } else {
+        x
     }
-    x
 }

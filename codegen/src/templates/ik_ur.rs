@@ -20,6 +20,8 @@
 /// angle theta2 + theta3 + theta4 that matches the target's roll (its x axis),
 /// so the answer is a valid configuration.
 #[allow(clippy::needless_range_loop)] // index loops over small fixed arrays
+// Inlined into the module's `ik`, so the constant table folds into the code.
+#[inline(always)]
 pub fn ik_ur<const N: usize>(t: &IkUrTable, limits: &[[f64; 2]; N], target: &[[f64; 4]; 4]) -> IkSolutionSet<N> {
     let mut out = IkSolutionSet::empty();
     if !(N == 5 || N == 6) || !ik_is_rigid(target) {

@@ -51,6 +51,8 @@ fn ik_unit(a: f64, b: f64) -> (f64, f64) {
 /// wrist rotation goes to theta4. A Stanford-type wrist centre on the axis of
 /// joint 2 leaves theta2 free: it is held at q2 = 0.
 #[allow(clippy::needless_range_loop)] // index loops over small fixed arrays
+// Inlined into the module's `ik`, so the constant table folds into the code.
+#[inline(always)]
 pub fn ik_wrist(t: &IkWristTable, limits: &[[f64; 2]; 6], target: &[[f64; 4]; 4]) -> IkSolutionSet<6> {
     let mut out = IkSolutionSet::empty();
     if !ik_is_rigid(target) {
@@ -70,13 +72,19 @@ pub fn ik_wrist(t: &IkWristTable, limits: &[[f64; 2]; 6], target: &[[f64; 4]; 4]
     let (lx, ly) = (t.a3, -sm * t.d[3]);
     let l2 = ik_sqrt(lx * lx + ly * ly);
     let eb = ik_unit(lx, -ly); // e^{-i beta}, beta = atan2(ly, lx)
-    let kbeta = ang.add(ly, lx);
+    // A constant of the table: folded at compile time once `ik` inlines this.
+    let beta = ik_atan2(ly, lx);
     // Stanford type: the constant rotation Rz(theta3) after joint 3.
     let (ct3, st3) = if t.prismatic3 { (ik_cos(t.theta[2]), ik_sin(t.theta[2])) } else { (1.0, 0.0) };
     let mut arms = [IkArm::default(); 4];
     let mut na = 0;
+    // Without a lateral offset the two roots of theta1 are antipodal,
+    // (c, s) and (-c, -s) exactly: the second reuses the first's lane.
+    let antipodal = lateral == 0.0;
+    let mut k1_first = 0;
     for (i1, &(c1, sn1)) in th1s[..n1].iter().enumerate() {
-        let k1 = ang.add(sn1, c1);
+        let k1 = if antipodal && i1 == 1 { k1_first } else { ang.add(sn1, c1) };
+        k1_first = k1;
         // Into frame 1: R01 = Rz(th1) Rx(s1 90), o1 = (a1 cos th1, a1 sin th1, d1)
         // (a1 lies in the arm plane, so the lateral equation above holds).
         let to1 = |v: [f64; 3]| ik_rx_quarter_t(s1, ik_rz_t(c1, sn1, v));
@@ -131,12 +139,13 @@ pub fn ik_wrist(t: &IkWristTable, limits: &[[f64; 2]; 6], target: &[[f64; 4]; 4]
         let (q2, q3) = if t.prismatic3 {
             (a[kphi] - t.theta[1], arm.d3)
         } else {
-            (a[kphi] - arm.sign * a[kgamma] - t.theta[1], arm.sign * a[kg] - a[kbeta] - t.theta[2])
+            (a[kphi] - arm.sign * a[kgamma] - t.theta[1], arm.sign * a[kg] - beta - t.theta[2])
         };
         let (roots, n5) = wrists[i];
         for (i5, root) in roots[..n5].iter().enumerate() {
             let [th4, th5, th6] = root.angles(a);
-            let raw = [a[arm.k1] - t.theta[0], q2, q3, th4 - t.theta[3], th5 - t.theta[4], th6 - t.theta[5]];
+            let q1 = if antipodal && arm.shoulder { ik_flip(a[arm.k1]) } else { a[arm.k1] };
+            let raw = [q1 - t.theta[0], q2, q3, th4 - t.theta[3], th5 - t.theta[4], th6 - t.theta[5]];
             let mut q = [0.0; 6];
             let mut within = true;
             for j in 0..6 {
