@@ -98,7 +98,7 @@ pub fn ik_numeric<const N: usize, R: Robot<N> + ?Sized>(
 
 #[cfg(test)]
 mod tests {
-    use super::{IK_MAX_ANGLES, IkAngles};
+    use super::{IK_MAX_ANGLES, IkAngles, ik_wrap};
     use crate::rng::SplitMix64;
 
     /// The closed-form solvers' batched atan2 against libm's, on random
@@ -158,5 +158,78 @@ mod tests {
         }
         eprintln!("batched atan2: largest difference from libm {worst:e}");
         assert!(worst < 1e-15, "largest difference {worst:e}");
+    }
+
+    /// `ik_wrap` against a search over whole turns: the representative in
+    /// the limits nearest their middle where one exists, else the one
+    /// nearest the middle (nearest 0 without finite limits), for narrow,
+    /// exactly 2 pi wide, wide and half-open limits and angles up to 40 rad.
+    #[test]
+    fn wrap_matches_a_search_over_turns() {
+        let two_pi = 2.0 * core::f64::consts::PI;
+        let pi = core::f64::consts::PI;
+        let mut rng = SplitMix64::new(11);
+        let mut limit_sets = vec![
+            [-pi, pi],
+            [0.0, two_pi],
+            [f64::NEG_INFINITY, f64::INFINITY],
+            [-1.0, f64::INFINITY],
+        ];
+        for _ in 0..200 {
+            let lo = rng.uniform(-8.0, 8.0);
+            limit_sets.push([lo, lo + rng.uniform(0.0, 14.0)]);
+        }
+        for [lo, hi] in limit_sets {
+            let finite = lo.is_finite() && hi.is_finite();
+            let mid = if finite { 0.5 * (lo + hi) } else { 0.0 };
+            for i in 0..500 {
+                // Random angles, and the limits themselves moved by whole turns.
+                let t = match i % 4 {
+                    0 if lo.is_finite() => lo + two_pi * f64::from(i % 7) - 3.0 * two_pi,
+                    1 if hi.is_finite() => hi - two_pi * f64::from(i % 5),
+                    _ => rng.uniform(-40.0, 40.0),
+                };
+                let candidates: Vec<f64> = (-12..=12).map(|k| t - two_pi * f64::from(k)).collect();
+                let dist = |x: &f64| (x - mid).abs();
+                let inside: Vec<f64> = candidates
+                    .iter()
+                    .copied()
+                    .filter(|x| *x >= lo - 1e-12 && *x <= hi + 1e-12)
+                    .collect();
+                let got = ik_wrap(t, lo, hi);
+                if finite && !inside.is_empty() {
+                    // Inside the limits (to rounding), and no other turn nearer the middle.
+                    assert!(
+                        got >= lo - 1e-12 && got <= hi + 1e-12,
+                        "wrap({t}) = {got} outside [{lo}, {hi}]"
+                    );
+                    let best = inside.iter().map(dist).fold(f64::INFINITY, f64::min);
+                    assert!(
+                        dist(&got) <= best + 1e-9,
+                        "wrap({t}) = {got}, nearer the middle of [{lo}, {hi}] exists"
+                    );
+                } else {
+                    let best = candidates.iter().map(dist).fold(f64::INFINITY, f64::min);
+                    assert!(
+                        dist(&got) <= best + 1e-9,
+                        "wrap({t}) = {got} not the turn nearest {mid}"
+                    );
+                    if !finite && hi.is_finite() == lo.is_finite() {
+                        assert!(
+                            got.abs() <= pi + 1e-12,
+                            "wrap({t}) = {got} outside [-pi, pi]"
+                        );
+                    }
+                }
+                // Always a whole number of turns away.
+                let turns = (t - got) / two_pi;
+                assert!(
+                    (turns - turns.round()).abs() < 1e-9,
+                    "wrap({t}) = {got} is not t - 2 pi k"
+                );
+            }
+        }
+        assert!(ik_wrap(f64::NAN, -1.0, 1.0).is_nan());
+        assert_eq!(ik_wrap(1e300, -1.0, 1.0), 1e300);
     }
 }

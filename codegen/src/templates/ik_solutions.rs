@@ -99,8 +99,9 @@ impl<const N: usize> IkSolutionSet<N> {
     }
 }
 
-/// `t` moved by whole turns into `[lo, hi]` where that is possible (the
-/// representative nearest the middle), otherwise into [-pi, pi].
+/// `t` moved by whole turns. Finite limits: into `[lo, hi]` where that is
+/// possible, the representative nearest their middle (the nearest to the
+/// middle anyway where none fits); an infinite limit: into [-pi, pi].
 fn ik_wrap(t: f64, lo: f64, hi: f64) -> f64 {
     let two_pi = 2.0 * core::f64::consts::PI;
     let finite = lo.is_finite() && hi.is_finite();
@@ -109,10 +110,15 @@ fn ik_wrap(t: f64, lo: f64, hi: f64) -> f64 {
     // nearest (t - mid) / 2 pi: adding and subtracting 1.5 * 2^52 rounds a
     // double of magnitude below 2^51 to an integer, without a branch or a
     // library call. Larger or non-finite values stay as they are.
-    let v = (t - mid) * (1.0 / two_pi);
-    const ROUND: f64 = 6_755_399_441_055_744.0;
-    let k = if v.abs() < 1e15 { (v + ROUND) - ROUND } else { 0.0 };
-    let x = t - two_pi * k;
+    // Most angles of a solver are within half a turn of the middle already.
+    let x = if (t - mid).abs() <= core::f64::consts::PI {
+        t
+    } else {
+        let v = (t - mid) * (1.0 / two_pi);
+        const ROUND: f64 = 6_755_399_441_055_744.0;
+        let k = if v.abs() < 1e15 { (v + ROUND) - ROUND } else { 0.0 };
+        t - two_pi * k
+    };
     // x is now within pi of the middle (to rounding). A representative in
     // [lo, hi] is within half the width of the middle: it is x itself if the
     // width is below 2 pi, and x or (at an end, after rounding) its

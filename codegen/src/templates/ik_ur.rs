@@ -70,16 +70,22 @@ pub fn ik_ur<const N: usize>(t: &IkUrTable, limits: &[[f64; 2]; N], target: &[[f
     let a = ang.solve();
     for &(flags, k1, wr, [k3, kphi, kbeta], roots3) in &cands[..nc] {
         let [psi, th5, th6] = wr.angles(a);
+        // Joints 1, 5 and 6 are wrapped once for both elbow roots.
+        let mut q = [0.0; N];
+        let mut shared_within = true;
+        let shared = [(0, a[k1]), (4, th5), (5, th6)];
+        for &(j, th) in &shared[..N - 3] {
+            q[j] = ik_wrap(th - t.theta[j], limits[j][0], limits[j][1]);
+            shared_within &= q[j] >= limits[j][0] && q[j] <= limits[j][1];
+        }
         for i3 in 0..roots3 {
             let sign = if i3 == 0 { 1.0 } else { -1.0 };
             let th2 = a[kphi] - sign * a[kbeta];
             let th3 = sign * a[k3];
             let th4 = psi - th2 - th3;
-            let dh = [a[k1], th2, th3, th4, th5, if N == 6 { th6 } else { 0.0 }];
-            let mut q = [0.0; N];
-            let mut within = true;
-            for j in 0..N {
-                q[j] = ik_wrap(dh[j] - t.theta[j], limits[j][0], limits[j][1]);
+            let mut within = shared_within;
+            for (j, th) in [(1, th2), (2, th3), (3, th4)] {
+                q[j] = ik_wrap(th - t.theta[j], limits[j][0], limits[j][1]);
                 within &= q[j] >= limits[j][0] && q[j] <= limits[j][1];
             }
             let roll = if N == 5 { th6 } else { 0.0 };

@@ -141,15 +141,20 @@ pub fn ik_wrist(t: &IkWristTable, limits: &[[f64; 2]; 6], target: &[[f64; 4]; 4]
         } else {
             (a[kphi] - arm.sign * a[kgamma] - t.theta[1], arm.sign * a[kg] - beta - t.theta[2])
         };
+        // The arm's joints are wrapped once for both wrist roots.
+        let q1 = if antipodal && arm.shoulder { ik_flip(a[arm.k1]) } else { a[arm.k1] };
+        let raw = [q1 - t.theta[0], q2, q3];
+        let mut q = [0.0; 6];
+        let mut arm_within = true;
+        for j in 0..3 {
+            q[j] = if j == 2 && t.prismatic3 { raw[j] } else { ik_wrap(raw[j], limits[j][0], limits[j][1]) };
+            arm_within &= q[j] >= limits[j][0] && q[j] <= limits[j][1];
+        }
         let (roots, n5) = wrists[i];
         for (i5, root) in roots[..n5].iter().enumerate() {
-            let [th4, th5, th6] = root.angles(a);
-            let q1 = if antipodal && arm.shoulder { ik_flip(a[arm.k1]) } else { a[arm.k1] };
-            let raw = [q1 - t.theta[0], q2, q3, th4 - t.theta[3], th5 - t.theta[4], th6 - t.theta[5]];
-            let mut q = [0.0; 6];
-            let mut within = true;
-            for j in 0..6 {
-                q[j] = if j == 2 && t.prismatic3 { raw[j] } else { ik_wrap(raw[j], limits[j][0], limits[j][1]) };
+            let mut within = arm_within;
+            for (j, th) in (3..6).zip(root.angles(a)) {
+                q[j] = ik_wrap(th - t.theta[j], limits[j][0], limits[j][1]);
                 within &= q[j] >= limits[j][0] && q[j] <= limits[j][1];
             }
             out.push(q, IkBranch { shoulder: arm.shoulder, wrist: i5 == 1, elbow: arm.elbow }, 0.0, within);
