@@ -12,11 +12,13 @@ type IkM3 = [[f64; 3]; 3];
 pub const IK_IDENTITY: IkFrame = [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0]];
 
 /// `Rz(-t) v` (the transpose) from `(cos t, sin t)`.
+#[inline]
 fn ik_rz_t(c: f64, s: f64, v: [f64; 3]) -> [f64; 3] {
     [c * v[0] + s * v[1], c * v[1] - s * v[0], v[2]]
 }
 
 /// `Rx(sigma 90 deg)^T v` for `sigma = +-1`, exactly.
+#[inline]
 fn ik_rx_quarter_t(sigma: f64, v: [f64; 3]) -> [f64; 3] {
     [v[0], sigma * v[2], -sigma * v[1]]
 }
@@ -24,6 +26,8 @@ fn ik_rx_quarter_t(sigma: f64, v: [f64; 3]) -> [f64; 3] {
 /// `B^-1 T F^-1` for a target `T`, given `B^-1` and `F^-1`: the pose of the
 /// last DH frame of the standard chain in its base frame, as (R, p).
 #[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
+// Always inlined: the solver's constants (signs, identity frames) fold into it.
+#[inline(always)]
 fn ik_chain_pose(base_inv: &IkFrame, target: &[[f64; 4]; 4], tool_inv: &IkFrame) -> (IkM3, [f64; 3]) {
     // T F^-1 first, then B^-1 (T F^-1); identities skipped (a constant test
     // once the table is inlined).
@@ -60,6 +64,7 @@ fn ik_chain_pose(base_inv: &IkFrame, target: &[[f64; 4]; 4], tool_inv: &IkFrame)
 }
 
 /// Column `j` of a rotation matrix.
+#[inline]
 fn ik_column(r: &IkM3, j: usize) -> [f64; 3] {
     [r[0][j], r[1][j], r[2][j]]
 }
@@ -88,11 +93,13 @@ struct IkAngles {
 }
 
 impl IkAngles {
+    #[inline]
     fn new() -> Self {
         Self { y: [0.0; IK_MAX_ANGLES], x: [1.0; IK_MAX_ANGLES], len: 0 }
     }
 
     /// Queues `atan2(y, x)`; its index in `solve`'s result.
+    #[inline]
     fn add(&mut self, y: f64, x: f64) -> usize {
         debug_assert!(self.len < IK_MAX_ANGLES, "more atan2 lanes than IK_MAX_ANGLES");
         let i = self.len.min(IK_MAX_ANGLES - 1);
@@ -111,6 +118,7 @@ impl IkAngles {
     /// goes to the library's `atan2` as a whole. The runtime's tests hold it
     /// to the library's within 1e-15 (2 ulp of pi).
     #[allow(clippy::needless_range_loop)] // lanes of three parallel arrays
+    #[inline]
     fn solve(&mut self) -> &[f64; IK_MAX_ANGLES] {
         let n = self.len;
         let special = self.y[..n].iter().zip(&self.x[..n]).any(|(y, x)| {
@@ -155,6 +163,7 @@ impl IkAngles {
 /// `a cos t + b sin t = k`: up to two roots `(cos t, sin t)`, merged when
 /// tangent. With `phi = atan2(b, a)` and `delta = acos(k / r)` the roots are
 /// `phi +- delta`; their cosines and sines come from the angle-sum formulas.
+#[inline]
 fn ik_trig(a: f64, b: f64, k: f64) -> ([(f64, f64); 2], usize) {
     let r = ik_sqrt(a * a + b * b);
     if r < 1e-12 || k.abs() > r * (1.0 + 1e-12) || k.is_nan() {
@@ -169,6 +178,7 @@ fn ik_trig(a: f64, b: f64, k: f64) -> ([(f64, f64); 2], usize) {
 }
 
 /// `atan2(-y, -x)` from `atan2(y, x)`: the angle plus or minus pi, in (-pi, pi].
+#[inline]
 fn ik_flip(x: f64) -> f64 {
     let pi = core::f64::consts::PI;
     if x > 0.0 { x - pi } else { x + pi }
@@ -189,6 +199,7 @@ struct IkWristRoot {
 
 impl IkWristRoot {
     /// `[a, b, c]` from the evaluated batch.
+    #[inline]
     fn angles(&self, angle: &[f64; IK_MAX_ANGLES]) -> [f64; 3] {
         let [a, b, c] = self.lanes.map(|k| angle[k]);
         if self.twin {
@@ -208,6 +219,8 @@ impl IkWristRoot {
 /// Rz(pi) = Rx(s4 90) Rz(b) Rx(s5 90)`. Where `|sin b| < 1e-10` (the wrist
 /// singularity) `c` is `c_singular` and `a` takes the whole rotation about
 /// the common axis.
+// Always inlined: the solver's constants (signs, identity frames) fold into it.
+#[inline(always)]
 fn ik_wrist_angles(
     v: [f64; 3],
     w: [f64; 3],

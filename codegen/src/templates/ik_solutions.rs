@@ -84,6 +84,7 @@ impl<const N: usize> IkSolutionSet<N> {
 
     /// Adds a solution unless an equal one (to 1e-9) is there: branches that
     /// meet at a boundary are merged.
+    #[inline]
     fn push(&mut self, q: [f64; N], branch: IkBranch, roll: f64, within: bool) {
         if self.len == MAX_IK_SOLUTIONS || !q.iter().all(|x| x.is_finite()) {
             return;
@@ -102,6 +103,7 @@ impl<const N: usize> IkSolutionSet<N> {
 /// `t` moved by whole turns. Finite limits: into `[lo, hi]` where that is
 /// possible, the representative nearest their middle (the nearest to the
 /// middle anyway where none fits); an infinite limit: into [-pi, pi].
+#[inline]
 fn ik_wrap(t: f64, lo: f64, hi: f64) -> f64 {
     let two_pi = 2.0 * core::f64::consts::PI;
     let finite = lo.is_finite() && hi.is_finite();

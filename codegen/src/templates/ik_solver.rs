@@ -48,6 +48,7 @@ pub const IK_TOLERANCE: f64 = 1e-10;
 
 /// True for a finite rigid transform.
 #[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
+#[inline]
 pub fn ik_is_rigid(t: &[[f64; 4]; 4]) -> bool {
     if !t.iter().flatten().all(|x| x.is_finite()) {
         return false;

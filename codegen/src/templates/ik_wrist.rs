@@ -36,11 +36,13 @@ struct IkArm {
 }
 
 /// `(a + ib)(c + id)`.
+#[inline]
 fn ik_cmul(x: (f64, f64), y: (f64, f64)) -> (f64, f64) {
     (x.0 * y.0 - x.1 * y.1, x.0 * y.1 + x.1 * y.0)
 }
 
 /// `(a, b) / |(a, b)|`, or `(1, 0)` for the zero vector.
+#[inline]
 fn ik_unit(a: f64, b: f64) -> (f64, f64) {
     let n = ik_sqrt(a * a + b * b);
     if n == 0.0 { (1.0, 0.0) } else { (a / n, b / n) }
