@@ -80,6 +80,29 @@ fn same_arm(c: &mut Criterion) {
     g.bench_function("ik_all_branches/rs_opw", |b| {
         b.iter(|| opw.inverse(black_box(&pose)))
     });
+    // 256 different targets per iteration (random configurations within the
+    // limits), so that no branch is learnt from one repeated pose.
+    let qs: Vec<[f64; 6]> = (0..256)
+        .map(|_| rng.within(&irb2400::LIMITS, 3.0))
+        .collect();
+    let targets: Vec<_> = qs.iter().map(irb2400::fk).collect();
+    let poses: Vec<_> = qs.iter().map(|q| opw.forward(q)).collect();
+    g.bench_function("ik_256_targets/dhgen", |b| {
+        b.iter(|| {
+            black_box(&targets)
+                .iter()
+                .map(|t| irb2400::ik(t).len())
+                .sum::<usize>()
+        })
+    });
+    g.bench_function("ik_256_targets/rs_opw", |b| {
+        b.iter(|| {
+            black_box(&poses)
+                .iter()
+                .map(|p| opw.inverse(p).len())
+                .sum::<usize>()
+        })
+    });
     g.finish();
 }
 
