@@ -67,14 +67,6 @@ pub fn literal_or_infinity(value: f64) -> TokenStream {
     }
 }
 
-/// Functions with at least this many additions and multiplications take
-/// their sines and cosines from one `sin_cos_joints` batch. Below it (fk and
-/// the Jacobian of a 6-joint arm: about 90 and 115) the per-joint library
-/// calls overlap with the chain of frame products and are faster (measured:
-/// excavator5 fk 52 ns with library calls, 61-66 ns batched; inverse
-/// dynamics 110 ns with library calls, 97-100 ns batched).
-pub const BATCH_TRIG_MIN_OPS: usize = 200;
-
 /// Emits the statements that compute `outputs`.
 ///
 /// Variables are written as their names (`q[3]`); every non-leaf node that is
@@ -123,7 +115,7 @@ pub fn body(g: &Graph, outputs: &[Id], opts: EmitOptions) -> Body {
     };
     let mut stmts = Vec::new();
     let ops = g.count_ops(outputs);
-    if !opts.library_trig && ops.add + ops.mul >= BATCH_TRIG_MIN_OPS {
+    if !opts.library_trig {
         batch_sin_cos(
             g,
             &materialized,
@@ -217,7 +209,7 @@ fn batch_sin_cos(
         }
         None => quote!(_),
     };
-    let args: Vec<TokenStream> = lanes
+    let mut args: Vec<TokenStream> = lanes
         .iter()
         .map(|&(x, _, _)| match g.node(x) {
             Node::Add(a, b) => {
@@ -227,8 +219,15 @@ fn batch_sin_cos(
             _ => operand(g, x, names),
         })
         .collect();
-    let sines: Vec<TokenStream> = lanes.iter().map(|&(_, s, _)| fresh(s, names)).collect();
-    let cosines: Vec<TokenStream> = lanes.iter().map(|&(_, _, c)| fresh(c, names)).collect();
+    let mut sines: Vec<TokenStream> = lanes.iter().map(|&(_, s, _)| fresh(s, names)).collect();
+    let mut cosines: Vec<TokenStream> = lanes.iter().map(|&(_, _, c)| fresh(c, names)).collect();
+    // An even number of lanes: SSE2 evaluates them in pairs, and an odd one
+    // out would run the whole loop body once more as scalar code.
+    if args.len() % 2 == 1 {
+        args.push(quote!(0.0));
+        sines.push(quote!(_));
+        cosines.push(quote!(_));
+    }
     stmts.push(quote!(let ([#(#sines),*], [#(#cosines),*]) = sin_cos_joints([#(#args),*]);));
 }
 

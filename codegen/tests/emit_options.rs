@@ -54,17 +54,27 @@ fn lean_leaves_out_the_coriolis_matrix_and_the_slotine_li_regressor_only() {
 }
 
 #[test]
-fn trigonometry_is_batched_in_large_functions_unless_asked_not_to() {
+fn trigonometry_is_batched_unless_asked_not_to() {
     let batched = ur5(EmitOptions::default());
-    assert!(body(&batched, "inverse_dynamics").contains("sin_cos_joints("));
-    assert!(body(&batched, "mass_matrix").contains("sin_cos_joints("));
-    // fk and the Jacobian keep one library call per joint.
-    assert!(!body(&batched, "fk").contains("sin_cos_joints("));
-    assert!(body(&batched, "fk").contains("sin_cos("));
+    for f in ["fk", "jacobian", "inverse_dynamics", "mass_matrix"] {
+        let b = body(&batched, f);
+        assert!(b.contains("sin_cos_joints(["), "{f}");
+        assert!(!b.contains(" sin_cos("), "{f}: a library call left");
+        // An even number of lanes (the Jacobian needs five angles: one pad).
+        let args = &b[b.find("sin_cos_joints([").unwrap() + 16..];
+        let args = &args[..args.find("])").unwrap()];
+        assert_eq!(
+            args.split(',').filter(|a| !a.trim().is_empty()).count() % 2,
+            0,
+            "{f}: {args}"
+        );
+    }
     let library = ur5(EmitOptions {
         library_trig: true,
         ..EmitOptions::default()
     });
     assert!(!library.contains("sin_cos_joints"));
-    assert!(body(&library, "inverse_dynamics").contains("sin_cos("));
+    for f in ["fk", "jacobian", "inverse_dynamics", "mass_matrix"] {
+        assert!(body(&library, f).contains("sin_cos("), "{f}");
+    }
 }
