@@ -7,6 +7,7 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
+use dhgen_benches::IterKept;
 use dhgen_generated::dhgen_runtime::control::{
     AccelerationSource, Adaptation, AdaptiveComputedTorque, ComputedTorque, Controller, Gains,
     Measurement, PdGravity, SlotineLi,
@@ -93,7 +94,7 @@ fn step<R: Dynamics<N>>(c: &mut Criterion, label: &str, robot: R) {
         ctrl.step(&robot, 0.0, 1e-3, &m, &r);
         let mut g = c.benchmark_group(format!("excavator5/step/{name}"));
         g.bench_function(label, |b| {
-            b.iter(|| ctrl.step(&robot, 0.7, 1e-3, black_box(&m), black_box(&r)))
+            b.iter_kept(|| ctrl.step(&robot, 0.7, 1e-3, black_box(&m), black_box(&r)))
         });
         g.finish();
     }
@@ -109,7 +110,7 @@ fn real_time(c: &mut Criterion) {
     let mut g = c.benchmark_group("excavator5/simulate_10s_slotine_li");
     g.sample_size(10);
     g.bench_function("generated", |b| {
-        b.iter(|| {
+        b.iter_kept(|| {
             let mut ctrl = SlotineLi {
                 lambda: SVector::repeat(10.0),
                 kd: SVector::repeat(500.0),

@@ -6,6 +6,7 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
+use dhgen_benches::IterKept;
 use dhgen_generated::dhgen_runtime::SplitMix64;
 use dhgen_generated::dhgen_runtime::dynamics as reference;
 use dhgen_generated::dhgen_runtime::nalgebra::{SVector, Vector3};
@@ -24,7 +25,7 @@ macro_rules! bench_robot {
         let p = $m::PARAMS;
         let mut grp = $c.benchmark_group(concat!(stringify!($m), "/inverse_dynamics"));
         grp.bench_function("generated", |b| {
-            b.iter(|| {
+            b.iter_kept(|| {
                 $m::inverse_dynamics(
                     black_box(&q),
                     black_box(&qd),
@@ -34,7 +35,7 @@ macro_rules! bench_robot {
             })
         });
         grp.bench_function("reference", |b| {
-            b.iter(|| {
+            b.iter_kept(|| {
                 reference::inverse_dynamics(
                     &chain,
                     black_box(&qv),
@@ -48,33 +49,35 @@ macro_rules! bench_robot {
         grp.finish();
         let mut grp = $c.benchmark_group(concat!(stringify!($m), "/gravity_torques"));
         grp.bench_function("generated", |b| {
-            b.iter(|| $m::gravity_torques(black_box(&q), black_box(&p)))
+            b.iter_kept(|| $m::gravity_torques(black_box(&q), black_box(&p)))
         });
         grp.bench_function("reference", |b| {
-            b.iter(|| reference::gravity_torques(&chain, black_box(&qv), &blocks, &g))
+            b.iter_kept(|| reference::gravity_torques(&chain, black_box(&qv), &blocks, &g))
         });
         grp.finish();
         let mut grp = $c.benchmark_group(concat!(stringify!($m), "/mass_matrix"));
         grp.bench_function("generated", |b| {
-            b.iter(|| $m::mass_matrix(black_box(&q), black_box(&p)))
+            b.iter_kept(|| $m::mass_matrix(black_box(&q), black_box(&p)))
         });
         grp.bench_function("reference", |b| {
-            b.iter(|| reference::mass_matrix(&chain, black_box(&qv), &blocks))
+            b.iter_kept(|| reference::mass_matrix(&chain, black_box(&qv), &blocks))
         });
         grp.finish();
         let mut grp = $c.benchmark_group(concat!(stringify!($m), "/coriolis_matrix"));
         grp.bench_function("generated", |b| {
-            b.iter(|| $m::coriolis_matrix(black_box(&q), black_box(&qd), black_box(&p)))
+            b.iter_kept(|| $m::coriolis_matrix(black_box(&q), black_box(&qd), black_box(&p)))
         });
         grp.bench_function("reference", |b| {
-            b.iter(|| reference::coriolis_matrix(&chain, black_box(&qv), black_box(&qdv), &blocks))
+            b.iter_kept(|| {
+                reference::coriolis_matrix(&chain, black_box(&qv), black_box(&qdv), &blocks)
+            })
         });
         grp.finish();
         let mut grp = $c.benchmark_group(concat!(stringify!($m), "/forward_dynamics"));
         let tau = $m::inverse_dynamics(&q, &qd, &qdd, &p);
         let tauv = SVector::from(tau);
         grp.bench_function("generated", |b| {
-            b.iter(|| {
+            b.iter_kept(|| {
                 $m::forward_dynamics(
                     black_box(&q),
                     black_box(&qd),
@@ -84,7 +87,7 @@ macro_rules! bench_robot {
             })
         });
         grp.bench_function("reference", |b| {
-            b.iter(|| {
+            b.iter_kept(|| {
                 let bias = reference::inverse_dynamics(
                     &chain,
                     black_box(&qv),
@@ -101,13 +104,13 @@ macro_rules! bench_robot {
         grp.finish();
         let mut grp = $c.benchmark_group(concat!(stringify!($m), "/regressor"));
         grp.bench_function("generated", |b| {
-            b.iter(|| $m::regressor(black_box(&q), black_box(&qd), black_box(&qdd)))
+            b.iter_kept(|| $m::regressor(black_box(&q), black_box(&qd), black_box(&qdd)))
         });
         grp.bench_function("base", |b| {
-            b.iter(|| $m::base_regressor(black_box(&q), black_box(&qd), black_box(&qdd)))
+            b.iter_kept(|| $m::base_regressor(black_box(&q), black_box(&qd), black_box(&qdd)))
         });
         grp.bench_function("reference", |b| {
-            b.iter(|| {
+            b.iter_kept(|| {
                 reference::regressor(
                     &chain,
                     black_box(&qv),
@@ -120,7 +123,7 @@ macro_rules! bench_robot {
         grp.finish();
         let mut grp = $c.benchmark_group(concat!(stringify!($m), "/regressor_slotine_li"));
         grp.bench_function("generated", |b| {
-            b.iter(|| {
+            b.iter_kept(|| {
                 $m::regressor_slotine_li(
                     black_box(&q),
                     black_box(&qd),
@@ -130,7 +133,7 @@ macro_rules! bench_robot {
             })
         });
         grp.bench_function("reference", |b| {
-            b.iter(|| {
+            b.iter_kept(|| {
                 reference::regressor_slotine_li(
                     &chain,
                     black_box(&qv),

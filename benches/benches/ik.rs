@@ -12,6 +12,7 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
+use dhgen_benches::IterKept;
 use dhgen_generated::{excavator5, irb2400, puma560, rx90, ur5};
 use k::nalgebra as kna;
 use rs_opw_kinematics::kinematic_traits::Kinematics;
@@ -72,13 +73,13 @@ fn same_arm(c: &mut Criterion) {
     assert_eq!(irb2400::ik(&target).len(), 8);
     assert_eq!(opw.inverse(&pose).len(), 8);
     let mut g = c.benchmark_group("irb2400");
-    g.bench_function("fk/dhgen", |b| b.iter(|| irb2400::fk(black_box(&q))));
-    g.bench_function("fk/rs_opw", |b| b.iter(|| opw.forward(black_box(&q))));
+    g.bench_function("fk/dhgen", |b| b.iter_kept(|| irb2400::fk(black_box(&q))));
+    g.bench_function("fk/rs_opw", |b| b.iter_kept(|| opw.forward(black_box(&q))));
     g.bench_function("ik_all_branches/dhgen", |b| {
-        b.iter(|| irb2400::ik(black_box(&target)))
+        b.iter_kept(|| irb2400::ik(black_box(&target)))
     });
     g.bench_function("ik_all_branches/rs_opw", |b| {
-        b.iter(|| opw.inverse(black_box(&pose)))
+        b.iter_kept(|| opw.inverse(black_box(&pose)))
     });
     // 256 different targets per iteration (random configurations within the
     // limits), so that no branch is learnt from one repeated pose.
@@ -88,7 +89,7 @@ fn same_arm(c: &mut Criterion) {
     let targets: Vec<_> = qs.iter().map(irb2400::fk).collect();
     let poses: Vec<_> = qs.iter().map(|q| opw.forward(q)).collect();
     g.bench_function("ik_256_targets/dhgen", |b| {
-        b.iter(|| {
+        b.iter_kept(|| {
             black_box(&targets)
                 .iter()
                 .map(|t| irb2400::ik(t).len())
@@ -96,7 +97,7 @@ fn same_arm(c: &mut Criterion) {
         })
     });
     g.bench_function("ik_256_targets/rs_opw", |b| {
-        b.iter(|| {
+        b.iter_kept(|| {
             black_box(&poses)
                 .iter()
                 .map(|p| opw.inverse(p).len())
@@ -119,23 +120,25 @@ fn closed_form(c: &mut Criterion) {
     let pose = opw.forward(&q);
     assert!(!opw.inverse(&pose).is_empty());
     let mut g = c.benchmark_group("ik/closed_form_all_branches");
-    g.bench_function("dhgen_ur5", |b| b.iter(|| ur5::ik(black_box(&target))));
+    g.bench_function("dhgen_ur5", |b| b.iter_kept(|| ur5::ik(black_box(&target))));
     g.bench_function("dhgen_excavator5", |b| {
-        b.iter(|| excavator5::ik(black_box(&target5)))
+        b.iter_kept(|| excavator5::ik(black_box(&target5)))
     });
     let qp = [0.4, 0.6, -0.3, 0.5, 0.7, 0.9];
     let target_p = puma560::fk(&qp);
     assert_eq!(puma560::ik(&target_p).len(), 8);
     g.bench_function("dhgen_puma560", |b| {
-        b.iter(|| puma560::ik(black_box(&target_p)))
+        b.iter_kept(|| puma560::ik(black_box(&target_p)))
     });
     // The RX-90 is described in modified DH: the same solver behind a rewriting.
     let qr = [0.4, 0.6, -0.3, 0.5, 0.7, 0.9];
     let target_r = rx90::fk(&qr);
     assert_eq!(rx90::ik(&target_r).len(), 8);
-    g.bench_function("dhgen_rx90", |b| b.iter(|| rx90::ik(black_box(&target_r))));
+    g.bench_function("dhgen_rx90", |b| {
+        b.iter_kept(|| rx90::ik(black_box(&target_r)))
+    });
     g.bench_function("rs_opw_irb2400", |b| {
-        b.iter(|| opw.inverse(black_box(&pose)))
+        b.iter_kept(|| opw.inverse(black_box(&pose)))
     });
     g.finish();
 }
@@ -172,19 +175,19 @@ fn numeric(c: &mut Criterion) {
         .expect("k converges from the far seed");
     let mut g = c.benchmark_group("ik/numeric_ur5");
     g.bench_function("dhgen_near_seed", |b| {
-        b.iter(|| ur5::ik_numeric(black_box(&target), black_box(&near)))
+        b.iter_kept(|| ur5::ik_numeric(black_box(&target), black_box(&near)))
     });
     g.bench_function("dhgen_far_seed", |b| {
-        b.iter(|| ur5::ik_numeric(black_box(&target), black_box(&far)))
+        b.iter_kept(|| ur5::ik_numeric(black_box(&target), black_box(&far)))
     });
     g.bench_function("k_near_seed", |b| {
-        b.iter(|| {
+        b.iter_kept(|| {
             chain.set_joint_positions_unchecked(&near);
             solver.solve(&chain, black_box(&goal))
         })
     });
     g.bench_function("k_far_seed", |b| {
-        b.iter(|| {
+        b.iter_kept(|| {
             chain.set_joint_positions_unchecked(&far);
             solver.solve(&chain, black_box(&goal))
         })

@@ -7,6 +7,7 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
+use dhgen_benches::IterKept;
 use dhgen_codegen::description::{
     Actuator, Convention, DhRow, Joint, JointKind, Robot as Description,
 };
@@ -21,13 +22,15 @@ macro_rules! bench_robot {
         let qv = SVector::from(q);
         let reference = $t::reference();
         let mut g = $c.benchmark_group(concat!(stringify!($m), "/fk"));
-        g.bench_function("generated", |b| b.iter(|| $m::fk(black_box(&q))));
-        g.bench_function("reference", |b| b.iter(|| reference.fk(black_box(&qv))));
+        g.bench_function("generated", |b| b.iter_kept(|| $m::fk(black_box(&q))));
+        g.bench_function("reference", |b| {
+            b.iter_kept(|| reference.fk(black_box(&qv)))
+        });
         g.finish();
         let mut g = $c.benchmark_group(concat!(stringify!($m), "/jacobian"));
-        g.bench_function("generated", |b| b.iter(|| $m::jacobian(black_box(&q))));
+        g.bench_function("generated", |b| b.iter_kept(|| $m::jacobian(black_box(&q))));
         g.bench_function("reference", |b| {
-            b.iter(|| reference.jacobian(black_box(&qv)))
+            b.iter_kept(|| reference.jacobian(black_box(&qv)))
         });
         g.finish();
     }};
@@ -47,7 +50,7 @@ fn k_peer(c: &mut Criterion) {
     );
     let mut grp = c.benchmark_group("ur5/fk");
     grp.bench_function("k", |b| {
-        b.iter(|| {
+        b.iter_kept(|| {
             chain.set_joint_positions_unchecked(black_box(&q));
             chain.end_transform()
         })
@@ -106,7 +109,9 @@ fn generation(c: &mut Criterion) {
         text: "",
     };
     c.bench_function("generate/chain12_fk_jacobian", |b| {
-        b.iter(|| dhgen_codegen::module::generate(black_box(&robot), origin, Default::default()))
+        b.iter_kept(|| {
+            dhgen_codegen::module::generate(black_box(&robot), origin, Default::default())
+        })
     });
 }
 

@@ -3,6 +3,28 @@
 use dhgen_generated::ur5;
 use k::nalgebra as kna;
 
+/// Criterion's `iter`, keeping each result where the routine wrote it.
+///
+/// `Bencher::iter` moves every result into `black_box`: a copy of the whole
+/// output (288 bytes for a 6x6 matrix, 3.7 kB for a 6-joint regressor) that
+/// a caller, writing the result where it wants it, would not make, and that
+/// Pinocchio's benchmark does not make either (its results stay in `Data`).
+/// Measured on the ur5 regressor: 260 ns through `iter`, 244 ns kept.
+pub trait IterKept {
+    /// Times `routine`; its result is only borrowed by `black_box`.
+    fn iter_kept<O, R: FnMut() -> O>(&mut self, routine: R);
+}
+
+impl<M: criterion::measurement::Measurement> IterKept for criterion::Bencher<'_, M> {
+    #[inline]
+    fn iter_kept<O, R: FnMut() -> O>(&mut self, mut routine: R) {
+        self.iter(|| {
+            let out = routine();
+            std::hint::black_box(&out);
+        });
+    }
+}
+
 /// The UR5 as a k chain: joint i sits at the previous row's constant part
 /// `Rz(theta) Tz(d) Tx(a) Rx(alpha)` and turns about its own z axis.
 pub fn ur5_k_chain() -> k::SerialChain<f64> {
