@@ -13,10 +13,14 @@
 /// quadrant `k mod 4`, all in floating point so that the loop vectorises.
 /// Arguments of magnitude 1e5 or more, infinities and NaN go to the library.
 #[allow(clippy::needless_range_loop, dead_code)] // lanes of parallel arrays; unused without revolute joints
-// Always inlined: the generated crate's functions sit in many codegen units,
-// and a call (arrays in and out through memory) cost more than the batch
-// saved (fk and the Jacobian were slower than with library calls).
-#[inline(always)]
+// Always inlined in optimised builds: the generated crate's functions sit in
+// many codegen units, and a call (arrays in and out through memory) cost
+// more than the batch saved (fk and the Jacobian were slower than with
+// library calls). Not in debug builds: there the inlined scope, under the
+// thousands of nested `let` scopes of a large function, overflows LLVM's
+// DWARF writer (rustc crashes) even with line tables only.
+#[cfg_attr(debug_assertions, inline)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn sin_cos_joints<const K: usize>(x: [f64; K]) -> ([f64; K], [f64; K]) {
     const P1: f64 = 1.5707963267341256;
     const P2: f64 = 6.077100506303966e-11;
