@@ -28,5 +28,25 @@ fn main() {
         .unwrap();
     }
     let out = PathBuf::from(std::env::var_os("OUT_DIR").unwrap());
+    // Two robots again with fused multiply-adds (libm::fma here).
+    let fma_dir = out.join("fma");
+    std::fs::create_dir_all(&fma_dir).unwrap();
+    for name in ["ur5", "excavator5"] {
+        dhgen_codegen::Builder::new()
+            .no_std(true)
+            .fma(true)
+            .robot(robots.join(format!("{name}.yaml")))
+            .out_dir(&fma_dir)
+            .generate()
+            .unwrap_or_else(|e| {
+                eprintln!("{e}");
+                std::process::exit(1)
+            });
+        writeln!(
+            mods,
+            "/// `{name}`, emitted with `--no-std --fma`.\npub mod {name}_fma {{ include!(concat!(env!(\"OUT_DIR\"), \"/fma/{name}.rs\")); }}"
+        )
+        .unwrap();
+    }
     std::fs::write(out.join("modules.rs"), mods).unwrap();
 }

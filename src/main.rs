@@ -87,6 +87,11 @@ enum Command {
         /// functions; most of the build time).
         #[arg(long)]
         lean: bool,
+        /// Fused multiply-adds (f64::mul_add, libm::fma with --no-std): only
+        /// for targets with hardware FMA (aarch64, x86-64 with +fma); a
+        /// software routine elsewhere, much slower.
+        #[arg(long)]
+        fma: bool,
     },
 }
 
@@ -123,6 +128,7 @@ fn main() -> ExitCode {
             no_std,
             library_trig,
             lean,
+            fma,
         } => emit(
             &robot,
             output,
@@ -130,6 +136,7 @@ fn main() -> ExitCode {
                 no_std,
                 library_trig,
                 lean,
+                fma,
             },
         ),
     };

@@ -87,6 +87,13 @@ impl Builder {
         self
     }
 
+    /// Fused multiply-adds (`f64::mul_add`, `libm::fma` with `no_std`) for
+    /// targets with hardware FMA; see [`EmitOptions::fma`].
+    pub fn fma(mut self, yes: bool) -> Self {
+        self.options.fma = yes;
+        self
+    }
+
     /// Does not print `cargo:` directives (for use outside build scripts).
     pub fn quiet(mut self, yes: bool) -> Self {
         self.quiet = yes;

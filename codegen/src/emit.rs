@@ -23,6 +23,14 @@ pub struct EmitOptions {
     /// `regressor_slotine_li`, whose compilation dominates the build time
     /// (inverse dynamics, D, G and the regressor do not need them).
     pub lean: bool,
+    /// Fused multiply-adds: `a * b + c` written `f64::mul_add(a, b, c)`
+    /// (`libm::fma` with `no_std`) wherever the product has no other use:
+    /// one rounding instead of two, and one instruction on targets with
+    /// hardware FMA (aarch64, Cortex-M7 with a double-precision FPU, x86-64
+    /// built with `-C target-feature=+fma`). Elsewhere, baseline x86-64
+    /// included, `mul_add` is a software routine many times slower than a
+    /// multiply and an add: leave it off there.
+    pub fma: bool,
 }
 
 /// What one emitted function costs.
@@ -106,6 +114,30 @@ pub fn body(g: &Graph, outputs: &[Id], opts: EmitOptions) -> Body {
             }
         }
     }
+    // Fused multiply-adds: an addition takes in one product that has no
+    // other use (and is not an output), which then needs no temporary.
+    let mut materialized = materialized;
+    let mut fused: Vec<Option<Id>> = vec![None; n];
+    if opts.fma {
+        for i in 0..n {
+            if !materialized[i] {
+                continue;
+            }
+            let Node::Add(a, b) = g.node(node_id(g, i)) else {
+                continue;
+            };
+            let single_product = |x: Id| {
+                matches!(g.node(x), Node::Mul(..))
+                    && materialized[x.index()]
+                    && !is_output[x.index()]
+                    && uses[x.index()].len() == 1
+            };
+            if let Some(m) = [a, b].into_iter().find(|&x| single_product(x)) {
+                materialized[m.index()] = false;
+                fused[i] = Some(m);
+            }
+        }
+    }
     let mut names: Vec<Option<Ident>> = vec![None; n];
     let mut counter = 0usize;
     let fresh = |counter: &mut usize| {
@@ -150,7 +182,10 @@ pub fn body(g: &Graph, outputs: &[Id], opts: EmitOptions) -> Body {
             names[ci] = Some(c);
             continue;
         }
-        let expr = expression(g, id, &names, &materialized, opts);
+        let expr = match fused[i] {
+            Some(m) => fused_multiply_add(g, id, m, &names, &materialized, opts),
+            None => expression(g, id, &names, &materialized, opts),
+        };
         let t = fresh(&mut counter);
         stmts.push(quote!(let #t = #expr;));
         names[i] = Some(t);
@@ -249,6 +284,36 @@ fn operand(g: &Graph, id: Id, names: &[Option<Ident>]) -> TokenStream {
             Some(name) => quote!(#name),
             None => unreachable!("operand {id:?} used before it was emitted"),
         },
+    }
+}
+
+/// The sum `id` = `m + c` with the product `m = a * b` as one fused
+/// multiply-add, `fma(a, b, c)` (`c` negated in place if it is a folded
+/// negation).
+fn fused_multiply_add(
+    g: &Graph,
+    id: Id,
+    m: Id,
+    names: &[Option<Ident>],
+    materialized: &[bool],
+    opts: EmitOptions,
+) -> TokenStream {
+    let (Node::Add(x, y), Node::Mul(a, b)) = (g.node(id), g.node(m)) else {
+        unreachable!("only a sum fuses a product")
+    };
+    let c = if x == m { y } else { x };
+    let c = match g.node(c) {
+        Node::Neg(inner) if !materialized[c.index()] => {
+            let inner = operand(g, inner, names);
+            quote!(-#inner)
+        }
+        _ => operand(g, c, names),
+    };
+    let (a, b) = (operand(g, a, names), operand(g, b, names));
+    if opts.no_std {
+        quote!(libm::fma(#a, #b, #c))
+    } else {
+        quote!(f64::mul_add(#a, #b, #c))
     }
 }
 
@@ -362,10 +427,53 @@ mod tests {
             EmitOptions {
                 no_std: true,
                 library_trig: true,
-                lean: false,
+                ..EmitOptions::default()
             },
         );
         assert!(b.stmts[0].to_string().contains("libm :: sincos"));
+    }
+
+    #[test]
+    fn fma_fuses_products_with_one_use_only() {
+        let mut g = Graph::new();
+        let (x, y, z) = (g.var("q[0]"), g.var("q[1]"), g.var("q[2]"));
+        // p = x y feeds one sum (fused); r = y z feeds two (kept).
+        let p = g.mul(x, y);
+        let s = g.add(p, z);
+        let r = g.mul(y, z);
+        let nz = g.neg(z);
+        let u = g.add(r, x);
+        let v = g.add(r, nz);
+        let w = g.mul(u, v);
+        let outs = [s, w];
+        let fma = EmitOptions {
+            fma: true,
+            ..EmitOptions::default()
+        };
+        let text = |b: &Body| {
+            b.stmts
+                .iter()
+                .map(|t| t.to_string())
+                .collect::<Vec<_>>()
+                .join("\n")
+        };
+        let b = body(&g, &outs, fma);
+        let t = text(&b);
+        assert_eq!(t.matches("mul_add").count(), 1, "{t}");
+        assert!(t.contains("f64 :: mul_add (q [0] , q [1] , q [2])"), "{t}");
+        let b = body(
+            &g,
+            &outs,
+            EmitOptions {
+                no_std: true,
+                ..fma
+            },
+        );
+        assert!(text(&b).contains("libm :: fma"), "{}", text(&b));
+        let b = body(&g, &outs, EmitOptions::default());
+        assert!(!text(&b).contains("mul_add"));
+        // The values are checked where the code compiles: nostd-check's
+        // `fma_output_equals_plain_output`.
     }
 
     #[test]
