@@ -34,6 +34,11 @@ macro_rules! bench_robot {
                 )
             })
         });
+        grp.bench_function("nominal", |b| {
+            b.iter_kept(|| {
+                $m::inverse_dynamics_nominal(black_box(&q), black_box(&qd), black_box(&qdd))
+            })
+        });
         grp.bench_function("reference", |b| {
             b.iter_kept(|| {
                 reference::inverse_dynamics(
@@ -51,6 +56,9 @@ macro_rules! bench_robot {
         grp.bench_function("generated", |b| {
             b.iter_kept(|| $m::gravity_torques(black_box(&q), black_box(&p)))
         });
+        grp.bench_function("nominal", |b| {
+            b.iter_kept(|| $m::gravity_torques_nominal(black_box(&q)))
+        });
         grp.bench_function("reference", |b| {
             b.iter_kept(|| reference::gravity_torques(&chain, black_box(&qv), &blocks, &g))
         });
@@ -58,6 +66,9 @@ macro_rules! bench_robot {
         let mut grp = $c.benchmark_group(concat!(stringify!($m), "/mass_matrix"));
         grp.bench_function("generated", |b| {
             b.iter_kept(|| $m::mass_matrix(black_box(&q), black_box(&p)))
+        });
+        grp.bench_function("nominal", |b| {
+            b.iter_kept(|| $m::mass_matrix_nominal(black_box(&q)))
         });
         grp.bench_function("reference", |b| {
             b.iter_kept(|| reference::mass_matrix(&chain, black_box(&qv), &blocks))

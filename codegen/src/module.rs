@@ -490,6 +490,57 @@ fn dynamics_items(
             },
         ));
     }
+    // The robot's own parameters folded in: zero parameters drop their terms.
+    let nominal: Vec<(Id, f64)> = dy.p.iter().copied().zip(params.iter().copied()).collect();
+    let nominal_specs: [(
+        &str,
+        &str,
+        TokenStream,
+        TokenStream,
+        &[Id],
+        &dyn Fn(&[TokenStream]) -> TokenStream,
+    ); 3] = [
+        (
+            "mass_matrix_nominal",
+            "`mass_matrix(q, &PARAMS)` with the description's parameters folded into the code.",
+            quote!(#q),
+            quote!([[f64; DOF]; DOF]),
+            &mass,
+            &square,
+        ),
+        (
+            "gravity_torques_nominal",
+            "`gravity_torques(q, &PARAMS)` with the description's parameters folded into the code.",
+            quote!(#q),
+            quote!([f64; DOF]),
+            &dy.gravity,
+            &vector_shape,
+        ),
+        (
+            "inverse_dynamics_nominal",
+            "`inverse_dynamics(q, qd, qdd, &PARAMS)` with the description's parameters folded into the code.",
+            quote!(#q, #qd, #qdd),
+            quote!([f64; DOF]),
+            &dy.inverse_dynamics,
+            &vector_shape,
+        ),
+    ];
+    for (name, doc, args, ret, outputs, shape) in nominal_specs {
+        let outputs = g.substitute(outputs, &nominal);
+        items.push(function(
+            g,
+            functions,
+            opts,
+            Function {
+                name,
+                doc,
+                args,
+                ret,
+                outputs: &outputs,
+                shape,
+            },
+        ));
+    }
     // Forward dynamics: the pivots are extra outputs, checked before returning.
     let mut fd = dy.forward_dynamics.clone();
     fd.extend(&dy.pivots);

@@ -577,6 +577,42 @@ impl Graph {
                 .all(|&u| matches!(self.node(u), Node::Add(..)))
     }
 
+    /// `outputs` with the variables in `values` replaced by constants,
+    /// rebuilt through the simplifying constructors: terms multiplied by a
+    /// zero parameter vanish, products of constants fold.
+    pub fn substitute(&mut self, outputs: &[Id], values: &[(Id, f64)]) -> Vec<Id> {
+        let reach = self.reachable(outputs);
+        let old = reach.len();
+        let mut map: Vec<Id> = (0..old).map(|i| Id(i as u32)).collect();
+        for &(v, x) in values {
+            debug_assert!(
+                matches!(self.node(v), Node::Var(_)),
+                "only variables are substituted"
+            );
+            map[v.index()] = self.constant(x);
+        }
+        // Children precede their parents in the arena.
+        for i in 0..old {
+            if !reach[i] {
+                continue;
+            }
+            let m = |c: Id| map[c.index()];
+            map[i] = match self.node(Id(i as u32)) {
+                Node::Const(_) | Node::Var(_) => continue,
+                Node::Neg(x) => self.neg(m(x)),
+                Node::Add(a, b) => self.add(m(a), m(b)),
+                Node::Mul(a, b) => self.mul(m(a), m(b)),
+                Node::Div(a, b) => self.div(m(a), m(b)),
+                Node::Sin(x) => self.sin(m(x)),
+                Node::Cos(x) => self.cos(m(x)),
+                Node::Sqrt(x) => self.sqrt(m(x)),
+                Node::Atan2(y, x) => self.atan2(m(y), m(x)),
+                Node::Sign(x) => self.sign(m(x)),
+            };
+        }
+        outputs.iter().map(|o| map[o.index()]).collect()
+    }
+
     /// For each node, the reachable nodes that use it.
     pub fn uses(&self, reach: &[bool]) -> Vec<Vec<Id>> {
         let mut uses = vec![Vec::new(); self.nodes.len()];

@@ -77,6 +77,35 @@ macro_rules! dynamics_tests {
                 );
             }
 
+            /// The `_nominal` functions (the description's parameters folded
+            /// into the code) against the reference model at `PARAMS`.
+            #[test]
+            fn nominal_functions_match_the_reference_model() {
+                let chain = $t::reference();
+                let blocks = $t::param_blocks();
+                let g = Vector3::from($m::GRAVITY);
+                let mut rng = SplitMix64::new(0x90);
+                let mut worst = [0.0f64; 3];
+                for _ in 0..STATES {
+                    let (q, qd, qdd) = state(&mut rng);
+                    let (qv, qdv, qddv) = (SVector::from(q), SVector::from(qd), SVector::from(qdd));
+                    let d = reference::mass_matrix(&chain, &qv, &blocks);
+                    worst[0] = worst[0].max(rel_err(
+                        &flat2(&$m::mass_matrix_nominal(&q)),
+                        d.transpose().as_slice(),
+                    ));
+                    let gr = reference::gravity_torques(&chain, &qv, &blocks, &g);
+                    worst[1] =
+                        worst[1].max(rel_err(&$m::gravity_torques_nominal(&q), gr.as_slice()));
+                    let id = reference::inverse_dynamics(&chain, &qv, &qdv, &qddv, &blocks, &g);
+                    worst[2] = worst[2].max(rel_err(
+                        &$m::inverse_dynamics_nominal(&q, &qd, &qdd),
+                        id.as_slice(),
+                    ));
+                }
+                assert!(worst.iter().all(|&e| e < TOL), "D, G, tau errors {worst:?}");
+            }
+
             #[test]
             fn regressors_match_the_reference_model() {
                 let chain = $t::reference();
