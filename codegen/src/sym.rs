@@ -674,6 +674,34 @@ mod tests {
     use super::*;
 
     #[test]
+    fn substitute_folds_zero_parameters_away() {
+        let mut g = Graph::new();
+        let (q, p0, p1) = (g.var("q[0]"), g.var("p[0]"), g.var("p[1]"));
+        // f = sin(q) p0 + cos(q) p1 p0 + p1
+        let s = g.sin(q);
+        let c = g.cos(q);
+        let a = g.mul(s, p0);
+        let b0 = g.mul(c, p1);
+        let b = g.mul(b0, p0);
+        let f = g.sum([a, b, p1]);
+        let out = g.substitute(&[f], &[(p0, 0.0), (p1, 2.5)]);
+        // Only the constant 2.5 is left.
+        assert_eq!(g.as_const(out[0]), Some(2.5));
+        let out = g.substitute(&[f], &[(p0, 2.0)]);
+        for x in [0.3f64, -1.2, 2.0] {
+            let want = x.sin() * 2.0 + x.cos() * 0.7 * 2.0 + 0.7;
+            let got = g.eval(&out, &[x, 0.0, 0.7])[0];
+            assert!((got - want).abs() < 1e-15, "{got} vs {want}");
+        }
+        // The original is untouched.
+        assert!(
+            (g.eval(&[f], &[0.3, 2.0, 0.7])[0] - (0.3f64.sin() * 2.0 + 0.3f64.cos() * 1.4 + 0.7))
+                .abs()
+                < 1e-15
+        );
+    }
+
+    #[test]
     fn hash_consing_shares_nodes() {
         let mut g = Graph::new();
         let x = g.var("x");
