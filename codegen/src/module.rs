@@ -391,6 +391,11 @@ fn dynamics_items(
     let wide = matrix_shape(np);
     let square = matrix_shape(n);
     let narrow = matrix_shape(nb);
+    // The robot's own parameters folded in: zero parameters drop their terms.
+    let nominal: Vec<(Id, f64)> = dy.p.iter().copied().zip(params.iter().copied()).collect();
+    let mass_nominal = g.substitute(&mass, &nominal);
+    let gravity_nominal = g.substitute(&dy.gravity, &nominal);
+    let inverse_dynamics_nominal = g.substitute(&dy.inverse_dynamics, &nominal);
     let specs: Vec<(
         &str,
         &str,
@@ -471,6 +476,30 @@ fn dynamics_items(
             &base_regressor,
             &narrow,
         ),
+        (
+            "mass_matrix_nominal",
+            "`mass_matrix(q, &PARAMS)` with the description's parameters folded into the code.",
+            quote!(#q),
+            quote!([[f64; DOF]; DOF]),
+            &mass_nominal,
+            &square,
+        ),
+        (
+            "gravity_torques_nominal",
+            "`gravity_torques(q, &PARAMS)` with the description's parameters folded into the code.",
+            quote!(#q),
+            quote!([f64; DOF]),
+            &gravity_nominal,
+            &vector_shape,
+        ),
+        (
+            "inverse_dynamics_nominal",
+            "`inverse_dynamics(q, qd, qdd, &PARAMS)` with the description's parameters folded into the code.",
+            quote!(#q, #qd, #qdd),
+            quote!([f64; DOF]),
+            &inverse_dynamics_nominal,
+            &vector_shape,
+        ),
     ];
     for (name, doc, args, ret, outputs, shape) in specs {
         if opts.lean && matches!(name, "coriolis_matrix" | "regressor_slotine_li") {
@@ -486,57 +515,6 @@ fn dynamics_items(
                 args,
                 ret,
                 outputs,
-                shape,
-            },
-        ));
-    }
-    // The robot's own parameters folded in: zero parameters drop their terms.
-    let nominal: Vec<(Id, f64)> = dy.p.iter().copied().zip(params.iter().copied()).collect();
-    let nominal_specs: [(
-        &str,
-        &str,
-        TokenStream,
-        TokenStream,
-        &[Id],
-        &dyn Fn(&[TokenStream]) -> TokenStream,
-    ); 3] = [
-        (
-            "mass_matrix_nominal",
-            "`mass_matrix(q, &PARAMS)` with the description's parameters folded into the code.",
-            quote!(#q),
-            quote!([[f64; DOF]; DOF]),
-            &mass,
-            &square,
-        ),
-        (
-            "gravity_torques_nominal",
-            "`gravity_torques(q, &PARAMS)` with the description's parameters folded into the code.",
-            quote!(#q),
-            quote!([f64; DOF]),
-            &dy.gravity,
-            &vector_shape,
-        ),
-        (
-            "inverse_dynamics_nominal",
-            "`inverse_dynamics(q, qd, qdd, &PARAMS)` with the description's parameters folded into the code.",
-            quote!(#q, #qd, #qdd),
-            quote!([f64; DOF]),
-            &dy.inverse_dynamics,
-            &vector_shape,
-        ),
-    ];
-    for (name, doc, args, ret, outputs, shape) in nominal_specs {
-        let outputs = g.substitute(outputs, &nominal);
-        items.push(function(
-            g,
-            functions,
-            opts,
-            Function {
-                name,
-                doc,
-                args,
-                ret,
-                outputs: &outputs,
                 shape,
             },
         ));
