@@ -308,9 +308,16 @@ proptest! {
 
 /// A spherical-wrist arm with random lengths, offsets and twist signs: PUMA
 /// type (RRR), or Stanford type (RRP: joint 3 slides along z2) when
-/// `stanford`. The shoulder offset a1 and row 6's a and alpha are random too.
+/// `stanford`. The shoulder offset a1 and row 6's a and alpha are random too;
+/// a1 is 0 in about half the cases (the PUMA arm's mirrored second theta1
+/// root).
 fn wrist_robot(lengths: &[f64], signs: [bool; 4], offsets: &[f64], stanford: bool) -> Robot {
     let sign = |b: bool| if b { FRAC_PI_2 } else { -FRAC_PI_2 };
+    let a1 = if lengths[4] < 0.0 {
+        0.0
+    } else {
+        lengths[2] - lengths[4]
+    };
     let (alpha, a) = if stanford {
         (
             [
@@ -321,7 +328,7 @@ fn wrist_robot(lengths: &[f64], signs: [bool; 4], offsets: &[f64], stanford: boo
                 sign(signs[3]),
                 offsets[1],
             ],
-            [lengths[2] - lengths[4], 0.0, 0.0, 0.0, 0.0, lengths[1]],
+            [a1, 0.0, 0.0, 0.0, 0.0, lengths[1]],
         )
     } else {
         (
@@ -333,14 +340,7 @@ fn wrist_robot(lengths: &[f64], signs: [bool; 4], offsets: &[f64], stanford: boo
                 sign(signs[3]),
                 offsets[1],
             ],
-            [
-                lengths[2] - lengths[4],
-                lengths[0],
-                lengths[1],
-                0.0,
-                0.0,
-                lengths[0],
-            ],
+            [a1, lengths[0], lengths[1], 0.0, 0.0, lengths[0]],
         )
     };
     let d = [

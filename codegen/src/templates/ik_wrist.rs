@@ -27,12 +27,28 @@ struct IkArm {
     /// PUMA type: phi, gamma and g (th2 = phi - sign gamma, th3 = sign g -
     /// beta); Stanford type: theta2 first.
     k: [usize; 3],
+    /// PUMA type: phi is `phi.0 + phi.1 * atan2` of its lane (a mirrored
+    /// lane for the second theta1 root without shoulder offset).
+    phi: (f64, f64),
     /// PUMA type: the elbow root's sign.
     sign: f64,
     /// Stanford type: q3.
     d3: f64,
     z3: [f64; 3],
     x3: [f64; 3],
+}
+
+/// The planar elbow of one theta1 root (PUMA type): the lanes of phi,
+/// gamma and g, cos and sin of g, e^{i phi}, e^{i gamma}, and how phi is
+/// read off its lane (see `IkArm::phi`).
+#[derive(Clone, Copy)]
+struct IkElbow {
+    k: [usize; 3],
+    cg: f64,
+    sg0: f64,
+    ephi: (f64, f64),
+    egamma: (f64, f64),
+    phi: (f64, f64),
 }
 
 /// `(a + ib)(c + id)`.
@@ -84,6 +100,7 @@ pub fn ik_wrist(t: &IkWristTable, limits: &[[f64; 2]; 6], target: &[[f64; 4]; 4]
     // (c, s) and (-c, -s) exactly: the second reuses the first's lane.
     let antipodal = lateral == 0.0;
     let mut k1_first = 0;
+    let mut first_elbow: Option<IkElbow> = None;
     for (i1, &(c1, sn1)) in th1s[..n1].iter().enumerate() {
         let k1 = if antipodal && i1 == 1 { k1_first } else { ang.add(sn1, c1) };
         k1_first = k1;
@@ -105,26 +122,42 @@ pub fn ik_wrist(t: &IkWristTable, limits: &[[f64; 2]; 6], target: &[[f64; 4]; 4]
                 let back = |v: [f64; 3]| ik_rz_t(ct3, st3, ik_rx_quarter_t(sm, ik_rz_t(ct2, st2, v)));
                 let k = [ang.add(st2, ct2), 0, 0];
                 let d3 = l - t.d[2] - t.d[3];
-                arms[na] = IkArm { shoulder: i1 == 1, elbow: i3 == 1, k1, k, sign: 1.0, d3, z3: back(z1), x3: back(x1) };
+                arms[na] = IkArm { shoulder: i1 == 1, elbow: i3 == 1, k1, k, phi: (0.0, 1.0), sign: 1.0, d3, z3: back(z1), x3: back(x1) };
                 na += 1;
             }
         } else {
             // Planar elbow: w_xy = a2 e^{i th2} + l2 e^{i (th2 + th3 + beta)};
             // th2 = phi - sign gamma, th3 = sign g - beta.
-            let c3 = (w[0] * w[0] + w[1] * w[1] - t.a2 * t.a2 - l2 * l2) / (2.0 * t.a2 * l2);
-            if c3.abs() > 1.0 + 1e-12 || c3.is_nan() {
-                continue;
+            let elbow = if t.a1 == 0.0 && i1 == 1 {
+                // Without a shoulder offset the second theta1 root sees the
+                // mirror image of the first's plane, w0 -> -w0 with the same
+                // w1: phi -> copysign(pi, w1) - phi, gamma and g unchanged, so
+                // it reuses the first root's lanes.
+                first_elbow.map(|e: IkElbow| IkElbow {
+                    ephi: (-e.ephi.0, e.ephi.1),
+                    phi: (core::f64::consts::PI.copysign(e.ephi.1) - e.phi.0, -e.phi.1),
+                    ..e
+                })
+            } else {
+                let c3 = (w[0] * w[0] + w[1] * w[1] - t.a2 * t.a2 - l2 * l2) / (2.0 * t.a2 * l2);
+                (c3.abs() <= 1.0 + 1e-12).then(|| {
+                    let cg = c3.clamp(-1.0, 1.0);
+                    let sg0 = ik_sqrt((1.0 - cg * cg).max(0.0));
+                    let k = [ang.add(w[1], w[0]), ang.add(l2 * sg0, t.a2 + l2 * cg), ang.add(sg0, cg)];
+                    IkElbow { k, cg, sg0, ephi: ik_unit(w[0], w[1]), egamma: ik_unit(t.a2 + l2 * cg, l2 * sg0), phi: (0.0, 1.0) }
+                })
+            };
+            if i1 == 0 {
+                first_elbow = elbow;
             }
-            let cg = c3.clamp(-1.0, 1.0);
-            let sg0 = ik_sqrt((1.0 - cg * cg).max(0.0));
-            let ephi = ik_unit(w[0], w[1]);
-            let egamma = ik_unit(t.a2 + l2 * cg, l2 * sg0);
-            let k = [ang.add(w[1], w[0]), ang.add(l2 * sg0, t.a2 + l2 * cg), ang.add(sg0, cg)];
+            let Some(IkElbow { k, cg, sg0, ephi, egamma, phi }) = elbow else {
+                continue;
+            };
             for i3 in 0..(if sg0 == 0.0 { 1 } else { 2 }) {
                 let sign = if i3 == 0 { 1.0 } else { -1.0 };
                 let e23 = ik_cmul(ik_cmul(ephi, (egamma.0, -sign * egamma.1)), ik_cmul((cg, sign * sg0), eb));
                 let back = |v: [f64; 3]| ik_rx_quarter_t(sm, ik_rz_t(e23.0, e23.1, v));
-                arms[na] = IkArm { shoulder: i1 == 1, elbow: i3 == 1, k1, k, sign, d3: 0.0, z3: back(z1), x3: back(x1) };
+                arms[na] = IkArm { shoulder: i1 == 1, elbow: i3 == 1, k1, k, phi, sign, d3: 0.0, z3: back(z1), x3: back(x1) };
                 na += 1;
             }
         }
@@ -141,7 +174,8 @@ pub fn ik_wrist(t: &IkWristTable, limits: &[[f64; 2]; 6], target: &[[f64; 4]; 4]
         let (q2, q3) = if t.prismatic3 {
             (a[kphi] - t.theta[1], arm.d3)
         } else {
-            (a[kphi] - arm.sign * a[kgamma] - t.theta[1], arm.sign * a[kg] - beta - t.theta[2])
+            let phi = arm.phi.0 + arm.phi.1 * a[kphi];
+            (phi - arm.sign * a[kgamma] - t.theta[1], arm.sign * a[kg] - beta - t.theta[2])
         };
         // The arm's joints are wrapped once for both wrist roots.
         let q1 = if antipodal && arm.shoulder { ik_flip(a[arm.k1]) } else { a[arm.k1] };
