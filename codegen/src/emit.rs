@@ -146,7 +146,6 @@ pub fn body(g: &Graph, outputs: &[Id], opts: EmitOptions) -> Body {
         id
     };
     let mut stmts = Vec::new();
-    let ops = g.count_ops(outputs);
     if !opts.library_trig {
         batch_sin_cos(
             g,
@@ -194,7 +193,7 @@ pub fn body(g: &Graph, outputs: &[Id], opts: EmitOptions) -> Body {
     Body {
         stmts,
         outputs: outputs_tokens,
-        ops,
+        ops: g.count_ops(outputs),
     }
 }
 

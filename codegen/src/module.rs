@@ -206,17 +206,21 @@ fn ik_closed_form_items(solver: &crate::ik::Solver, opts: EmitOptions) -> TokenS
         quote!([#(#rows),*])
     };
     let allow = emit::allow_attrs();
+    // The tables and rotation helpers of the UR-family and spherical-wrist solvers.
+    let tables_and_rotations = || {
+        let tables = parse(include_str!("templates/ik_tables.rs"));
+        let rotations = parse(include_str!("templates/ik_rotations.rs"));
+        quote!(#tables #rotations)
+    };
     let specific = match solver {
         crate::ik::Solver::Ur(t) => {
-            let tables = parse(include_str!("templates/ik_tables.rs"));
-            let rotations = parse(include_str!("templates/ik_rotations.rs"));
+            let shared = tables_and_rotations();
             let ur = parse(include_str!("templates/ik_ur.rs"));
             let (theta, d) = (lits(&t.theta), lits(&t.d));
             let (base_inv, tool_inv) = (frame(&t.base_inv), frame(&t.tool_inv));
             let [a2, a3, s1, s4, s5] = [t.a2, t.a3, t.s1, t.s4, t.s5].map(emit::literal);
             quote! {
-                #tables
-                #rotations
+                #shared
                 #ur
                 /// This robot's constants for the closed-form solver.
                 #allow
@@ -232,16 +236,14 @@ fn ik_closed_form_items(solver: &crate::ik::Solver, opts: EmitOptions) -> TokenS
             }
         }
         crate::ik::Solver::Wrist(t) => {
-            let tables = parse(include_str!("templates/ik_tables.rs"));
-            let rotations = parse(include_str!("templates/ik_rotations.rs"));
+            let shared = tables_and_rotations();
             let wrist = parse(include_str!("templates/ik_wrist.rs"));
             let (theta, d, sg) = (lits(&t.theta), lits(&t.d), lits(&t.s));
             let (base_inv, tool_inv) = (frame(&t.base_inv), frame(&t.tool_inv));
             let [a1, a2, a3] = [t.a1, t.a2, t.a3].map(emit::literal);
             let prismatic3 = t.prismatic3;
             quote! {
-                #tables
-                #rotations
+                #shared
                 #wrist
                 /// This robot's constants for the closed-form solver.
                 #allow

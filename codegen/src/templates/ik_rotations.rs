@@ -7,7 +7,6 @@
 
 type IkM3 = [[f64; 3]; 3];
 
-
 /// The identity `IkFrame`.
 pub const IK_IDENTITY: IkFrame = [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0]];
 
@@ -35,15 +34,15 @@ fn ik_chain_pose(base_inv: &IkFrame, target: &[[f64; 4]; 4], tool_inv: &IkFrame)
     if *tool_inv == IK_IDENTITY {
         tf.copy_from_slice(&target[..3]);
     } else {
-    for i in 0..3 {
-        for j in 0..4 {
-            let mut x = target[i][0] * tool_inv[0][j] + target[i][1] * tool_inv[1][j] + target[i][2] * tool_inv[2][j];
-            if j == 3 {
-                x += target[i][3];
+        for i in 0..3 {
+            for j in 0..4 {
+                let mut x = target[i][0] * tool_inv[0][j] + target[i][1] * tool_inv[1][j] + target[i][2] * tool_inv[2][j];
+                if j == 3 {
+                    x += target[i][3];
+                }
+                tf[i][j] = x;
             }
-            tf[i][j] = x;
         }
-    }
     }
     let mut r = [[0.0; 3]; 3];
     let mut p = [0.0; 3];
@@ -69,9 +68,9 @@ fn ik_column(r: &IkM3, j: usize) -> [f64; 3] {
     [r[0][j], r[1][j], r[2][j]]
 }
 
-/// Most atan2 evaluations of one closed-form query: the spherical wrist
-/// needs 33 (beta, 2 for theta1, 3 per theta1 for the elbow, 3 per wrist
-/// root of each of the 4 arms), the UR family 26.
+/// Room for the atan2 evaluations of one closed-form query. At most: the
+/// spherical wrist 32 (2 for theta1, 3 per theta1 for the elbow, and for
+/// each of the 4 arms 3, or 6 at the wrist singularity), the UR family 26.
 const IK_MAX_ANGLES: usize = 36;
 
 /// `atan(k / 4)` for k = 1..4 (correctly rounded), as increments.
