@@ -32,17 +32,8 @@ fn main() {
             writeln!(decl, "robot!({name}, {ty}, \"/{name}.rs\");").unwrap();
         }
         write!(each, "$m!({name}, {ty}); ").unwrap();
-        match dhgen_codegen::ik::recognise(&g.loaded.robot) {
-            Ok((_, dhgen_codegen::ik::Solver::Ur(_))) => {
-                writeln!(decl, "closed_form_ik!({name}, {ty}, ur);").unwrap()
-            }
-            Ok((_, dhgen_codegen::ik::Solver::Wrist(_))) => {
-                writeln!(decl, "closed_form_ik!({name}, {ty}, wrist);").unwrap()
-            }
-            Ok((_, dhgen_codegen::ik::Solver::Planar(_))) => {
-                writeln!(decl, "closed_form_ik!({name}, {ty}, planar);").unwrap()
-            }
-            Err(_) => {}
+        if dhgen_codegen::ik::recognise(&g.loaded.robot).is_ok() {
+            writeln!(decl, "closed_form_ik!({name}, {ty});").unwrap();
         }
     }
     writeln!(

@@ -1,4 +1,6 @@
-//! Emits every robots/*.yaml in no_std mode (libm trigonometry).
+//! Emits every robots/*.yaml in no_std mode (libm trigonometry), standalone
+//! (the kernels carried in each module), and two robots again with fused
+//! multiply-adds, calling the `dhgen-kernels` crate.
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -10,9 +12,10 @@ fn main() {
         .unwrap_or_else(|e| panic!("cannot list {}: {e}", robots.display()));
     let generated = files
         .iter()
-        .fold(dhgen_codegen::Builder::new().no_std(true), |b, f| {
-            b.robot(f)
-        })
+        .fold(
+            dhgen_codegen::Builder::new().no_std(true).standalone(true),
+            |b, f| b.robot(f),
+        )
         .generate()
         .unwrap_or_else(|e| {
             eprintln!("{e}");
@@ -23,7 +26,7 @@ fn main() {
         let name = &g.loaded.robot.name;
         writeln!(
             mods,
-            "/// `{name}`, emitted with `--no-std`.\npub mod {name} {{ include!(concat!(env!(\"OUT_DIR\"), \"/{name}.rs\")); }}"
+            "/// `{name}`, emitted with `--no-std --standalone`.\npub mod {name} {{ include!(concat!(env!(\"OUT_DIR\"), \"/{name}.rs\")); }}"
         )
         .unwrap();
     }

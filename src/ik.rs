@@ -201,14 +201,10 @@ fn closed_form<const N: usize, R: Robot<N>>(
         );
     }
     let sols = match solver {
-        Solver::Ur(u) => {
-            let table = dhgen_runtime::ik_table!(IkUrTable, u);
-            ik_ur::<N>(&table, &robot.limits(), &t)
-        }
-        Solver::Wrist(w) => {
-            let table = dhgen_runtime::ik_table!(IkWristTable, w);
+        Solver::Ur(table) => ik_ur::<N>(table, &robot.limits(), &t),
+        Solver::Wrist(table) => {
             let limits: [[f64; 2]; 6] = std::array::from_fn(|i| robot.limits()[i.min(N - 1)]);
-            let sols = ik_wrist(&table, &limits, &t);
+            let sols = ik_wrist(table, &limits, &t);
             let mut out = String::new();
             if sols.is_empty() {
                 return Err("error: no solution: the target is out of reach".into());
@@ -221,13 +217,12 @@ fn closed_form<const N: usize, R: Robot<N>>(
             }
             return Ok(out);
         }
-        Solver::Planar(p) => {
-            let table = dhgen_runtime::ik_table!(IkPlanarTable, p);
+        Solver::Planar(table) => {
             let fk = |q: &[f64; N]| {
                 let m = robot.fk(&SVector::from(*q));
                 std::array::from_fn(|r| std::array::from_fn(|c| m[(r, c)]))
             };
-            ik_planar::<N>(&table, &robot.limits(), fk, &t)
+            ik_planar::<N>(table, &robot.limits(), fk, &t)
         }
     };
     if sols.is_empty() {

@@ -92,6 +92,10 @@ enum Command {
         /// software routine elsewhere, much slower.
         #[arg(long)]
         fma: bool,
+        /// Carry the kernels' source in the module (one file needing only
+        /// core, and libm with --no-std) instead of calling dhgen-kernels.
+        #[arg(long)]
+        standalone: bool,
     },
 }
 
@@ -129,6 +133,7 @@ fn main() -> ExitCode {
             library_trig,
             lean,
             fma,
+            standalone,
         } => emit(
             &robot,
             output,
@@ -137,6 +142,7 @@ fn main() -> ExitCode {
                 library_trig,
                 lean,
                 fma,
+                standalone,
             },
         ),
     };

@@ -1,5 +1,6 @@
 //! `dhgen emit` and its options, through the binary: `--fma`, `--no-std`,
-//! `--lean` and `--library-trig` change what is printed as documented.
+//! `--lean`, `--library-trig` and `--standalone` change what is printed as
+//! documented.
 
 use std::process::Command;
 
@@ -25,6 +26,7 @@ fn emit_options_reach_the_printed_module() {
     assert!(plain.contains("pub fn coriolis_matrix("));
     assert!(plain.contains("sin_cos_joints(["));
     assert!(!plain.contains("mul_add") && !plain.contains("libm::"));
+    assert!(plain.contains("use dhgen_kernels as kernels;") && !plain.contains("mod kernels"));
 
     let fma = emit(&["--fma"]);
     assert!(fma.contains("f64::mul_add("));
@@ -44,4 +46,14 @@ fn emit_options_reach_the_printed_module() {
 
     let library = emit(&["--library-trig"]);
     assert!(!library.contains("sin_cos_joints(["));
+
+    // Standalone: every kernel module's text, no dependency on the crate.
+    let standalone = emit(&["--standalone"]);
+    assert!(standalone.contains("mod kernels {") && !standalone.contains("dhgen_kernels as"));
+    for (name, text) in dhgen_kernels::SOURCES {
+        assert!(
+            standalone.contains(&format!("pub mod {name} {{\n{text}}}")),
+            "{name}"
+        );
+    }
 }

@@ -153,12 +153,11 @@ fn round_trip<const N: usize>(r: &Robot, q: &[f64]) -> Result<(), String> {
     if family != want {
         return Err(format!("{family:?}"));
     }
-    let table = dhgen_runtime::ik_table!(IkUrTable, t);
     let chain = chain_of::<N>(r);
     let qv = SVector::<f64, N>::from_fn(|i, _| q[i]);
     let m = chain.fk(&qv);
     let target: [[f64; 4]; 4] = std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)]));
-    let sols = ik_ur::<N>(&table, &[[f64::NEG_INFINITY, f64::INFINITY]; N], &target);
+    let sols = ik_ur::<N>(&t, &[[f64::NEG_INFINITY, f64::INFINITY]; N], &target);
     let cols = if N == 6 { 0..4 } else { 2..4 };
     for s in sols.as_slice() {
         let f = chain.fk(&SVector::from(*s));
@@ -262,7 +261,6 @@ fn planar_round_trip<const N: usize>(r: &Robot, q: &[f64]) -> Result<(), String>
     let Solver::Planar(p) = solver else {
         return Err(format!("{family:?}"));
     };
-    let table = dhgen_runtime::ik_table!(IkPlanarTable, p);
     let chain = chain_of::<N>(r);
     let fk = |q: &[f64; N]| {
         let m = chain.fk(&SVector::from(*q));
@@ -271,7 +269,7 @@ fn planar_round_trip<const N: usize>(r: &Robot, q: &[f64]) -> Result<(), String>
     let qa: [f64; N] = std::array::from_fn(|i| q[i]);
     let target = fk(&qa);
     let sols = ik_planar::<N>(
-        &table,
+        &p,
         &[[f64::NEG_INFINITY, f64::INFINITY]; N],
         fk,
         &target,
@@ -381,12 +379,11 @@ fn wrist_round_trip(r: &Robot, q: &[f64]) -> Result<(), String> {
     if family != want {
         return Err(format!("{family:?}"));
     }
-    let table = dhgen_runtime::ik_table!(IkWristTable, w);
     let chain = chain_of::<6>(r);
     let qa: [f64; 6] = std::array::from_fn(|i| q[i]);
     let m = chain.fk(&SVector::from(qa));
     let target: [[f64; 4]; 4] = std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)]));
-    let sols = ik_wrist(&table, &[[f64::NEG_INFINITY, f64::INFINITY]; 6], &target);
+    let sols = ik_wrist(&w, &[[f64::NEG_INFINITY, f64::INFINITY]; 6], &target);
     for s in sols.as_slice() {
         let f = chain.fk(&SVector::from(*s));
         if (f - m).amax() > 1e-9 {

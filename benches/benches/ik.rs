@@ -57,7 +57,7 @@ fn same_arm(c: &mut Criterion) {
     let opw = rs_opw_kinematics::kinematics_impl::OPWKinematics::new(
         rs_opw_kinematics::parameters::opw_kinematics::Parameters::irb2400_10(),
     );
-    let mut rng = dhgen_runtime::rng::SplitMix64::new(2400);
+    let mut rng = dhgen_runtime::SplitMix64::new(2400);
     for _ in 0..100 {
         let q: [f64; 6] = rng.array(-3.0, 3.0);
         let (a, b) = (irb2400::fk(&q), opw_matrix(&opw.forward(&q)));

@@ -48,17 +48,10 @@ pub fn axis_relations(robot: &Robot) -> Vec<(usize, usize, Relation)> {
             }
         }
     }
-    let mut state: u64 = 0x9e37_79b9_7f4a_7c15;
+    let mut rng = dhgen_kernels::SplitMix64::new(0x9e37_79b9_7f4a_7c15);
     let mut samples = Vec::new();
     for _ in 0..5 {
-        let q: Vec<f64> = (0..n)
-            .map(|_| {
-                state = state
-                    .wrapping_mul(6_364_136_223_846_793_005)
-                    .wrapping_add(1_442_695_040_888_963_407);
-                ((state >> 11) as f64 / (1u64 << 53) as f64) * 4.0 - 2.0
-            })
-            .collect();
+        let q: Vec<f64> = (0..n).map(|_| rng.uniform(-2.0, 2.0)).collect();
         samples.push(g.eval(&outputs, &q));
     }
     let mut out = Vec::new();

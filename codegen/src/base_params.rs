@@ -89,14 +89,8 @@ pub fn identify(
         Node::Var(k) => k as usize,
         _ => unreachable!("state inputs are variables"),
     };
-    let mut rng = seed;
-    let mut next = || {
-        rng = rng.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = rng;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut rng = dhgen_kernels::SplitMix64::new(seed);
+    let mut next = || rng.unit();
     // columns[k] = the stacked column k.
     let mut columns = vec![Vec::with_capacity(SAMPLES * n); cols];
     for _ in 0..SAMPLES {

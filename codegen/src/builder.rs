@@ -94,6 +94,15 @@ impl Builder {
         self
     }
 
+    /// Carries the kernels' source in each module instead of calling the
+    /// `dhgen-kernels` crate: a module that needs nothing but `core` (and
+    /// `libm` with `no_std`). Without it, the crate that includes the module
+    /// depends on `dhgen-kernels` (same version as this crate).
+    pub fn standalone(mut self, yes: bool) -> Self {
+        self.options.standalone = yes;
+        self
+    }
+
     /// Does not print `cargo:` directives (for use outside build scripts).
     pub fn quiet(mut self, yes: bool) -> Self {
         self.quiet = yes;

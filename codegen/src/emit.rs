@@ -3,8 +3,8 @@
 //! with `quote!`, parsed by `syn` and formatted by `prettyplease`.
 //!
 //! The emitted text is the items of one module, meant for `include!` inside a
-//! `mod`: no inner attributes, nothing used but `core` (trig through `f64`
-//! methods, or `libm` in no_std mode).
+//! `mod`: no inner attributes; it uses `core`, the kernels (`dhgen-kernels`,
+//! as a dependency or carried in the module) and, in no_std mode, `libm`.
 
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
@@ -31,6 +31,11 @@ pub struct EmitOptions {
     /// included, `mul_add` is a software routine many times slower than a
     /// multiply and an add: leave it off there.
     pub fma: bool,
+    /// Carry the kernels' source (`dhgen_kernels::SOURCES`) in the module as
+    /// a private `mod kernels`, instead of calling the `dhgen-kernels`
+    /// crate: one file that needs nothing but `core` (and `libm` with
+    /// `no_std`).
+    pub standalone: bool,
 }
 
 /// What one emitted function costs.

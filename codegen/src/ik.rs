@@ -36,9 +36,7 @@ use crate::description::{Convention, DhRow, JointKind, Robot};
 /// Tolerance of the structural tests.
 pub const TOLERANCE: f64 = 1e-9;
 
-// The solvers' tables (`IkFrame`, `IkUrTable`, `IkWristTable`): the same
-// definitions the emitted modules and the runtime use.
-include!("templates/ik_tables.rs");
+pub use dhgen_kernels::tables::{IkFrame, IkPlanarTable, IkUrTable, IkWristTable};
 
 /// A recognised closed-form family.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -55,17 +53,6 @@ pub enum Family {
     Planar,
 }
 
-/// The constants of the planar solver (`templates/ik_planar.rs`'s `IkPlanarTable`).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct PlanarTable {
-    /// Joint angle offsets (unused entries 0).
-    pub theta: [f64; 3],
-    /// Link lengths a_i (unused entries 0).
-    pub a: [f64; 3],
-    /// The tool row `[alpha, a, d, theta]`.
-    pub tool: [f64; 4],
-}
-
 /// The solver a family uses, with its constants.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Solver {
@@ -74,7 +61,7 @@ pub enum Solver {
     /// The spherical-wrist solver.
     Wrist(IkWristTable),
     /// The planar solver.
-    Planar(PlanarTable),
+    Planar(IkPlanarTable),
 }
 
 impl Family {
@@ -413,7 +400,7 @@ fn planar(chain: &StandardChain) -> Result<(Family, Solver), String> {
     }
     Ok((
         Family::Planar,
-        Solver::Planar(PlanarTable {
+        Solver::Planar(IkPlanarTable {
             theta,
             a,
             tool: [tool.alpha, tool.a, tool.d, tool.theta],

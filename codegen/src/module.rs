@@ -44,9 +44,7 @@ pub fn generate(robot: &Robot, origin: Origin<'_>, opts: EmitOptions) -> Module 
         },
     ];
 
-    if !opts.library_trig {
-        items.push(sin_cos_items(opts));
-    }
+    items.push(kernel_items(opts));
     let tool = kin.tool.entries();
     items.push(function(
         &g,
@@ -100,9 +98,9 @@ pub fn generate(robot: &Robot, origin: Origin<'_>, opts: EmitOptions) -> Module 
     ));
 
     let mut base_params = None;
-    items.push(ik_numeric_items(opts));
+    items.push(ik_numeric_items());
     if let Ok((_, solver)) = crate::ik::recognise(robot) {
-        items.push(ik_closed_form_items(&solver, opts));
+        items.push(ik_closed_form_items(&solver));
     }
     if robot.has_dynamics() {
         let (dynamic, names) = dynamics_items(&mut g, robot, &mut functions, opts);
@@ -124,7 +122,10 @@ pub fn generate(robot: &Robot, origin: Origin<'_>, opts: EmitOptions) -> Module 
             Convention::Modified => "modified",
         },
     );
-    let source = header + &emit::format_items(quote!(#(#items)*));
+    let mut source = header + &emit::format_items(quote!(#(#items)*));
+    if opts.standalone {
+        source += &standalone_kernels();
+    }
     Module {
         source,
         functions,
@@ -132,71 +133,102 @@ pub fn generate(robot: &Robot, origin: Origin<'_>, opts: EmitOptions) -> Module 
     }
 }
 
-/// The batched sine and cosine of the joint angles
-/// (`templates/sin_cos.rs`) and its library fallback.
-fn sin_cos_items(opts: EmitOptions) -> TokenStream {
-    let library = if opts.no_std {
-        quote!(libm::sincos(x))
+/// How the module reaches the kernels (`dhgen-kernels`), and its maths
+/// library for them: `f64`'s methods, or `libm` with `no_std`.
+fn kernel_items(opts: EmitOptions) -> TokenStream {
+    let reach = if opts.standalone {
+        // The source itself follows the formatted items (see `standalone_kernels`).
+        quote!()
     } else {
-        quote!(x.sin_cos())
+        quote!(
+            use dhgen_kernels as kernels;
+        )
     };
-    let batch: TokenStream = include_str!("templates/sin_cos.rs")
-        .parse()
-        .expect("the sin_cos template is valid Rust");
+    let [sqrt, sin, cos, atan2, sin_cos] = if opts.no_std {
+        [
+            quote!(libm::sqrt(x)),
+            quote!(libm::sin(x)),
+            quote!(libm::cos(x)),
+            quote!(libm::atan2(y, x)),
+            quote!(libm::sincos(x)),
+        ]
+    } else {
+        [
+            quote!(x.sqrt()),
+            quote!(x.sin()),
+            quote!(x.cos()),
+            quote!(y.atan2(x)),
+            quote!(x.sin_cos()),
+        ]
+    };
+    let batch = if opts.library_trig {
+        quote!()
+    } else {
+        quote! {
+            /// The batched sine and cosine of the kernels (`dhgen_kernels::sin_cos`).
+            // Inlined in optimised builds (a call passes the arrays through
+            // memory); not in debug builds, where the inlined scope, under the
+            // thousands of nested `let` scopes of a large function, overflows
+            // LLVM's DWARF writer.
+            #[cfg_attr(debug_assertions, inline)]
+            #[cfg_attr(not(debug_assertions), inline(always))]
+            fn sin_cos_joints<const K: usize>(x: [f64; K]) -> ([f64; K], [f64; K]) {
+                kernels::sin_cos::sin_cos_joints::<PlatformMath, K>(x)
+            }
+        }
+    };
     quote! {
-        #[allow(dead_code)]
-        fn sin_cos_library(x: f64) -> (f64, f64) { #library }
+        #reach
         #batch
+        /// The maths library this module's kernels call.
+        #[derive(Clone, Copy, Debug)]
+        struct PlatformMath;
+        impl kernels::math::Math for PlatformMath {
+            #[inline(always)]
+            fn sqrt(x: f64) -> f64 { #sqrt }
+            #[inline(always)]
+            fn sin(x: f64) -> f64 { #sin }
+            #[inline(always)]
+            fn cos(x: f64) -> f64 { #cos }
+            #[inline(always)]
+            fn atan2(y: f64, x: f64) -> f64 { #atan2 }
+            #[inline(always)]
+            fn sin_cos(x: f64) -> (f64, f64) { #sin_cos }
+        }
     }
 }
 
-/// The numeric IK solver (one template, `templates/ik_solver.rs`) and this
-/// robot's `ik_numeric` on its generated fk and jacobian.
-fn ik_numeric_items(opts: EmitOptions) -> TokenStream {
-    let shims = if opts.no_std {
-        quote! {
-            fn ik_sqrt(x: f64) -> f64 { libm::sqrt(x) }
-            fn ik_atan2(y: f64, x: f64) -> f64 { libm::atan2(y, x) }
-        }
-    } else {
-        quote! {
-            fn ik_sqrt(x: f64) -> f64 { x.sqrt() }
-            fn ik_atan2(y: f64, x: f64) -> f64 { y.atan2(x) }
-        }
-    };
-    let solver: TokenStream = include_str!("templates/ik_solver.rs")
-        .parse()
-        .expect("the IK template is valid Rust");
+/// The kernels' source, verbatim from `dhgen_kernels::SOURCES`, as the
+/// module's private `mod kernels` (standalone emission).
+fn standalone_kernels() -> String {
+    let mut out = format!(
+        "\n/// dhgen-kernels {}, carried in this module (standalone emission).\n\
+         #[allow(dead_code, unused_imports, clippy::all)]\nmod kernels {{\n",
+        env!("CARGO_PKG_VERSION")
+    );
+    for (name, text) in dhgen_kernels::SOURCES {
+        out += &format!("pub mod {name} {{\n{text}}}\n");
+    }
+    out + "}\n"
+}
+
+/// The numeric IK entry point: the kernels' solver on this robot's
+/// generated fk and jacobian.
+fn ik_numeric_items() -> TokenStream {
     quote! {
-        #shims
-        #solver
+        pub use kernels::numeric_ik::{IkError, IK_MAX_ITERATIONS, IK_MAX_WINDOWS, IK_RESTARTS, IK_TOLERANCE};
         /// Numeric inverse kinematics on this robot's generated `fk` and
-        /// `jacobian` from `seed` (see [`ik_solve`] for the method, the
+        /// `jacobian` from `seed` (Levenberg-Marquardt with restarts; see
+        /// `dhgen_kernels::numeric_ik::ik_solve` for the method, the
         /// iteration cap and the tolerance); the solution lies within `LIMITS`.
         pub fn ik_numeric(target: &[[f64; 4]; 4], seed: &[f64; DOF]) -> Result<[f64; DOF], IkError> {
-            ik_solve(fk, jacobian, &LIMITS, target, seed)
+            kernels::numeric_ik::ik_solve::<PlatformMath, DOF>(fk, jacobian, &LIMITS, target, seed)
         }
     }
 }
 
-/// The closed-form solver of the robot's family, with this robot's table:
-/// the solution set (`templates/ik_solutions.rs`), then the UR or wrist
-/// solver (with `templates/ik_rotations.rs`) or the planar one.
-fn ik_closed_form_items(solver: &crate::ik::Solver, opts: EmitOptions) -> TokenStream {
-    let shims = if opts.no_std {
-        quote! {
-            fn ik_sin(x: f64) -> f64 { libm::sin(x) }
-            fn ik_cos(x: f64) -> f64 { libm::cos(x) }
-        }
-    } else {
-        quote! {
-            fn ik_sin(x: f64) -> f64 { x.sin() }
-            fn ik_cos(x: f64) -> f64 { x.cos() }
-        }
-    };
-    let parse =
-        |text: &str| -> TokenStream { text.parse().expect("the IK templates are valid Rust") };
-    let solutions = parse(include_str!("templates/ik_solutions.rs"));
+/// The closed-form solver of the robot's family, with this robot's table.
+fn ik_closed_form_items(solver: &crate::ik::Solver) -> TokenStream {
     let lits = |v: &[f64]| v.iter().map(|&x| emit::literal(x)).collect::<Vec<_>>();
     let frame = |f: &crate::ik::IkFrame| {
         let rows = f.iter().map(|r| {
@@ -206,77 +238,63 @@ fn ik_closed_form_items(solver: &crate::ik::Solver, opts: EmitOptions) -> TokenS
         quote!([#(#rows),*])
     };
     let allow = emit::allow_attrs();
-    // The tables and rotation helpers of the UR-family and spherical-wrist solvers.
-    let tables_and_rotations = || {
-        let tables = parse(include_str!("templates/ik_tables.rs"));
-        let rotations = parse(include_str!("templates/ik_rotations.rs"));
-        quote!(#tables #rotations)
-    };
     let specific = match solver {
         crate::ik::Solver::Ur(t) => {
-            let shared = tables_and_rotations();
-            let ur = parse(include_str!("templates/ik_ur.rs"));
             let (theta, d) = (lits(&t.theta), lits(&t.d));
             let (base_inv, tool_inv) = (frame(&t.base_inv), frame(&t.tool_inv));
             let [a2, a3, s1, s4, s5] = [t.a2, t.a3, t.s1, t.s4, t.s5].map(emit::literal);
             quote! {
-                #shared
-                #ur
+                pub use kernels::tables::IkUrTable;
                 /// This robot's constants for the closed-form solver.
                 #allow
                 pub const IK_TABLE: IkUrTable = IkUrTable {
                     theta: [#(#theta),*], d: [#(#d),*], a2: #a2, a3: #a3, s1: #s1, s4: #s4, s5: #s5,
                     base_inv: #base_inv, tool_inv: #tool_inv,
                 };
-                /// Closed-form inverse kinematics: every branch (see [`ik_ur`]).
+                /// Closed-form inverse kinematics: every branch (see `dhgen_kernels::ur::ik_ur`).
                 #[must_use]
                 pub fn ik(target: &[[f64; 4]; 4]) -> IkSolutions {
-                    ik_ur(&IK_TABLE, &LIMITS, target)
+                    kernels::ur::ik_ur::<PlatformMath, DOF>(&IK_TABLE, &LIMITS, target)
                 }
             }
         }
         crate::ik::Solver::Wrist(t) => {
-            let shared = tables_and_rotations();
-            let wrist = parse(include_str!("templates/ik_wrist.rs"));
             let (theta, d, sg) = (lits(&t.theta), lits(&t.d), lits(&t.s));
             let (base_inv, tool_inv) = (frame(&t.base_inv), frame(&t.tool_inv));
             let [a1, a2, a3] = [t.a1, t.a2, t.a3].map(emit::literal);
             let prismatic3 = t.prismatic3;
             quote! {
-                #shared
-                #wrist
+                pub use kernels::tables::IkWristTable;
                 /// This robot's constants for the closed-form solver.
                 #allow
                 pub const IK_WRIST_TABLE: IkWristTable = IkWristTable {
                     theta: [#(#theta),*], d: [#(#d),*], a1: #a1, a2: #a2, a3: #a3, prismatic3: #prismatic3, s: [#(#sg),*],
                     base_inv: #base_inv, tool_inv: #tool_inv,
                 };
-                /// Closed-form inverse kinematics: every branch (see [`ik_wrist`]).
+                /// Closed-form inverse kinematics: every branch (see `dhgen_kernels::wrist::ik_wrist`).
                 #[must_use]
                 pub fn ik(target: &[[f64; 4]; 4]) -> IkSolutions {
-                    ik_wrist(&IK_WRIST_TABLE, &LIMITS, target)
+                    kernels::wrist::ik_wrist::<PlatformMath>(&IK_WRIST_TABLE, &LIMITS, target)
                 }
             }
         }
         crate::ik::Solver::Planar(t) => {
-            let planar = parse(include_str!("templates/ik_planar.rs"));
             let (theta, a, tool) = (lits(&t.theta), lits(&t.a), lits(&t.tool));
             quote! {
-                #planar
+                pub use kernels::tables::IkPlanarTable;
                 /// This robot's constants for the closed-form solver.
                 #allow
                 pub const IK_PLANAR_TABLE: IkPlanarTable = IkPlanarTable { theta: [#(#theta),*], a: [#(#a),*], tool: [#(#tool),*] };
-                /// Closed-form inverse kinematics: every branch (see [`ik_planar`]).
+                /// Closed-form inverse kinematics: every branch (see `dhgen_kernels::planar::ik_planar`).
                 #[must_use]
                 pub fn ik(target: &[[f64; 4]; 4]) -> IkSolutions {
-                    ik_planar(&IK_PLANAR_TABLE, &LIMITS, fk, target)
+                    kernels::planar::ik_planar::<PlatformMath, DOF>(&IK_PLANAR_TABLE, &LIMITS, fk, target)
                 }
             }
         }
     };
     quote! {
-        #shims
-        #solutions
+        pub use kernels::solutions::{IkBranch, IkSolutionSet, MAX_IK_SOLUTIONS};
         /// The solutions of a closed-form query for this robot.
         pub type IkSolutions = IkSolutionSet<DOF>;
         #specific

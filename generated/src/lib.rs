@@ -165,47 +165,16 @@ macro_rules! robot_with_dynamics {
     };
 }
 
-/// Implements `ClosedFormIk` for a robot whose module has `ik`, through the
-/// runtime's copy of the same solver template.
+/// Implements `ClosedFormIk` for a robot whose module has `ik`: the
+/// module's own closed form.
 macro_rules! closed_form_ik {
-    ($module:ident, $ty:ident, ur) => {
+    ($module:ident, $ty:ident) => {
         impl dhgen_runtime::ClosedFormIk<{ $module::DOF }> for $ty {
             fn ik(
                 &self,
                 target: &dhgen_runtime::nalgebra::Matrix4<f64>,
             ) -> dhgen_runtime::ik::IkSolutionSet<{ $module::DOF }> {
-                let t = $module::IK_TABLE;
-                let table = dhgen_runtime::ik_table!(IkUrTable, t);
-                dhgen_runtime::ik::ik_ur(&table, &$module::LIMITS, &$crate::rows(target))
-            }
-        }
-    };
-    ($module:ident, $ty:ident, wrist) => {
-        impl dhgen_runtime::ClosedFormIk<6> for $ty {
-            fn ik(
-                &self,
-                target: &dhgen_runtime::nalgebra::Matrix4<f64>,
-            ) -> dhgen_runtime::ik::IkSolutionSet<6> {
-                let t = $module::IK_WRIST_TABLE;
-                let table = dhgen_runtime::ik_table!(IkWristTable, t);
-                dhgen_runtime::ik::ik_wrist(&table, &$module::LIMITS, &$crate::rows(target))
-            }
-        }
-    };
-    ($module:ident, $ty:ident, planar) => {
-        impl dhgen_runtime::ClosedFormIk<{ $module::DOF }> for $ty {
-            fn ik(
-                &self,
-                target: &dhgen_runtime::nalgebra::Matrix4<f64>,
-            ) -> dhgen_runtime::ik::IkSolutionSet<{ $module::DOF }> {
-                let t = $module::IK_PLANAR_TABLE;
-                let table = dhgen_runtime::ik_table!(IkPlanarTable, t);
-                dhgen_runtime::ik::ik_planar(
-                    &table,
-                    &$module::LIMITS,
-                    $module::fk,
-                    &$crate::rows(target),
-                )
+                $module::ik(&$crate::rows(target))
             }
         }
     };

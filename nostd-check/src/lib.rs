@@ -1,7 +1,8 @@
-//! A `#![no_std]` crate with no dependency but `libm` that includes the
-//! `--no-std` emission of every robot: if generated code used `std`, this
-//! crate would not compile. `ur5_fma` and `excavator5_fma` are emitted with
-//! fused multiply-adds as well (`--no-std --fma`, `libm::fma`).
+//! A `#![no_std]` crate that includes the `--no-std --standalone` emission of
+//! every robot (the kernels carried in each module, nothing used but `core`
+//! and `libm`): if generated code used `std`, this crate would not compile.
+//! `ur5_fma` and `excavator5_fma` are emitted with fused multiply-adds as
+//! well (`--no-std --fma`, `libm::fma`) and call the `dhgen-kernels` crate.
 #![no_std]
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]

@@ -467,8 +467,8 @@ pub fn regressor_slotine_li<const N: usize>(
 mod tests {
     use super::*;
     use crate::reference::DhRow;
-    use crate::rng::SplitMix64;
     use core::f64::consts::PI;
+    use dhgen_kernels::SplitMix64;
     use nalgebra::Rotation3;
 
     fn assert_close<const R: usize, const C: usize>(

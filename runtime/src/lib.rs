@@ -18,14 +18,13 @@ pub mod dynamics;
 pub mod ik;
 pub mod reference;
 pub mod reference_robot;
-pub mod rng;
 pub mod robot;
 pub mod sim;
-mod sin_cos;
 pub mod trajectory;
 
+pub use dhgen_kernels;
+pub use dhgen_kernels::SplitMix64;
 pub use nalgebra;
 pub use reference::{DhChain, DhRow};
 pub use reference_robot::ReferenceRobot;
-pub use rng::SplitMix64;
 pub use robot::{ClosedFormIk, Dynamics, JointParams, Robot};

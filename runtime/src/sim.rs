@@ -6,9 +6,9 @@
 use nalgebra::{SVector, Vector3};
 
 use crate::control::{Controller, Measurement, saturate};
-use crate::rng::SplitMix64;
 use crate::robot::{Dynamics, JointParams};
 use crate::trajectory::{Reference, Trajectory};
+use dhgen_kernels::SplitMix64;
 
 /// Why a simulation stopped.
 #[derive(Clone, Copy, Debug, PartialEq)]

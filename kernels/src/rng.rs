@@ -1,6 +1,7 @@
 //! A small deterministic pseudo-random generator (SplitMix64, Steele et al.
-//! 2014): reproducible states for tests, benchmarks and simulated noise,
-//! `no_std`, no allocation.
+//! 2014), the one generator of the project: the numeric IK's restarts, the
+//! code generator's sampled states, and reproducible states for tests,
+//! benchmarks and simulated noise.
 
 /// SplitMix64: 64 bits of state, full period, good enough for sampling.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -40,20 +41,5 @@ impl SplitMix64 {
     /// (joints without limits, or with very wide ones, sample `[-cap, cap]`).
     pub fn within<const N: usize>(&mut self, limits: &[[f64; 2]; N], cap: f64) -> [f64; N] {
         core::array::from_fn(|i| self.uniform(limits[i][0].max(-cap), limits[i][1].min(cap)))
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn unit_values_fill_the_interval() {
-        let mut r = SplitMix64::new(1);
-        let v: [f64; 1000] = r.array(0.0, 1.0);
-        assert!(v.iter().all(|x| (0.0..1.0).contains(x)));
-        let mean = v.iter().sum::<f64>() / 1000.0;
-        assert!((mean - 0.5).abs() < 0.05, "{mean}");
-        assert_ne!(SplitMix64::new(1).next_u64(), SplitMix64::new(2).next_u64());
     }
 }

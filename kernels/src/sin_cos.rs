@@ -1,9 +1,10 @@
-// Sine and cosine of every joint angle of a generated function at once:
-// one branch-free loop over the angles that the compiler vectorises, in
-// place of one library call per joint. Pasted by dhgen into every module
-// (unless `EmitOptions::library_trig`); included by the runtime, whose tests
-// hold it to libm's within 2.3e-16. Needs `sin_cos_library`, the library's
-// pair, for the arguments it leaves to it.
+//! Sine and cosine of every joint angle of a generated function at once:
+//! one branch-free loop over the angles that the compiler vectorises, in
+//! place of one library call per joint. Every generated function calls it
+//! (unless the module is emitted with library trigonometry); the tests hold
+//! it to libm's within 2.3e-16.
+
+use super::math::Math;
 
 /// `(sin x_i, cos x_i)` for every `x_i`. Reduction `x = k pi/2 + r` with
 /// `|r| <= pi/4` (Cody-Waite: `pi/2 = P1 + P2 + P3`, `P1` and `P2` with 33
@@ -11,8 +12,10 @@
 /// then the Taylor series of `sin r` to `r^17` and of `cos r` to `r^18`
 /// (the first terms left out are below 1e-19) by Estrin's scheme, and the
 /// quadrant `k mod 4`, all in floating point so that the loop vectorises.
-/// Arguments of magnitude 1e5 or more, infinities and NaN go to the library.
-#[allow(clippy::needless_range_loop, dead_code)] // lanes of parallel arrays; unused without revolute joints
+/// Arguments of magnitude 1e5 or more, infinities and NaN go to the
+/// library's `M::sin_cos`.
+#[allow(clippy::needless_range_loop)]
+// lanes of parallel arrays
 // Always inlined in optimised builds: the generated crate's functions sit in
 // many codegen units, and a call (arrays in and out through memory) cost
 // more than the batch saved (fk and the Jacobian were slower than with
@@ -21,7 +24,7 @@
 // DWARF writer (rustc crashes) even with line tables only.
 #[cfg_attr(debug_assertions, inline)]
 #[cfg_attr(not(debug_assertions), inline(always))]
-fn sin_cos_joints<const K: usize>(x: [f64; K]) -> ([f64; K], [f64; K]) {
+pub fn sin_cos_joints<M: Math, const K: usize>(x: [f64; K]) -> ([f64; K], [f64; K]) {
     const P1: f64 = 1.5707963267341256;
     const P2: f64 = 6.077100506303966e-11;
     const P3: f64 = 2.0222662487959506e-21;
@@ -61,7 +64,7 @@ fn sin_cos_joints<const K: usize>(x: [f64; K]) -> ([f64; K], [f64; K]) {
     }
     for i in 0..K {
         if x[i].abs() >= 1e5 || x[i].is_nan() {
-            (s[i], c[i]) = sin_cos_library(x[i]);
+            (s[i], c[i]) = M::sin_cos(x[i]);
         }
     }
     (s, c)

@@ -1,14 +1,20 @@
-// Closed-form inverse kinematics of the UR family (standard DH: a1 = 0,
-// |sin alpha1| = 1, alpha2 = alpha3 = 0, a4 = a5 = 0, |sin alpha4| =
-// |sin alpha5| = 1; row 6's a and alpha live in the tool frame) and of the
-// seed paper's five-joint arm (the same first five rows, a tool along z5):
-// Hawkins' method as in the paper (eqs. 2-3 to 2-16), with the sign
-// conventions read off the table instead of assumed. Angles travel as
-// (cos, sin) pairs; atan2 runs once per output angle. Written once: dhgen
-// pastes it into every module of a recognised robot, with that robot's
-// `IkUrTable`; the runtime includes it for property tests. It builds on the
-// solution set of `ik_solutions.rs`, the table of `ik_tables.rs`, the
-// rotations of `ik_rotations.rs` and `ik_is_rigid` of `ik_solver.rs`.
+//! Closed-form inverse kinematics of the UR family (standard DH: a1 = 0,
+//! |sin alpha1| = 1, alpha2 = alpha3 = 0, a4 = a5 = 0, |sin alpha4| =
+//! |sin alpha5| = 1; row 6's a and alpha live in the tool frame) and of the
+//! seed paper's five-joint arm (the same first five rows, a tool along z5):
+//! Hawkins' method as in the paper (eqs. 2-3 to 2-16), with the sign
+//! conventions read off the table instead of assumed. Angles travel as
+//! (cos, sin) pairs; atan2 runs once per output angle. A generated module's
+//! `ik` calls it with the robot's `IkUrTable`.
+
+use super::math::Math;
+use super::numeric_ik::ik_is_rigid;
+use super::rotations::{
+    IkAngles, IkWristRoot, ik_chain_pose, ik_column, ik_rx_quarter_t, ik_rz_t, ik_trig,
+    ik_wrist_angles,
+};
+use super::solutions::{IkBranch, IkSolutionSet, ik_wrap};
+use super::tables::IkUrTable;
 
 /// The closed-form solutions for a target pose (row-major, base to tool).
 /// Six joints: the full pose; five joints: the tool position and the tool z
@@ -19,10 +25,15 @@
 /// and put the whole wrist rotation on theta4; five joints choose the wrist
 /// angle theta2 + theta3 + theta4 that matches the target's roll (its x axis),
 /// so the answer is a valid configuration.
-#[allow(clippy::needless_range_loop)] // index loops over small fixed arrays
+#[allow(clippy::needless_range_loop)]
+// index loops over small fixed arrays
 // Inlined into the module's `ik`, so the constant table folds into the code.
 #[inline(always)]
-pub fn ik_ur<const N: usize>(t: &IkUrTable, limits: &[[f64; 2]; N], target: &[[f64; 4]; 4]) -> IkSolutionSet<N> {
+pub fn ik_ur<M: Math, const N: usize>(
+    t: &IkUrTable,
+    limits: &[[f64; 2]; N],
+    target: &[[f64; 4]; 4],
+) -> IkSolutionSet<N> {
     let mut out = IkSolutionSet::empty();
     if !(N == 5 || N == 6) || !ik_is_rigid(target) {
         return out;
@@ -30,11 +41,15 @@ pub fn ik_ur<const N: usize>(t: &IkUrTable, limits: &[[f64; 2]; N], target: &[[f
     let (rn, pn) = ik_chain_pose(&t.base_inv, target, &t.tool_inv);
     let (xn, z) = (ik_column(&rn, 0), ik_column(&rn, 2));
     // Wrist point o5 (eq. 2-3): six joints o5 = p6 - d6 z; five joints o5 = p5.
-    let c: [f64; 3] = if N == 6 { core::array::from_fn(|i| pn[i] - t.d[5] * z[i]) } else { pn };
+    let c: [f64; 3] = if N == 6 {
+        core::array::from_fn(|i| pn[i] - t.d[5] * z[i])
+    } else {
+        pn
+    };
     // theta1 (2-4..2-6): in frame 1 the wrist point sits at height d2 + d3 + d4
     // above the arm plane: s1 (sin th1 x - cos th1 y) = d2 + d3 + d4.
     let h = t.d[1] + t.d[2] + t.d[3];
-    let (th1s, n1) = ik_trig(-c[1], c[0], h / t.s1);
+    let (th1s, n1) = ik_trig::<M>(-c[1], c[0], h / t.s1);
     // Five joints: no joint 6, and the roll stays free (c of the wrist is the roll error).
     let c_singular = if N == 6 { -t.theta[5] } else { 0.0 };
     // First every angle as an atan2 argument pair, then all the atan2 at once.
@@ -50,7 +65,7 @@ pub fn ik_ur<const N: usize>(t: &IkUrTable, limits: &[[f64; 2]; N], target: &[[f
         let to1 = |v: [f64; 3]| ik_rx_quarter_t(t.s1, ik_rz_t(c1, sn1, v));
         let w1 = to1([c[0], c[1], c[2] - t.d[0]]);
         // R16 = Rz(psi) Rx(s4) Rz(th5) Rx(s5) Rz(th6), psi = th2 + th3 + th4 (2-7..2-11).
-        let (wrists, n5) = ik_wrist_angles(to1(z), to1(xn), t.s4, t.s5, c_singular, &mut ang);
+        let (wrists, n5) = ik_wrist_angles::<M>(to1(z), to1(xn), t.s4, t.s5, c_singular, &mut ang);
         for (i5, wr) in wrists[..n5].iter().enumerate() {
             // o4 = o5 - d5 z4, z4 = Rz(psi) Rx(s4) e_z in frame 1; then the planar
             // 2R (2-12..2-16): (x, y) = a2 (c2, s2) + a3 (c23, s23).
@@ -61,13 +76,17 @@ pub fn ik_ur<const N: usize>(t: &IkUrTable, limits: &[[f64; 2]; N], target: &[[f
                 continue;
             }
             let c3 = c3.clamp(-1.0, 1.0);
-            let s3 = ik_sqrt((1.0 - c3 * c3).max(0.0));
-            let lanes = [ang.add(s3, c3), ang.add(y, x), ang.add(t.a3 * s3, t.a2 + t.a3 * c3)];
+            let s3 = M::sqrt((1.0 - c3 * c3).max(0.0));
+            let lanes = [
+                ang.add(s3, c3),
+                ang.add(y, x),
+                ang.add(t.a3 * s3, t.a2 + t.a3 * c3),
+            ];
             cands[nc] = (i1 + 2 * i5, k1, *wr, lanes, usize::from(s3 != 0.0) + 1);
             nc += 1;
         }
     }
-    let a = ang.solve();
+    let a = ang.solve::<M>();
     for &(flags, k1, wr, [k3, kphi, kbeta], roots3) in &cands[..nc] {
         let [psi, th5, th6] = wr.angles(a);
         // Joints 1, 5 and 6 are wrapped once for both elbow roots.
@@ -89,7 +108,11 @@ pub fn ik_ur<const N: usize>(t: &IkUrTable, limits: &[[f64; 2]; N], target: &[[f
                 within &= q[j] >= limits[j][0] && q[j] <= limits[j][1];
             }
             let roll = if N == 5 { th6 } else { 0.0 };
-            let branch = IkBranch { shoulder: flags & 1 == 1, wrist: flags & 2 == 2, elbow: i3 == 1 };
+            let branch = IkBranch {
+                shoulder: flags & 1 == 1,
+                wrist: flags & 2 == 2,
+                elbow: i3 == 1,
+            };
             out.push(q, branch, roll, within);
         }
     }

@@ -1,29 +1,21 @@
-// Closed-form inverse kinematics of planar 2R and 3R chains (standard DH,
-// every twist 0, a tool row in the plane: alpha = 0): the law of cosines for
-// the elbow, atan2 for the shoulder, the orientation for the third joint.
-// Written once: dhgen pastes it into the module of a recognised robot with its
-// `IkPlanarTable`; the runtime includes it for property tests. It uses the
-// solution set and `ik_wrap` of `ik_solutions.rs` and `ik_is_rigid` of
-// `ik_solver.rs`.
+//! Closed-form inverse kinematics of planar 2R and 3R chains (standard DH,
+//! every twist 0, a tool row in the plane: alpha = 0): the law of cosines for
+//! the elbow, atan2 for the shoulder, the orientation for the third joint.
+//! A generated module's `ik` calls it with the robot's `IkPlanarTable`.
 
-/// The constants of the planar solver, read off the DH table.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct IkPlanarTable {
-    /// Joint angle offsets theta_i.
-    pub theta: [f64; 3],
-    /// Link lengths a_i.
-    pub a: [f64; 3],
-    /// The tool row `[alpha (0), a, d, theta]`.
-    pub tool: [f64; 4],
-}
+use super::math::Math;
+use super::numeric_ik::ik_is_rigid;
+use super::solutions::{IkBranch, IkSolutionSet, ik_wrap};
+use super::tables::IkPlanarTable;
 
 /// Every closed-form solution of a planar chain for a target pose: 3R uses
 /// the position and the orientation in the plane (two branches), 2R the
 /// position, keeping the branches that reproduce the whole pose.
-#[allow(clippy::needless_range_loop)] // index loops over small fixed arrays
+#[allow(clippy::needless_range_loop)]
+// index loops over small fixed arrays
 // Inlined into the module's `ik`, so the constant table folds into the code.
 #[inline(always)]
-pub fn ik_planar<const N: usize>(
+pub fn ik_planar<M: Math, const N: usize>(
     t: &IkPlanarTable,
     limits: &[[f64; 2]; N],
     fk: impl Fn(&[f64; N]) -> [[f64; 4]; 4],
@@ -37,33 +29,39 @@ pub fn ik_planar<const N: usize>(
     // in frame n-1 rotated by the last joint; the tool turns the frame by th_t.
     let [_, ta, _, tth] = t.tool;
     let last = N - 1;
-    let lx = t.a[last] + ta * ik_cos(tth);
-    let ly = ta * ik_sin(tth);
+    let lx = t.a[last] + ta * M::cos(tth);
+    let ly = ta * M::sin(tth);
     // Orientation of the target's x axis in the plane.
-    let phi = ik_atan2(target[1][0], target[0][0]);
+    let phi = M::atan2(target[1][0], target[0][0]);
     let (px, py) = (target[0][3], target[1][3]);
     // The wrist: 3R removes the last link along the orientation; 2R solves the
     // two links with the tool folded into link 2.
     let (wx, wy, l1, l2x, l2y) = if N == 3 {
         // phi = th1 + th2 + th3 + th_t (DH angles).
         let ang = phi - tth;
-        let (c, s) = (ik_cos(ang), ik_sin(ang));
-        (px - (c * lx - s * ly), py - (s * lx + c * ly), t.a[0], t.a[1], 0.0)
+        let (c, s) = (M::cos(ang), M::sin(ang));
+        (
+            px - (c * lx - s * ly),
+            py - (s * lx + c * ly),
+            t.a[0],
+            t.a[1],
+            0.0,
+        )
     } else {
         (px, py, t.a[0], lx, ly)
     };
-    let l2 = ik_sqrt(l2x * l2x + l2y * l2y);
-    let beta = ik_atan2(l2y, l2x);
+    let l2 = M::sqrt(l2x * l2x + l2y * l2y);
+    let beta = M::atan2(l2y, l2x);
     let c2 = (wx * wx + wy * wy - l1 * l1 - l2 * l2) / (2.0 * l1 * l2);
     if c2.abs() > 1.0 + 1e-12 || l1 == 0.0 || l2 == 0.0 {
         return out;
     }
     let c2 = c2.clamp(-1.0, 1.0);
-    let a2 = ik_atan2(ik_sqrt((1.0 - c2 * c2).max(0.0)), c2);
+    let a2 = M::atan2(M::sqrt((1.0 - c2 * c2).max(0.0)), c2);
     let roots = if a2 == 0.0 { 1 } else { 2 };
     for k in 0..roots {
         let g = if k == 0 { a2 } else { -a2 };
-        let th1 = ik_atan2(wy, wx) - ik_atan2(l2 * ik_sin(g), l1 + l2 * ik_cos(g));
+        let th1 = M::atan2(wy, wx) - M::atan2(l2 * M::sin(g), l1 + l2 * M::cos(g));
         let th2 = g - beta;
         let mut dh = [th1, th2, 0.0];
         if N == 3 {
@@ -78,9 +76,20 @@ pub fn ik_planar<const N: usize>(
         // Keep what reproduces the whole target (2R cannot choose its orientation).
         let f = fk(&q);
         let scale = 1.0 + t.a.iter().map(|x| x.abs()).sum::<f64>() + ta.abs();
-        let err = (0..3).flat_map(|r| (0..4).map(move |c| (r, c))).fold(0.0f64, |m, (r, c)| m.max((f[r][c] - target[r][c]).abs()));
+        let err = (0..3)
+            .flat_map(|r| (0..4).map(move |c| (r, c)))
+            .fold(0.0f64, |m, (r, c)| m.max((f[r][c] - target[r][c]).abs()));
         if err <= 1e-9 * scale {
-            out.push(q, IkBranch { shoulder: false, wrist: false, elbow: k == 1 }, 0.0, within);
+            out.push(
+                q,
+                IkBranch {
+                    shoulder: false,
+                    wrist: false,
+                    elbow: k == 1,
+                },
+                0.0,
+                within,
+            );
         }
     }
     out

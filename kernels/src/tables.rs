@@ -1,12 +1,11 @@
-// The constant tables of the UR-family and spherical-wrist solvers: one
-// definition for all three users. codegen includes it (`dhgen_codegen::ik`
-// fills the tables from a DH table), dhgen pastes it into the module of a
-// robot with either closed form, and the runtime includes it.
+//! The constant tables of the closed-form solvers, read off a DH table by
+//! dhgen's code generator and written into the module of a robot of that
+//! family as a `const`.
 
 /// A rigid transform as the top three rows of its 4x4 matrix.
 pub type IkFrame = [[f64; 4]; 3];
 
-/// The constants of the UR-family solver (`ik_ur.rs`), read off the DH table.
+/// The constants of the UR-family solver ([`ik_ur`](super::ur::ik_ur)), read off the DH table.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct IkUrTable {
     /// Joint angle offsets theta_i (q_i + theta_i is the DH angle).
@@ -31,7 +30,7 @@ pub struct IkUrTable {
     pub tool_inv: IkFrame,
 }
 
-/// The constants of the spherical-wrist solver (`ik_wrist.rs`), read off the DH table.
+/// The constants of the spherical-wrist solver ([`ik_wrist`](super::wrist::ik_wrist)), read off the DH table.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct IkWristTable {
     /// Joint angle offsets theta_i.
@@ -55,4 +54,15 @@ pub struct IkWristTable {
     /// The inverse of the fixed transform from the last standard DH frame to
     /// the tool frame.
     pub tool_inv: IkFrame,
+}
+
+/// The constants of the planar solver ([`ik_planar`](super::planar::ik_planar)), read off the DH table.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct IkPlanarTable {
+    /// Joint angle offsets theta_i (unused entries 0).
+    pub theta: [f64; 3],
+    /// Link lengths a_i (unused entries 0).
+    pub a: [f64; 3],
+    /// The tool row `[alpha (0), a, d, theta]`.
+    pub tool: [f64; 4],
 }

@@ -1,8 +1,11 @@
-// Numeric inverse kinematics: damped least squares with Levenberg-Marquardt
-// damping on a robot's forward kinematics and geometric Jacobian, joint limits
-// enforced by clamping after every step. Written once: dhgen pastes this text
-// into every emitted module (after `ik_sqrt` and `ik_atan2` shims) and
-// the runtime includes it for the reference model. Depends on nothing but core.
+//! Numeric inverse kinematics: damped least squares with Levenberg-Marquardt
+//! damping on a robot's forward kinematics and geometric Jacobian, joint limits
+//! enforced by clamping after every step. Every generated module's
+//! `ik_numeric` runs it on the module's `fk` and `jacobian`; the runtime runs
+//! it on any `Robot`.
+
+use super::math::Math;
+use super::rng::SplitMix64;
 
 /// Why numeric inverse kinematics failed.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -65,7 +68,8 @@ pub fn ik_is_rigid(t: &[[f64; 4]; 4]) -> bool {
             }
         }
     }
-    let det = t[0][0] * (t[1][1] * t[2][2] - t[1][2] * t[2][1]) - t[0][1] * (t[1][0] * t[2][2] - t[1][2] * t[2][0])
+    let det = t[0][0] * (t[1][1] * t[2][2] - t[1][2] * t[2][1])
+        - t[0][1] * (t[1][0] * t[2][2] - t[1][2] * t[2][0])
         + t[0][2] * (t[1][0] * t[2][1] - t[1][1] * t[2][0]);
     (det - 1.0).abs() < 1e-6
 }
@@ -74,7 +78,7 @@ pub fn ik_is_rigid(t: &[[f64; 4]; 4]) -> bool {
 /// the rotation vector of `R_target R_current^T` (its matrix logarithm), both
 /// in the base frame: the quantity the geometric Jacobian maps joint rates to.
 #[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
-pub fn ik_pose_error(current: &[[f64; 4]; 4], target: &[[f64; 4]; 4]) -> [f64; 6] {
+pub fn ik_pose_error<M: Math>(current: &[[f64; 4]; 4], target: &[[f64; 4]; 4]) -> [f64; 6] {
     let mut e = [0.0; 6];
     for i in 0..3 {
         e[i] = target[i][3] - current[i][3];
@@ -88,8 +92,8 @@ pub fn ik_pose_error(current: &[[f64; 4]; 4], target: &[[f64; 4]; 4]) -> [f64; 6
     }
     let skew = [r[2][1] - r[1][2], r[0][2] - r[2][0], r[1][0] - r[0][1]];
     let cos = ((r[0][0] + r[1][1] + r[2][2] - 1.0) / 2.0).clamp(-1.0, 1.0);
-    let sin = ik_sqrt(skew[0] * skew[0] + skew[1] * skew[1] + skew[2] * skew[2]) / 2.0;
-    let angle = ik_atan2(sin, cos);
+    let sin = M::sqrt(skew[0] * skew[0] + skew[1] * skew[1] + skew[2] * skew[2]) / 2.0;
+    let angle = M::atan2(sin, cos);
     if sin > 1e-7 {
         for i in 0..3 {
             e[3 + i] = skew[i] * angle / (2.0 * sin);
@@ -109,7 +113,7 @@ pub fn ik_pose_error(current: &[[f64; 4]; 4], target: &[[f64; 4]; 4]) -> [f64; 6
             2
         };
         let mut axis = [0.0; 3];
-        axis[k] = ik_sqrt(((r[k][k] + 1.0) / 2.0).max(0.0));
+        axis[k] = M::sqrt(((r[k][k] + 1.0) / 2.0).max(0.0));
         for i in 0..3 {
             if i != k {
                 axis[i] = (r[k][i] + r[i][k]) / (4.0 * axis[k]);
@@ -122,13 +126,16 @@ pub fn ik_pose_error(current: &[[f64; 4]; 4], target: &[[f64; 4]; 4]) -> [f64; 6
     e
 }
 
-fn ik_norm(e: &[f64; 6]) -> f64 {
-    ik_sqrt(e.iter().map(|x| x * x).sum())
+fn ik_norm<M: Math>(e: &[f64; 6]) -> f64 {
+    M::sqrt(e.iter().map(|x| x * x).sum())
 }
 
 /// Solves `A x = b` for a symmetric positive definite `A` (Cholesky).
 #[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
-fn ik_cholesky_solve<const N: usize>(mut a: [[f64; N]; N], mut b: [f64; N]) -> Option<[f64; N]> {
+fn ik_cholesky_solve<M: Math, const N: usize>(
+    mut a: [[f64; N]; N],
+    mut b: [f64; N],
+) -> Option<[f64; N]> {
     for j in 0..N {
         let mut d = a[j][j];
         for k in 0..j {
@@ -137,7 +144,7 @@ fn ik_cholesky_solve<const N: usize>(mut a: [[f64; N]; N], mut b: [f64; N]) -> O
         if d.is_nan() || d <= 0.0 {
             return None;
         }
-        let d = ik_sqrt(d);
+        let d = M::sqrt(d);
         a[j][j] = d;
         for i in j + 1..N {
             let mut s = a[i][j];
@@ -171,7 +178,7 @@ fn ik_cholesky_solve<const N: usize>(mut a: [[f64; N]; N], mut b: [f64; N]) -> O
 /// `IK_TOLERANCE`; an attempt stalls when lambda passes 1e9. When every
 /// attempt stalled the error is `Unreachable`, otherwise `IterationLimit`;
 /// both carry the smallest error reached.
-pub fn ik_solve<const N: usize>(
+pub fn ik_solve<M: Math, const N: usize>(
     fk: impl Fn(&[f64; N]) -> [[f64; 4]; 4],
     jacobian: impl Fn(&[f64; N]) -> [[f64; N]; 6],
     limits: &[[f64; 2]; N],
@@ -186,18 +193,13 @@ pub fn ik_solve<const N: usize>(
     }
     let mut best = f64::INFINITY;
     let mut all_stalled = true;
-    let mut state: u64 = 0x9e37_79b9_7f4a_7c15;
+    let mut rng = SplitMix64::new(0x9e37_79b9_7f4a_7c15);
     let mut start = *seed;
     for attempt in 0..=IK_RESTARTS {
         if attempt > 0 {
-            for i in 0..N {
-                state = state.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
-                let u = (state >> 11) as f64 / (1u64 << 53) as f64;
-                let (lo, hi) = (limits[i][0].max(-3.2), limits[i][1].min(3.2));
-                start[i] = lo + (hi - lo) * u;
-            }
+            start = rng.within(limits, 3.2);
         }
-        match ik_attempt(&fk, &jacobian, limits, target, &start) {
+        match ik_attempt::<M, N>(&fk, &jacobian, limits, target, &start) {
             Ok(q) => return Ok(q),
             Err((IkError::Singular, _)) => return Err(IkError::Singular),
             Err((e, residual)) => {
@@ -215,7 +217,7 @@ pub fn ik_solve<const N: usize>(
 
 /// One Levenberg-Marquardt attempt; on failure the error and the residual.
 #[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
-fn ik_attempt<const N: usize>(
+fn ik_attempt<M: Math, const N: usize>(
     fk: &impl Fn(&[f64; N]) -> [[f64; 4]; 4],
     jacobian: &impl Fn(&[f64; N]) -> [[f64; N]; 6],
     limits: &[[f64; 2]; N],
@@ -229,8 +231,8 @@ fn ik_attempt<const N: usize>(
     };
     let mut q = *seed;
     clamp(&mut q);
-    let mut e = ik_pose_error(&fk(&q), target);
-    let mut err = ik_norm(&e);
+    let mut e = ik_pose_error::<M>(&fk(&q), target);
+    let mut err = ik_norm::<M>(&e);
     let mut lambda = 1e-3;
     let mut checkpoint = err;
     for iteration in 0..IK_MAX_ITERATIONS * IK_MAX_WINDOWS {
@@ -257,7 +259,7 @@ fn ik_attempt<const N: usize>(
             for r in 0..N {
                 damped[r][r] += lambda * (a[r][r] + 1e-9);
             }
-            let Some(dq) = ik_cholesky_solve(damped, g) else {
+            let Some(dq) = ik_cholesky_solve::<M, N>(damped, g) else {
                 return Err((IkError::Singular, err));
             };
             let mut next = q;
@@ -265,8 +267,8 @@ fn ik_attempt<const N: usize>(
                 next[i] += dq[i];
             }
             clamp(&mut next);
-            let e_next = ik_pose_error(&fk(&next), target);
-            let err_next = ik_norm(&e_next);
+            let e_next = ik_pose_error::<M>(&fk(&next), target);
+            let err_next = ik_norm::<M>(&e_next);
             if err_next < err {
                 q = next;
                 e = e_next;

@@ -1,33 +1,45 @@
-// Rotation helpers shared by the UR-family and spherical-wrist solvers:
-// elementary rotations applied to vectors from their (cos, sin) pairs, the
-// fixed base and tool frames, the trigonometric equation a cos t + b sin t = k
-// and the wrist angles of Rz(a) Rx(+-90) Rz(b) Rx(+-90) Rz(c). Every angle is
-// carried as its (cos, sin) pair; atan2 is called once per output angle.
-// Pasted by dhgen before those solvers; included by the runtime.
+//! Rotation helpers shared by the UR-family and spherical-wrist solvers:
+//! elementary rotations applied to vectors from their (cos, sin) pairs, the
+//! fixed base and tool frames, the trigonometric equation a cos t + b sin t = k
+//! and the wrist angles of Rz(a) Rx(+-90) Rz(b) Rx(+-90) Rz(c). Every angle is
+//! carried as its (cos, sin) pair; atan2 is called once per output angle.
 
-type IkM3 = [[f64; 3]; 3];
+use super::math::Math;
+use super::tables::IkFrame;
+
+/// A 3x3 rotation, row-major.
+pub type IkM3 = [[f64; 3]; 3];
 
 /// The identity `IkFrame`.
-pub const IK_IDENTITY: IkFrame = [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0]];
+pub const IK_IDENTITY: IkFrame = [
+    [1.0, 0.0, 0.0, 0.0],
+    [0.0, 1.0, 0.0, 0.0],
+    [0.0, 0.0, 1.0, 0.0],
+];
 
 /// `Rz(-t) v` (the transpose) from `(cos t, sin t)`.
 #[inline]
-fn ik_rz_t(c: f64, s: f64, v: [f64; 3]) -> [f64; 3] {
+pub(crate) fn ik_rz_t(c: f64, s: f64, v: [f64; 3]) -> [f64; 3] {
     [c * v[0] + s * v[1], c * v[1] - s * v[0], v[2]]
 }
 
 /// `Rx(sigma 90 deg)^T v` for `sigma = +-1`, exactly.
 #[inline]
-fn ik_rx_quarter_t(sigma: f64, v: [f64; 3]) -> [f64; 3] {
+pub(crate) fn ik_rx_quarter_t(sigma: f64, v: [f64; 3]) -> [f64; 3] {
     [v[0], sigma * v[2], -sigma * v[1]]
 }
 
 /// `B^-1 T F^-1` for a target `T`, given `B^-1` and `F^-1`: the pose of the
 /// last DH frame of the standard chain in its base frame, as (R, p).
-#[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
+#[allow(clippy::needless_range_loop)]
+// index loops over small fixed matrices
 // Always inlined: the solver's constants (signs, identity frames) fold into it.
 #[inline(always)]
-fn ik_chain_pose(base_inv: &IkFrame, target: &[[f64; 4]; 4], tool_inv: &IkFrame) -> (IkM3, [f64; 3]) {
+pub(crate) fn ik_chain_pose(
+    base_inv: &IkFrame,
+    target: &[[f64; 4]; 4],
+    tool_inv: &IkFrame,
+) -> (IkM3, [f64; 3]) {
     // T F^-1 first, then B^-1 (T F^-1); identities skipped (a constant test
     // once the table is inlined).
     let mut tf = [[0.0; 4]; 3];
@@ -36,7 +48,9 @@ fn ik_chain_pose(base_inv: &IkFrame, target: &[[f64; 4]; 4], tool_inv: &IkFrame)
     } else {
         for i in 0..3 {
             for j in 0..4 {
-                let mut x = target[i][0] * tool_inv[0][j] + target[i][1] * tool_inv[1][j] + target[i][2] * tool_inv[2][j];
+                let mut x = target[i][0] * tool_inv[0][j]
+                    + target[i][1] * tool_inv[1][j]
+                    + target[i][2] * tool_inv[2][j];
                 if j == 3 {
                     x += target[i][3];
                 }
@@ -55,23 +69,27 @@ fn ik_chain_pose(base_inv: &IkFrame, target: &[[f64; 4]; 4], tool_inv: &IkFrame)
     }
     for i in 0..3 {
         for j in 0..3 {
-            r[i][j] = base_inv[i][0] * tf[0][j] + base_inv[i][1] * tf[1][j] + base_inv[i][2] * tf[2][j];
+            r[i][j] =
+                base_inv[i][0] * tf[0][j] + base_inv[i][1] * tf[1][j] + base_inv[i][2] * tf[2][j];
         }
-        p[i] = base_inv[i][0] * tf[0][3] + base_inv[i][1] * tf[1][3] + base_inv[i][2] * tf[2][3] + base_inv[i][3];
+        p[i] = base_inv[i][0] * tf[0][3]
+            + base_inv[i][1] * tf[1][3]
+            + base_inv[i][2] * tf[2][3]
+            + base_inv[i][3];
     }
     (r, p)
 }
 
 /// Column `j` of a rotation matrix.
 #[inline]
-fn ik_column(r: &IkM3, j: usize) -> [f64; 3] {
+pub(crate) fn ik_column(r: &IkM3, j: usize) -> [f64; 3] {
     [r[0][j], r[1][j], r[2][j]]
 }
 
 /// Room for the atan2 evaluations of one closed-form query. At most: the
 /// spherical wrist 32 (2 for theta1, 3 per theta1 for the elbow, and for
 /// each of the 4 arms 3, or 6 at the wrist singularity), the UR family 26.
-const IK_MAX_ANGLES: usize = 36;
+pub(crate) const IK_MAX_ANGLES: usize = 36;
 
 /// `atan(k / 4)` for k = 1..4 (correctly rounded), as increments.
 const IK_ATAN_STEPS: [f64; 4] = [
@@ -85,7 +103,7 @@ const IK_ATAN_STEPS: [f64; 4] = [
 /// solvers every angle is a leaf: what follows it needs only its (cos, sin)
 /// pair, so the angles can wait for one branch-free loop that the compiler
 /// vectorises, instead of a chain of library calls.
-struct IkAngles {
+pub(crate) struct IkAngles {
     y: [f64; IK_MAX_ANGLES],
     x: [f64; IK_MAX_ANGLES],
     len: usize,
@@ -93,14 +111,21 @@ struct IkAngles {
 
 impl IkAngles {
     #[inline]
-    fn new() -> Self {
-        Self { y: [0.0; IK_MAX_ANGLES], x: [1.0; IK_MAX_ANGLES], len: 0 }
+    pub(crate) fn new() -> Self {
+        Self {
+            y: [0.0; IK_MAX_ANGLES],
+            x: [1.0; IK_MAX_ANGLES],
+            len: 0,
+        }
     }
 
     /// Queues `atan2(y, x)`; its index in `solve`'s result.
     #[inline]
-    fn add(&mut self, y: f64, x: f64) -> usize {
-        debug_assert!(self.len < IK_MAX_ANGLES, "more atan2 lanes than IK_MAX_ANGLES");
+    pub(crate) fn add(&mut self, y: f64, x: f64) -> usize {
+        debug_assert!(
+            self.len < IK_MAX_ANGLES,
+            "more atan2 lanes than IK_MAX_ANGLES"
+        );
         let i = self.len.min(IK_MAX_ANGLES - 1);
         self.y[i] = y;
         self.x[i] = x;
@@ -118,7 +143,7 @@ impl IkAngles {
     /// to the library's within 1e-15 (2 ulp of pi).
     #[allow(clippy::needless_range_loop)] // lanes of three parallel arrays
     #[inline]
-    fn solve(&mut self) -> &[f64; IK_MAX_ANGLES] {
+    pub(crate) fn solve<M: Math>(&mut self) -> &[f64; IK_MAX_ANGLES] {
         let n = self.len;
         let special = self.y[..n].iter().zip(&self.x[..n]).any(|(y, x)| {
             let d = x.abs().max(y.abs());
@@ -126,7 +151,7 @@ impl IkAngles {
         });
         if special {
             for i in 0..n {
-                self.y[i] = ik_atan2(self.y[i], self.x[i]);
+                self.y[i] = M::atan2(self.y[i], self.x[i]);
             }
             return &self.y;
         }
@@ -137,9 +162,17 @@ impl IkAngles {
             let n = if swap { ax } else { ay };
             let d = if swap { ay } else { ax };
             let f = |b: bool| if b { 1.0 } else { 0.0 };
-            let (f1, f2, f3, f4) = (f(n > 0.125 * d), f(n > 0.375 * d), f(n > 0.625 * d), f(n > 0.875 * d));
+            let (f1, f2, f3, f4) = (
+                f(n > 0.125 * d),
+                f(n > 0.375 * d),
+                f(n > 0.625 * d),
+                f(n > 0.875 * d),
+            );
             let c = 0.25 * (f1 + f2 + f3 + f4);
-            let base = f1 * IK_ATAN_STEPS[0] + f2 * IK_ATAN_STEPS[1] + f3 * IK_ATAN_STEPS[2] + f4 * IK_ATAN_STEPS[3];
+            let base = f1 * IK_ATAN_STEPS[0]
+                + f2 * IK_ATAN_STEPS[1]
+                + f3 * IK_ATAN_STEPS[2]
+                + f4 * IK_ATAN_STEPS[3];
             let t = (n - c * d) / (d + c * n);
             let z = t * t;
             // atan t = t (1 - z/3 + z^2/5 - ... + z^8/17), by Estrin's scheme.
@@ -151,8 +184,16 @@ impl IkAngles {
             let p67 = 1.0 / 13.0 - z * (1.0 / 15.0);
             let p = (p01 + z2 * p23) + z4 * ((p45 + z2 * p67) + z4 * (1.0 / 17.0));
             let r = base + t * p;
-            let r = if swap { core::f64::consts::FRAC_PI_2 - r } else { r };
-            let r = if x < 0.0 { core::f64::consts::PI - r } else { r };
+            let r = if swap {
+                core::f64::consts::FRAC_PI_2 - r
+            } else {
+                r
+            };
+            let r = if x < 0.0 {
+                core::f64::consts::PI - r
+            } else {
+                r
+            };
             self.y[i] = r.copysign(y);
         }
         &self.y
@@ -163,14 +204,14 @@ impl IkAngles {
 /// tangent. With `phi = atan2(b, a)` and `delta = acos(k / r)` the roots are
 /// `phi +- delta`; their cosines and sines come from the angle-sum formulas.
 #[inline]
-fn ik_trig(a: f64, b: f64, k: f64) -> ([(f64, f64); 2], usize) {
-    let r = ik_sqrt(a * a + b * b);
+pub(crate) fn ik_trig<M: Math>(a: f64, b: f64, k: f64) -> ([(f64, f64); 2], usize) {
+    let r = M::sqrt(a * a + b * b);
     if r < 1e-12 || k.abs() > r * (1.0 + 1e-12) || k.is_nan() {
         return ([(1.0, 0.0); 2], 0);
     }
     let (cp, sp) = (a / r, b / r);
     let cd = (k / r).clamp(-1.0, 1.0);
-    let sd = ik_sqrt((1.0 - cd * cd).max(0.0));
+    let sd = M::sqrt((1.0 - cd * cd).max(0.0));
     let plus = (cp * cd - sp * sd, sp * cd + cp * sd);
     let minus = (cp * cd + sp * sd, sp * cd - cp * sd);
     ([plus, minus], if sd == 0.0 { 1 } else { 2 })
@@ -178,7 +219,7 @@ fn ik_trig(a: f64, b: f64, k: f64) -> ([(f64, f64); 2], usize) {
 
 /// `atan2(-y, -x)` from `atan2(y, x)`: the angle plus or minus pi, in (-pi, pi].
 #[inline]
-fn ik_flip(x: f64) -> f64 {
+pub(crate) fn ik_flip(x: f64) -> f64 {
     let pi = core::f64::consts::PI;
     if x > 0.0 { x - pi } else { x + pi }
 }
@@ -186,20 +227,20 @@ fn ik_flip(x: f64) -> f64 {
 /// One solution of a wrist rotation: `(cos a, sin a)` and the lanes of
 /// `a`, `b`, `c` in the query's `IkAngles` batch.
 #[derive(Clone, Copy, Debug, Default)]
-struct IkWristRoot {
+pub(crate) struct IkWristRoot {
     #[allow(dead_code)] // the UR family reads them, the spherical wrist does not
-    ca: f64,
+    pub(crate) ca: f64,
     #[allow(dead_code)] // see `ca`
-    sa: f64,
-    lanes: [usize; 3],
+    pub(crate) sa: f64,
+    pub(crate) lanes: [usize; 3],
     /// The twin `(a + pi, -b, c + pi)` of the first root, read off its lanes.
-    twin: bool,
+    pub(crate) twin: bool,
 }
 
 impl IkWristRoot {
     /// `[a, b, c]` from the evaluated batch.
     #[inline]
-    fn angles(&self, angle: &[f64; IK_MAX_ANGLES]) -> [f64; 3] {
+    pub(crate) fn angles(&self, angle: &[f64; IK_MAX_ANGLES]) -> [f64; 3] {
         let [a, b, c] = self.lanes.map(|k| angle[k]);
         if self.twin {
             [ik_flip(a), -b, ik_flip(c)]
@@ -220,7 +261,7 @@ impl IkWristRoot {
 /// the common axis.
 // Always inlined: the solver's constants (signs, identity frames) fold into it.
 #[inline(always)]
-fn ik_wrist_angles(
+pub(crate) fn ik_wrist_angles<M: Math>(
     v: [f64; 3],
     w: [f64; 3],
     s4: f64,
@@ -236,34 +277,60 @@ fn ik_wrist_angles(
     let cb = cb.clamp(-1.0, 1.0);
     // |sin b| = |v_xy|: accurate near the singularity, where sqrt(1 - cos^2 b)
     // turns a rounding error of 1e-16 in cos b into 1e-8.
-    let rho = ik_sqrt(v[0] * v[0] + v[1] * v[1]);
+    let rho = M::sqrt(v[0] * v[0] + v[1] * v[1]);
     if rho >= 1e-10 {
         // v_xy = Rz(a) (s5 sin b, 0).
         let k = s5 / rho;
         let (ca, sa) = (k * v[0], k * v[1]);
         // Rz(c) e_x = Rx(s5)^T Rz(-b) Rx(s4)^T Rz(-a) w.
-        let e = ik_rx_quarter_t(s5, ik_rz_t(cb, rho, ik_rx_quarter_t(s4, ik_rz_t(ca, sa, w))));
-        let lanes = [angles.add(sa, ca), angles.add(rho, cb), angles.add(e[1], e[0])];
-        out[0] = IkWristRoot { ca, sa, lanes, twin: false };
-        out[1] = IkWristRoot { ca: -ca, sa: -sa, lanes, twin: true };
+        let e = ik_rx_quarter_t(
+            s5,
+            ik_rz_t(cb, rho, ik_rx_quarter_t(s4, ik_rz_t(ca, sa, w))),
+        );
+        let lanes = [
+            angles.add(sa, ca),
+            angles.add(rho, cb),
+            angles.add(e[1], e[0]),
+        ];
+        out[0] = IkWristRoot {
+            ca,
+            sa,
+            lanes,
+            twin: false,
+        };
+        out[1] = IkWristRoot {
+            ca: -ca,
+            sa: -sa,
+            lanes,
+            twin: true,
+        };
         return (out, 2);
     }
     let mut len = 0;
     for i in 0..(if rho == 0.0 { 1 } else { 2 }) {
         let sb = if i == 0 { rho } else { -rho };
         // Rz(a) e_x = R Rz(-c) K^T e_x, K^T e_x = (cos b, 0, s5 sin b).
-        let (cc, sc) = (ik_cos(c_singular), ik_sin(c_singular));
+        let (cc, sc) = (M::cos(c_singular), M::sin(c_singular));
         let m = [cc * cb, -sc * cb, s5 * sb];
-        let y = [v[1] * w[2] - v[2] * w[1], v[2] * w[0] - v[0] * w[2], v[0] * w[1] - v[1] * w[0]];
+        let y = [
+            v[1] * w[2] - v[2] * w[1],
+            v[2] * w[0] - v[0] * w[2],
+            v[0] * w[1] - v[1] * w[0],
+        ];
         let x0 = m[0] * w[0] + m[1] * y[0] + m[2] * v[0];
         let x1 = m[0] * w[1] + m[1] * y[1] + m[2] * v[1];
-        let n = ik_sqrt(x0 * x0 + x1 * x1);
+        let n = M::sqrt(x0 * x0 + x1 * x1);
         if n == 0.0 {
             continue;
         }
         let (ca, sa) = (x0 / n, x1 / n);
         let lanes = [angles.add(sa, ca), angles.add(sb, cb), angles.add(sc, cc)];
-        out[len] = IkWristRoot { ca, sa, lanes, twin: false };
+        out[len] = IkWristRoot {
+            ca,
+            sa,
+            lanes,
+            twin: false,
+        };
         len += 1;
     }
     (out, len)

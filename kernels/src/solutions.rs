@@ -1,8 +1,7 @@
-// The result of a closed-form inverse-kinematics query, shared by every
-// closed-form family: a fixed-capacity set of solutions with their branch
-// flags, limit status and (five-joint arms) roll error, and the wrapping of
-// angles into the joint limits. Pasted by dhgen before the family's solver;
-// included by the runtime.
+//! The result of a closed-form inverse-kinematics query, shared by every
+//! closed-form family: a fixed-capacity set of solutions with their branch
+//! flags, limit status and (five-joint arms) roll error, and the wrapping of
+//! angles into the joint limits.
 
 /// Most solutions the closed-form solver returns (2 x 2 x 2 branches).
 pub const MAX_IK_SOLUTIONS: usize = 8;
@@ -33,7 +32,11 @@ impl<const N: usize> IkSolutionSet<N> {
     pub const fn empty() -> Self {
         Self {
             q: [[0.0; N]; MAX_IK_SOLUTIONS],
-            branch: [IkBranch { shoulder: false, wrist: false, elbow: false }; MAX_IK_SOLUTIONS],
+            branch: [IkBranch {
+                shoulder: false,
+                wrist: false,
+                elbow: false,
+            }; MAX_IK_SOLUTIONS],
             roll: [0.0; MAX_IK_SOLUTIONS],
             within: [false; MAX_IK_SOLUTIONS],
             len: 0,
@@ -57,7 +60,11 @@ impl<const N: usize> IkSolutionSet<N> {
 
     /// The solutions within the joint limits.
     pub fn within_limits(&self) -> impl Iterator<Item = &[f64; N]> {
-        self.q[..self.len].iter().zip(&self.within[..self.len]).filter(|(_, w)| **w).map(|(q, _)| q)
+        self.q[..self.len]
+            .iter()
+            .zip(&self.within[..self.len])
+            .filter(|(_, w)| **w)
+            .map(|(q, _)| q)
     }
 
     /// Whether solution `i` lies within the joint limits.
@@ -78,18 +85,26 @@ impl<const N: usize> IkSolutionSet<N> {
 
     /// The solution within the limits closest to `q` (largest joint difference).
     pub fn closest(&self, q: &[f64; N]) -> Option<&[f64; N]> {
-        let dist = |s: &[f64; N]| s.iter().zip(q).fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
-        self.within_limits().min_by(|a, b| dist(a).total_cmp(&dist(b)))
+        let dist = |s: &[f64; N]| {
+            s.iter()
+                .zip(q)
+                .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()))
+        };
+        self.within_limits()
+            .min_by(|a, b| dist(a).total_cmp(&dist(b)))
     }
 
     /// Adds a solution unless an equal one (to 1e-9) is there: branches that
     /// meet at a boundary are merged.
     #[inline]
-    fn push(&mut self, q: [f64; N], branch: IkBranch, roll: f64, within: bool) {
+    pub(crate) fn push(&mut self, q: [f64; N], branch: IkBranch, roll: f64, within: bool) {
         if self.len == MAX_IK_SOLUTIONS || !q.iter().all(|x| x.is_finite()) {
             return;
         }
-        if self.q[..self.len].iter().any(|s| s.iter().zip(&q).all(|(a, b)| (a - b).abs() < 1e-9)) {
+        if self.q[..self.len]
+            .iter()
+            .any(|s| s.iter().zip(&q).all(|(a, b)| (a - b).abs() < 1e-9))
+        {
             return;
         }
         self.q[self.len] = q;
@@ -104,7 +119,7 @@ impl<const N: usize> IkSolutionSet<N> {
 /// possible, the representative nearest their middle (the nearest to the
 /// middle anyway where none fits); an infinite limit: into [-pi, pi].
 #[inline]
-fn ik_wrap(t: f64, lo: f64, hi: f64) -> f64 {
+pub fn ik_wrap(t: f64, lo: f64, hi: f64) -> f64 {
     let two_pi = 2.0 * core::f64::consts::PI;
     let finite = lo.is_finite() && hi.is_finite();
     let mid = if finite { 0.5 * (lo + hi) } else { 0.0 };
@@ -118,7 +133,11 @@ fn ik_wrap(t: f64, lo: f64, hi: f64) -> f64 {
     } else {
         let v = (t - mid) * (1.0 / two_pi);
         const ROUND: f64 = 6_755_399_441_055_744.0;
-        let k = if v.abs() < 1e15 { (v + ROUND) - ROUND } else { 0.0 };
+        let k = if v.abs() < 1e15 {
+            (v + ROUND) - ROUND
+        } else {
+            0.0
+        };
         t - two_pi * k
     };
     // x is now within pi of the middle (to rounding). A representative in

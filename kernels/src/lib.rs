@@ -1,0 +1,61 @@
+//! dhgen-kernels: the code that dhgen's generated robot modules and its
+//! runtime share, written and tested once.
+//!
+//! - [`sin_cos`]: the batched sine and cosine every generated function takes
+//!   its joints' trigonometry from;
+//! - closed-form inverse kinematics: [`ur`] (the UR family and the
+//!   five-joint excavator arm), [`wrist`] (spherical wrists on PUMA- and
+//!   Stanford-type arms), [`planar`] (2R and 3R), built on [`rotations`],
+//!   returning a [`solutions::IkSolutionSet`], configured by the constant
+//!   tables of [`tables`];
+//! - [`numeric_ik`]: Levenberg-Marquardt on any robot's fk and Jacobian;
+//! - [`rng`]: the project's one pseudo-random generator.
+//!
+//! `no_std`, no dependencies, no allocation. The few library functions the
+//! kernels need (square root, sine, cosine, atan2) come from the caller
+//! through the [`Math`] trait. The entry points are `#[inline(always)]`, so a
+//! generated module's constants fold into the code that calls them.
+//!
+//! A module emitted *standalone* carries this crate's source instead of
+//! depending on it: [`SOURCES`] holds every module's text, read from the
+//! files this crate is compiled from.
+#![no_std]
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
+pub mod math;
+pub mod numeric_ik;
+pub mod planar;
+pub mod rng;
+pub mod rotations;
+pub mod sin_cos;
+pub mod solutions;
+pub mod tables;
+pub mod ur;
+pub mod wrist;
+
+pub use math::Math;
+pub use numeric_ik::{IkError, ik_is_rigid, ik_solve};
+pub use rng::SplitMix64;
+pub use solutions::{IkBranch, IkSolutionSet, MAX_IK_SOLUTIONS};
+pub use tables::{IkFrame, IkPlanarTable, IkUrTable, IkWristTable};
+
+/// The source text of every module of this crate, `(name, text)`, exactly as
+/// compiled here. Each refers to its siblings through `super::`, so the set
+/// pasted as `mod kernels { pub mod name { text } ... }` compiles as it does
+/// here.
+pub const SOURCES: [(&str, &str); 10] = [
+    ("math", include_str!("math.rs")),
+    ("numeric_ik", include_str!("numeric_ik.rs")),
+    ("planar", include_str!("planar.rs")),
+    ("rng", include_str!("rng.rs")),
+    ("rotations", include_str!("rotations.rs")),
+    ("sin_cos", include_str!("sin_cos.rs")),
+    ("solutions", include_str!("solutions.rs")),
+    ("tables", include_str!("tables.rs")),
+    ("ur", include_str!("ur.rs")),
+    ("wrist", include_str!("wrist.rs")),
+];
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,217 @@
+//! The kernels held to libm and to brute force: the batched sine and cosine
+//! and atan2 against the library, the angle wrapping against a search over
+//! whole turns, the generator's range.
+
+extern crate std;
+
+use std::vec::Vec;
+use std::{eprintln, vec};
+
+use crate::Math;
+use crate::rng::SplitMix64;
+use crate::rotations::{IK_MAX_ANGLES, IkAngles};
+use crate::sin_cos::sin_cos_joints;
+use crate::solutions::ik_wrap;
+
+/// libm as the kernels' maths library.
+struct Libm;
+
+impl Math for Libm {
+    fn sqrt(x: f64) -> f64 {
+        libm::sqrt(x)
+    }
+    fn sin(x: f64) -> f64 {
+        libm::sin(x)
+    }
+    fn cos(x: f64) -> f64 {
+        libm::cos(x)
+    }
+    fn atan2(y: f64, x: f64) -> f64 {
+        libm::atan2(y, x)
+    }
+    fn sin_cos(x: f64) -> (f64, f64) {
+        libm::sincos(x)
+    }
+}
+
+/// The closed-form solvers' batched atan2 against libm's, on random
+/// directions over 61 decades of magnitude, the octant and reduction
+/// boundaries, and the special values (zeros, infinities, NaN, huge).
+#[test]
+fn batched_atan2_matches_the_library() {
+    let mut rng = SplitMix64::new(7);
+    let mut worst = 0.0f64;
+    let mut pairs = Vec::new();
+    for i in 0..1_000_000 {
+        let scale = 10f64.powi((i % 61) - 30);
+        pairs.push((
+            rng.uniform(-1.0, 1.0) * scale,
+            rng.uniform(-1.0, 1.0) * scale,
+        ));
+    }
+    for k in 0..=8 {
+        let t = 0.125 * f64::from(k);
+        pairs.extend([(t, 1.0), (1.0, t), (-t, -1.0), (-1.0, t)]);
+    }
+    let special = [
+        0.0,
+        -0.0,
+        1.0,
+        -1.0,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::NAN,
+        1e305,
+        -1e-310,
+    ];
+    for &y in &special {
+        for &x in &special {
+            pairs.push((y, x));
+        }
+    }
+    for chunk in pairs.chunks(IK_MAX_ANGLES) {
+        let mut batch = IkAngles::new();
+        let idx: Vec<usize> = chunk.iter().map(|&(y, x)| batch.add(y, x)).collect();
+        let out = batch.solve::<Libm>();
+        for (&(y, x), &i) in chunk.iter().zip(&idx) {
+            let want = libm::atan2(y, x);
+            let got = out[i];
+            assert!(
+                want.is_nan() == got.is_nan(),
+                "atan2({y}, {x}): {got} vs {want}"
+            );
+            if !want.is_nan() {
+                assert!(
+                    got.is_sign_negative() == want.is_sign_negative() || got == 0.0,
+                    "sign of atan2({y}, {x})"
+                );
+                worst = worst.max((got - want).abs());
+            }
+        }
+    }
+    eprintln!("batched atan2: largest difference from libm {worst:e}");
+    assert!(worst < 1e-15, "largest difference {worst:e}");
+}
+
+/// `ik_wrap` against a search over whole turns: the representative in
+/// the limits nearest their middle where one exists, else the one
+/// nearest the middle (nearest 0 without finite limits), for narrow,
+/// exactly 2 pi wide, wide and half-open limits and angles up to 40 rad.
+#[test]
+fn wrap_matches_a_search_over_turns() {
+    let two_pi = 2.0 * core::f64::consts::PI;
+    let pi = core::f64::consts::PI;
+    let mut rng = SplitMix64::new(11);
+    let mut limit_sets = vec![
+        [-pi, pi],
+        [0.0, two_pi],
+        [f64::NEG_INFINITY, f64::INFINITY],
+        [-1.0, f64::INFINITY],
+    ];
+    for _ in 0..200 {
+        let lo = rng.uniform(-8.0, 8.0);
+        limit_sets.push([lo, lo + rng.uniform(0.0, 14.0)]);
+    }
+    for [lo, hi] in limit_sets {
+        let finite = lo.is_finite() && hi.is_finite();
+        let mid = if finite { 0.5 * (lo + hi) } else { 0.0 };
+        for i in 0..500 {
+            // Random angles, and the limits themselves moved by whole turns.
+            let t = match i % 4 {
+                0 if lo.is_finite() => lo + two_pi * f64::from(i % 7) - 3.0 * two_pi,
+                1 if hi.is_finite() => hi - two_pi * f64::from(i % 5),
+                _ => rng.uniform(-40.0, 40.0),
+            };
+            let candidates: Vec<f64> = (-12..=12).map(|k| t - two_pi * f64::from(k)).collect();
+            let dist = |x: &f64| (x - mid).abs();
+            let inside: Vec<f64> = candidates
+                .iter()
+                .copied()
+                .filter(|x| *x >= lo - 1e-12 && *x <= hi + 1e-12)
+                .collect();
+            let got = ik_wrap(t, lo, hi);
+            if finite && !inside.is_empty() {
+                // Inside the limits (to rounding), and no other turn nearer the middle.
+                assert!(
+                    got >= lo - 1e-12 && got <= hi + 1e-12,
+                    "wrap({t}) = {got} outside [{lo}, {hi}]"
+                );
+                let best = inside.iter().map(dist).fold(f64::INFINITY, f64::min);
+                assert!(
+                    dist(&got) <= best + 1e-9,
+                    "wrap({t}) = {got}, nearer the middle of [{lo}, {hi}] exists"
+                );
+            } else {
+                let best = candidates.iter().map(dist).fold(f64::INFINITY, f64::min);
+                assert!(
+                    dist(&got) <= best + 1e-9,
+                    "wrap({t}) = {got} not the turn nearest {mid}"
+                );
+                if !finite && hi.is_finite() == lo.is_finite() {
+                    assert!(
+                        got.abs() <= pi + 1e-12,
+                        "wrap({t}) = {got} outside [-pi, pi]"
+                    );
+                }
+            }
+            // Always a whole number of turns away.
+            let turns = (t - got) / two_pi;
+            assert!(
+                (turns - turns.round()).abs() < 1e-9,
+                "wrap({t}) = {got} is not t - 2 pi k"
+            );
+        }
+    }
+    assert!(ik_wrap(f64::NAN, -1.0, 1.0).is_nan());
+    assert_eq!(ik_wrap(1e300, -1.0, 1.0), 1e300);
+}
+
+/// Against libm on random angles within +-100 rad and +-1e5, at multiples
+/// of pi/4 (the reduction's boundaries), tiny, huge and non-finite values.
+#[test]
+fn batched_sin_cos_matches_the_library() {
+    let mut rng = SplitMix64::new(11);
+    let mut xs: Vec<f64> = (0..1_000_000)
+        .map(|i| {
+            let span = if i % 10 == 0 { 1e5 } else { 100.0 };
+            rng.uniform(-span, span)
+        })
+        .collect();
+    for k in -400..=400 {
+        let x = f64::from(k) * core::f64::consts::FRAC_PI_4;
+        xs.extend([x, x.next_up(), x.next_down()]);
+    }
+    xs.extend([0.0, -0.0, 1e-300, -1e-310, 99_999.9, 1e5, 1e17, -1e300]);
+    xs.extend([f64::INFINITY, f64::NEG_INFINITY, f64::NAN]);
+    let mut worst = 0.0f64;
+    for chunk in xs.chunks(7) {
+        let mut x = [0.0; 7];
+        x[..chunk.len()].copy_from_slice(chunk);
+        let (s, c) = sin_cos_joints::<Libm, 7>(x);
+        for i in 0..chunk.len() {
+            let (ws, wc) = libm::sincos(x[i]);
+            if ws.is_nan() || wc.is_nan() {
+                assert!(s[i].is_nan() && c[i].is_nan(), "sin_cos({})", x[i]);
+                continue;
+            }
+            worst = worst.max((s[i] - ws).abs()).max((c[i] - wc).abs());
+        }
+    }
+    eprintln!("sin_cos_joints: largest difference from libm {worst:e}");
+    assert!(worst < 2.3e-16, "largest difference {worst:e}");
+    // Signed zero and exact tiny arguments.
+    let (s, c) = sin_cos_joints::<Libm, 2>([-0.0, 1e-300]);
+    assert!(s[0] == 0.0 && s[0].is_sign_negative() && c[0] == 1.0);
+    assert!(s[1] == 1e-300 && c[1] == 1.0);
+}
+
+/// Uniform values fill [0, 1) with the right mean; seeds differ.
+#[test]
+fn unit_values_fill_the_interval() {
+    let mut r = SplitMix64::new(1);
+    let v: [f64; 1000] = r.array(0.0, 1.0);
+    assert!(v.iter().all(|x| (0.0..1.0).contains(x)));
+    let mean = v.iter().sum::<f64>() / 1000.0;
+    assert!((mean - 0.5).abs() < 0.05, "{mean}");
+    assert_ne!(SplitMix64::new(1).next_u64(), SplitMix64::new(2).next_u64());
+}
