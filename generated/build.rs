@@ -1,5 +1,7 @@
-//! Generates every `robots/*.yaml`: a file dropped there is picked up with no
-//! other edit. Writes one module per robot and `robots.rs`, which declares them.
+//! Generates every `robots/*.yaml` (feature `all-robots`, the default): a file
+//! dropped there is picked up with no other edit. Without the feature only
+//! `excavator5`, the main job's robot. Writes one module per robot and
+//! `robots.rs`, which declares them.
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -8,8 +10,12 @@ fn main() {
     let robots = Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots");
     // Rerun when a file is added to or removed from robots/.
     println!("cargo:rerun-if-changed={}", robots.display());
-    let files = dhgen_codegen::builder::yaml_files(&robots)
-        .unwrap_or_else(|e| panic!("cannot list {}: {e}", robots.display()));
+    let files = if std::env::var_os("CARGO_FEATURE_ALL_ROBOTS").is_some() {
+        dhgen_codegen::builder::yaml_files(&robots)
+            .unwrap_or_else(|e| panic!("cannot list {}: {e}", robots.display()))
+    } else {
+        vec![robots.join("excavator5.yaml")]
+    };
     let builder = files
         .iter()
         .fold(dhgen_codegen::Builder::new(), |b, f| b.robot(f));
@@ -25,14 +31,14 @@ fn main() {
     let mut dynamic = String::new();
     for g in &generated {
         let (name, ty) = (&g.loaded.robot.name, g.loaded.robot.type_name());
-        if g.loaded.robot.has_dynamics() {
+        if g.module.has_dynamics() {
             writeln!(decl, "robot_with_dynamics!({name}, {ty}, \"/{name}.rs\");").unwrap();
             write!(dynamic, "$m!({name}, {ty}); ").unwrap();
         } else {
             writeln!(decl, "robot!({name}, {ty}, \"/{name}.rs\");").unwrap();
         }
         write!(each, "$m!({name}, {ty}); ").unwrap();
-        if dhgen_codegen::ik::recognise(&g.loaded.robot).is_ok() {
+        if g.module.has_closed_form_ik() {
             writeln!(decl, "closed_form_ik!({name}, {ty});").unwrap();
         }
     }

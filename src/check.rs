@@ -7,8 +7,10 @@ use dhgen_codegen::analysis::{Relation, axis_relations};
 use dhgen_codegen::description::{Convention, JointKind, Robot};
 use dhgen_codegen::{EmitOptions, emit_loaded};
 
+use crate::error::CliError;
+
 /// Runs the check and prints the summary; the error text on failure.
-pub fn run(path: &Path) -> Result<(), String> {
+pub fn run(path: &Path) -> Result<(), CliError> {
     let loaded = crate::load(path)?;
     let module = emit_loaded(&loaded, EmitOptions::default());
     let mut out = summary(&loaded.robot, &path.display().to_string());
@@ -21,8 +23,8 @@ pub fn run(path: &Path) -> Result<(), String> {
         "emitted module: {} lines",
         module.source.lines().count()
     );
-    match dhgen_codegen::ik::recognise(&loaded.robot) {
-        Ok((family, _)) => {
+    match &module.ik {
+        Ok(family) => {
             let _ = writeln!(
                 out,
                 "inverse kinematics: {}; numeric solver too",
@@ -33,11 +35,11 @@ pub fn run(path: &Path) -> Result<(), String> {
             let _ = writeln!(out, "inverse kinematics: numeric only ({why})");
         }
     }
-    if let Some(why) = dhgen_codegen::module::dynamics_missing(&loaded.robot) {
+    if let Some(why) = &module.dynamics_missing {
         let _ = writeln!(out, "{why}");
     }
     if let Some(base) = &module.base_params {
-        let total = 13 * loaded.robot.dof();
+        let total = dhgen_codegen::params::PARAMS_PER_JOINT * loaded.robot.dof();
         let _ = writeln!(out, "base parameters: {} of {total}", base.len());
         for b in base {
             let _ = writeln!(out, "  {b}");

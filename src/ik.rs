@@ -10,11 +10,13 @@ use dhgen_runtime::ik::{IkBranch, ik_is_rigid, ik_planar, ik_ur, ik_wrist};
 use dhgen_runtime::nalgebra::{Matrix4, Rotation3, SVector};
 use dhgen_runtime::{Robot, SplitMix64};
 
+use crate::error::CliError;
+
 /// Seeds tried after the home configuration.
 const EXTRA_SEEDS: usize = 31;
 
 /// The target from `--pose` (m, degrees; R = Rz(yaw) Ry(pitch) Rx(roll)) or `--matrix`.
-pub fn target(pose: Option<&[f64]>, matrix: Option<&[f64]>) -> Result<Matrix4<f64>, String> {
+pub fn target(pose: Option<&[f64]>, matrix: Option<&[f64]>) -> Result<Matrix4<f64>, CliError> {
     match (pose, matrix) {
         (Some(p), None) if p.len() == 6 => {
             let r = Rotation3::from_euler_angles(
@@ -30,23 +32,23 @@ pub fn target(pose: Option<&[f64]>, matrix: Option<&[f64]>) -> Result<Matrix4<f6
             Ok(t)
         }
         (None, Some(m)) if m.len() == 16 => Ok(Matrix4::from_row_slice(m)),
-        (Some(p), None) => Err(format!(
-            "error: --pose takes 6 numbers (x y z roll pitch yaw), got {}",
+        (Some(p), None) => Err(CliError::Argument(format!(
+            "--pose takes 6 numbers (x y z roll pitch yaw), got {}",
             p.len()
-        )),
-        (None, Some(m)) => Err(format!(
-            "error: --matrix takes 16 numbers (row-major 4x4), got {}",
+        ))),
+        (None, Some(m)) => Err(CliError::Argument(format!(
+            "--matrix takes 16 numbers (row-major 4x4), got {}",
             m.len()
-        )),
-        _ => Err(
-            "error: give the target with --pose x y z roll pitch yaw, or --matrix (16 numbers)"
+        ))),
+        _ => Err(CliError::Argument(
+            "give the target with --pose x y z roll pitch yaw, or --matrix (16 numbers)"
                 .to_string(),
-        ),
+        )),
     }
 }
 
 /// Runs the command and prints the solutions.
-pub fn run(path: &std::path::Path, target: Matrix4<f64>) -> Result<(), String> {
+pub fn run(path: &std::path::Path, target: Matrix4<f64>) -> Result<(), CliError> {
     let loaded = crate::load(path)?;
     let revolute: Vec<bool> = loaded
         .robot
@@ -82,7 +84,7 @@ struct Solve<'a> {
 }
 
 impl crate::robots::KinematicsTask for Solve<'_> {
-    type Output = Result<String, String>;
+    type Output = Result<String, CliError>;
 
     fn run<const N: usize, R: Robot<N> + Copy>(self, robot: R) -> Self::Output {
         let limits = robot.limits();
@@ -104,7 +106,7 @@ impl crate::robots::KinematicsTask for Solve<'_> {
                     }
                 }
                 Err(dhgen_runtime::ik::IkError::InvalidTarget) => {
-                    return Err("error: the target is not a rigid transform (orthonormal rotation, last row 0 0 0 1)".into());
+                    return Err(not_rigid());
                 }
                 Err(e) => last_error = Some(e),
             }
@@ -121,7 +123,7 @@ impl crate::robots::KinematicsTask for Solve<'_> {
                 Some(e) => format!("{e:?}"),
                 None => "no seed converged".into(),
             };
-            return Err(format!("error: no solution found: {why}"));
+            return Err(CliError::NoSolution(format!("no solution found: {why}")));
         }
         found.sort_by(|a, b| {
             a.iter()
@@ -192,13 +194,10 @@ fn closed_form<const N: usize, R: Robot<N>>(
     solver: &Solver,
     target: &Matrix4<f64>,
     revolute: &[bool],
-) -> Result<String, String> {
+) -> Result<String, CliError> {
     let t: [[f64; 4]; 4] = std::array::from_fn(|r| std::array::from_fn(|c| target[(r, c)]));
     if !ik_is_rigid(&t) {
-        return Err(
-            "error: the target is not a rigid transform (orthonormal rotation, last row 0 0 0 1)"
-                .into(),
-        );
+        return Err(not_rigid());
     }
     let sols = match solver {
         Solver::Ur(table) => ik_ur::<N>(table, &robot.limits(), &t),
@@ -207,7 +206,7 @@ fn closed_form<const N: usize, R: Robot<N>>(
             let sols = ik_wrist(table, &limits, &t);
             let mut out = String::new();
             if sols.is_empty() {
-                return Err("error: no solution: the target is out of reach".into());
+                return Err(out_of_reach());
             }
             out += &format!("{} solution(s); angles in deg, lengths in m:\n", sols.len());
             for (k, q) in sols.as_slice().iter().enumerate() {
@@ -226,7 +225,7 @@ fn closed_form<const N: usize, R: Robot<N>>(
         }
     };
     if sols.is_empty() {
-        return Err("error: no solution: the target is out of reach".into());
+        return Err(out_of_reach());
     }
     let mut out = format!("{} solution(s); angles in deg, lengths in m:\n", sols.len());
     for (k, q) in sols.as_slice().iter().enumerate() {
@@ -251,4 +250,14 @@ fn branch_words(b: IkBranch) -> String {
         if b.wrist { "down" } else { "up" },
         if b.elbow { "down" } else { "up" }
     )
+}
+
+fn not_rigid() -> CliError {
+    CliError::Argument(
+        "the target is not a rigid transform (orthonormal rotation, last row 0 0 0 1)".into(),
+    )
+}
+
+fn out_of_reach() -> CliError {
+    CliError::NoSolution("no solution: the target is out of reach".into())
 }

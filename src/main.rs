@@ -5,7 +5,10 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
+use crate::error::CliError;
+
 mod check;
+mod error;
 mod ik;
 mod report;
 mod robots;
@@ -148,15 +151,20 @@ fn main() -> ExitCode {
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
-        Err(message) => {
-            eprintln!("{message}");
+        // Located diagnostics carry their own `error:` labels.
+        Err(CliError::Robot(e)) => {
+            eprintln!("{e}");
+            ExitCode::FAILURE
+        }
+        Err(e) => {
+            eprintln!("error: {e}");
             ExitCode::FAILURE
         }
     }
 }
 
 /// Parses `--controller`: `all` or names of [`simulate::Kind`].
-fn controllers(names: &[String]) -> Result<Vec<simulate::Kind>, String> {
+fn controllers(names: &[String]) -> Result<Vec<simulate::Kind>, CliError> {
     use clap::ValueEnum;
     let mut out = Vec::new();
     for n in names {
@@ -164,7 +172,9 @@ fn controllers(names: &[String]) -> Result<Vec<simulate::Kind>, String> {
             out.extend(simulate::Kind::ALL);
         } else {
             out.push(simulate::Kind::from_str(n, true).map_err(|_| {
-                format!("error: unknown controller `{n}` (all, pd, ct, adaptive, slotine-li)")
+                CliError::Argument(format!(
+                    "unknown controller `{n}` (all, pd, ct, adaptive, slotine-li)"
+                ))
             })?);
         }
     }
@@ -172,8 +182,8 @@ fn controllers(names: &[String]) -> Result<Vec<simulate::Kind>, String> {
 }
 
 /// Loads a description, printing its warnings to stderr.
-pub(crate) fn load(path: &std::path::Path) -> Result<dhgen_codegen::Loaded, String> {
-    let loaded = dhgen_codegen::load(path).map_err(|e| e.to_string())?;
+pub(crate) fn load(path: &std::path::Path) -> Result<dhgen_codegen::Loaded, CliError> {
+    let loaded = dhgen_codegen::load(path)?;
     eprint!("{}", loaded.render_warnings());
     Ok(loaded)
 }
@@ -182,12 +192,11 @@ fn emit(
     robot: &std::path::Path,
     output: Option<PathBuf>,
     options: dhgen_codegen::EmitOptions,
-) -> Result<(), String> {
+) -> Result<(), CliError> {
     let loaded = load(robot)?;
     let module = dhgen_codegen::emit_loaded(&loaded, options);
     match output {
-        Some(path) => std::fs::write(&path, &module.source)
-            .map_err(|e| format!("error: cannot write {}: {e}", path.display())),
+        Some(path) => std::fs::write(&path, &module.source).map_err(CliError::write(&path)),
         None => {
             print!("{}", module.source);
             Ok(())

@@ -3,6 +3,7 @@
 //! the numerical reference model built from the description.
 
 use dhgen_codegen::description::{Convention, JointKind};
+use dhgen_codegen::params::{PARAMS_PER_JOINT, flat_index};
 use dhgen_runtime::{Dynamics, ReferenceRobot, Robot};
 
 /// Work to do on a robot with kinematics.
@@ -47,8 +48,8 @@ fn is_compiled(loaded: &dhgen_codegen::Loaded, name: &str, hash: u64) -> bool {
 
 /// The reference model of a description (zero parameters where it has none).
 pub fn reference_robot<const N: usize>(robot: &dhgen_codegen::Robot) -> ReferenceRobot<N> {
-    let params =
-        dhgen_codegen::dynamics::standard_params(robot).unwrap_or_else(|| vec![0.0; 13 * N]);
+    let params = dhgen_codegen::params::standard_params(robot)
+        .unwrap_or_else(|| vec![0.0; PARAMS_PER_JOINT * N]);
     let leak = |s: &str| -> &'static str { Box::leak(s.to_string().into_boxed_str()) };
     let j = |i: usize| &robot.joints[i];
     ReferenceRobot {
@@ -62,7 +63,7 @@ pub fn reference_robot<const N: usize>(robot: &dhgen_codegen::Robot) -> Referenc
                 .tool
                 .map_or([0.0; 4], |t| [t.alpha, t.a, t.d, t.theta]),
         ),
-        params: std::array::from_fn(|i| std::array::from_fn(|k| params[13 * i + k])),
+        params: std::array::from_fn(|i| std::array::from_fn(|k| params[flat_index(i, k)])),
         gravity: robot.gravity,
         home: std::array::from_fn(|i| j(i).home),
         limits: std::array::from_fn(|i| {

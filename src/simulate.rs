@@ -17,6 +17,7 @@ use dhgen_runtime::sim::{Plant, SimConfig, payload_direction, run};
 use dhgen_runtime::trajectory::Sinusoid;
 use dhgen_runtime::{Dynamics, JointParams};
 
+use crate::error::CliError;
 use crate::report::{self, Run};
 
 /// The controllers a sweep can compare.
@@ -84,27 +85,32 @@ struct Setup {
 }
 
 /// Runs the sweep; prints the table and where the files went.
-pub fn run_command(o: &Options) -> Result<(), String> {
+pub fn run_command(o: &Options) -> Result<(), CliError> {
     if !o.duration.is_finite() || o.duration <= 0.0 {
-        return Err(format!(
-            "error: --duration must be a positive number of seconds, got {}",
+        return Err(CliError::Argument(format!(
+            "--duration must be a positive number of seconds, got {}",
             o.duration
-        ));
+        )));
     }
     if let Some(p) = o.payloads.iter().find(|p| !p.is_finite() || **p < 0.0) {
-        return Err(format!("error: payloads are percentages >= 0, got {p}"));
+        return Err(CliError::Argument(format!(
+            "payloads are percentages >= 0, got {p}"
+        )));
     }
     let loaded = crate::load(&o.robot)?;
     let robot = &loaded.robot;
     if o.adapt == AdaptForm::Base && crate::robots::with_dynamics(&loaded, BaseKnown).1.is_none() {
-        return Err("error: --adapt base needs the generated code's base parameters: this robot is not compiled in".into());
+        return Err(CliError::Argument(
+            "--adapt base needs the generated code's base parameters: this robot is not compiled in"
+                .into(),
+        ));
     }
     if !robot.has_dynamics() {
-        return Err(format!(
-            "error: {}: {}; simulation needs inertial data for every link",
+        return Err(CliError::Argument(format!(
+            "{}: {}; simulation needs inertial data for every link",
             o.robot.display(),
-            dhgen_codegen::module::dynamics_missing(robot).unwrap_or_default()
-        ));
+            dhgen_codegen::model::dynamics_missing(robot).unwrap_or_default()
+        )));
     }
     let payload = robot
         .payload
@@ -157,7 +163,7 @@ struct Sweep<'a> {
 }
 
 impl crate::robots::DynamicsTask for Sweep<'_> {
-    type Output = Result<Vec<Run>, String>;
+    type Output = Result<Vec<Run>, CliError>;
     fn run<const N: usize, R: Dynamics<N> + Copy>(self, robot: R) -> Self::Output {
         sweep(robot, self.options, self.setup)
     }
@@ -267,7 +273,7 @@ fn sweep<const N: usize, R: Dynamics<N> + Copy>(
     robot: R,
     o: &Options,
     setup: &Setup,
-) -> Result<Vec<Run>, String> {
+) -> Result<Vec<Run>, CliError> {
     let nominal = robot.params();
     let home: [f64; N] = robot.home().into();
     let traj = trajectory(home, robot.limits());
@@ -330,30 +336,37 @@ fn sweep<const N: usize, R: Dynamics<N> + Copy>(
     Ok(runs)
 }
 
-fn write_outputs(runs: &[Run], out: &Path) -> Result<(), String> {
-    std::fs::create_dir_all(out)
-        .map_err(|e| format!("error: cannot create {}: {e}", out.display()))?;
+fn write_outputs(runs: &[Run], out: &Path) -> Result<(), CliError> {
+    std::fs::create_dir_all(out).map_err(CliError::write(out))?;
     let mut files = 0;
     for r in runs {
         let name = format!(
             "{}_{}_payload{}.csv",
             r.robot, r.controller, r.payload_percent
         );
-        report::csv::write_run(r, &out.join(name))
-            .map_err(|e| format!("error: writing a CSV: {e}"))?;
+        let path = out.join(name);
+        report::csv::write_run(r, &path).map_err(CliError::write(&path))?;
         files += 1;
-        files += report::plot::run_figure(r, out)?.len();
+        files += report::plot::run_figure(r, out)
+            .map_err(CliError::Failed)?
+            .len();
     }
     let mut payloads: Vec<f64> = runs.iter().map(|r| r.payload_percent).collect();
     payloads.dedup();
     for p in payloads {
-        files += report::plot::payload_figure(runs, out, p)?.len();
+        files += report::plot::payload_figure(runs, out, p)
+            .map_err(CliError::Failed)?
+            .len();
     }
-    files += report::plot::estimate_figure(runs, out)?.len();
-    files += report::plot::summary_figure(runs, out)?.len();
+    files += report::plot::estimate_figure(runs, out)
+        .map_err(CliError::Failed)?
+        .len();
+    files += report::plot::summary_figure(runs, out)
+        .map_err(CliError::Failed)?
+        .len();
     let table = report::table::summary_table(runs);
     std::fs::write(out.join("summary.md"), &table)
-        .map_err(|e| format!("error: writing summary.md: {e}"))?;
+        .map_err(CliError::write(out.join("summary.md")))?;
     println!("{table}");
     println!("{} files in {}", files + 1, out.display());
     Ok(())

@@ -8,8 +8,11 @@
 use std::fmt::Write as _;
 use std::time::Instant;
 
+use dhgen_codegen::derive;
 use dhgen_codegen::description::{Actuator, Convention, DhRow, Inertia, Joint, JointKind, Robot};
-use dhgen_codegen::module::{Origin, generate};
+use dhgen_codegen::render::{Origin, render};
+
+use crate::error::CliError;
 use dhgen_runtime::SplitMix64;
 
 /// A random general chain of `n` joints.
@@ -112,9 +115,11 @@ fn exponent(xs: &[f64], ys: &[f64]) -> f64 {
 }
 
 /// Runs the report and prints it as Markdown.
-pub fn run(max: usize, build: bool) -> Result<(), String> {
+pub fn run(max: usize, build: bool) -> Result<(), CliError> {
     if !(2..=12).contains(&max) {
-        return Err(format!("error: --max must be in 2..=12, got {max}"));
+        return Err(CliError::Argument(format!(
+            "--max must be in 2..=12, got {max}"
+        )));
     }
     let columns = [
         "fk",
@@ -141,8 +146,8 @@ pub fn run(max: usize, build: bool) -> Result<(), String> {
     for n in 2..=max {
         let robot = chain(n);
         let start = Instant::now();
-        let module = generate(
-            &robot,
+        let module = render(
+            &derive(&robot),
             Origin {
                 label: "stats",
                 text: "",
@@ -165,7 +170,7 @@ pub fn run(max: usize, build: bool) -> Result<(), String> {
             series[3 + k].push(ops as f64);
         }
         if build {
-            let s = build_seconds(&module.source, n)?;
+            let s = build_seconds(&module.source, n).map_err(CliError::Failed)?;
             let _ = write!(out, " {s:.1} |");
             series[2].push(s);
         }

@@ -8,8 +8,9 @@
 mod common;
 
 use dhgen_codegen::description::{Actuator, Convention, DhRow, Inertia, Joint, JointKind, Robot};
-use dhgen_codegen::dynamics::{self, NeInputs};
 use dhgen_codegen::lagrange_euler;
+use dhgen_codegen::params::{self, JointParams, PARAMS_PER_JOINT, flat_index};
+use dhgen_codegen::rnea::{self, NeInputs};
 use dhgen_codegen::sym::{Graph, Id};
 use dhgen_runtime::nalgebra::{Matrix3, SVector, Vector3};
 use dhgen_runtime::{DhChain, SplitMix64, dynamics as reference};
@@ -101,9 +102,9 @@ fn compare<const N: usize>(robot: &Robot, seed: u64) -> [f64; 3] {
     let q = var(&mut g, "q", N);
     let qd = var(&mut g, "qd", N);
     let qdd = var(&mut g, "qdd", N);
-    let p = var(&mut g, "p", 13 * N);
+    let p = var(&mut g, "p", PARAMS_PER_JOINT * N);
     let gravity = robot.gravity.map(|x| g.constant(x));
-    let tau = dynamics::newton_euler(
+    let tau = rnea::newton_euler(
         &mut g,
         robot,
         &NeInputs {
@@ -117,9 +118,9 @@ fn compare<const N: usize>(robot: &Robot, seed: u64) -> [f64; 3] {
     );
     let le = lagrange_euler::derive(&mut g, robot, &p);
 
-    let params = dynamics::standard_params(robot).expect("inertia everywhere");
-    let blocks: [[f64; 13]; N] =
-        std::array::from_fn(|j| std::array::from_fn(|k| params[13 * j + k]));
+    let params = params::standard_params(robot).expect("inertia everywhere");
+    let blocks: [JointParams; N] =
+        std::array::from_fn(|j| std::array::from_fn(|k| params[flat_index(j, k)]));
     let chain = DhChain::<N>::new(
         robot.convention == Convention::Modified,
         std::array::from_fn(|i| {

@@ -268,12 +268,7 @@ fn planar_round_trip<const N: usize>(r: &Robot, q: &[f64]) -> Result<(), String>
     };
     let qa: [f64; N] = std::array::from_fn(|i| q[i]);
     let target = fk(&qa);
-    let sols = ik_planar::<N>(
-        &p,
-        &[[f64::NEG_INFINITY, f64::INFINITY]; N],
-        fk,
-        &target,
-    );
+    let sols = ik_planar::<N>(&p, &[[f64::NEG_INFINITY, f64::INFINITY]; N], fk, &target);
     let near_singular = q[1].sin().abs() < 1e-6;
     if !near_singular && !contains(r, sols.as_slice(), &qa) {
         return Err(format!("q = {q:?} not among {:?}", sols.as_slice()));

@@ -104,13 +104,14 @@ fn chain12() -> Description {
 
 fn generation(c: &mut Criterion) {
     let robot = chain12();
-    let origin = dhgen_codegen::module::Origin {
+    let origin = dhgen_codegen::render::Origin {
         label: "chain12.yaml",
         text: "",
     };
     c.bench_function("generate/chain12_fk_jacobian", |b| {
         b.iter_kept(|| {
-            dhgen_codegen::module::generate(black_box(&robot), origin, Default::default())
+            let model = dhgen_codegen::derive(black_box(&robot));
+            dhgen_codegen::render(&model, origin, Default::default())
         })
     });
 }

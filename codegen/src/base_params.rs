@@ -16,8 +16,12 @@
 //! Each kept column b then carries the base parameter
 //! `beta_b = p_b + sum_d K_db p_d`, where column d = sum_b K_db column b.
 
-use crate::dynamics::{PARAM_NAMES, PARAMS_PER_JOINT};
+use crate::params::param_name;
 use crate::sym::{Graph, Id, Node};
+
+/// The seed of the sampled states (fixed: the base set of a description
+/// never changes between runs).
+pub const SEED: u64 = 0x0ba5e;
 
 /// Number of random states stacked.
 pub const SAMPLES: usize = 60;
@@ -36,15 +40,6 @@ pub struct BaseParams {
     /// For each base parameter, `(standard index, coefficient)` terms; the
     /// first term is the kept parameter itself with coefficient 1.
     pub combinations: Vec<Vec<(usize, f64)>>,
-}
-
-/// The name of standard parameter `k`, e.g. `ZZ2` (1-based joint).
-pub fn param_name(k: usize) -> String {
-    format!(
-        "{}{}",
-        PARAM_NAMES[k % PARAMS_PER_JOINT],
-        k / PARAMS_PER_JOINT + 1
-    )
 }
 
 impl BaseParams {
@@ -74,7 +69,8 @@ impl BaseParams {
 }
 
 /// Finds the base parameters from the regressor outputs `regressor[i][k]`
-/// whose state variables are `q`, `qd`, `qdd`; `limits` bound the sampled q.
+/// whose state variables are `q`, `qd`, `qdd`; `limits` bound the sampled q
+/// (each bound clipped to +-pi; infinite for a joint without limits).
 pub fn identify(
     g: &Graph,
     regressor: &[Vec<Id>],

@@ -7,7 +7,8 @@ use std::path::{Path, PathBuf};
 use crate::description::{self, Loaded};
 use crate::diagnostic::LoadError;
 use crate::emit::EmitOptions;
-use crate::module::{self, Module, Origin};
+use crate::model;
+use crate::render::{self, Module, Origin};
 
 /// Why generation failed.
 #[derive(Debug, thiserror::Error)]
@@ -166,8 +167,8 @@ pub fn emit_loaded(loaded: &Loaded, options: EmitOptions) -> Module {
         || loaded.path.display().to_string(),
         |f| f.to_string_lossy().into_owned(),
     );
-    module::generate(
-        &loaded.robot,
+    render::render(
+        &model::derive(&loaded.robot),
         Origin {
             label: &label,
             text: &loaded.source_text,

@@ -12,9 +12,8 @@
 //! backward pass, give `D_ij`. Rotor inertias add to the diagonal.
 
 use crate::description::{Convention, JointKind, Robot};
-use crate::dynamics::{
-    PARAMS_PER_JOINT, V3, add3, cross3, dot3, joint_torque, link_geometry, rot, scale3, to_parent,
-};
+use crate::link::{V3, add3, cross3, dot3, joint_torque, link_geometry, rot, scale3, to_parent};
+use crate::params::{IA, M, MX, MY, MZ, PARAMS_PER_JOINT, XX, XY, XZ, YY, YZ, ZZ};
 use crate::sym::{Graph, Id};
 
 /// A symmetric 3x3 matrix (the same node above and below the diagonal).
@@ -104,12 +103,12 @@ pub fn mass_matrix(g: &mut Graph, robot: &Robot, q: &[Id], p: &[Id]) -> Vec<Vec<
     for i in (0..n).rev() {
         let pk = &p[PARAMS_PER_JOINT * i..PARAMS_PER_JOINT * (i + 1)];
         let mut c = Composite {
-            m: pk[9],
-            h: [pk[6], pk[7], pk[8]],
+            m: pk[M],
+            h: [pk[MX], pk[MY], pk[MZ]],
             j: [
-                [pk[0], pk[1], pk[2]],
-                [pk[1], pk[3], pk[4]],
-                [pk[2], pk[4], pk[5]],
+                [pk[XX], pk[XY], pk[XZ]],
+                [pk[XY], pk[YY], pk[YZ]],
+                [pk[XZ], pk[YZ], pk[ZZ]],
             ],
         };
         if let Some(next) = comp.last() {
@@ -149,7 +148,7 @@ pub fn mass_matrix(g: &mut Graph, robot: &Robot, q: &[Id], p: &[Id]) -> Vec<Vec<
         };
         let pk = &p[PARAMS_PER_JOINT * j..PARAMS_PER_JOINT * (j + 1)];
         let own = joint_torque(g, robot, &link, j, f, m);
-        d[j][j] = g.add(own, pk[10]);
+        d[j][j] = g.add(own, pk[IA]);
         // Carried down the chain: f_i = R f, n_i = R n + p x (R f).
         for i in (0..j).rev() {
             (f, m) = to_parent(g, &links[i + 1], f, m);

@@ -853,27 +853,12 @@ fn valid_name(name: &str) -> bool {
         && !KEYWORDS.contains(&name)
 }
 
-/// Eigenvalues of a symmetric 3x3 matrix, ascending (Smith's closed form).
+/// Eigenvalues of a symmetric 3x3 matrix, ascending (nalgebra's symmetric
+/// eigendecomposition, which scales the matrix first: entries near the top
+/// of the f64 range do not overflow).
 pub fn symmetric_eigenvalues(m: &[[f64; 3]; 3]) -> [f64; 3] {
-    let p1 = m[0][1].powi(2) + m[0][2].powi(2) + m[1][2].powi(2);
-    let q = (m[0][0] + m[1][1] + m[2][2]) / 3.0;
-    if p1 == 0.0 {
-        let mut e = [m[0][0], m[1][1], m[2][2]];
-        e.sort_by(f64::total_cmp);
-        return e;
-    }
-    let p2 = (m[0][0] - q).powi(2) + (m[1][1] - q).powi(2) + (m[2][2] - q).powi(2) + 2.0 * p1;
-    let p = (p2 / 6.0).sqrt();
-    let b = |i: usize, j: usize| (m[i][j] - if i == j { q } else { 0.0 }) / p;
-    let det_b = b(0, 0) * (b(1, 1) * b(2, 2) - b(1, 2) * b(2, 1))
-        - b(0, 1) * (b(1, 0) * b(2, 2) - b(1, 2) * b(2, 0))
-        + b(0, 2) * (b(1, 0) * b(2, 1) - b(1, 1) * b(2, 0));
-    let r = (det_b / 2.0).clamp(-1.0, 1.0);
-    let phi = r.acos() / 3.0;
-    let e3 = q + 2.0 * p * phi.cos();
-    let e1 = q + 2.0 * p * (phi + 2.0 * std::f64::consts::PI / 3.0).cos();
-    let e2 = 3.0 * q - e1 - e3;
-    let mut e = [e1, e2, e3];
+    let matrix = nalgebra::Matrix3::from_fn(|r, c| m[r][c]);
+    let mut e: [f64; 3] = nalgebra::SymmetricEigen::new(matrix).eigenvalues.into();
     e.sort_by(f64::total_cmp);
     e
 }

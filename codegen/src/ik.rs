@@ -85,55 +85,33 @@ impl Family {
     }
 }
 
-type M4 = [[f64; 4]; 4];
-
-const IDENTITY: M4 = [
-    [1.0, 0.0, 0.0, 0.0],
-    [0.0, 1.0, 0.0, 0.0],
-    [0.0, 0.0, 1.0, 0.0],
-    [0.0, 0.0, 0.0, 1.0],
-];
-
-fn mul(a: &M4, b: &M4) -> M4 {
-    core::array::from_fn(|i| core::array::from_fn(|j| (0..4).map(|k| a[i][k] * b[k][j]).sum()))
-}
+type M4 = nalgebra::Matrix4<f64>;
 
 /// `Rx(alpha) Tx(a)` (the two commute).
 fn x_screw(alpha: f64, a: f64) -> M4 {
-    let (s, c) = alpha.sin_cos();
-    [
-        [1.0, 0.0, 0.0, a],
-        [0.0, c, -s, 0.0],
-        [0.0, s, c, 0.0],
-        [0.0, 0.0, 0.0, 1.0],
-    ]
+    let mut m =
+        nalgebra::Rotation3::from_axis_angle(&nalgebra::Vector3::x_axis(), alpha).to_homogeneous();
+    m[(0, 3)] = a;
+    m
 }
 
 /// `Rz(theta) Tz(d)` (the two commute).
 fn z_screw(theta: f64, d: f64) -> M4 {
-    let (s, c) = theta.sin_cos();
-    [
-        [c, -s, 0.0, 0.0],
-        [s, c, 0.0, 0.0],
-        [0.0, 0.0, 1.0, d],
-        [0.0, 0.0, 0.0, 1.0],
-    ]
+    let mut m =
+        nalgebra::Rotation3::from_axis_angle(&nalgebra::Vector3::z_axis(), theta).to_homogeneous();
+    m[(2, 3)] = d;
+    m
 }
 
 /// The inverse of a rigid transform, top three rows.
 fn inverse_frame(t: &M4) -> IkFrame {
-    core::array::from_fn(|i| {
-        let mut row = [t[0][i], t[1][i], t[2][i], 0.0];
-        row[3] = -(0..3).map(|k| t[k][i] * t[k][3]).sum::<f64>();
-        row
-    })
+    let r_t = t.fixed_view::<3, 3>(0, 0).transpose();
+    let p = -(r_t * t.fixed_view::<3, 1>(0, 3));
+    core::array::from_fn(|i| [r_t[(i, 0)], r_t[(i, 1)], r_t[(i, 2)], p[i]])
 }
 
 fn is_identity(t: &M4) -> bool {
-    t.iter()
-        .flatten()
-        .zip(IDENTITY.iter().flatten())
-        .all(|(a, b)| (a - b).abs() < TOLERANCE)
+    (t - M4::identity()).amax() < TOLERANCE
 }
 
 /// A robot's chain in standard DH form: rows and joint kinds, the fixed base
@@ -161,7 +139,7 @@ fn standard_chain(robot: &Robot) -> StandardChain {
         Convention::Standard => StandardChain {
             rows: robot.joints.iter().map(|j| j.dh).collect(),
             kinds,
-            base: IDENTITY,
+            base: M4::identity(),
             tool,
         },
         Convention::Modified => {
@@ -199,9 +177,9 @@ impl StandardChain {
     fn frames(&self) -> (IkFrame, IkFrame) {
         let n = self.rows.len();
         let t = self.tool;
-        let mut tool = mul(&z_screw(t.theta, t.d), &x_screw(t.alpha, t.a));
+        let mut tool = z_screw(t.theta, t.d) * x_screw(t.alpha, t.a);
         if n == 6 {
-            tool = mul(&x_screw(self.rows[5].alpha, self.rows[5].a), &tool);
+            tool = x_screw(self.rows[5].alpha, self.rows[5].a) * tool;
         }
         (inverse_frame(&self.base), inverse_frame(&tool))
     }

@@ -13,8 +13,8 @@
 //!   `p = i` (the paper prints `p = 1`).
 
 use crate::description::Robot;
-use crate::dynamics::PARAMS_PER_JOINT;
 use crate::kinematics;
+use crate::params::{M, MX, MY, MZ, PARAMS_PER_JOINT, XX, XY, XZ, YY, YZ, ZZ};
 use crate::sym::{Graph, Id};
 
 /// D(q) and G(q) from the Lagrange-Euler formulation, as graph nodes.
@@ -28,7 +28,7 @@ pub struct LagrangeEuler {
 
 /// The pseudo-inertia matrix of one link from its 13 parameters.
 fn pseudo_inertia(g: &mut Graph, pk: &[Id]) -> [[Id; 4]; 4] {
-    let (xx, xy, xz, yy, yz, zz) = (pk[0], pk[1], pk[2], pk[3], pk[4], pk[5]);
+    let (xx, xy, xz, yy, yz, zz) = (pk[XX], pk[XY], pk[XZ], pk[YY], pk[YZ], pk[ZZ]);
     let half = g.constant(0.5);
     let mut second = |a: Id, b: Id, c: Id| {
         // (a + b - c) / 2 with the signs placed by the caller.
@@ -40,7 +40,7 @@ fn pseudo_inertia(g: &mut Graph, pk: &[Id]) -> [[Id; 4]; 4] {
     let jyy = second(xx, zz, yy);
     let jzz = second(xx, yy, zz);
     let (jxy, jxz, jyz) = (g.neg(xy), g.neg(xz), g.neg(yz));
-    let (mx, my, mz, m) = (pk[6], pk[7], pk[8], pk[9]);
+    let (mx, my, mz, m) = (pk[MX], pk[MY], pk[MZ], pk[M]);
     [
         [jxx, jxy, jxz, mx],
         [jxy, jyy, jyz, my],
@@ -97,7 +97,7 @@ pub fn derive(g: &mut Graph, robot: &Robot, p: &[Id]) -> LagrangeEuler {
             let mut acc = zero;
             for k in i..n {
                 let pk = &p[PARAMS_PER_JOINT * k..];
-                let moments = [pk[6], pk[7], pk[8], pk[9]];
+                let moments = [pk[MX], pk[MY], pk[MZ], pk[M]];
                 for (a, &ga) in grav.iter().enumerate() {
                     let row: Vec<Id> = (0..4).map(|b| at(&u[k][i], a, b)).collect();
                     let t = g.dot(&row, &moments);

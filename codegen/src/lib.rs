@@ -2,8 +2,10 @@
 //! specialised, fully expanded Rust.
 //!
 //! The flow is one way: [`description`] (parsed, validated, SI) ->
-//! [`sym`] graph built by [`kinematics`] -> [`emit`] / [`module`] -> source
-//! text, written by the [`Builder`] from a build script.
+//! [`model::derive`] (kinematics, dynamics, base parameters and the IK plan
+//! on one [`sym`] graph, each algorithm in its module) -> [`render::render`]
+//! (Rust text, through [`emit`]) -> the [`Builder`] writes it from a build
+//! script.
 //!
 //! ```no_run
 //! // build.rs
@@ -18,6 +20,7 @@
 pub mod analysis;
 pub mod base_params;
 pub mod builder;
+pub mod christoffel;
 pub mod crba;
 pub mod description;
 pub mod diagnostic;
@@ -26,10 +29,18 @@ pub mod emit;
 pub mod ik;
 pub mod kinematics;
 pub mod lagrange_euler;
-pub mod module;
+pub mod ldlt;
+pub mod link;
+pub mod model;
+pub mod params;
+pub mod regressor;
+pub mod render;
+pub mod rnea;
 pub mod sym;
 
 pub use builder::{Builder, Error, Generated, emit_loaded};
 pub use description::{Loaded, Robot, load, parse};
 pub use diagnostic::{Diagnostic, LoadError, Severity};
 pub use emit::EmitOptions;
+pub use model::{Model, derive};
+pub use render::{Module, render};

@@ -73,7 +73,9 @@ macro_rules! robot_with_dynamics {
             pub fn param_blocks_of(
                 p: &[f64; $module::NUM_PARAMS],
             ) -> [dhgen_runtime::JointParams; $module::DOF] {
-                core::array::from_fn(|j| core::array::from_fn(|k| p[13 * j + k]))
+                core::array::from_fn(|j| {
+                    core::array::from_fn(|k| p[dhgen_kernels::params::flat_index(j, k)])
+                })
             }
         }
 
@@ -199,14 +201,18 @@ pub fn matrix<const N: usize>(m: [[f64; N]; N]) -> Square<N> {
 pub fn flat<const N: usize, const P: usize>(p: &[dhgen_runtime::JointParams; N]) -> &[f64; P] {
     p.as_flattened()
         .try_into()
-        .expect("13 parameters per joint")
+        .expect("PARAMS_PER_JOINT parameters per joint")
 }
 
 /// Regressor rows of 13N entries as per-joint blocks.
 pub fn blocks<const N: usize, const P: usize>(
     y: &[[f64; P]; N],
 ) -> [[dhgen_runtime::JointParams; N]; N] {
-    core::array::from_fn(|i| core::array::from_fn(|j| core::array::from_fn(|k| y[i][13 * j + k])))
+    core::array::from_fn(|i| {
+        core::array::from_fn(|j| {
+            core::array::from_fn(|k| y[i][dhgen_kernels::params::flat_index(j, k)])
+        })
+    })
 }
 
 /// A row-major pose as an nalgebra matrix.

@@ -5,6 +5,7 @@ use dhgen_generated::dhgen_runtime::control::{
     AccelerationSource, Adaptation, AdaptiveComputedTorque, ComputedTorque, Controller, Gains,
     Measurement, ParameterSet, SlotineLi,
 };
+use dhgen_generated::dhgen_runtime::dhgen_kernels::params::{FC, FV};
 use dhgen_generated::dhgen_runtime::nalgebra::SVector;
 use dhgen_generated::dhgen_runtime::sim::{
     Noise, Plant, Sample, SimConfig, payload_direction, run,
@@ -26,8 +27,8 @@ fn trajectory() -> Sinusoid<N> {
 
 fn without_friction(mut p: [JointParams; N]) -> [JointParams; N] {
     for b in p.iter_mut() {
-        b[11] = 0.0;
-        b[12] = 0.0;
+        b[FV] = 0.0;
+        b[FC] = 0.0;
     }
     p
 }

@@ -2,6 +2,7 @@
 //! of `dhgen_runtime::dynamics`) on 1,000 random states per robot, and the
 //! regressor identities.
 
+use dhgen_generated::dhgen_runtime::dhgen_kernels::params::{M, MX, MZ, flat_index};
 use dhgen_generated::dhgen_runtime::dynamics as reference;
 use dhgen_generated::dhgen_runtime::nalgebra::{SMatrix, SVector, Vector3};
 use dhgen_generated::dhgen_runtime::{Dynamics, SplitMix64};
@@ -218,7 +219,10 @@ macro_rules! dynamics_tests {
                     let frames = $m::link_frames(q);
                     let mut v = 0.0;
                     for (i, t) in frames.iter().enumerate() {
-                        let (h, m) = (&p[13 * i + 6..13 * i + 9], p[13 * i + 9]);
+                        let (h, m) = (
+                            &p[flat_index(i, MX)..=flat_index(i, MZ)],
+                            p[flat_index(i, M)],
+                        );
                         for r in 0..3 {
                             let c = m * t[r][3] + t[r][0] * h[0] + t[r][1] * h[1] + t[r][2] * h[2];
                             v -= $m::GRAVITY[r] * c;

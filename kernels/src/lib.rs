@@ -9,6 +9,7 @@
 //!   returning a [`solutions::IkSolutionSet`], configured by the constant
 //!   tables of [`tables`];
 //! - [`numeric_ik`]: Levenberg-Marquardt on any robot's fk and Jacobian;
+//! - [`params`]: the layout of the standard inertial parameters;
 //! - [`rng`]: the project's one pseudo-random generator.
 //!
 //! `no_std`, no dependencies, no allocation. The few library functions the
@@ -25,6 +26,7 @@
 
 pub mod math;
 pub mod numeric_ik;
+pub mod params;
 pub mod planar;
 pub mod rng;
 pub mod rotations;
@@ -36,6 +38,7 @@ pub mod wrist;
 
 pub use math::Math;
 pub use numeric_ik::{IkError, ik_is_rigid, ik_solve};
+pub use params::{JointParams, PARAMS_PER_JOINT};
 pub use rng::SplitMix64;
 pub use solutions::{IkBranch, IkSolutionSet, MAX_IK_SOLUTIONS};
 pub use tables::{IkFrame, IkPlanarTable, IkUrTable, IkWristTable};
@@ -44,9 +47,10 @@ pub use tables::{IkFrame, IkPlanarTable, IkUrTable, IkWristTable};
 /// compiled here. Each refers to its siblings through `super::`, so the set
 /// pasted as `mod kernels { pub mod name { text } ... }` compiles as it does
 /// here.
-pub const SOURCES: [(&str, &str); 10] = [
+pub const SOURCES: [(&str, &str); 11] = [
     ("math", include_str!("math.rs")),
     ("numeric_ik", include_str!("numeric_ik.rs")),
+    ("params", include_str!("params.rs")),
     ("planar", include_str!("planar.rs")),
     ("rng", include_str!("rng.rs")),
     ("rotations", include_str!("rotations.rs")),

@@ -5,7 +5,7 @@
 /// A rigid transform as the top three rows of its 4x4 matrix.
 pub type IkFrame = [[f64; 4]; 3];
 
-/// The constants of the UR-family solver ([`ik_ur`](super::ur::ik_ur)), read off the DH table.
+/// The constants of the UR-family solver (`ur::ik_ur`), read off the DH table.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct IkUrTable {
     /// Joint angle offsets theta_i (q_i + theta_i is the DH angle).
@@ -30,7 +30,7 @@ pub struct IkUrTable {
     pub tool_inv: IkFrame,
 }
 
-/// The constants of the spherical-wrist solver ([`ik_wrist`](super::wrist::ik_wrist)), read off the DH table.
+/// The constants of the spherical-wrist solver (`wrist::ik_wrist`), read off the DH table.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct IkWristTable {
     /// Joint angle offsets theta_i.
@@ -56,7 +56,7 @@ pub struct IkWristTable {
     pub tool_inv: IkFrame,
 }
 
-/// The constants of the planar solver ([`ik_planar`](super::planar::ik_planar)), read off the DH table.
+/// The constants of the planar solver (`planar::ik_planar`), read off the DH table.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct IkPlanarTable {
     /// Joint angle offsets theta_i (unused entries 0).

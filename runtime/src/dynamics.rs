@@ -29,21 +29,15 @@ use nalgebra::{Matrix3, Matrix4, SMatrix, SVector, Vector3};
 
 use crate::reference::DhChain;
 
-/// The number of inertial parameters per joint
-/// (`[XX, XY, XZ, YY, YZ, ZZ, MX, MY, MZ, M, IA, FV, FC]`).
-pub const PARAMS_PER_JOINT: usize = 13;
-
-/// Index of the actuator inertia `IA` in a joint's parameter block.
-const IA: usize = 10;
-/// Index of the viscous friction coefficient `FV`.
-const FV: usize = 11;
-/// Index of the Coulomb friction coefficient `FC`.
-const FC: usize = 12;
+pub use dhgen_kernels::params::PARAMS_PER_JOINT;
+use dhgen_kernels::params::{FC, FV, IA, M, MX, MY, MZ, XX, XY, XZ, YY, YZ, ZZ};
 
 /// `(inertia tensor about the frame origin, first moment, mass)` of one block.
 fn body_parts(p: &[f64; PARAMS_PER_JOINT]) -> (Matrix3<f64>, Vector3<f64>, f64) {
-    let i = Matrix3::new(p[0], p[1], p[2], p[1], p[3], p[4], p[2], p[4], p[5]);
-    (i, Vector3::new(p[6], p[7], p[8]), p[9])
+    let i = Matrix3::new(
+        p[XX], p[XY], p[XZ], p[XY], p[YY], p[YZ], p[XZ], p[YZ], p[ZZ],
+    );
+    (i, Vector3::new(p[MX], p[MY], p[MZ]), p[M])
 }
 
 /// The sign with `sign(0) = 0` (and `sign(NaN) = 0`).
@@ -848,7 +842,7 @@ mod tests {
             d += b.m * jv.transpose() * jv + jw.transpose() * r * b.ic * r.transpose() * jw;
         }
         for i in 0..N {
-            d[(i, i)] += c.params[i][10];
+            d[(i, i)] += c.params[i][IA];
         }
         d
     }

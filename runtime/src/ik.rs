@@ -1,9 +1,7 @@
-//! Inverse kinematics for any [`Robot`], on the kernels that generated
-//! modules call ([`dhgen_kernels`]) with libm as their maths library: the
-//! numeric solver on the trait's fk and Jacobian, and the closed forms for a
-//! table that dhgen's code generator read off a description.
-
-use nalgebra::{Matrix4, SVector};
+//! Inverse kinematics on the kernels that generated modules call
+//! ([`dhgen_kernels`]), with libm as their maths library: the closed forms
+//! for a table that dhgen's code generator read off a description, and the
+//! numeric solver's types (`Robot::ik_numeric` runs it on any robot).
 
 pub use dhgen_kernels::numeric_ik::{
     IK_MAX_ITERATIONS, IK_MAX_WINDOWS, IK_RESTARTS, IK_TOLERANCE, ik_pose_error,
@@ -12,8 +10,6 @@ pub use dhgen_kernels::{
     IkBranch, IkError, IkFrame, IkPlanarTable, IkSolutionSet, IkUrTable, IkWristTable,
     MAX_IK_SOLUTIONS, Math, ik_is_rigid,
 };
-
-use crate::robot::Robot;
 
 /// libm as the kernels' maths library (`no_std`).
 #[derive(Clone, Copy, Debug, Default)]
@@ -71,24 +67,4 @@ pub fn ik_planar<const N: usize>(
     target: &[[f64; 4]; 4],
 ) -> IkSolutionSet<N> {
     dhgen_kernels::planar::ik_planar::<Libm, N>(t, limits, fk, target)
-}
-
-/// Numeric IK of `robot` from `seed` towards `target` (see
-/// [`dhgen_kernels::ik_solve`]).
-pub fn ik_numeric<const N: usize, R: Robot<N> + ?Sized>(
-    robot: &R,
-    target: &Matrix4<f64>,
-    seed: &SVector<f64, N>,
-) -> Result<SVector<f64, N>, IkError> {
-    let t: [[f64; 4]; 4] = core::array::from_fn(|r| core::array::from_fn(|c| target[(r, c)]));
-    let fk = |q: &[f64; N]| {
-        let m = robot.fk(&SVector::from(*q));
-        core::array::from_fn(|r| core::array::from_fn(|c| m[(r, c)]))
-    };
-    let jacobian = |q: &[f64; N]| {
-        let j = robot.jacobian(&SVector::from(*q));
-        core::array::from_fn(|r| core::array::from_fn(|c| j[(r, c)]))
-    };
-    dhgen_kernels::ik_solve::<Libm, N>(fk, jacobian, &robot.limits(), &t, &(*seed).into())
-        .map(SVector::from)
 }

@@ -2,8 +2,7 @@
 
 use nalgebra::{Matrix4, SMatrix, SVector, Vector3};
 
-/// Standard parameters of one joint: `[XX, XY, XZ, YY, YZ, ZZ, MX, MY, MZ, M, IA, FV, FC]`.
-pub type JointParams = [f64; 13];
+pub use dhgen_kernels::params::JointParams;
 
 /// A serial robot with `N` joints. SI units; poses are homogeneous matrices
 /// from the base frame; the Jacobian's rows are `vx vy vz wx wy wz` of the
@@ -25,14 +24,31 @@ pub trait Robot<const N: usize> {
     fn link_frames(&self, q: &SVector<f64, N>) -> [Matrix4<f64>; N];
     /// Geometric Jacobian of the tool origin.
     fn jacobian(&self, q: &SVector<f64, N>) -> SMatrix<f64, 6, N>;
-    /// Numeric inverse kinematics from `seed` (damped least squares within
-    /// the limits; see [`crate::ik`]).
+    /// Numeric inverse kinematics from `seed` on this robot's fk and
+    /// Jacobian: Levenberg-Marquardt within the limits, with restarts (see
+    /// [`dhgen_kernels::ik_solve`]).
     fn ik_numeric(
         &self,
         target: &Matrix4<f64>,
         seed: &SVector<f64, N>,
     ) -> Result<SVector<f64, N>, crate::ik::IkError> {
-        crate::ik::ik_numeric(self, target, seed)
+        let t: [[f64; 4]; 4] = core::array::from_fn(|r| core::array::from_fn(|c| target[(r, c)]));
+        let fk = |q: &[f64; N]| {
+            let m = self.fk(&SVector::from(*q));
+            core::array::from_fn(|r| core::array::from_fn(|c| m[(r, c)]))
+        };
+        let jacobian = |q: &[f64; N]| {
+            let j = self.jacobian(&SVector::from(*q));
+            core::array::from_fn(|r| core::array::from_fn(|c| j[(r, c)]))
+        };
+        dhgen_kernels::ik_solve::<crate::ik::Libm, N>(
+            fk,
+            jacobian,
+            &self.limits(),
+            &t,
+            &(*seed).into(),
+        )
+        .map(SVector::from)
     }
 }
 

@@ -9,6 +9,7 @@ use crate::control::{Controller, Measurement, saturate};
 use crate::robot::{Dynamics, JointParams};
 use crate::trajectory::{Reference, Trajectory};
 use dhgen_kernels::SplitMix64;
+use dhgen_kernels::params::{M, MX, MY, MZ, PARAMS_PER_JOINT, XX, XY, XZ, YY, YZ, ZZ};
 
 /// Why a simulation stopped.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -66,16 +67,16 @@ pub fn add_payload<const N: usize>(
     });
     let p = &mut params[N - 1];
     // A point mass has no inertia about its own centre: I_o = m (|c|^2 1 - c c^T).
-    p[0] += mass * (c[1] * c[1] + c[2] * c[2]);
-    p[1] -= mass * c[0] * c[1];
-    p[2] -= mass * c[0] * c[2];
-    p[3] += mass * (c[0] * c[0] + c[2] * c[2]);
-    p[4] -= mass * c[1] * c[2];
-    p[5] += mass * (c[0] * c[0] + c[1] * c[1]);
-    p[6] += mass * c[0];
-    p[7] += mass * c[1];
-    p[8] += mass * c[2];
-    p[9] += mass;
+    p[XX] += mass * (c[1] * c[1] + c[2] * c[2]);
+    p[XY] -= mass * c[0] * c[1];
+    p[XZ] -= mass * c[0] * c[2];
+    p[YY] += mass * (c[0] * c[0] + c[2] * c[2]);
+    p[YZ] -= mass * c[1] * c[2];
+    p[ZZ] += mass * (c[0] * c[0] + c[1] * c[1]);
+    p[MX] += mass * c[0];
+    p[MY] += mass * c[1];
+    p[MZ] += mass * c[2];
+    p[M] += mass;
 }
 
 /// How a payload at `com_tool` (tool frame) changes the last link's
@@ -84,9 +85,13 @@ pub fn payload_direction<const N: usize, R: Dynamics<N>>(
     robot: &R,
     com_tool: [f64; 3],
 ) -> JointParams {
-    let mut p = [[0.0; 13]; N];
+    let mut p = [[0.0; PARAMS_PER_JOINT]; N];
     add_payload_to(robot, &mut p, 1.0, com_tool);
-    if N == 0 { [0.0; 13] } else { p[N - 1] }
+    if N == 0 {
+        [0.0; PARAMS_PER_JOINT]
+    } else {
+        p[N - 1]
+    }
 }
 
 /// [`add_payload`] with the robot's own (constant) tool transform,

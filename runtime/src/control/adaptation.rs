@@ -105,7 +105,7 @@ impl<const N: usize> Adaptation<N> {
         let mut a = Self::new(nominal, ParameterSet::All, gamma, mass, length);
         for j in 0..N {
             for k in 0..13 {
-                if !indices.contains(&(13 * j + k)) {
+                if !indices.contains(&dhgen_kernels::params::flat_index(j, k)) {
                     a.gamma[j][k] = 0.0;
                 }
             }

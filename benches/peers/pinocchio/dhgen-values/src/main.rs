@@ -7,6 +7,7 @@
 //! coefficients FV and FC set to zero, because Pinocchio models no friction;
 //! the actuator inertia IA stays (Pinocchio's armature).
 
+use dhgen_generated::dhgen_runtime::dhgen_kernels::params::{FC, FV, flat_index};
 use serde_json::{Value, json};
 
 fn numbers(v: &Value) -> Vec<f64> {
@@ -35,8 +36,8 @@ fn main() {
             let fx: Value = serde_json::from_str(&text).expect("fixture JSON");
             let mut p = $m::PARAMS;
             for j in 0..N {
-                p[13 * j + 11] = 0.0; // FV
-                p[13 * j + 12] = 0.0; // FC
+                p[flat_index(j, FV)] = 0.0;
+                p[flat_index(j, FC)] = 0.0;
             }
             let mut states = Vec::new();
             for s in fx["states"].as_array().expect("states") {

@@ -1,24 +1,43 @@
-//! Assembles the emitted module of one robot: constants, then one function per
-//! derived quantity, each with a doc comment giving its operation counts.
+//! Render: a derived [`Model`] written as the Rust module of one robot, its
+//! constants, then one function per derived quantity, each with a doc comment
+//! giving its operation counts. Nothing is derived here.
 
 use proc_macro2::TokenStream;
 use quote::quote;
 
 use crate::description::{Convention, JointKind, Robot};
 use crate::emit::{self, EmitOptions, FunctionStats};
-use crate::kinematics;
+use crate::ik::Family;
+use crate::model::{DynamicsModel, Model};
 use crate::sym::{Graph, Id};
-use crate::{base_params, dynamics};
 
-/// The emitted text of a robot and what each function costs.
+/// The emitted text of a robot, and what it contains.
 #[derive(Clone, Debug)]
 pub struct Module {
     /// Formatted Rust source: the items of one module.
     pub source: String,
+    /// FNV-1a 64 of the description's text (the module's `SOURCE_HASH`).
+    pub source_hash: u64,
     /// One entry per emitted function.
     pub functions: Vec<FunctionStats>,
+    /// The closed-form IK family (the module has `ik`), or why there is none.
+    pub ik: Result<Family, String>,
+    /// Why the module has no dynamics functions, if it has none.
+    pub dynamics_missing: Option<String>,
     /// The base parameters, one readable line each (`None`: no dynamics).
     pub base_params: Option<Vec<String>>,
+}
+
+impl Module {
+    /// Whether the module has `ik`, every closed-form branch.
+    pub fn has_closed_form_ik(&self) -> bool {
+        self.ik.is_ok()
+    }
+
+    /// Whether the module has the dynamics functions.
+    pub fn has_dynamics(&self) -> bool {
+        self.dynamics_missing.is_none()
+    }
 }
 
 /// Where the description came from, for the header.
@@ -30,82 +49,68 @@ pub struct Origin<'a> {
     pub text: &'a str,
 }
 
-/// Emits the module for `robot`.
-pub fn generate(robot: &Robot, origin: Origin<'_>, opts: EmitOptions) -> Module {
-    let mut g = Graph::new();
-    let kin = kinematics::derive(&mut g, robot);
+/// Writes `model` as a module.
+pub fn render(model: &Model, origin: Origin<'_>, opts: EmitOptions) -> Module {
+    let (g, robot, kin) = (&model.graph, &model.robot, &model.kinematics);
     let mut functions = Vec::new();
-    let hash = proc_macro2::Literal::u64_unsuffixed(emit::fnv1a64(origin.text));
+    let source_hash = emit::fnv1a64(origin.text);
+    let hash = proc_macro2::Literal::u64_unsuffixed(source_hash);
     let mut items = vec![
         constants(robot),
         quote! {
             /// FNV-1a 64 hash of the description this module was generated from.
             pub const SOURCE_HASH: u64 = #hash;
         },
+        kernel_items(opts),
     ];
-
-    items.push(kernel_items(opts));
+    let n = robot.dof();
     let tool = kin.tool.entries();
-    items.push(function(
-        &g,
-        &mut functions,
-        opts,
+    let frames: Vec<Id> = kin.link_frames.iter().flat_map(|f| f.entries()).collect();
+    let jac: Vec<Id> = kin.jacobian.iter().flatten().copied().collect();
+    let q = quote!(q: &[f64; DOF]);
+    let kinematic = [
         Function {
             name: "fk",
             doc: "Forward kinematics: the base-to-tool pose, row-major 4x4 homogeneous matrix.",
-            args: quote!(q: &[f64; DOF]),
+            args: q.clone(),
             ret: quote!([[f64; 4]; 4]),
             outputs: &tool,
             shape: &|o: &[TokenStream]| pose(o),
+            heavy: false,
         },
-    ));
-
-    let frames: Vec<Id> = kin.link_frames.iter().flat_map(|f| f.entries()).collect();
-    items.push(function(
-        &g,
-        &mut functions,
-        opts,
         Function {
             name: "link_frames",
             doc: "Every link frame: element i is the base-to-frame-i pose (row-major 4x4).",
-            args: quote!(q: &[f64; DOF]),
+            args: q.clone(),
             ret: quote!([[[f64; 4]; 4]; DOF]),
             outputs: &frames,
             shape: &|o: &[TokenStream]| {
                 let poses = o.chunks(12).map(pose);
                 quote!([#(#poses),*])
             },
+            heavy: false,
         },
-    ));
-
-    let jac: Vec<Id> = kin.jacobian.iter().flatten().copied().collect();
-    let n = robot.dof();
-    items.push(function(
-        &g,
-        &mut functions,
-        opts,
         Function {
             name: "jacobian",
             doc: "Geometric Jacobian (6 x DOF) of the tool origin in the base frame; rows vx vy vz wx wy wz.",
-            args: quote!(q: &[f64; DOF]),
+            args: q,
             ret: quote!([[f64; DOF]; 6]),
             outputs: &jac,
-            shape: &|o: &[TokenStream]| {
-                let rows = o.chunks(n).map(|r| quote!([#(#r),*]));
-                quote!([#(#rows),*])
-            },
+            shape: &matrix_shape(n),
+            heavy: false,
         },
-    ));
-
-    let mut base_params = None;
-    items.push(ik_numeric_items());
-    if let Ok((_, solver)) = crate::ik::recognise(robot) {
-        items.push(ik_closed_form_items(&solver));
+    ];
+    for f in kinematic {
+        items.push(function(g, &mut functions, opts, f));
     }
-    if robot.has_dynamics() {
-        let (dynamic, names) = dynamics_items(&mut g, robot, &mut functions, opts);
-        items.extend(dynamic);
-        base_params = Some(names);
+    items.push(ik_numeric_items());
+    if let Ok((_, solver)) = &model.ik {
+        items.push(ik_closed_form_items(solver));
+    }
+    let mut base_params = None;
+    if let Ok(dynamics) = &model.dynamics {
+        items.extend(dynamics_items(g, robot, dynamics, &mut functions, opts));
+        base_params = Some(dynamics.base.describe());
     }
 
     let header = format!(
@@ -114,7 +119,7 @@ pub fn generate(robot: &Robot, origin: Origin<'_>, opts: EmitOptions) -> Module 
          // SI units throughout; poses are row-major 4x4 homogeneous matrices.\n\n",
         env!("CARGO_PKG_VERSION"),
         origin.label,
-        emit::fnv1a64(origin.text),
+        source_hash,
         robot.name,
         robot.dof(),
         match robot.convention {
@@ -128,7 +133,10 @@ pub fn generate(robot: &Robot, origin: Origin<'_>, opts: EmitOptions) -> Module 
     }
     Module {
         source,
+        source_hash,
         functions,
+        ik: model.ik.as_ref().map(|(f, _)| *f).map_err(Clone::clone),
+        dynamics_missing: model.dynamics.as_ref().err().cloned(),
         base_params,
     }
 }
@@ -301,22 +309,6 @@ fn ik_closed_form_items(solver: &crate::ik::Solver) -> TokenStream {
     }
 }
 
-/// Why a robot gets no dynamics functions, if it does not.
-pub fn dynamics_missing(robot: &Robot) -> Option<String> {
-    let missing: Vec<&str> = robot
-        .joints
-        .iter()
-        .filter(|j| j.inertia.is_none())
-        .map(|j| j.name.as_str())
-        .collect();
-    (!missing.is_empty()).then(|| {
-        format!(
-            "no dynamics emitted: joint(s) {} have no `inertia` data",
-            missing.join(", ")
-        )
-    })
-}
-
 fn matrix_shape(n: usize) -> impl Fn(&[TokenStream]) -> TokenStream {
     move |o: &[TokenStream]| {
         let rows = o.chunks(n.max(1)).map(|r| quote!([#(#r),*]));
@@ -328,49 +320,17 @@ fn vector_shape(o: &[TokenStream]) -> TokenStream {
     quote!([#(#o),*])
 }
 
-#[allow(clippy::type_complexity)] // one table row per emitted function
+/// The constants and functions of a robot with dynamics.
 fn dynamics_items(
-    g: &mut Graph,
+    g: &Graph,
     robot: &Robot,
+    model: &DynamicsModel,
     functions: &mut Vec<FunctionStats>,
     opts: EmitOptions,
-) -> (Vec<TokenStream>, Vec<String>) {
-    let n = robot.dof();
-    let dy = dynamics::derive(g, robot);
-    let params = dynamics::standard_params(robot).expect("every link has inertia");
-    let base = base_params::identify(
-        g,
-        &dy.regressor,
-        [&dy.q, &dy.qd, &dy.qdd],
-        &robot
-            .joints
-            .iter()
-            .map(|j| j.limits.map_or([-3.2, 3.2], |l| [l.min, l.max]))
-            .collect::<Vec<_>>(),
-        0x0ba5e,
-    );
+) -> Vec<TokenStream> {
+    let (n, dy, base) = (robot.dof(), &model.terms, &model.base);
     let nb = base.independent.len();
-    let beta: Vec<Id> = base
-        .combinations
-        .iter()
-        .map(|terms| {
-            let parts: Vec<Id> = terms
-                .iter()
-                .map(|&(k, c)| {
-                    let c = g.constant(c);
-                    g.mul(c, dy.p[k])
-                })
-                .collect();
-            g.sum(parts)
-        })
-        .collect();
-    let base_regressor: Vec<Id> = dy
-        .regressor
-        .iter()
-        .flat_map(|row| base.independent.iter().map(|&k| row[k]))
-        .collect();
-    let np = params.len();
-    let p_lits = params.iter().map(|&x| emit::literal(x));
+    let p_lits = model.params.iter().map(|&x| emit::literal(x));
     let grav = robot.gravity.map(emit::literal);
     let base_names = base.describe();
     let names_tokens = base_names.iter();
@@ -379,12 +339,12 @@ fn dynamics_items(
         .iter()
         .map(|&k| proc_macro2::Literal::usize_unsuffixed(k));
     let nb_lit = proc_macro2::Literal::usize_unsuffixed(nb);
-    let np_lit = proc_macro2::Literal::usize_unsuffixed(np);
     let allow = emit::allow_attrs();
     let mut items = vec![quote! {
-        /// Number of standard inertial parameters (13 per joint:
-        /// `[XX, XY, XZ, YY, YZ, ZZ, MX, MY, MZ, M, IA, FV, FC]`).
-        pub const NUM_PARAMS: usize = #np_lit;
+        /// Number of standard inertial parameters, `PARAMS_PER_JOINT` per
+        /// joint in the order of `PARAM_NAMES` (`dhgen_kernels::params`).
+        pub const NUM_PARAMS: usize = kernels::params::PARAMS_PER_JOINT * DOF;
+        pub use kernels::params::{PARAMS_PER_JOINT, PARAM_NAMES};
         /// The nominal standard parameters from the description (tensor about
         /// the frame origin, first moments, mass, rotor inertia, friction).
         #allow
@@ -408,137 +368,9 @@ fn dynamics_items(
     let cor: Vec<Id> = dy.coriolis_matrix.iter().flatten().copied().collect();
     let reg: Vec<Id> = dy.regressor.iter().flatten().copied().collect();
     let reg_sl: Vec<Id> = dy.regressor_slotine_li.iter().flatten().copied().collect();
-    let wide = matrix_shape(np);
+    let wide = matrix_shape(dy.p.len());
     let square = matrix_shape(n);
     let narrow = matrix_shape(nb);
-    // The robot's own parameters folded in: zero parameters drop their terms.
-    let nominal: Vec<(Id, f64)> = dy.p.iter().copied().zip(params.iter().copied()).collect();
-    let mass_nominal = g.substitute(&mass, &nominal);
-    let gravity_nominal = g.substitute(&dy.gravity, &nominal);
-    let inverse_dynamics_nominal = g.substitute(&dy.inverse_dynamics, &nominal);
-    let specs: Vec<(
-        &str,
-        &str,
-        TokenStream,
-        TokenStream,
-        &[Id],
-        &dyn Fn(&[TokenStream]) -> TokenStream,
-    )> = vec![
-        (
-            "mass_matrix",
-            "The joint-space inertia matrix D(q), actuator inertia on the diagonal.",
-            quote!(#q, #p),
-            quote!([[f64; DOF]; DOF]),
-            &mass,
-            &square,
-        ),
-        (
-            "coriolis_matrix",
-            "The Christoffel-symbol Coriolis matrix C(q, qd): dD/dt - 2C is skew-symmetric.",
-            quote!(#q, #qd, #p),
-            quote!([[f64; DOF]; DOF]),
-            &cor,
-            &square,
-        ),
-        (
-            "gravity_torques",
-            "The gravity torques G(q).",
-            quote!(#q, #p),
-            quote!([f64; DOF]),
-            &dy.gravity,
-            &vector_shape,
-        ),
-        (
-            "friction_torques",
-            "Friction `FV qd + FC sign(qd)`, sign(0) = 0.",
-            quote!(#qd, #p),
-            quote!([f64; DOF]),
-            &dy.friction,
-            &vector_shape,
-        ),
-        (
-            "inverse_dynamics",
-            "Inverse dynamics tau = D qdd + C qd + G + F (recursive Newton-Euler).",
-            quote!(#q, #qd, #qdd, #p),
-            quote!([f64; DOF]),
-            &dy.inverse_dynamics,
-            &vector_shape,
-        ),
-        (
-            "regressor",
-            "The regressor Y(q, qd, qdd): `Y p = inverse_dynamics(q, qd, qdd, p)`.",
-            quote!(#q, #qd, #qdd),
-            quote!([[f64; NUM_PARAMS]; DOF]),
-            &reg,
-            &wide,
-        ),
-        (
-            "regressor_slotine_li",
-            "The Slotine-Li regressor: `Y p = D(q) a + C(q, qd) v + G(q) + F(qd)`; the friction columns use the measured velocity qd.",
-            quote!(#q, #qd, v: &[f64; DOF], a: &[f64; DOF]),
-            quote!([[f64; NUM_PARAMS]; DOF]),
-            &reg_sl,
-            &wide,
-        ),
-        (
-            "base_params",
-            "The base parameters of a standard parameter vector (see `BASE_PARAM_NAMES`).",
-            quote!(#p),
-            quote!([f64; NUM_BASE_PARAMS]),
-            &beta,
-            &vector_shape,
-        ),
-        (
-            "base_regressor",
-            "The base regressor: `base_regressor(q, qd, qdd) · base_params(p) = inverse_dynamics(q, qd, qdd, p)`.",
-            quote!(#q, #qd, #qdd),
-            quote!([[f64; NUM_BASE_PARAMS]; DOF]),
-            &base_regressor,
-            &narrow,
-        ),
-        (
-            "mass_matrix_nominal",
-            "`mass_matrix(q, &PARAMS)` with the description's parameters folded into the code.",
-            quote!(#q),
-            quote!([[f64; DOF]; DOF]),
-            &mass_nominal,
-            &square,
-        ),
-        (
-            "gravity_torques_nominal",
-            "`gravity_torques(q, &PARAMS)` with the description's parameters folded into the code.",
-            quote!(#q),
-            quote!([f64; DOF]),
-            &gravity_nominal,
-            &vector_shape,
-        ),
-        (
-            "inverse_dynamics_nominal",
-            "`inverse_dynamics(q, qd, qdd, &PARAMS)` with the description's parameters folded into the code.",
-            quote!(#q, #qd, #qdd),
-            quote!([f64; DOF]),
-            &inverse_dynamics_nominal,
-            &vector_shape,
-        ),
-    ];
-    for (name, doc, args, ret, outputs, shape) in specs {
-        if opts.lean && matches!(name, "coriolis_matrix" | "regressor_slotine_li") {
-            continue;
-        }
-        items.push(function(
-            g,
-            functions,
-            opts,
-            Function {
-                name,
-                doc,
-                args,
-                ret,
-                outputs,
-                shape,
-            },
-        ));
-    }
     // Forward dynamics: the pivots are extra outputs, checked before returning.
     let mut fd = dy.forward_dynamics.clone();
     fd.extend(&dy.pivots);
@@ -548,10 +380,115 @@ fn dynamics_items(
             if #(#piv > 0.0)&&* { [#(#x),*] } else { [f64::NAN; DOF] }
         }
     };
-    items.push(function(
-        g,
-        functions,
-        opts,
+    let table = [
+        Function {
+            name: "mass_matrix",
+            doc: "The joint-space inertia matrix D(q), actuator inertia on the diagonal.",
+            args: quote!(#q, #p),
+            ret: quote!([[f64; DOF]; DOF]),
+            outputs: &mass,
+            shape: &square,
+            heavy: false,
+        },
+        Function {
+            name: "coriolis_matrix",
+            doc: "The Christoffel-symbol Coriolis matrix C(q, qd): dD/dt - 2C is skew-symmetric.",
+            args: quote!(#q, #qd, #p),
+            ret: quote!([[f64; DOF]; DOF]),
+            outputs: &cor,
+            shape: &square,
+            heavy: true,
+        },
+        Function {
+            name: "gravity_torques",
+            doc: "The gravity torques G(q).",
+            args: quote!(#q, #p),
+            ret: quote!([f64; DOF]),
+            outputs: &dy.gravity,
+            shape: &vector_shape,
+            heavy: false,
+        },
+        Function {
+            name: "friction_torques",
+            doc: "Friction `FV qd + FC sign(qd)`, sign(0) = 0.",
+            args: quote!(#qd, #p),
+            ret: quote!([f64; DOF]),
+            outputs: &dy.friction,
+            shape: &vector_shape,
+            heavy: false,
+        },
+        Function {
+            name: "inverse_dynamics",
+            doc: "Inverse dynamics tau = D qdd + C qd + G + F (recursive Newton-Euler).",
+            args: quote!(#q, #qd, #qdd, #p),
+            ret: quote!([f64; DOF]),
+            outputs: &dy.inverse_dynamics,
+            shape: &vector_shape,
+            heavy: false,
+        },
+        Function {
+            name: "regressor",
+            doc: "The regressor Y(q, qd, qdd): `Y p = inverse_dynamics(q, qd, qdd, p)`.",
+            args: quote!(#q, #qd, #qdd),
+            ret: quote!([[f64; NUM_PARAMS]; DOF]),
+            outputs: &reg,
+            shape: &wide,
+            heavy: false,
+        },
+        Function {
+            name: "regressor_slotine_li",
+            doc: "The Slotine-Li regressor: `Y p = D(q) a + C(q, qd) v + G(q) + F(qd)`; the friction columns use the measured velocity qd.",
+            args: quote!(#q, #qd, v: &[f64; DOF], a: &[f64; DOF]),
+            ret: quote!([[f64; NUM_PARAMS]; DOF]),
+            outputs: &reg_sl,
+            shape: &wide,
+            heavy: true,
+        },
+        Function {
+            name: "base_params",
+            doc: "The base parameters of a standard parameter vector (see `BASE_PARAM_NAMES`).",
+            args: quote!(#p),
+            ret: quote!([f64; NUM_BASE_PARAMS]),
+            outputs: &model.base_values,
+            shape: &vector_shape,
+            heavy: false,
+        },
+        Function {
+            name: "base_regressor",
+            doc: "The base regressor: `base_regressor(q, qd, qdd) · base_params(p) = inverse_dynamics(q, qd, qdd, p)`.",
+            args: quote!(#q, #qd, #qdd),
+            ret: quote!([[f64; NUM_BASE_PARAMS]; DOF]),
+            outputs: &model.base_regressor,
+            shape: &narrow,
+            heavy: false,
+        },
+        Function {
+            name: "mass_matrix_nominal",
+            doc: "`mass_matrix(q, &PARAMS)` with the description's parameters folded into the code.",
+            args: quote!(#q),
+            ret: quote!([[f64; DOF]; DOF]),
+            outputs: &model.mass_matrix_nominal,
+            shape: &square,
+            heavy: false,
+        },
+        Function {
+            name: "gravity_torques_nominal",
+            doc: "`gravity_torques(q, &PARAMS)` with the description's parameters folded into the code.",
+            args: quote!(#q),
+            ret: quote!([f64; DOF]),
+            outputs: &model.gravity_nominal,
+            shape: &vector_shape,
+            heavy: false,
+        },
+        Function {
+            name: "inverse_dynamics_nominal",
+            doc: "`inverse_dynamics(q, qd, qdd, &PARAMS)` with the description's parameters folded into the code.",
+            args: quote!(#q, #qd, #qdd),
+            ret: quote!([f64; DOF]),
+            outputs: &model.inverse_dynamics_nominal,
+            shape: &vector_shape,
+            heavy: false,
+        },
         Function {
             name: "forward_dynamics",
             doc: "Forward dynamics qdd = D^-1 (tau - C qd - G - F), by LDL^T of D in generated code; all NaN when D is not positive definite (non-physical p).",
@@ -559,9 +496,15 @@ fn dynamics_items(
             ret: quote!([f64; DOF]),
             outputs: &fd,
             shape: &guarded,
+            heavy: false,
         },
-    ));
-    (items, base_names)
+    ];
+    for f in table {
+        if !(opts.lean && f.heavy) {
+            items.push(function(g, functions, opts, f));
+        }
+    }
+    items
 }
 
 /// One function to emit.
@@ -571,7 +514,11 @@ struct Function<'a> {
     args: TokenStream,
     ret: TokenStream,
     outputs: &'a [Id],
+    /// The returned value from the outputs' expressions.
     shape: &'a dyn Fn(&[TokenStream]) -> TokenStream,
+    /// Left out by `EmitOptions::lean` (the largest functions, which most
+    /// users do not need).
+    heavy: bool,
 }
 
 fn function(

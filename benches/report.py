@@ -1,0 +1,308 @@
+#!/usr/bin/env python3
+"""Measures dhgen and writes BENCHMARKS.md: the one script behind that file.
+
+    python3 benches/report.py measure      # criterion benches, two rounds (~25 min)
+    python3 benches/report.py stats        # generation and rustc times by joint count
+    python3 benches/report.py fresh-clone  # quick start from a fresh clone (~7 min)
+    python3 benches/report.py render       # BENCHMARKS.md from benches/results/
+    python3 benches/report.py all          # all of the above, then render
+
+Every measurement is stored in benches/results/ (JSON or the command's own
+output) with the machine, the date and the exact command, so that `render`
+rebuilds BENCHMARKS.md without measuring again. The Pinocchio comparison is
+measured by benches/peers/pinocchio/run.sh, which leaves its table in
+benches/results/pinocchio.md.
+
+Criterion medians only; each bench runs twice (round 1, then round 2, the
+benches interleaved) and both medians are shown, because this 2-core machine
+drifts by tens of percent over minutes: compare ratios within one round.
+"""
+
+import datetime
+import json
+import os
+import platform
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parent.parent
+RESULTS = REPO / "benches" / "results"
+BENCHES = ["kinematics", "dynamics", "ik", "control"]
+CRITERION_ARGS = ["--warm-up-time", "1", "--measurement-time", "3"]
+ROUNDS = 2
+
+
+def machine():
+    """CPU model, cores, rustc version."""
+    model = platform.processor() or "unknown CPU"
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                model = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    rustc = subprocess.run(["rustc", "--version"], capture_output=True, text=True).stdout.strip()
+    return f"{model}, {os.cpu_count()} cores, {rustc}"
+
+
+def today():
+    return datetime.date.today().isoformat()
+
+
+def bench_command(name):
+    return ["cargo", "bench", "-p", "dhgen-benches", "--bench", name, "--"] + CRITERION_ARGS
+
+
+UNITS = {"ps": 1e-3, "ns": 1.0, "µs": 1e3, "us": 1e3, "ms": 1e6, "s": 1e9}
+TIME = re.compile(r"time:\s+\[\S+ \S+ (\S+) (\S+) \S+ \S+\]")
+
+
+def parse_medians(output):
+    """{benchmark id: median ns} from criterion's text output."""
+    medians, last_id = {}, None
+    for line in output.splitlines():
+        stripped = line.strip()
+        m = TIME.search(stripped)
+        head = stripped.split("time:")[0].strip() if "time:" in stripped else stripped
+        if head and not head.startswith(("Benchmarking", "Found", "change:", "Performance", "No change",
+                                         "Change within", "thrpt:")) and " " not in head:
+            last_id = head
+        if m and last_id:
+            medians[last_id] = float(m.group(1)) * UNITS[m.group(2)]
+    return medians
+
+
+def measure():
+    """Every bench, ROUNDS times, interleaved."""
+    runs = [dict() for _ in range(ROUNDS)]
+    for r in range(ROUNDS):
+        for name in BENCHES:
+            print(f"== round {r + 1}: {name}", flush=True)
+            out = subprocess.run(bench_command(name), cwd=REPO, capture_output=True, text=True)
+            if out.returncode != 0:
+                sys.exit(f"{' '.join(bench_command(name))} failed:\n{out.stderr}")
+            runs[r].update(parse_medians(out.stdout))
+    RESULTS.mkdir(parents=True, exist_ok=True)
+    (RESULTS / "criterion.json").write_text(json.dumps({
+        "machine": machine(),
+        "date": today(),
+        "commands": [" ".join(bench_command(n)) for n in BENCHES],
+        "rounds": runs,
+    }, indent=1, ensure_ascii=False) + "\n")
+
+
+def stats():
+    """`dhgen stats --max 12 --build`: generation and rustc times."""
+    cmd = ["cargo", "run", "--release", "--", "stats", "--max", "12", "--build"]
+    out = subprocess.run(cmd, cwd=REPO, capture_output=True, text=True)
+    if out.returncode != 0:
+        sys.exit(f"{' '.join(cmd)} failed:\n{out.stderr}")
+    RESULTS.mkdir(parents=True, exist_ok=True)
+    (RESULTS / "stats.json").write_text(json.dumps({
+        "machine": machine(), "date": today(), "command": " ".join(cmd), "output": out.stdout,
+    }, indent=1) + "\n")
+
+
+def fresh_clone():
+    """The README's quick start on a fresh clone with an empty target directory."""
+    work = Path(tempfile.mkdtemp(prefix="dhgen-fresh-"))
+    try:
+        subprocess.run(["git", "clone", "-q", str(REPO), str(work / "dhgen")], check=True)
+        env = dict(os.environ, CARGO_TARGET_DIR=str(work / "dhgen" / "target"))
+        steps = []
+        for cmd in (["cargo", "run", "--release", "--", "simulate"], readme_test_command()):
+            start = time.monotonic()
+            subprocess.run(cmd, cwd=work / "dhgen", env=env, check=True,
+                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            steps.append({"command": " ".join(cmd), "seconds": round(time.monotonic() - start)})
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+    RESULTS.mkdir(parents=True, exist_ok=True)
+    (RESULTS / "fresh_clone.json").write_text(json.dumps({
+        "machine": machine(), "date": today(),
+        "setup": "git clone of the repository, empty target directory, crates already in cargo's download cache",
+        "steps": steps,
+    }, indent=1) + "\n")
+
+
+def readme_test_command():
+    text = (REPO / "README.md").read_text()
+    block = text.split("## Quick start", 1)[1].split("```sh", 1)[1].split("```", 1)[0]
+    lines = [l.strip() for l in block.strip().splitlines() if l.strip()]
+    return lines[1].split()
+
+
+# ---------------------------------------------------------------- rendering
+
+def fmt(ns):
+    if ns is None:
+        return "n/a"
+    if ns >= 1e6:
+        return f"{ns / 1e6:.2f} ms"
+    if ns >= 1e3:
+        return f"{ns / 1e3:.2f} µs"
+    return f"{ns:.1f} ns"
+
+
+def ratio(a, b):
+    return "n/a" if a is None or b is None or b == 0 else f"{a / b:.1f}x"
+
+
+class Rounds:
+    def __init__(self, data):
+        self.rounds = data["rounds"]
+
+    def get(self, bench_id):
+        return [r.get(bench_id) for r in self.rounds]
+
+    def cell(self, bench_id):
+        return " / ".join(fmt(x) for x in self.get(bench_id))
+
+    def ratios(self, slow, fast):
+        return " / ".join(ratio(s, f) for s, f in zip(self.get(slow), self.get(fast)))
+
+    def spread(self, bench_id):
+        v = [x for x in self.get(bench_id) if x]
+        return 0.0 if len(v) < 2 else (max(v) - min(v)) / min(v) * 100
+
+    def ids(self):
+        out = []
+        for r in self.rounds:
+            out += [k for k in r if k not in out]
+        return out
+
+
+def pair_table(rd, title_cols, rows):
+    """rows: (label, fast id, slow id)."""
+    lines = ["| " + " | ".join(title_cols) + " |", "|" + "---|" * len(title_cols)]
+    for label, fast, slow in rows:
+        lines.append(f"| {label} | {rd.cell(fast)} | {rd.cell(slow)} | {rd.ratios(slow, fast)} |")
+    return "\n".join(lines)
+
+
+def render():
+    crit = json.loads((RESULTS / "criterion.json").read_text())
+    rd = Rounds(crit)
+    ids = rd.ids()
+    out = ["# Benchmarks", "",
+           "Written by `python3 benches/report.py render` from the measurements in",
+           "`benches/results/` (`python3 benches/report.py all` measures everything again).",
+           "Criterion medians. Every benchmark ran twice in one session, round 1 then",
+           "round 2 with the benchmarks interleaved; cells show `round 1 / round 2`.",
+           "The machine drifts by tens of percent over minutes, so compare within a round.",
+           "", f"Machine: {crit['machine']}. Date: {crit['date']}.", "",
+           "Commands:", ""]
+    out += [f"    {c}" for c in crit["commands"]]
+    spreads = sorted(rd.spread(i) for i in ids)
+    if spreads:
+        out += ["", f"Between the two rounds the medians moved by {spreads[len(spreads) // 2]:.0f} % "
+                f"(the median benchmark) and by at most {spreads[-1]:.0f} %."]
+
+    robots = []
+    for i in ids:
+        m = re.match(r"([a-z0-9_]+)/fk/generated$", i)
+        if m:
+            robots.append(m.group(1))
+    out += ["", "## Kinematics", "",
+            "Generated code against dhgen's numerical reference model (`dhgen_runtime::DhChain`),",
+            "and the UR5 in the `k` crate.", ""]
+    rows = []
+    for r in robots:
+        for f in ("fk", "jacobian"):
+            rows.append((f"{r} {f}", f"{r}/{f}/generated", f"{r}/{f}/reference"))
+    out.append(pair_table(rd, ["robot, function", "generated", "reference model", "reference / generated"], rows))
+    if "ur5/fk/k" in ids:
+        out += ["", pair_table(rd, ["peer", "dhgen", "k 0.32", "k / dhgen"],
+                               [("ur5 fk", "ur5/fk/generated", "ur5/fk/k")])]
+
+    out += ["", "## Dynamics", "",
+            "Generated functions (`nominal`: the description's parameters folded in; `base`: the",
+            "base regressor) against the reference model (recursive Newton-Euler, CRBA).", "",
+            "| robot, function | generated | nominal / base | reference model | reference / generated |",
+            "|---|---|---|---|---|"]
+    for i in ids:
+        m = re.match(r"([a-z0-9_]+)/([a-z_]+)/generated$", i)
+        if not m or m.group(2) in ("fk", "jacobian", "step", "simulate_10s_slotine_li"):
+            continue
+        if m.group(1) == "excavator5" and m.group(2).startswith("step"):
+            continue
+        group = f"{m.group(1)}/{m.group(2)}"
+        if f"{group}/reference" not in ids:
+            continue
+        other = f"{group}/nominal" if f"{group}/nominal" in ids else f"{group}/base"
+        out.append(f"| {m.group(1)} {m.group(2)} | {rd.cell(i)} | {rd.cell(other)} | "
+                   f"{rd.cell(group + '/reference')} | {rd.ratios(group + '/reference', i)} |")
+
+    out += ["", "## Inverse kinematics", "",
+            "Closed forms (every branch) and the numeric solver, against rs-opw-kinematics 3.0",
+            "(analytic OPW solver) on the same ABB IRB 2400 (`robots/irb2400.yaml`) and",
+            "against k 0.32's JacobianIkSolver on the UR5 at the same tolerance.", ""]
+    rows = [(f"irb2400 {what}", f"irb2400/{what}/dhgen", f"irb2400/{what}/rs_opw")
+            for what in ("fk", "ik_all_branches", "ik_256_targets") if f"irb2400/{what}/dhgen" in ids]
+    out.append(pair_table(rd, ["function", "dhgen", "rs-opw-kinematics", "rs-opw / dhgen"], rows))
+    cf = [i for i in ids if i.startswith("ik/closed_form_all_branches/dhgen_")]
+    if cf:
+        peer = "ik/closed_form_all_branches/rs_opw_irb2400"
+        rows = [(i.rsplit("dhgen_", 1)[1], i, peer) for i in cf]
+        out += ["", "All branches of one target, each robot, against rs-opw's IRB 2400 in the same group:", "",
+                pair_table(rd, ["robot", "dhgen", "rs-opw (irb2400)", "rs-opw / dhgen"], rows)]
+    rows = [(f"ur5 numeric, {seed} seed", f"ik/numeric_ur5/dhgen_{seed}_seed", f"ik/numeric_ur5/k_{seed}_seed")
+            for seed in ("near", "far") if f"ik/numeric_ur5/dhgen_{seed}_seed" in ids]
+    if rows:
+        out += ["", pair_table(rd, ["solver", "dhgen", "k", "k / dhgen"], rows)]
+
+    out += ["", "## Control", "",
+            "One controller step on excavator5 (generated code against the reference model),",
+            "and 10 s of closed loop at 1 kHz (plant by RK4 and Slotine-Li).", ""]
+    rows = []
+    for i in ids:
+        m = re.match(r"excavator5/step/([a-z_]+)/generated$", i)
+        if m:
+            rows.append((m.group(1), i, f"excavator5/step/{m.group(1)}/reference"))
+    out.append(pair_table(rd, ["controller", "generated", "reference model", "reference / generated"], rows))
+    sim = "excavator5/simulate_10s_slotine_li/generated"
+    if sim in ids:
+        out += ["", f"10 s of closed loop: {rd.cell(sim)}."]
+
+    out += ["", "## Generation and build", ""]
+    gen = "generate/chain12_fk_jacobian"
+    if gen in ids:
+        out += [f"Deriving and rendering fk and the Jacobian of a general 12-joint chain: {rd.cell(gen)}.", ""]
+    stats_file = RESULTS / "stats.json"
+    if stats_file.exists():
+        st = json.loads(stats_file.read_text())
+        out += [f"The whole module of random general chains (`{st['command']}`;",
+                f"{st['machine']}, {st['date']}):", "", st["output"].strip()]
+    pin = RESULTS / "pinocchio.md"
+    if pin.exists():
+        out += ["", "## Pinocchio", "", pin.read_text().strip()]
+    fresh = RESULTS / "fresh_clone.json"
+    if fresh.exists():
+        fc = json.loads(fresh.read_text())
+        out += ["", "## Quick start from a fresh clone", "",
+                f"{fc['setup']}; {fc['machine']}, {fc['date']}.", "",
+                "| command | seconds |", "|---|---|"]
+        out += [f"| `{s['command']}` | {s['seconds']} |" for s in fc["steps"]]
+    (REPO / "BENCHMARKS.md").write_text("\n".join(out) + "\n")
+
+
+def main():
+    what = sys.argv[1] if len(sys.argv) > 1 else "render"
+    steps = {"measure": measure, "stats": stats, "fresh-clone": fresh_clone, "render": render}
+    if what == "all":
+        for f in (measure, stats, fresh_clone, render):
+            f()
+    elif what in steps:
+        steps[what]()
+    else:
+        sys.exit(__doc__)
+
+
+if __name__ == "__main__":
+    main()

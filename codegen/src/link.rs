@@ -1,0 +1,118 @@
+//! The geometry of each link as the recursive algorithms use it (rotation
+//! from the parent frame, origin offset, joint axis, for either DH
+//! convention), the small 3-vector operations on graph nodes, and the two
+//! steps every backward pass shares: carrying a wrench to the parent frame
+//! and projecting it on the joint axis.
+
+use crate::description::{Convention, JointKind, Robot};
+use crate::kinematics::dh_transform;
+use crate::sym::{Graph, Id};
+
+/// A 3-vector of graph nodes.
+pub(crate) type V3 = [Id; 3];
+
+pub(crate) fn add3(g: &mut Graph, a: V3, b: V3) -> V3 {
+    [g.add(a[0], b[0]), g.add(a[1], b[1]), g.add(a[2], b[2])]
+}
+
+pub(crate) fn scale3(g: &mut Graph, a: V3, s: Id) -> V3 {
+    [g.mul(a[0], s), g.mul(a[1], s), g.mul(a[2], s)]
+}
+
+pub(crate) fn cross3(g: &mut Graph, a: V3, b: V3) -> V3 {
+    crate::kinematics::cross(g, &a, &b)
+}
+
+pub(crate) fn dot3(g: &mut Graph, a: V3, b: V3) -> Id {
+    g.dot(&a, &b)
+}
+
+/// `R^T v` for a rotation given row-major.
+pub(crate) fn rot_t(g: &mut Graph, r: &[[Id; 3]; 3], v: V3) -> V3 {
+    std::array::from_fn(|j| {
+        let col = [r[0][j], r[1][j], r[2][j]];
+        g.dot(&col, &v)
+    })
+}
+
+/// `R v`.
+pub(crate) fn rot(g: &mut Graph, r: &[[Id; 3]; 3], v: V3) -> V3 {
+    std::array::from_fn(|i| g.dot(&r[i], &v))
+}
+
+/// The geometry of one link in its own frame, as the recursions use it.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct LinkGeometry {
+    /// Rotation of frame i in frame i-1 (row-major).
+    pub r: [[Id; 3]; 3],
+    /// Standard DH: `o_i - o_{i-1}` in frame i; modified: `o_i` in frame i-1.
+    pub offset: V3,
+    /// The joint axis in frame i.
+    pub axis: V3,
+    /// The position of `o_i` in frame i-1.
+    pub origin_in_parent: V3,
+}
+
+/// Per link: the rotation from frame i-1, the origin offset and the joint
+/// axis, for either convention (standard DH: the axis of joint i is z_{i-1}
+/// and o_{i-1} lies on it; modified: the axis is z_i through o_i).
+pub(crate) fn link_geometry(g: &mut Graph, robot: &Robot, q: &[Id]) -> Vec<LinkGeometry> {
+    let (z0, one) = (g.zero(), g.one());
+    let standard = robot.convention == Convention::Standard;
+    robot
+        .joints
+        .iter()
+        .enumerate()
+        .map(|(i, joint)| {
+            let f = dh_transform(g, robot.convention, &joint.dh, joint.kind, Some(q[i]));
+            if standard {
+                // In frame i: joint axis z_{i-1} = third row of R, o_i - o_{i-1} = R^T p.
+                LinkGeometry {
+                    r: f.r,
+                    offset: rot_t(g, &f.r, f.p),
+                    axis: f.r[2],
+                    origin_in_parent: f.p,
+                }
+            } else {
+                LinkGeometry {
+                    r: f.r,
+                    offset: f.p,
+                    axis: [z0, z0, one],
+                    origin_in_parent: f.p,
+                }
+            }
+        })
+        .collect()
+}
+
+/// A force `f` and moment `n` about `o_{i+1}` in frame i+1, as force and
+/// moment about `o_i` in frame i: `R f` and `R n + p x (R f)`, with `(R, p)`
+/// the pose of frame i+1 in frame i (the backward pass of Newton-Euler).
+pub(crate) fn to_parent(g: &mut Graph, next: &LinkGeometry, f: V3, n: V3) -> (V3, V3) {
+    let rf = rot(g, &next.r, f);
+    let rn = rot(g, &next.r, n);
+    let pxf = cross3(g, next.origin_in_parent, rf);
+    (rf, add3(g, rn, pxf))
+}
+
+/// What a force `f` and moment `n` about o_i (frame i) load joint i with: the
+/// moment about its axis (revolute) or the force along it (prismatic).
+pub(crate) fn joint_torque(
+    g: &mut Graph,
+    robot: &Robot,
+    link: &LinkGeometry,
+    i: usize,
+    f: V3,
+    n: V3,
+) -> Id {
+    match (robot.joints[i].kind, robot.convention) {
+        // Standard DH: the moment about o_{i-1} = n + (o_i - o_{i-1}) x f.
+        (JointKind::Revolute, Convention::Standard) => {
+            let rxf = cross3(g, link.offset, f);
+            let m = add3(g, n, rxf);
+            dot3(g, link.axis, m)
+        }
+        (JointKind::Revolute, Convention::Modified) => dot3(g, link.axis, n),
+        (JointKind::Prismatic, _) => dot3(g, link.axis, f),
+    }
+}

@@ -1,0 +1,152 @@
+//! Derive: everything dhgen knows about one robot, computed once from its
+//! checked description. The kinematics and (with inertial data for every
+//! link) the dynamics on one symbolic graph, the base parameters, and the
+//! closed-form inverse-kinematics plan or the reason there is none.
+//! Rendering only writes this [`Model`] as Rust.
+
+use crate::base_params::{self, BaseParams};
+use crate::description::Robot;
+use crate::dynamics::{self, Dynamics};
+use crate::ik::{self, Family, Solver};
+use crate::kinematics::{self, Kinematics};
+use crate::params;
+use crate::sym::{Graph, Id};
+
+/// A robot's derived quantities, ready to render.
+#[derive(Clone, Debug)]
+pub struct Model {
+    /// The description they come from.
+    pub robot: Robot,
+    /// The graph every quantity below lives in.
+    pub graph: Graph,
+    /// Forward kinematics, link frames, Jacobian.
+    pub kinematics: Kinematics,
+    /// The dynamics, or why there are none (a joint without `inertia`).
+    pub dynamics: Result<DynamicsModel, String>,
+    /// The closed-form IK family and its constants, or why there is none
+    /// (the numeric solver serves every robot).
+    pub ik: Result<(Family, Solver), String>,
+}
+
+/// The dynamics of a robot with inertial data for every link.
+#[derive(Clone, Debug)]
+pub struct DynamicsModel {
+    /// D, C, G, F, inverse and forward dynamics, the regressors.
+    pub terms: Dynamics,
+    /// The nominal standard parameters from the description.
+    pub params: Vec<f64>,
+    /// The base (identifiable) parameters.
+    pub base: BaseParams,
+    /// Each base parameter as an expression of the standard ones.
+    pub base_values: Vec<Id>,
+    /// The base regressor, row-major (`DOF` rows of `base.independent.len()`).
+    pub base_regressor: Vec<Id>,
+    /// D(q) at the nominal parameters, row-major.
+    pub mass_matrix_nominal: Vec<Id>,
+    /// G(q) at the nominal parameters.
+    pub gravity_nominal: Vec<Id>,
+    /// The inverse dynamics at the nominal parameters.
+    pub inverse_dynamics_nominal: Vec<Id>,
+}
+
+impl Model {
+    /// The closed-form family, if the table has one.
+    pub fn family(&self) -> Option<Family> {
+        self.ik.as_ref().ok().map(|(f, _)| *f)
+    }
+}
+
+/// Derives every quantity of `robot`.
+pub fn derive(robot: &Robot) -> Model {
+    let mut graph = Graph::new();
+    let kinematics = kinematics::derive(&mut graph, robot);
+    let dynamics = match dynamics_missing(robot) {
+        Some(why) => Err(why),
+        None => Ok(derive_dynamics(&mut graph, robot)),
+    };
+    Model {
+        robot: robot.clone(),
+        graph,
+        kinematics,
+        dynamics,
+        ik: ik::recognise(robot),
+    }
+}
+
+/// Why a robot gets no dynamics, if it does not.
+pub fn dynamics_missing(robot: &Robot) -> Option<String> {
+    let missing: Vec<&str> = robot
+        .joints
+        .iter()
+        .filter(|j| j.inertia.is_none())
+        .map(|j| j.name.as_str())
+        .collect();
+    (!missing.is_empty()).then(|| {
+        format!(
+            "no dynamics emitted: joint(s) {} have no `inertia` data",
+            missing.join(", ")
+        )
+    })
+}
+
+/// The dynamics, base parameters and nominal variants of a robot whose
+/// every link has inertial data.
+fn derive_dynamics(g: &mut Graph, robot: &Robot) -> DynamicsModel {
+    let terms = dynamics::derive(g, robot);
+    let params = params::standard_params(robot).expect("every link has inertia");
+    let limits: Vec<[f64; 2]> = robot
+        .joints
+        .iter()
+        .map(|j| {
+            j.limits
+                .map_or([f64::NEG_INFINITY, f64::INFINITY], |l| [l.min, l.max])
+        })
+        .collect();
+    let base = base_params::identify(
+        g,
+        &terms.regressor,
+        [&terms.q, &terms.qd, &terms.qdd],
+        &limits,
+        base_params::SEED,
+    );
+    let base_values: Vec<Id> = base
+        .combinations
+        .iter()
+        .map(|combination| {
+            let parts: Vec<Id> = combination
+                .iter()
+                .map(|&(k, c)| {
+                    let c = g.constant(c);
+                    g.mul(c, terms.p[k])
+                })
+                .collect();
+            g.sum(parts)
+        })
+        .collect();
+    let base_regressor: Vec<Id> = terms
+        .regressor
+        .iter()
+        .flat_map(|row| base.independent.iter().map(|&k| row[k]))
+        .collect();
+    // The robot's own parameters folded in: zero parameters drop their terms.
+    let nominal: Vec<(Id, f64)> = terms
+        .p
+        .iter()
+        .copied()
+        .zip(params.iter().copied())
+        .collect();
+    let mass: Vec<Id> = terms.mass_matrix.iter().flatten().copied().collect();
+    let mass_matrix_nominal = g.substitute(&mass, &nominal);
+    let gravity_nominal = g.substitute(&terms.gravity, &nominal);
+    let inverse_dynamics_nominal = g.substitute(&terms.inverse_dynamics, &nominal);
+    DynamicsModel {
+        terms,
+        params,
+        base,
+        base_values,
+        base_regressor,
+        mass_matrix_nominal,
+        gravity_nominal,
+        inverse_dynamics_nominal,
+    }
+}
