@@ -103,9 +103,14 @@ def stats():
     out = subprocess.run(cmd, cwd=REPO, capture_output=True, text=True)
     if out.returncode != 0:
         sys.exit(f"{' '.join(cmd)} failed:\n{out.stderr}")
+    check = ["cargo", "run", "--release", "--", "check", "robots/rx90.yaml"]
+    counts = subprocess.run(check, cwd=REPO, capture_output=True, text=True)
+    if counts.returncode != 0:
+        sys.exit(f"{' '.join(check)} failed:\n{counts.stderr}")
     RESULTS.mkdir(parents=True, exist_ok=True)
     (RESULTS / "stats.json").write_text(json.dumps({
         "machine": machine(), "date": today(), "command": " ".join(cmd), "output": out.stdout,
+        "check_command": " ".join(check), "check_output": counts.stdout,
     }, indent=1) + "\n")
 
 
@@ -279,6 +284,24 @@ def render():
         st = json.loads(stats_file.read_text())
         out += [f"The whole module of random general chains (`{st['command']}`;",
                 f"{st['machine']}, {st['date']}):", "", st["output"].strip()]
+    if stats_file.exists() and "check_output" in st:
+        # OpenSYMORO's counts for the same RX-90 model, from its published output files.
+        symoro = {"inverse_dynamics": "378 mul, 329 add", "mass_matrix": "305 mul, 243 add",
+                  "base_regressor": "168 mul, 136 add"}
+        ours = {}
+        for line in st["check_output"].splitlines():
+            m = re.match(r"\s+([a-z_]+)\s+(\d+) add, (\d+) mul", line)
+            if m:
+                ours[m.group(1)] = f"{m.group(3)} mul, {m.group(2)} add"
+        out += ["", "## Operation counts: Stäubli RX-90 against OpenSYMORO", "",
+                f"`{st['check_command']}` (Khalil & Dombre's modified DH table; the counts do not",
+                "depend on the inertial values, which enter as symbols). OpenSYMORO's counts are",
+                "taken from its published output files for the same robot.", "",
+                "| model | dhgen | OpenSYMORO |", "|---|---|---|"]
+        for key, label in (("inverse_dynamics", "inverse dynamics, friction and rotor inertia"),
+                           ("mass_matrix", "inertia matrix"),
+                           ("base_regressor", "identification model (base regressor)")):
+            out.append(f"| {label} | {ours.get(key, 'n/a')} | {symoro[key]} |")
     pin = RESULTS / "pinocchio.md"
     if pin.exists():
         out += ["", "## Pinocchio", "", pin.read_text().strip()]

@@ -41,6 +41,12 @@ fn every_malformed_file_is_rejected_at_the_right_line() {
         if stderr.contains("panicked") {
             failures.push(format!("{name}: panicked\n{stderr}"));
         }
+        // The YAML library's advice to its programmers is not for our users.
+        for advice in ["DuplicateKeyPolicy", "Options", "from_str", "Option<"] {
+            if stderr.contains(advice) {
+                failures.push(format!("{name}: library advice `{advice}`:\n{stderr}"));
+            }
+        }
         for line in &expected {
             if !stderr.contains(&format!("{name}:{line}:")) {
                 failures.push(format!("{name}: no error at line {line}:\n{stderr}"));

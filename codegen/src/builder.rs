@@ -10,8 +10,10 @@ use crate::emit::EmitOptions;
 use crate::model;
 use crate::render::{self, Module, Origin};
 
-/// Why generation failed.
-#[derive(Debug, thiserror::Error)]
+/// Why generation failed. Its `Debug` form is its `Display` form (the
+/// rendered, located messages), so a build script's
+/// `main() -> Result<(), Box<dyn Error>>` shows them as they are.
+#[derive(thiserror::Error)]
 pub enum Error {
     /// A description was unreadable or invalid; displays like `dhgen check`.
     #[error("{0}")]
@@ -27,6 +29,12 @@ pub enum Error {
         /// The I/O error.
         source: std::io::Error,
     },
+}
+
+impl std::fmt::Debug for Error {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        std::fmt::Display::fmt(self, f)
+    }
 }
 
 /// Generates Rust modules from robot descriptions.
@@ -125,12 +133,15 @@ impl Builder {
             }
             let loaded = description::load(path)?;
             if !self.quiet {
-                for line in loaded
-                    .render_warnings()
-                    .lines()
-                    .filter(|l| l.starts_with("warning"))
-                {
-                    println!("cargo:warning={}: {line}", path.display());
+                // One line each, with the location cargo shows beside it.
+                for w in &loaded.warnings {
+                    println!(
+                        "cargo:warning={}:{}:{}: {}",
+                        path.display(),
+                        w.line,
+                        w.column,
+                        w.message
+                    );
                 }
             }
             let module = emit_loaded(&loaded, self.options);

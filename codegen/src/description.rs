@@ -239,12 +239,12 @@ fn saphyr_diagnostic(e: &serde_saphyr::Error) -> Diagnostic {
         .location()
         .map(|l| (l.line(), l.column()))
         .unwrap_or((0, 0));
-    // serde-saphyr appends its own position to the message; ours is shown separately.
-    let text = e.to_string();
-    let mut message = match text.find(" at line ") {
-        Some(i) => text[..i].to_string(),
-        None => text,
-    };
+    // The user-facing wording (no advice on the library's options), without
+    // the position, which the rendered diagnostic shows.
+    use serde_saphyr::MessageFormatter as _;
+    let mut message = serde_saphyr::UserMessageFormatter
+        .format_message(e)
+        .into_owned();
     if message == "invalid floating point" {
         message = "expected a number here (a string or a boolean is not one)".to_string();
     }

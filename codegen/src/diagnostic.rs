@@ -1,8 +1,11 @@
 //! Source-located diagnostics: what went wrong in a robot file, where, and how
-//! it is shown (`file:line:column`, the offending line and a caret).
+//! it is shown (`file:line:column`, the offending line and a mark under the
+//! token, rendered by annotate-snippets).
 
 use std::fmt;
 use std::path::PathBuf;
+
+use annotate_snippets::{AnnotationKind, Level, Origin, Renderer, Snippet};
 
 /// How serious a diagnostic is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -47,26 +50,50 @@ impl Diagnostic {
         }
     }
 
-    /// Renders the diagnostic against the source text it refers to.
+    /// Renders the diagnostic against the source text it refers to, as
+    /// compilers do (annotate-snippets): the message, `--> file:line:column`,
+    /// the line and a mark under the offending token. Ends with a newline.
     pub fn render(&self, file: &str, source: &str) -> String {
-        let label = match self.severity {
-            Severity::Error => "error",
-            Severity::Warning => "warning",
+        let level = match self.severity {
+            Severity::Error => Level::ERROR,
+            Severity::Warning => Level::WARNING,
         };
-        let mut out = format!("{label}: {}\n", self.message);
+        let title = level.primary_title(&self.message);
+        let report = match self.span(source) {
+            Some(span) => [title.element(
+                Snippet::source(source)
+                    .path(file)
+                    .annotation(AnnotationKind::Primary.span(span)),
+            )],
+            None => [title.element(Origin::path(file))],
+        };
+        Renderer::plain().render(&report) + "\n"
+    }
+
+    /// The byte range of the token at `line:column` (1-based; the column
+    /// counts characters), up to the next blank or YAML delimiter; at least
+    /// one character wide. `None` when the position is unknown or outside
+    /// the text.
+    fn span(&self, source: &str) -> Option<std::ops::Range<usize>> {
         if self.line == 0 {
-            out.push_str(&format!("  --> {file}\n"));
-            return out;
+            return None;
         }
-        out.push_str(&format!("  --> {file}:{}:{}\n", self.line, self.column));
-        if let Some(text) = source.lines().nth((self.line - 1) as usize) {
-            let number = self.line.to_string();
-            let pad = " ".repeat(number.len());
-            let caret_at = (self.column.max(1) - 1) as usize;
-            out.push_str(&format!("{pad} |\n{number} | {text}\n"));
-            out.push_str(&format!("{pad} | {}^\n", " ".repeat(caret_at)));
+        let mut start = 0;
+        for _ in 1..self.line {
+            start += source[start..].find('\n')? + 1;
         }
-        out
+        let text = &source[start..];
+        let line = &text[..text.find('\n').unwrap_or(text.len())];
+        let column = usize::try_from(self.column.max(1) - 1).ok()?;
+        let from = line
+            .char_indices()
+            .nth(column)
+            .map_or(line.len(), |(i, _)| i);
+        let token = line[from..]
+            .find(|c: char| c.is_whitespace() || ",:[]{}#".contains(c))
+            .unwrap_or(line.len() - from);
+        let width = line[from..].chars().next().map_or(0, char::len_utf8);
+        Some(start + from..start + from + token.max(width))
     }
 }
 
@@ -114,10 +141,22 @@ mod tests {
 
     #[test]
     fn render_points_at_the_column() {
-        let d = Diagnostic::error(2, 3, "bad");
-        let text = d.render("x.yaml", "a: 1\nbc: 2\n");
-        assert!(text.contains("x.yaml:2:3"));
-        assert!(text.contains("2 | bc: 2"));
-        assert!(text.contains("  |   ^"));
+        let d = Diagnostic::error(2, 5, "bad");
+        let text = d.render("x.yaml", "a: 1\nbc: 22 # note\n");
+        assert!(text.starts_with("error: bad\n"), "{text}");
+        assert!(text.contains("x.yaml:2:5"), "{text}");
+        assert!(text.contains("2 | bc: 22 # note"), "{text}");
+        // The mark covers the token at line 2, column 5: `22`, not the comment.
+        let mark = text.lines().find(|l| l.contains('^')).expect("a mark");
+        assert_eq!(mark.find('^'), Some("2 | bc: ".len()), "{text}");
+        assert_eq!(mark.matches('^').count(), 2, "{text}");
+        let unknown = Diagnostic::warning(0, 0, "cannot read").render("y.yaml", "");
+        assert!(unknown.contains("--> y.yaml"), "{unknown}");
+        // A position past the end of the text renders without a snippet.
+        assert!(
+            Diagnostic::error(9, 1, "x")
+                .render("z.yaml", "a: 1\n")
+                .contains("z.yaml")
+        );
     }
 }

@@ -69,3 +69,16 @@ echo
 echo "== dhgen / Pinocchio (medians, ns; $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'))"
 python3 "$HERE/compare.py" --criterion "${CARGO_TARGET_DIR:-$REPO/target}/criterion" \
   --pinocchio "$B/pinocchio_header.json" "$B/pinocchio_lib.json" $SINCE --markdown "$B/table.md"
+# The table for BENCHMARKS.md (benches/report.py render includes it).
+{
+  echo "dhgen against Pinocchio 4.1 (C++, its pip wheel; \`bench_header\`: every"
+  echo "algorithm from the headers at \`-O3 -march=native\`, \`bench_lib\`: the wheel's"
+  echo "precompiled library), ratio against the faster build. Every value is checked"
+  echo "against dhgen to 1e-9 on 50 fixture states per robot before anything is"
+  echo "timed. Measured by \`bash benches/peers/pinocchio/run.sh\` ($(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(nproc) cores)"
+  echo "on $(date +%F); dhgen's figures are criterion medians from the same run."
+  echo "The \`target\` column is the speed this project aims for against Pinocchio."
+  echo
+  cat "$B/table.md"
+} > "$REPO/benches/results/pinocchio.md"
+
