@@ -37,18 +37,7 @@ pub enum JointKind {
     Prismatic,
 }
 
-/// One DH row in SI units (metres, radians).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct DhRow {
-    /// Link twist.
-    pub alpha: f64,
-    /// Link length.
-    pub a: f64,
-    /// Link offset (constant part for a prismatic joint).
-    pub d: f64,
-    /// Joint angle offset (the fixed angle for a prismatic joint).
-    pub theta: f64,
-}
+pub use dhgen_kernels::dh::DhRow;
 
 /// Joint limits in SI units of the joint variable.
 #[derive(Clone, Copy, Debug, PartialEq)]

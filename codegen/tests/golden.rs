@@ -1,8 +1,8 @@
 //! The emitted module of `robots/planar2.yaml`, byte for byte, against the
-//! committed expectation `tests/expectations/planar2.rs` (plain) and
-//! `tests/expectations/planar2_standalone_no_std.rs` (`standalone`,
-//! `no_std`): any change to what dhgen writes shows up here as a diff to
-//! review. After an intended change, re-bless with
+//! committed expectation `tests/expectations/planar2.rs`: any change to what
+//! dhgen writes shows up here as a diff to review. (The standalone emission
+//! is that text with the kernels' `SOURCES` appended, which
+//! `tests/emit_cli.rs` checks at the workspace root.) After an intended change, re-bless with
 //! `DHGEN_BLESS=1 cargo test -p dhgen-codegen --test golden` and commit the
 //! new expectations with the change.
 
@@ -40,16 +40,4 @@ fn check(name: &str, options: EmitOptions) {
 #[test]
 fn planar2_module_is_unchanged() {
     check("planar2", EmitOptions::default());
-}
-
-#[test]
-fn planar2_standalone_no_std_module_is_unchanged() {
-    check(
-        "planar2_standalone_no_std",
-        EmitOptions {
-            standalone: true,
-            no_std: true,
-            ..EmitOptions::default()
-        },
-    );
 }

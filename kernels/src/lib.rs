@@ -9,7 +9,8 @@
 //!   returning a [`solutions::IkSolutionSet`], configured by the constant
 //!   tables of [`tables`];
 //! - [`numeric_ik`]: Levenberg-Marquardt on any robot's fk and Jacobian;
-//! - [`params`]: the layout of the standard inertial parameters;
+//! - [`dh`] and [`params`]: the DH row and the layout of the standard
+//!   inertial parameters, the vocabulary every part of dhgen shares;
 //! - [`rng`]: the project's one pseudo-random generator.
 //!
 //! `no_std`, no dependencies, no allocation. The few library functions the
@@ -24,6 +25,7 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+pub mod dh;
 pub mod math;
 pub mod numeric_ik;
 pub mod params;
@@ -36,6 +38,7 @@ pub mod tables;
 pub mod ur;
 pub mod wrist;
 
+pub use dh::DhRow;
 pub use math::Math;
 pub use numeric_ik::{IkError, ik_is_rigid, ik_solve};
 pub use params::{JointParams, PARAMS_PER_JOINT};
@@ -47,7 +50,8 @@ pub use tables::{IkFrame, IkPlanarTable, IkUrTable, IkWristTable};
 /// compiled here. Each refers to its siblings through `super::`, so the set
 /// pasted as `mod kernels { pub mod name { text } ... }` compiles as it does
 /// here.
-pub const SOURCES: [(&str, &str); 11] = [
+pub const SOURCES: [(&str, &str); 12] = [
+    ("dh", include_str!("dh.rs")),
     ("math", include_str!("math.rs")),
     ("numeric_ik", include_str!("numeric_ik.rs")),
     ("params", include_str!("params.rs")),

@@ -238,10 +238,16 @@ pub(crate) struct IkWristRoot {
 }
 
 impl IkWristRoot {
-    /// `[a, b, c]` from the evaluated batch.
+    /// `[a, b, c]` from the evaluated batch. The lanes are read one by one:
+    /// `lanes.map(..)` was left out of line in the generated crate, a call
+    /// per root.
     #[inline]
     pub(crate) fn angles(&self, angle: &[f64; IK_MAX_ANGLES]) -> [f64; 3] {
-        let [a, b, c] = self.lanes.map(|k| angle[k]);
+        let [a, b, c] = [
+            angle[self.lanes[0]],
+            angle[self.lanes[1]],
+            angle[self.lanes[2]],
+        ];
         if self.twin {
             [ik_flip(a), -b, ik_flip(c)]
         } else {

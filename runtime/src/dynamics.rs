@@ -96,7 +96,7 @@ fn rnea<const N: usize>(
         let w_prev = rt * w;
         // Acceleration of the point of body i-1 at the origin of frame i (Craig 6.47).
         let transported = || rt * (a + wd.cross(&p) + w.cross(&w.cross(&p)));
-        let (wi, wdi, ai) = if chain.rows[i].prismatic {
+        let (wi, wdi, ai) = if chain.prismatic[i] {
             // The prismatic forms of Craig 6.45-6.47 (Craig sec. 6.5).
             let wi = w_prev;
             let ai = transported() + 2.0 * qd[i] * wi.cross(&z) + qdd[i] * z;
@@ -143,7 +143,7 @@ fn rnea<const N: usize>(
         f = f_body[i] + fc;
         n = n_body[i] + nc;
         let z = axis[i];
-        tau[i] = if chain.rows[i].prismatic {
+        tau[i] = if chain.prismatic[i] {
             f.dot(&z)
         } else if chain.modified {
             n.dot(&z)
@@ -288,7 +288,7 @@ fn world_quantities<const N: usize>(
             frames[j - 1]
         };
         let z = f.fixed_view::<3, 1>(0, 2).into_owned();
-        if chain.rows[j].prismatic {
+        if chain.prismatic[j] {
             Spatial {
                 ang: Vector3::zeros(),
                 lin: z,
@@ -518,11 +518,8 @@ mod tests {
     /// The arm in the x-y plane of the base, gravity along -y.
     fn planar_arm(modified: bool) -> (DhChain<2>, [[f64; 13]; 2]) {
         let rev = |a: f64| DhRow {
-            alpha: 0.0,
             a,
-            d: 0.0,
-            theta: 0.0,
-            prismatic: false,
+            ..DhRow::default()
         };
         let rod = |i: f64| Matrix3::from_diagonal(&Vector3::new(0.01, i, i));
         if modified {
@@ -530,7 +527,8 @@ mod tests {
             let chain = DhChain {
                 modified,
                 rows: [rev(0.0), rev(L1)],
-                tool: [0.0, L2, 0.0, 0.0],
+                prismatic: [false; 2],
+                tool: rev(L2),
             };
             let p = [
                 block(M1, Vector3::new(LC1, 0.0, 0.0), rod(I1), EXTRA[0]),
@@ -542,7 +540,8 @@ mod tests {
             let chain = DhChain {
                 modified,
                 rows: [rev(L1), rev(L2)],
-                tool: [0.0; 4],
+                prismatic: [false; 2],
+                tool: DhRow::default(),
             };
             let p = [
                 block(M1, Vector3::new(LC1 - L1, 0.0, 0.0), rod(I1), EXTRA[0]),
@@ -658,17 +657,20 @@ mod tests {
     }
 
     fn random_case<const N: usize>(rng: &mut SplitMix64, modified: bool) -> Case<N> {
-        let rows = core::array::from_fn(|_| DhRow {
-            alpha: rng.uniform(-PI, PI),
-            a: rng.uniform(-1.0, 1.0),
-            d: rng.uniform(-1.0, 1.0),
-            theta: rng.uniform(-PI, PI),
-            prismatic: rng.unit() < 0.35,
+        let drawn: [(DhRow, bool); N] = core::array::from_fn(|_| {
+            let row = DhRow {
+                alpha: rng.uniform(-PI, PI),
+                a: rng.uniform(-1.0, 1.0),
+                d: rng.uniform(-1.0, 1.0),
+                theta: rng.uniform(-PI, PI),
+            };
+            (row, rng.unit() < 0.35)
         });
-        let tool = rng.array::<4>(-1.0, 1.0);
+        let tool = DhRow::from_array(rng.array::<4>(-1.0, 1.0));
         let chain = DhChain {
             modified,
-            rows,
+            rows: drawn.map(|(row, _)| row),
+            prismatic: drawn.map(|(_, p)| p),
             tool,
         };
         let bodies: [Body; N] = core::array::from_fn(|_| random_body(rng));
@@ -832,7 +834,7 @@ mod tests {
                 };
                 let z = f.column(2).xyz();
                 let o = f.column(3).xyz();
-                if c.chain.rows[j].prismatic {
+                if c.chain.prismatic[j] {
                     jv.set_column(j, &z);
                 } else {
                     jv.set_column(j, &z.cross(&(com - o)));

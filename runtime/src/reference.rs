@@ -4,20 +4,7 @@
 
 use nalgebra::{Matrix4, SMatrix, SVector, Vector3};
 
-/// One DH row, SI: `[alpha, a, d, theta]` and the joint type.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct DhRow {
-    /// Link twist (rad).
-    pub alpha: f64,
-    /// Link length (m).
-    pub a: f64,
-    /// Link offset (m); the constant part for a prismatic joint.
-    pub d: f64,
-    /// Joint angle offset (rad); the fixed angle for a prismatic joint.
-    pub theta: f64,
-    /// True when the joint variable is added to `d` instead of `theta`.
-    pub prismatic: bool,
-}
+pub use dhgen_kernels::dh::DhRow;
 
 /// A serial chain of `N` DH rows and a constant tool row.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -26,8 +13,10 @@ pub struct DhChain<const N: usize> {
     pub modified: bool,
     /// The joint rows, base to tip.
     pub rows: [DhRow; N],
-    /// The tool row `[alpha, a, d, theta]` (zeros: identity).
-    pub tool: [f64; 4],
+    /// True where the joint variable is added to `d` instead of `theta`.
+    pub prismatic: [bool; N],
+    /// The constant tool row (all zero: identity).
+    pub tool: DhRow,
 }
 
 fn rot_z(t: f64) -> Matrix4<f64> {
@@ -61,24 +50,18 @@ impl<const N: usize> DhChain<N> {
     /// A chain from the constants a generated module exports
     /// (`MODIFIED_DH`, `DH`, `PRISMATIC`, `TOOL`).
     pub fn new(modified: bool, dh: [[f64; 4]; N], prismatic: [bool; N], tool: [f64; 4]) -> Self {
-        let rows = core::array::from_fn(|i| DhRow {
-            alpha: dh[i][0],
-            a: dh[i][1],
-            d: dh[i][2],
-            theta: dh[i][3],
-            prismatic: prismatic[i],
-        });
         Self {
             modified,
-            rows,
-            tool,
+            rows: dh.map(DhRow::from_array),
+            prismatic,
+            tool: DhRow::from_array(tool),
         }
     }
 
     /// The transform from frame i-1 to frame i at joint value `q`.
     pub fn joint_transform(&self, i: usize, q: f64) -> Matrix4<f64> {
         let r = &self.rows[i];
-        let (d, theta) = if r.prismatic {
+        let (d, theta) = if self.prismatic[i] {
             (r.d + q, r.theta)
         } else {
             (r.d, r.theta + q)
@@ -89,7 +72,7 @@ impl<const N: usize> DhChain<N> {
     /// The constant tool transform.
     pub fn tool_transform(&self) -> Matrix4<f64> {
         let t = self.tool;
-        row_transform(self.modified, t[0], t[1], t[2], t[3])
+        row_transform(self.modified, t.alpha, t.a, t.d, t.theta)
     }
 
     /// Base-to-frame-i poses.
@@ -131,7 +114,7 @@ impl<const N: usize> DhChain<N> {
             };
             let z = f.fixed_view::<3, 1>(0, 2).into_owned();
             let o = f.fixed_view::<3, 1>(0, 3).into_owned();
-            if self.rows[i].prismatic {
+            if self.prismatic[i] {
                 j.fixed_view_mut::<3, 1>(0, i).copy_from(&z);
             } else {
                 j.fixed_view_mut::<3, 1>(0, i).copy_from(&z.cross(&(p - o)));
