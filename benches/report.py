@@ -198,7 +198,7 @@ def render():
     out = ["# Benchmarks", "",
            "Written by `python3 benches/report.py render` from the measurements in",
            "`benches/results/` (`python3 benches/report.py all` measures everything again).",
-           "Criterion medians. Every benchmark ran twice in one session, round 1 then",
+           "Criterion medians. Every benchmark ran twice in one measurement run, round 1 then",
            "round 2 with the benchmarks interleaved; cells show `round 1 / round 2`.",
            "The machine drifts by tens of percent over minutes, so compare within a round.",
            "", f"Machine: {crit['machine']}. Date: {crit['date']}.", "",
@@ -241,7 +241,8 @@ def render():
         if f"{group}/reference" not in ids:
             continue
         other = f"{group}/nominal" if f"{group}/nominal" in ids else f"{group}/base"
-        out.append(f"| {m.group(1)} {m.group(2)} | {rd.cell(i)} | {rd.cell(other)} | "
+        other_cell = rd.cell(other) if other in ids else "-"
+        out.append(f"| {m.group(1)} {m.group(2)} | {rd.cell(i)} | {other_cell} | "
                    f"{rd.cell(group + '/reference')} | {rd.ratios(group + '/reference', i)} |")
 
     out += ["", "## Inverse kinematics", "",
@@ -267,7 +268,7 @@ def render():
             "and 10 s of closed loop at 1 kHz (plant by RK4 and Slotine-Li).", ""]
     rows = []
     for i in ids:
-        m = re.match(r"excavator5/step/([a-z_]+)/generated$", i)
+        m = re.match(r"excavator5/step/([a-z_-]+)/generated$", i)
         if m:
             rows.append((m.group(1), i, f"excavator5/step/{m.group(1)}/reference"))
     out.append(pair_table(rd, ["controller", "generated", "reference model", "reference / generated"], rows))
@@ -313,6 +314,73 @@ def render():
                 "| command | seconds |", "|---|---|"]
         out += [f"| `{s['command']}` | {s['seconds']} |" for s in fc["steps"]]
     (REPO / "BENCHMARKS.md").write_text("\n".join(out) + "\n")
+    readme_speed(rd, ids)
+
+
+def readme_speed(rd, ids):
+    """README.md's speed section, between its markers, from the same results."""
+    def both(slow, fast):
+        return rd.ratios(slow, fast)
+    lines = ["Figures from BENCHMARKS.md (criterion medians; `round 1 / round 2` of one",
+             f"measurement run, {json.loads((RESULTS / 'criterion.json').read_text())['date']}; written there and here by",
+             "`python3 benches/report.py render`). Ratios: how many times faster dhgen is.", "",
+             "| what | dhgen | against | ratio |", "|---|---|---|---|"]
+    for r in ("excavator5", "ur5", "puma560"):
+        for f in ("fk", "jacobian"):
+            g = f"{r}/{f}/generated"
+            if g in ids:
+                lines.append(f"| {r} {f} | {rd.cell(g)} | reference model {rd.cell(f'{r}/{f}/reference')} | "
+                             f"{both(f'{r}/{f}/reference', g)} |")
+    if "ur5/fk/k" in ids:
+        lines.append(f"| ur5 fk | {rd.cell('ur5/fk/generated')} | k 0.32 {rd.cell('ur5/fk/k')} | "
+                     f"{both('ur5/fk/k', 'ur5/fk/generated')} |")
+    for r in ("ur5",):
+        for f in ("inverse_dynamics", "mass_matrix", "coriolis_matrix", "forward_dynamics", "regressor"):
+            g = f"{r}/{f}/generated"
+            if g in ids:
+                lines.append(f"| {r} {f.replace('_', ' ')} | {rd.cell(g)} | reference model "
+                             f"{rd.cell(f'{r}/{f}/reference')} | {both(f'{r}/{f}/reference', g)} |")
+    for what, label in (("ik_all_branches", "irb2400 closed-form IK, all 8 branches"),
+                        ("ik_256_targets", "irb2400 closed-form IK, 256 targets")):
+        d = f"irb2400/{what}/dhgen"
+        if d in ids:
+            lines.append(f"| {label} | {rd.cell(d)} | rs-opw-kinematics {rd.cell(f'irb2400/{what}/rs_opw')} | "
+                         f"{both(f'irb2400/{what}/rs_opw', d)} |")
+    for seed in ("near", "far"):
+        d = f"ik/numeric_ur5/dhgen_{seed}_seed"
+        if d in ids:
+            lines.append(f"| ur5 numeric IK, {seed} seed | {rd.cell(d)} | k {rd.cell(f'ik/numeric_ur5/k_{seed}_seed')} | "
+                         f"{both(f'ik/numeric_ur5/k_{seed}_seed', d)} |")
+    for c in ("adaptive", "slotine-li"):
+        g = f"excavator5/step/{c}/generated"
+        if g in ids:
+            lines.append(f"| excavator5 {c} controller step | {rd.cell(g)} | reference model "
+                         f"{rd.cell(f'excavator5/step/{c}/reference')} | {both(f'excavator5/step/{c}/reference', g)} |")
+    sim = "excavator5/simulate_10s_slotine_li/generated"
+    if sim in ids:
+        lines += ["", f"10 s of closed loop at 1 kHz (plant and Slotine-Li) simulate in {rd.cell(sim)}."]
+    stats_file = RESULTS / "stats.json"
+    if stats_file.exists():
+        st = json.loads(stats_file.read_text())
+        row = [l for l in st["output"].splitlines() if l.startswith("| 12 |")]
+        if row:
+            ms = row[0].split("|")[2].strip()
+            lines.append(f"The whole module of a general 12-joint chain is derived and rendered in {ms} ms "
+                         f"(`{st['command']}`).")
+    fresh = RESULTS / "fresh_clone.json"
+    if fresh.exists():
+        fc = json.loads(fresh.read_text())
+        steps = ", ".join(f"`{s['command']}` {s['seconds']} s" for s in fc["steps"])
+        lines.append(f"From a fresh clone ({fc['date']}): {steps}.")
+    if (RESULTS / "pinocchio.md").exists():
+        lines.append("Against Pinocchio 4.1, function by function: BENCHMARKS.md, \"Pinocchio\".")
+    readme = REPO / "README.md"
+    text = readme.read_text()
+    begin, end = "<!-- speed:begin -->", "<!-- speed:end -->"
+    if begin in text and end in text:
+        head, rest = text.split(begin, 1)
+        _, tail = rest.split(end, 1)
+        readme.write_text(head + begin + "\n" + "\n".join(lines) + "\n" + end + tail)
 
 
 def main():

@@ -152,7 +152,11 @@ pub fn run(max: usize, build: bool) -> Result<(), CliError> {
                 label: "stats",
                 text: "",
             },
-            Default::default(),
+            // One file that rustc compiles on its own (`--build`).
+            dhgen_codegen::EmitOptions {
+                standalone: true,
+                ..Default::default()
+            },
         );
         let ms = start.elapsed().as_secs_f64() * 1e3;
         let lines = module.source.lines().count();

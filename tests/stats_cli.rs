@@ -36,3 +36,21 @@ fn stats_reports_every_chain_and_the_growth() {
         .unwrap();
     assert_eq!(bad.status.code(), Some(1));
 }
+
+/// `--build` compiles each emitted module alone with `rustc -O`: the module
+/// must stand on its own (standalone emission), and the time column appears.
+#[test]
+fn stats_build_compiles_the_emitted_module_alone() {
+    let out = Command::new(env!("CARGO_BIN_EXE_dhgen"))
+        .args(["stats", "--max", "2", "--build"])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let header = stdout.lines().next().expect("a header");
+    assert!(header.contains("rustc"), "{header}");
+}
