@@ -3,7 +3,7 @@
 //! RRR and Stanford RRP) and planar chains, any dimensions, any alpha signs,
 //! any joint offsets, in standard DH and rewritten in modified DH with a
 //! random base twist and offset, are recognised from their DH table, and the
-//! closed-form solver (the runtime's copy of the emitted template)
+//! closed-form solver (the same dhgen-kernels code generated modules call)
 //! round-trips random configurations through the reference model's fk.
 
 mod common;
