@@ -319,8 +319,6 @@ def render():
 
 def readme_speed(rd, ids):
     """README.md's speed section, between its markers, from the same results."""
-    def both(slow, fast):
-        return rd.ratios(slow, fast)
     lines = ["Figures from BENCHMARKS.md (criterion medians; `round 1 / round 2` of one",
              f"measurement run, {json.loads((RESULTS / 'criterion.json').read_text())['date']}; written there and here by",
              "`python3 benches/report.py render`). Ratios: how many times faster dhgen is.", "",
@@ -330,32 +328,32 @@ def readme_speed(rd, ids):
             g = f"{r}/{f}/generated"
             if g in ids:
                 lines.append(f"| {r} {f} | {rd.cell(g)} | reference model {rd.cell(f'{r}/{f}/reference')} | "
-                             f"{both(f'{r}/{f}/reference', g)} |")
+                             f"{rd.ratios(f'{r}/{f}/reference', g)} |")
     if "ur5/fk/k" in ids:
         lines.append(f"| ur5 fk | {rd.cell('ur5/fk/generated')} | k 0.32 {rd.cell('ur5/fk/k')} | "
-                     f"{both('ur5/fk/k', 'ur5/fk/generated')} |")
+                     f"{rd.ratios('ur5/fk/k', 'ur5/fk/generated')} |")
     for r in ("ur5",):
         for f in ("inverse_dynamics", "mass_matrix", "coriolis_matrix", "forward_dynamics", "regressor"):
             g = f"{r}/{f}/generated"
             if g in ids:
                 lines.append(f"| {r} {f.replace('_', ' ')} | {rd.cell(g)} | reference model "
-                             f"{rd.cell(f'{r}/{f}/reference')} | {both(f'{r}/{f}/reference', g)} |")
+                             f"{rd.cell(f'{r}/{f}/reference')} | {rd.ratios(f'{r}/{f}/reference', g)} |")
     for what, label in (("ik_all_branches", "irb2400 closed-form IK, all 8 branches"),
                         ("ik_256_targets", "irb2400 closed-form IK, 256 targets")):
         d = f"irb2400/{what}/dhgen"
         if d in ids:
             lines.append(f"| {label} | {rd.cell(d)} | rs-opw-kinematics {rd.cell(f'irb2400/{what}/rs_opw')} | "
-                         f"{both(f'irb2400/{what}/rs_opw', d)} |")
+                         f"{rd.ratios(f'irb2400/{what}/rs_opw', d)} |")
     for seed in ("near", "far"):
         d = f"ik/numeric_ur5/dhgen_{seed}_seed"
         if d in ids:
             lines.append(f"| ur5 numeric IK, {seed} seed | {rd.cell(d)} | k {rd.cell(f'ik/numeric_ur5/k_{seed}_seed')} | "
-                         f"{both(f'ik/numeric_ur5/k_{seed}_seed', d)} |")
+                         f"{rd.ratios(f'ik/numeric_ur5/k_{seed}_seed', d)} |")
     for c in ("adaptive", "slotine-li"):
         g = f"excavator5/step/{c}/generated"
         if g in ids:
             lines.append(f"| excavator5 {c} controller step | {rd.cell(g)} | reference model "
-                         f"{rd.cell(f'excavator5/step/{c}/reference')} | {both(f'excavator5/step/{c}/reference', g)} |")
+                         f"{rd.cell(f'excavator5/step/{c}/reference')} | {rd.ratios(f'excavator5/step/{c}/reference', g)} |")
     sim = "excavator5/simulate_10s_slotine_li/generated"
     if sim in ids:
         lines += ["", f"10 s of closed loop at 1 kHz (plant and Slotine-Li) simulate in {rd.cell(sim)}."]

@@ -57,11 +57,9 @@ pub fn reference_robot<const N: usize>(robot: &dhgen_codegen::Robot) -> Referenc
         joint_names: std::array::from_fn(|i| leak(&j(i).name)),
         chain: dhgen_runtime::DhChain::new(
             robot.convention == Convention::Modified,
-            std::array::from_fn(|i| [j(i).dh.alpha, j(i).dh.a, j(i).dh.d, j(i).dh.theta]),
+            std::array::from_fn(|i| j(i).dh.to_array()),
             std::array::from_fn(|i| j(i).kind == JointKind::Prismatic),
-            robot
-                .tool
-                .map_or([0.0; 4], |t| [t.alpha, t.a, t.d, t.theta]),
+            robot.tool.unwrap_or_default().to_array(),
         ),
         params: std::array::from_fn(|i| std::array::from_fn(|k| params[flat_index(i, k)])),
         gravity: robot.gravity,

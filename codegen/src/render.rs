@@ -109,8 +109,16 @@ pub fn render(model: &Model, origin: Origin<'_>, opts: EmitOptions) -> Module {
     }
     let mut base_params = None;
     if let Ok(dynamics) = &model.dynamics {
-        items.extend(dynamics_items(g, robot, dynamics, &mut functions, opts));
-        base_params = Some(dynamics.base.describe());
+        let names = dynamics.base.describe();
+        items.extend(dynamics_items(
+            g,
+            robot,
+            dynamics,
+            &names,
+            &mut functions,
+            opts,
+        ));
+        base_params = Some(names);
     }
 
     let header = format!(
@@ -325,6 +333,7 @@ fn dynamics_items(
     g: &Graph,
     robot: &Robot,
     model: &DynamicsModel,
+    base_names: &[String],
     functions: &mut Vec<FunctionStats>,
     opts: EmitOptions,
 ) -> Vec<TokenStream> {
@@ -332,7 +341,6 @@ fn dynamics_items(
     let nb = base.independent.len();
     let p_lits = model.params.iter().map(|&x| emit::literal(x));
     let grav = robot.gravity.map(emit::literal);
-    let base_names = base.describe();
     let names_tokens = base_names.iter();
     let indices = base
         .independent
@@ -582,18 +590,13 @@ fn constants(robot: &Robot) -> TokenStream {
         emit::literal_or_infinity(j.limits.and_then(|l| l.velocity).unwrap_or(f64::INFINITY))
     });
     let row = |r: &crate::description::DhRow| {
-        let v = [r.alpha, r.a, r.d, r.theta].map(emit::literal);
+        let v = r.to_array().map(emit::literal);
         quote!([#(#v),*])
     };
     let dh = robot.joints.iter().map(|j| row(&j.dh));
     let prismatic = robot.joints.iter().map(|j| j.kind == JointKind::Prismatic);
     let modified = robot.convention == Convention::Modified;
-    let tool = row(&robot.tool.unwrap_or(crate::description::DhRow {
-        alpha: 0.0,
-        a: 0.0,
-        d: 0.0,
-        theta: 0.0,
-    }));
+    let tool = row(&robot.tool.unwrap_or_default());
     let name = robot.name.as_str();
     let allow = emit::allow_attrs();
     quote! {
