@@ -6,7 +6,9 @@
 use std::fmt::Write as _;
 
 use dhgen_codegen::ik::Solver;
-use dhgen_runtime::ik::{IkBranch, ik_is_rigid, ik_planar, ik_ur, ik_wrist};
+use dhgen_runtime::ik::{
+    IkBranch, IkSolutionSet, ik_is_rigid, ik_pieper, ik_planar, ik_ur, ik_wrist,
+};
 use dhgen_runtime::nalgebra::{Matrix4, Rotation3, SVector};
 use dhgen_runtime::{Robot, SplitMix64};
 
@@ -199,31 +201,23 @@ fn closed_form<const N: usize, R: Robot<N>>(
     if !ik_is_rigid(&t) {
         return Err(not_rigid());
     }
-    let sols = match solver {
-        Solver::Ur(table) => ik_ur::<N>(table, &robot.limits(), &t),
-        Solver::Wrist(table) => {
-            let limits: [[f64; 2]; 6] = std::array::from_fn(|i| robot.limits()[i.min(N - 1)]);
-            let sols = ik_wrist(table, &limits, &t);
-            let mut out = String::new();
-            if sols.is_empty() {
-                return Err(out_of_reach());
-            }
-            out += &format!("{} solution(s); angles in deg, lengths in m:\n", sols.len());
-            for (k, q) in sols.as_slice().iter().enumerate() {
-                let b = sols.branch(k).unwrap_or_default();
-                let extra = branch_words(b);
-                out += &line(k, q, revolute, sols.is_within_limits(k), &extra);
-            }
-            return Ok(out);
-        }
+    let limits6 = || -> [[f64; 2]; 6] { std::array::from_fn(|i| robot.limits()[i.min(N - 1)]) };
+    match solver {
+        Solver::Ur(table) => report(&ik_ur::<N>(table, &robot.limits(), &t), revolute),
+        Solver::Wrist(table) => report(&ik_wrist(table, &limits6(), &t), revolute),
+        Solver::Pieper(table) => report(&ik_pieper(table, &limits6(), &t), revolute),
         Solver::Planar(table) => {
             let fk = |q: &[f64; N]| {
                 let m = robot.fk(&SVector::from(*q));
                 std::array::from_fn(|r| std::array::from_fn(|c| m[(r, c)]))
             };
-            ik_planar::<N>(table, &robot.limits(), fk, &t)
+            report(&ik_planar::<N>(table, &robot.limits(), fk, &t), revolute)
         }
-    };
+    }
+}
+
+/// The solutions as text, one line each; five joints add the roll error.
+fn report<const M: usize>(sols: &IkSolutionSet<M>, revolute: &[bool]) -> Result<String, CliError> {
     if sols.is_empty() {
         return Err(out_of_reach());
     }
@@ -231,7 +225,7 @@ fn closed_form<const N: usize, R: Robot<N>>(
     for (k, q) in sols.as_slice().iter().enumerate() {
         let b = sols.branch(k).unwrap_or_default();
         let mut extra = branch_words(b);
-        if N == 5 {
+        if M == 5 {
             extra += &format!(
                 ", roll about the tool axis off by {:.4} deg",
                 sols.roll_error(k).unwrap_or(0.0).to_degrees()

@@ -11,7 +11,7 @@ mod common;
 use dhgen_codegen::description::{Actuator, Convention, DhRow, Joint, JointKind, Robot};
 use dhgen_codegen::ik::{Family, Solver, recognise};
 use dhgen_runtime::DhChain;
-use dhgen_runtime::ik::{ik_planar, ik_ur, ik_wrist};
+use dhgen_runtime::ik::{ik_pieper, ik_planar, ik_ur, ik_wrist};
 use dhgen_runtime::nalgebra::SVector;
 use proptest::prelude::*;
 use std::f64::consts::FRAC_PI_2;
@@ -414,6 +414,114 @@ proptest! {
         for r in [&standard, &modified] {
             for q in &qs {
                 let res = wrist_round_trip(r, q);
+                prop_assert!(res.is_ok(), "{:?}: {}", r.convention, res.unwrap_err());
+            }
+        }
+    }
+}
+
+/// A six-joint arm with three consecutive axes meeting in a point and
+/// otherwise random geometry (twists anywhere in (0.3, 2.8) rad either way,
+/// random lengths and offsets), in standard DH. At the wrist (`shoulder`
+/// false): a4 = a5 = d5 = 0, and `kind` relates the first three axes: 0 axes
+/// 2 and 3 parallel (alpha2 = 0), 1 axes 1 and 2 meeting (a1 = 0), 2 axes 1
+/// and 2 parallel (alpha1 = 0), 3 axes 2 and 3 meeting (a2 = 0), 4 as 1 with
+/// joint 3 prismatic. At the shoulder: a1 = a2 = d2 = 0, and `kind` relates
+/// the last three the same way, mirrored.
+fn pieper_robot(
+    kind: u8,
+    twists: &[f64],
+    lengths: &[f64],
+    offsets: &[f64],
+    shoulder: bool,
+) -> Robot {
+    let mut alpha: [f64; 6] = std::array::from_fn(|i| twists[i]);
+    let mut a: [f64; 6] = std::array::from_fn(|i| lengths[i]);
+    let mut d: [f64; 6] = std::array::from_fn(|i| lengths[i + 2]);
+    if shoulder {
+        (a[0], a[1], d[1]) = (0.0, 0.0, 0.0);
+        match kind {
+            0 => alpha[3] = 0.0,
+            2 => alpha[4] = 0.0,
+            3 => a[3] = 0.0,
+            _ => a[4] = 0.0,
+        }
+    } else {
+        (a[3], a[4], d[4]) = (0.0, 0.0, 0.0);
+        match kind {
+            0 => alpha[1] = 0.0,
+            2 => alpha[0] = 0.0,
+            3 => a[1] = 0.0,
+            _ => a[0] = 0.0,
+        }
+    }
+    let mut r = robot(6, &[0.0; 8], [true; 3], offsets, 0.0);
+    for (i, j) in r.joints.iter_mut().enumerate() {
+        j.dh = DhRow {
+            alpha: alpha[i],
+            a: a[i],
+            d: d[i],
+            theta: offsets[i],
+        };
+    }
+    if kind == 4 && !shoulder {
+        r.joints[2].kind = JointKind::Prismatic;
+    }
+    r.tool = Some(DhRow {
+        alpha: 0.0,
+        a: 0.0,
+        d: lengths[7],
+        theta: offsets[5],
+    });
+    r
+}
+
+fn pieper_round_trip(r: &Robot, q: &[f64]) -> Result<usize, String> {
+    let (family, solver) = recognise(r).map_err(|e| format!("not recognised: {e}"))?;
+    let Solver::Pieper(t) = solver else {
+        return Err(format!("{family:?}"));
+    };
+    let chain = chain_of::<6>(r);
+    let qa: [f64; 6] = std::array::from_fn(|i| q[i]);
+    let m = chain.fk(&SVector::from(qa));
+    let target: [[f64; 4]; 4] = std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)]));
+    let sols = ik_pieper(&t, &[[f64::NEG_INFINITY, f64::INFINITY]; 6], &target);
+    for s in sols.as_slice() {
+        let f = chain.fk(&SVector::from(*s));
+        if (f - m).amax() > 1e-9 {
+            return Err(format!(
+                "{family:?}: solution {s:?} off by {:e}",
+                (f - m).amax()
+            ));
+        }
+    }
+    if !near_singular(&chain, &qa) && !contains(r, sols.as_slice(), &qa) {
+        return Err(format!(
+            "{family:?}: q = {q:?} not among {:?}",
+            sols.as_slice()
+        ));
+    }
+    Ok(sols.len())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+
+    #[test]
+    fn random_arms_with_three_meeting_axes_round_trip(
+        kind in 0u8..5,
+        shoulder in any::<bool>(),
+        twists in prop::collection::vec(prop_oneof![0.3f64..2.8, -2.8f64..-0.3], 6),
+        lengths in prop::collection::vec(prop_oneof![0.05f64..0.6, -0.6f64..-0.05], 8),
+        offsets in prop::collection::vec(-3.0f64..3.0, 6),
+        qs in prop::collection::vec(prop::collection::vec(-3.1f64..3.1, 6), 20),
+        base in (-3.0f64..3.0, -0.5f64..0.5),
+    ) {
+        let standard = pieper_robot(kind, &twists, &lengths, &offsets, shoulder);
+        let modified = to_modified(&standard, base.0, base.1);
+        for r in [&standard, &modified] {
+            for q in &qs {
+                let res = pieper_round_trip(r, q);
                 prop_assert!(res.is_ok(), "{:?}: {}", r.convention, res.unwrap_err());
             }
         }

@@ -36,7 +36,11 @@ use crate::description::{Convention, DhRow, JointKind, Robot};
 /// Tolerance of the structural tests.
 pub const TOLERANCE: f64 = 1e-9;
 
-pub use dhgen_kernels::tables::{IkFrame, IkPlanarTable, IkUrTable, IkWristTable};
+pub use dhgen_kernels::tables::{
+    IkFrame, IkPieperTable, IkPlanarTable, IkPosition, IkUrTable, IkWristTable,
+};
+
+use crate::poe::Poe;
 
 /// A recognised closed-form family.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -51,6 +55,15 @@ pub enum Family {
     StanfordWrist,
     /// A planar chain of two or three revolute joints.
     Planar,
+    /// Six joints, three consecutive axes meeting in a point (at the wrist,
+    /// or at the shoulder when `reversed`), any other geometry the split of
+    /// `position` allows: the product-of-exponentials solver.
+    Pieper {
+        /// How the position problem splits.
+        position: IkPosition,
+        /// The meeting axes are the first three (a spherical shoulder).
+        reversed: bool,
+    },
 }
 
 /// The solver a family uses, with its constants.
@@ -62,12 +75,14 @@ pub enum Solver {
     Wrist(IkWristTable),
     /// The planar solver.
     Planar(IkPlanarTable),
+    /// The product-of-exponentials solver for three axes meeting in a point.
+    Pieper(IkPieperTable),
 }
 
 impl Family {
     /// A short description.
-    pub fn describe(&self) -> &'static str {
-        match self {
+    pub fn describe(&self) -> String {
+        let text = match self {
             Family::UrType => {
                 "UR type (6R, three parallel middle axes, wrist offsets): closed form, 8 branches"
             }
@@ -81,14 +96,35 @@ impl Family {
                 "spherical wrist, Stanford type (RRP arm, last three axes intersect; Pieper): closed form, 8 branches"
             }
             Family::Planar => "planar chain (all twists 0): closed form, elbow up and down",
-        }
+            Family::Pieper { position, reversed } => {
+                let place = if *reversed {
+                    "axes 1, 2, 3 meet (spherical shoulder; solved on the reversed chain)"
+                } else {
+                    "axes 4, 5, 6 meet (spherical wrist)"
+                };
+                // The table's axes 1, 2, 3 are the robot's 6, 5, 4 when reversed.
+                let axis = |i: usize| if *reversed { 7 - i } else { i };
+                let (i, j, relation) = match position {
+                    IkPosition::Parallel23 => (2, 3, "parallel"),
+                    IkPosition::Parallel12 => (1, 2, "parallel"),
+                    IkPosition::Meet12 => (1, 2, "meet"),
+                    IkPosition::Meet23 => (2, 3, "meet"),
+                    IkPosition::Meet12Prismatic3 => (1, 2, "meet, joint 3 prismatic,"),
+                };
+                let arm = format!("axes {} and {} {relation}", axis(i), axis(j));
+                return format!(
+                    "{place}, {arm}: closed form by subproblems (product of exponentials), up to 8 branches"
+                );
+            }
+        };
+        text.to_string()
     }
 }
 
 type M4 = nalgebra::Matrix4<f64>;
 
 /// `Rx(alpha) Tx(a)` (the two commute).
-fn x_screw(alpha: f64, a: f64) -> M4 {
+pub(crate) fn x_screw(alpha: f64, a: f64) -> M4 {
     let mut m =
         nalgebra::Rotation3::from_axis_angle(&nalgebra::Vector3::x_axis(), alpha).to_homogeneous();
     m[(0, 3)] = a;
@@ -96,7 +132,7 @@ fn x_screw(alpha: f64, a: f64) -> M4 {
 }
 
 /// `Rz(theta) Tz(d)` (the two commute).
-fn z_screw(theta: f64, d: f64) -> M4 {
+pub(crate) fn z_screw(theta: f64, d: f64) -> M4 {
     let mut m =
         nalgebra::Rotation3::from_axis_angle(&nalgebra::Vector3::z_axis(), theta).to_homogeneous();
     m[(2, 3)] = d;
@@ -184,6 +220,16 @@ impl StandardChain {
         (inverse_frame(&self.base), inverse_frame(&tool))
     }
 
+    /// The product-of-exponentials form of the chain.
+    fn poe(&self) -> Poe {
+        let prismatic = self
+            .kinds
+            .iter()
+            .map(|k| *k == JointKind::Prismatic)
+            .collect();
+        Poe::from_frames(self.base, &self.rows, prismatic, &self.tool)
+    }
+
     fn offsets(&self) -> ([f64; 6], [f64; 6]) {
         let mut theta = [0.0; 6];
         let mut d = [0.0; 6];
@@ -233,9 +279,85 @@ pub fn recognise(robot: &Robot) -> Result<(Family, Solver), String> {
         return ur.map_err(|why| format!("not the paper's geometry: {why}"));
     }
     ur.or_else(|why| {
-        wrist(&chain)
-            .map_err(|w| format!("not the UR geometry ({why}) nor a spherical wrist ({w})"))
+        wrist(&chain).map_err(|w| {
+            format!("not the UR geometry ({why}) nor a DH-aligned spherical wrist ({w})")
+        })
     })
+    .or_else(|why| {
+        let poe = chain.poe();
+        pieper(&poe, false).or_else(|at_wrist| {
+            pieper(&poe.reversed(), true).map_err(|at_shoulder| {
+                format!(
+                    "{why}; in general form: at the wrist {at_wrist}; at the shoulder {at_shoulder}"
+                )
+            })
+        })
+    })
+}
+
+/// The Pieper table of a six-joint chain whose axes 4, 5, 6 meet (for
+/// `reversed`, `poe` is the reversed chain), or why there is none.
+fn pieper(poe: &Poe, reversed: bool) -> Result<(Family, Solver), String> {
+    let (a1, a2, a3) = (0, 1, 2);
+    let Some(c) = poe.spherical(3) else {
+        return Err("axes 4, 5, 6 do not meet in one point".into());
+    };
+    if poe.prismatic[3..].iter().any(|p| *p) {
+        return Err("a prismatic joint among the meeting axes".into());
+    }
+    let mut o = poe.o.clone();
+    o[3] = c;
+    o[4] = c;
+    o[5] = c;
+    let revolute = !poe.prismatic[a1] && !poe.prismatic[a2];
+    let position = if revolute && poe.prismatic[a3] {
+        let m = poe.meet(a1, a2).ok_or(
+            "joint 3 prismatic with axes 1 and 2 not meeting (only the meeting case is solved)",
+        )?;
+        o[a1] = m;
+        o[a2] = m;
+        IkPosition::Meet12Prismatic3
+    } else if !revolute {
+        return Err("a prismatic joint among joints 1 and 2".into());
+    } else if poe.parallel(a2, a3) {
+        if poe.parallel(a1, a2) {
+            return Err("axes 1, 2, 3 all parallel (the wrist centre stays in a plane)".into());
+        }
+        IkPosition::Parallel23
+    } else if let Some(m) = poe.meet(a1, a2) {
+        o[a1] = m;
+        o[a2] = m;
+        IkPosition::Meet12
+    } else if poe.parallel(a1, a2) {
+        IkPosition::Parallel12
+    } else if let Some(m) = poe.meet(a2, a3) {
+        o[a2] = m;
+        o[a3] = m;
+        IkPosition::Meet23
+    } else {
+        return Err(
+            "axes 1, 2, 3 have no pair parallel or meeting (the general position problem)".into(),
+        );
+    };
+    let v = |x: nalgebra::Vector3<f64>| [x[0], x[1], x[2]];
+    let tool_p = poe.tool.fixed_view::<3, 1>(0, 3).into_owned();
+    let mut p = [[0.0; 3]; 7];
+    p[0] = v(o[0]);
+    for i in 1..6 {
+        p[i] = v(o[i] - o[i - 1]);
+    }
+    p[6] = v(tool_p - o[5]);
+    let r6t = core::array::from_fn(|i| core::array::from_fn(|j| poe.tool[(i, j)]));
+    Ok((
+        Family::Pieper { position, reversed },
+        Solver::Pieper(IkPieperTable {
+            h: core::array::from_fn(|i| v(poe.h[i])),
+            p,
+            r6t,
+            position,
+            reversed,
+        }),
+    ))
 }
 
 fn ur(chain: &StandardChain) -> Result<(Family, Solver), String> {

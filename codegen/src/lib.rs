@@ -33,6 +33,7 @@ pub mod ldlt;
 pub mod link;
 pub mod model;
 pub mod params;
+pub mod poe;
 pub mod regressor;
 pub mod render;
 pub mod rnea;

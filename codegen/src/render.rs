@@ -308,6 +308,33 @@ fn ik_closed_form_items(solver: &crate::ik::Solver) -> TokenStream {
                 }
             }
         }
+        crate::ik::Solver::Pieper(t) => {
+            let vectors = |v: &[[f64; 3]]| {
+                let rows = v.iter().map(|r| {
+                    let r = lits(r);
+                    quote!([#(#r),*])
+                });
+                quote!([#(#rows),*])
+            };
+            let (h, p, r6t) = (vectors(&t.h), vectors(&t.p), vectors(&t.r6t));
+            let position =
+                syn::Ident::new(&format!("{:?}", t.position), proc_macro2::Span::call_site());
+            let reversed = t.reversed;
+            quote! {
+                pub use kernels::tables::{IkPieperTable, IkPosition};
+                /// This robot's constants for the closed-form solver: its chain in
+                /// product-of-exponentials form at q = 0.
+                #allow
+                pub const IK_PIEPER_TABLE: IkPieperTable = IkPieperTable {
+                    h: #h, p: #p, r6t: #r6t, position: IkPosition::#position, reversed: #reversed,
+                };
+                /// Closed-form inverse kinematics: every branch (see `dhgen_kernels::pieper::ik_pieper`).
+                #[must_use]
+                pub fn ik(target: &[[f64; 4]; 4]) -> IkSolutions {
+                    kernels::pieper::ik_pieper::<PlatformMath>(&IK_PIEPER_TABLE, &LIMITS, target)
+                }
+            }
+        }
     };
     quote! {
         pub use kernels::solutions::{IkBranch, IkSolutionSet, MAX_IK_SOLUTIONS};

@@ -5,7 +5,10 @@
 //!   its joints' trigonometry from;
 //! - closed-form inverse kinematics: [`ur`] (the UR family and the
 //!   five-joint excavator arm), [`wrist`] (spherical wrists on PUMA- and
-//!   Stanford-type arms), [`planar`] (2R and 3R), built on [`rotations`],
+//!   Stanford-type arms), [`planar`] (2R and 3R), built on [`rotations`];
+//!   [`pieper`] (any six-joint chain with three consecutive axes meeting in
+//!   a point, in product-of-exponentials form), built on the Paden-Kahan
+//!   [`subproblems`]; each
 //!   returning a [`solutions::IkSolutionSet`], configured by the constant
 //!   tables of [`tables`];
 //! - [`numeric_ik`]: Levenberg-Marquardt on any robot's fk and Jacobian;
@@ -29,11 +32,13 @@ pub mod dh;
 pub mod math;
 pub mod numeric_ik;
 pub mod params;
+pub mod pieper;
 pub mod planar;
 pub mod rng;
 pub mod rotations;
 pub mod sin_cos;
 pub mod solutions;
+pub mod subproblems;
 pub mod tables;
 pub mod ur;
 pub mod wrist;
@@ -44,22 +49,24 @@ pub use numeric_ik::{IkError, ik_is_rigid, ik_solve};
 pub use params::{JointParams, PARAMS_PER_JOINT};
 pub use rng::SplitMix64;
 pub use solutions::{IkBranch, IkSolutionSet, MAX_IK_SOLUTIONS};
-pub use tables::{IkFrame, IkPlanarTable, IkUrTable, IkWristTable};
+pub use tables::{IkFrame, IkPieperTable, IkPlanarTable, IkPosition, IkUrTable, IkWristTable};
 
 /// The source text of every module of this crate, `(name, text)`, exactly as
 /// compiled here. Each refers to its siblings through `super::`, so the set
 /// pasted as `mod kernels { pub mod name { text } ... }` compiles as it does
 /// here.
-pub const SOURCES: [(&str, &str); 12] = [
+pub const SOURCES: [(&str, &str); 14] = [
     ("dh", include_str!("dh.rs")),
     ("math", include_str!("math.rs")),
     ("numeric_ik", include_str!("numeric_ik.rs")),
     ("params", include_str!("params.rs")),
+    ("pieper", include_str!("pieper.rs")),
     ("planar", include_str!("planar.rs")),
     ("rng", include_str!("rng.rs")),
     ("rotations", include_str!("rotations.rs")),
     ("sin_cos", include_str!("sin_cos.rs")),
     ("solutions", include_str!("solutions.rs")),
+    ("subproblems", include_str!("subproblems.rs")),
     ("tables", include_str!("tables.rs")),
     ("ur", include_str!("ur.rs")),
     ("wrist", include_str!("wrist.rs")),

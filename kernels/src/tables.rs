@@ -66,3 +66,44 @@ pub struct IkPlanarTable {
     /// The tool row `[alpha (0), a, d, theta]`.
     pub tool: [f64; 4],
 }
+
+/// How the position problem of a spherical-wrist arm (`pieper::ik_pieper`)
+/// splits into subproblems, by the relation of its first three axes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum IkPosition {
+    /// Axes 2 and 3 parallel: q1 by SP4, q3 by SP3, q2 by SP1.
+    Parallel23,
+    /// Axes 1 and 2 parallel: q3 by SP4, q2 by SP3, q1 by SP1.
+    Parallel12,
+    /// Axes 1 and 2 meet: q3 by SP3, then q1 and q2 by SP2.
+    Meet12,
+    /// Axes 2 and 3 meet: q1 by SP3, then q2 and q3 by SP2.
+    Meet23,
+    /// Axes 1 and 2 meet, joint 3 prismatic: q3 from a quadratic, then q1
+    /// and q2 by SP2.
+    Meet12Prismatic3,
+}
+
+/// The constants of the product-of-exponentials spherical-wrist solver
+/// (`pieper::ik_pieper`): a six-joint chain whose axes 4, 5, 6 meet in a
+/// point, in the form `R_0T = R_1 ... R_6 R_6T`, `p_0T = p_01 + R_1 p_12 +
+/// ... + R_1 ... R_6 p_6T`, each `R_i` a rotation by `q_i` about the unit
+/// axis `h_i` (a prismatic joint: `R_i = I` and `q_i h_i` added to
+/// `p_{i-1,i}`), every vector in the base frame at `q = 0`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct IkPieperTable {
+    /// The joint axes `h_1 .. h_6`.
+    pub h: [[f64; 3]; 6],
+    /// `p_01, p_12, .., p_56, p_6T`; `p_45 = p_56 = 0` (the wrist centre is
+    /// the point of axes 4, 5, 6), `p_12 = 0` where axes 1 and 2 meet and
+    /// `p_23 = 0` where axes 2 and 3 meet.
+    pub p: [[f64; 3]; 7],
+    /// `R_6T`, the tool's orientation at `q = 0` (row-major).
+    pub r6t: [[f64; 3]; 3],
+    /// How the first three joints are solved.
+    pub position: IkPosition,
+    /// The table describes the chain reversed (tool to base: the robot's
+    /// first three axes meet, a spherical shoulder). The solver inverts the
+    /// target and reads the joints backwards.
+    pub reversed: bool,
+}

@@ -215,3 +215,72 @@ fn unit_values_fill_the_interval() {
     assert!((mean - 0.5).abs() < 0.05, "{mean}");
     assert_ne!(SplitMix64::new(1).next_u64(), SplitMix64::new(2).next_u64());
 }
+
+/// A random unit vector.
+fn unit(rng: &mut SplitMix64) -> [f64; 3] {
+    loop {
+        let v = [
+            rng.uniform(-1.0, 1.0),
+            rng.uniform(-1.0, 1.0),
+            rng.uniform(-1.0, 1.0),
+        ];
+        let n = libm::sqrt(crate::subproblems::ik_dot(v, v));
+        if n > 0.1 && n <= 1.0 {
+            return v.map(|x| x / n);
+        }
+    }
+}
+
+fn trig(t: f64) -> (f64, f64) {
+    (libm::cos(t), libm::sin(t))
+}
+
+fn close(a: [f64; 3], b: [f64; 3], tol: f64) -> bool {
+    (0..3).all(|i| (a[i] - b[i]).abs() < tol)
+}
+
+/// The Paden-Kahan subproblems on random data built from known angles: each
+/// returns the angle (pair) the data came from among its roots, every root
+/// satisfies its equation, and an impossible instance gives no root.
+#[test]
+fn subproblems_recover_the_angles_they_were_built_from() {
+    use crate::subproblems::{ik_dot, ik_rot, ik_sp1, ik_sp2, ik_sp3, ik_sp4, ik_sub};
+    let mut rng = SplitMix64::new(0x5b);
+    let same = |a: (f64, f64), b: (f64, f64)| (a.0 - b.0).abs() < 1e-9 && (a.1 - b.1).abs() < 1e-9;
+    for _ in 0..20_000 {
+        let (k, k2, h) = (unit(&mut rng), unit(&mut rng), unit(&mut rng));
+        // Magnitudes from 1e-3 to 1e3: the tolerances are relative.
+        let s = libm::pow(10.0, rng.uniform(-3.0, 3.0));
+        let p1 = unit(&mut rng).map(|x| x * s * rng.uniform(0.1, 2.0));
+        let p2 = unit(&mut rng).map(|x| x * s * rng.uniform(0.1, 2.0));
+        let (t1, t2) = (trig(rng.uniform(-3.0, 3.0)), trig(rng.uniform(-3.0, 3.0)));
+        // SP1: rot(k, t) p1 = p2 exactly.
+        let target = ik_rot(k, t1, p1);
+        assert!(same(ik_sp1::<Libm>(k, p1, target), t1));
+        // SP4: h . rot(k, t) p1 = d.
+        let d = ik_dot(h, target);
+        let (roots, n) = ik_sp4::<Libm>(h, k, p1, d);
+        assert!(roots[..n].iter().any(|r| same(*r, t1)));
+        for r in &roots[..n] {
+            assert!((ik_dot(h, ik_rot(k, *r, p1)) - d).abs() < 1e-9 * s);
+        }
+        // SP3: |rot(k, t) p1 - p2| = d.
+        let dist = libm::sqrt(ik_dot(ik_sub(target, p2), ik_sub(target, p2)));
+        let (roots, n) = ik_sp3::<Libm>(k, p1, p2, dist);
+        assert!(roots[..n].iter().any(|r| same(*r, t1)));
+        for r in &roots[..n] {
+            let e = ik_sub(ik_rot(k, *r, p1), p2);
+            assert!((libm::sqrt(ik_dot(e, e)) - dist).abs() < 1e-9 * s);
+        }
+        // SP3 beyond the range of distances has no root.
+        let far = 3.0 * (libm::sqrt(ik_dot(p1, p1)) + libm::sqrt(ik_dot(p2, p2)));
+        assert_eq!(ik_sp3::<Libm>(k, p1, p2, far).1, 0);
+        // SP2: rot(k, t1) p1 = rot(k2, t2) q with q = rot(k2, -t2) rot(k, t1) p1.
+        let q = ik_rot(k2, (t2.0, -t2.1), target);
+        let (pairs, n) = ik_sp2::<Libm>(k, p1, k2, q);
+        assert!(pairs[..n].iter().any(|(a, b)| same(*a, t1) && same(*b, t2)));
+        for (a, b) in &pairs[..n] {
+            assert!(close(ik_rot(k, *a, p1), ik_rot(k2, *b, q), 1e-9 * s));
+        }
+    }
+}

@@ -7,8 +7,8 @@ pub use dhgen_kernels::numeric_ik::{
     IK_MAX_ITERATIONS, IK_MAX_WINDOWS, IK_RESTARTS, IK_TOLERANCE, ik_pose_error,
 };
 pub use dhgen_kernels::{
-    IkBranch, IkError, IkFrame, IkPlanarTable, IkSolutionSet, IkUrTable, IkWristTable,
-    MAX_IK_SOLUTIONS, Math, ik_is_rigid,
+    IkBranch, IkError, IkFrame, IkPieperTable, IkPlanarTable, IkPosition, IkSolutionSet, IkUrTable,
+    IkWristTable, MAX_IK_SOLUTIONS, Math, ik_is_rigid,
 };
 
 /// libm as the kernels' maths library (`no_std`).
@@ -56,6 +56,17 @@ pub fn ik_wrist(
     target: &[[f64; 4]; 4],
 ) -> IkSolutionSet<6> {
     dhgen_kernels::wrist::ik_wrist::<Libm>(t, limits, target)
+}
+
+/// Every closed-form solution of a six-joint chain with three consecutive
+/// axes meeting in a point, with table `t` (see
+/// [`dhgen_kernels::pieper::ik_pieper`]).
+pub fn ik_pieper(
+    t: &IkPieperTable,
+    limits: &[[f64; 2]; 6],
+    target: &[[f64; 4]; 4],
+) -> IkSolutionSet<6> {
+    dhgen_kernels::pieper::ik_pieper::<Libm>(t, limits, target)
 }
 
 /// Every closed-form solution of a planar 2R or 3R chain with table `t` and

@@ -1,0 +1,282 @@
+//! Closed-form inverse kinematics of any six-joint chain with three
+//! consecutive axes meeting in a point (Pieper 1968), at the wrist (axes 4,
+//! 5, 6) or, with the chain reversed, at the shoulder (axes 1, 2, 3). The
+//! chain is in product-of-exponentials form (`tables::IkPieperTable`), so
+//! nothing is assumed of the DH rows: twists, offsets, base and tool are
+//! whatever the table says. The decomposition follows Elias & Wen 2022
+//! (IK-Geo), written on the subproblems of `subproblems`:
+//!
+//! - the wrist centre `p_16 = p_0T - p_01 - R_06 p_6T` depends on joints 1-3
+//!   only; they come from one of the splits of `tables::IkPosition` (up to 4
+//!   solutions);
+//! - the wrist rotation `R_36 = (R_1 R_2 R_3)^T R_06 = R_4 R_5 R_6`: q4 and q5
+//!   by SP2 on `R_36 h_6 = R_4 R_5 h_6`, q6 by SP1 (up to 2 per arm).
+//!
+//! Up to 8 solutions. Angles travel as (cos, sin) pairs; one batched atan2
+//! per output angle at the end.
+
+use super::math::Math;
+use super::numeric_ik::ik_is_rigid;
+use super::rotations::IkAngles;
+use super::solutions::{IkBranch, IkSolutionSet, ik_wrap};
+use super::subproblems::{
+    IkTrig, IkV3, ik_axpy, ik_dot, ik_rot, ik_sp1, ik_sp2, ik_sp3, ik_sp4, ik_sub,
+};
+use super::tables::{IkPieperTable, IkPosition};
+
+/// One solution of the first three joints: their (cos, sin) pairs (q3 a
+/// length where it is prismatic) and the branch flags.
+#[derive(Clone, Copy)]
+struct IkArm {
+    t: [IkTrig; 3],
+    d3: f64,
+    shoulder: bool,
+    elbow: bool,
+}
+
+/// `rot(k, -t) v`, the transpose.
+#[inline(always)]
+fn ik_rot_t(k: IkV3, (c, s): IkTrig, v: IkV3) -> IkV3 {
+    ik_rot(k, (c, -s), v)
+}
+
+/// `|v|`.
+#[inline(always)]
+fn ik_norm<M: Math>(v: IkV3) -> f64 {
+    M::sqrt(ik_dot(v, v))
+}
+
+/// `-v`.
+#[inline(always)]
+fn ik_neg(v: IkV3) -> IkV3 {
+    [-v[0], -v[1], -v[2]]
+}
+
+/// The first three joints for the wrist centre `w = p_16` (up to 4).
+#[inline(always)]
+fn ik_position<M: Math>(t: &IkPieperTable, w: IkV3) -> ([IkArm; 4], usize) {
+    let [h1, h2, h3, ..] = t.h;
+    let [_, p12, p23, p34, ..] = t.p;
+    let zero = (1.0, 0.0);
+    let mut arms = [IkArm {
+        t: [zero; 3],
+        d3: 0.0,
+        shoulder: false,
+        elbow: false,
+    }; 4];
+    let mut n = 0;
+    let mut push = |t: [IkTrig; 3], d3: f64, i: usize, j: usize| {
+        arms[n] = IkArm {
+            t,
+            d3,
+            shoulder: i == 1,
+            elbow: j == 1,
+        };
+        n += 1;
+    };
+    match t.position {
+        IkPosition::Parallel23 => {
+            // h2 . R1^T w = h2 . (p12 + p23 + p34), since R2 and R3 turn about h2.
+            let d = ik_dot(h2, ik_axpy(ik_axpy(p12, 1.0, p23), 1.0, p34));
+            let (t1, n1) = ik_sp4::<M>(h2, ik_neg(h1), w, d);
+            for (i, &q1) in t1[..n1].iter().enumerate() {
+                // |R1^T w - p12| = |p23 + R3 p34|.
+                let u = ik_sub(ik_rot_t(h1, q1, w), p12);
+                let (t3, n3) = ik_sp3::<M>(h3, p34, ik_neg(p23), ik_norm::<M>(u));
+                for (j, &q3) in t3[..n3].iter().enumerate() {
+                    let v = ik_axpy(p23, 1.0, ik_rot(h3, q3, p34));
+                    push([q1, ik_sp1::<M>(h2, v, u), q3], 0.0, i, j);
+                }
+            }
+        }
+        IkPosition::Parallel12 => {
+            // h1 . w = h1 . (p12 + p23 + R3 p34), since R1 and R2 turn about h1.
+            let d = ik_dot(h1, ik_sub(ik_sub(w, p12), p23));
+            let (t3, n3) = ik_sp4::<M>(h1, h3, p34, d);
+            for (j, &q3) in t3[..n3].iter().enumerate() {
+                let v = ik_axpy(p23, 1.0, ik_rot(h3, q3, p34));
+                // |p12 + R2 v| = |w|.
+                let (t2, n2) = ik_sp3::<M>(h2, v, ik_neg(p12), ik_norm::<M>(w));
+                for (i, &q2) in t2[..n2].iter().enumerate() {
+                    let u = ik_axpy(p12, 1.0, ik_rot(h2, q2, v));
+                    push([ik_sp1::<M>(h1, u, w), q2, q3], 0.0, i, j);
+                }
+            }
+        }
+        IkPosition::Meet12 => {
+            // p12 = 0: |w| = |p23 + R3 p34|, then R1^T w = R2 (p23 + R3 p34).
+            let (t3, n3) = ik_sp3::<M>(h3, p34, ik_neg(p23), ik_norm::<M>(w));
+            for (j, &q3) in t3[..n3].iter().enumerate() {
+                let v = ik_axpy(p23, 1.0, ik_rot(h3, q3, p34));
+                let (t12, n12) = ik_sp2::<M>(ik_neg(h1), w, h2, v);
+                for (i, &(q1, q2)) in t12[..n12].iter().enumerate() {
+                    push([q1, q2, q3], 0.0, i, j);
+                }
+            }
+        }
+        IkPosition::Meet23 => {
+            // p23 = 0: |R1^T w - p12| = |p34|, then R2^T (R1^T w - p12) = R3 p34.
+            let (t1, n1) = ik_sp3::<M>(ik_neg(h1), w, p12, ik_norm::<M>(p34));
+            for (i, &q1) in t1[..n1].iter().enumerate() {
+                let u = ik_sub(ik_rot_t(h1, q1, w), p12);
+                let (t23, n23) = ik_sp2::<M>(ik_neg(h2), u, h3, p34);
+                for (j, &(q2, q3)) in t23[..n23].iter().enumerate() {
+                    push([q1, q2, q3], 0.0, i, j);
+                }
+            }
+        }
+        IkPosition::Meet12Prismatic3 => {
+            // p12 = 0, R3 = I: |w| = |c + q3 h3| with c = p23 + p34:
+            // q3^2 + 2 (h3 . c) q3 + |c|^2 - |w|^2 = 0.
+            let c = ik_axpy(p23, 1.0, p34);
+            let b = ik_dot(h3, c);
+            let disc = b * b - ik_dot(c, c) + ik_dot(w, w);
+            let scale = ik_dot(w, w).max(ik_dot(c, c));
+            if disc < -IK_DISC_TOLERANCE * scale {
+                return (arms, 0);
+            }
+            let r = M::sqrt(disc.max(0.0));
+            let roots = [-b + r, -b - r];
+            for (j, &d3) in roots[..(if r == 0.0 { 1 } else { 2 })].iter().enumerate() {
+                let v = ik_axpy(c, d3, h3);
+                let (t12, n12) = ik_sp2::<M>(ik_neg(h1), w, h2, v);
+                for (i, &(q1, q2)) in t12[..n12].iter().enumerate() {
+                    push([q1, q2, zero], d3, i, j);
+                }
+            }
+        }
+    }
+    (arms, n)
+}
+
+/// Relative tolerance of a double root of the prismatic quadratic.
+const IK_DISC_TOLERANCE: f64 = 1e-12;
+
+/// Every closed-form solution for a target pose (base to tool, row-major).
+/// Out of reach, NaN/inf or non-rigid targets give no solution. Where a
+/// subproblem leaves an angle free (the wrist singularity, `R_36 h_6` on
+/// `h_4`, or the wrist centre on axis 1), that angle is held at 0.
+#[allow(clippy::needless_range_loop)]
+// index loops over small fixed arrays
+// Inlined into the module's `ik`, so the constant table folds into the code.
+#[inline(always)]
+pub fn ik_pieper<M: Math>(
+    t: &IkPieperTable,
+    limits: &[[f64; 2]; 6],
+    target: &[[f64; 4]; 4],
+) -> IkSolutionSet<6> {
+    let mut out = IkSolutionSet::empty();
+    if !ik_is_rigid(target) {
+        return out;
+    }
+    // The pose the table's chain must reach: the target, or its inverse.
+    let mut r = [[0.0; 3]; 3];
+    let mut p = [0.0; 3];
+    for i in 0..3 {
+        for j in 0..3 {
+            r[i][j] = if t.reversed {
+                target[j][i]
+            } else {
+                target[i][j]
+            };
+        }
+    }
+    for i in 0..3 {
+        p[i] = if t.reversed {
+            -(r[i][0] * target[0][3] + r[i][1] * target[1][3] + r[i][2] * target[2][3])
+        } else {
+            target[i][3]
+        };
+    }
+    // R06 = R_0T R_6T^T, as columns applied to vectors: R06 v.
+    let mut r06 = [[0.0; 3]; 3];
+    for i in 0..3 {
+        for j in 0..3 {
+            r06[i][j] = r[i][0] * t.r6t[j][0] + r[i][1] * t.r6t[j][1] + r[i][2] * t.r6t[j][2];
+        }
+    }
+    let apply = |m: &[[f64; 3]; 3], v: IkV3| -> IkV3 {
+        [ik_dot(m[0], v), ik_dot(m[1], v), ik_dot(m[2], v)]
+    };
+    let [h1, h2, h3, h4, h5, h6] = t.h;
+    let w = ik_sub(ik_sub(p, t.p[0]), apply(&r06, t.p[6]));
+    let (arms, na) = ik_position::<M>(t, w);
+    let prismatic3 = matches!(t.position, IkPosition::Meet12Prismatic3);
+    // A vector normal to h6 (h5's normal part: h5 is not along h6 on a wrist
+    // with three distinct axes) for SP1 on q6.
+    let u = ik_axpy(h5, -ik_dot(h5, h6), h6);
+    let (a6, u6) = (apply(&r06, h6), apply(&r06, u));
+    let mut ang = IkAngles::new();
+    // Per wrist solution: the arm it belongs to, its root, the six lanes.
+    let mut sols = [(0usize, 0usize, [0usize; 6]); 8];
+    let mut ns = 0;
+    for k in 0..na {
+        let arm = arms[k];
+        let back = |v: IkV3| {
+            let v = ik_rot_t(h1, arm.t[0], v);
+            let v = ik_rot_t(h2, arm.t[1], v);
+            if prismatic3 {
+                v
+            } else {
+                ik_rot_t(h3, arm.t[2], v)
+            }
+        };
+        let (a, b) = (back(a6), back(u6));
+        let arm_lanes = [
+            ang.add(arm.t[0].1, arm.t[0].0),
+            ang.add(arm.t[1].1, arm.t[1].0),
+            if prismatic3 {
+                0
+            } else {
+                ang.add(arm.t[2].1, arm.t[2].0)
+            },
+        ];
+        // R4^T a = R5 h6 (SP2), then R6 u = R5^T R4^T b (SP1).
+        let (t45, n45) = ik_sp2::<M>(ik_neg(h4), a, h5, h6);
+        for (i, &(q4, q5)) in t45[..n45].iter().enumerate() {
+            let q6 = ik_sp1::<M>(h6, u, ik_rot_t(h5, q5, ik_rot_t(h4, q4, b)));
+            sols[ns] = (
+                k,
+                i,
+                [
+                    arm_lanes[0],
+                    arm_lanes[1],
+                    arm_lanes[2],
+                    ang.add(q4.1, q4.0),
+                    ang.add(q5.1, q5.0),
+                    ang.add(q6.1, q6.0),
+                ],
+            );
+            ns += 1;
+        }
+    }
+    let angle = ang.solve::<M>();
+    for &(k, i, lanes) in &sols[..ns] {
+        let arm = arms[k];
+        let mut q = [0.0; 6];
+        let mut within = true;
+        for j in 0..6 {
+            // Joint j of the table's chain is the robot's joint 5 - j when reversed.
+            let robot_j = if t.reversed { 5 - j } else { j };
+            let [lo, hi] = limits[robot_j];
+            let v = if j == 2 && prismatic3 {
+                arm.d3
+            } else {
+                ik_wrap(angle[lanes[j]], lo, hi)
+            };
+            within &= v >= lo && v <= hi;
+            q[robot_j] = v;
+        }
+        out.push(
+            q,
+            IkBranch {
+                shoulder: arm.shoulder,
+                wrist: i == 1,
+                elbow: arm.elbow,
+            },
+            0.0,
+            within,
+        );
+    }
+    out
+}

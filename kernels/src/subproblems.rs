@@ -1,0 +1,145 @@
+//! The Paden-Kahan subproblems, the geometric building blocks of
+//! closed-form inverse kinematics in product-of-exponentials form
+//! (Paden 1985; Murray, Li & Sastry 1994, sec. 3.3; stated and solved as in
+//! Elias & Wen 2022, "IK-Geo", sec. III):
+//!
+//! - **SP1** `rot(k, t) p1 = p2`: one angle;
+//! - **SP2** `rot(k1, t1) p1 = rot(k2, t2) p2`: up to two angle pairs;
+//! - **SP3** `|rot(k, t) p1 - p2| = d`: up to two angles;
+//! - **SP4** `h . rot(k, t) p = d`: up to two angles.
+//!
+//! Axes are unit vectors. Every angle is returned as its `(cos, sin)` pair, so
+//! a solver chains rotations without trigonometric calls and takes one atan2
+//! per output angle at the end. A subproblem without an isolated solution
+//! (a vector on the rotation axis: every angle solves it) gives the angle 0,
+//! `(1, 0)`; one without a solution gives none.
+
+use super::math::Math;
+
+/// A vector in R^3.
+pub type IkV3 = [f64; 3];
+
+/// A unit angle `(cos t, sin t)`.
+pub type IkTrig = (f64, f64);
+
+/// Up to two roots of a subproblem, and how many there are.
+pub type IkRoots<T> = ([T; 2], usize);
+
+/// Relative tolerance of a tangency: a subproblem whose equation misses its
+/// range by less than this (relative to the range) has the one double root.
+pub const IK_TANGENCY: f64 = 1e-10;
+
+/// `a . b`.
+#[inline(always)]
+pub fn ik_dot(a: IkV3, b: IkV3) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+/// `a x b`.
+#[inline(always)]
+pub fn ik_cross(a: IkV3, b: IkV3) -> IkV3 {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+/// `a + s b`.
+#[inline(always)]
+pub fn ik_axpy(a: IkV3, s: f64, b: IkV3) -> IkV3 {
+    [a[0] + s * b[0], a[1] + s * b[1], a[2] + s * b[2]]
+}
+
+/// `a - b`.
+#[inline(always)]
+pub fn ik_sub(a: IkV3, b: IkV3) -> IkV3 {
+    ik_axpy(a, -1.0, b)
+}
+
+/// `rot(k, t) p` by Rodrigues' formula, from `(cos t, sin t)`:
+/// `c p + s (k x p) + (1 - c)(k . p) k`.
+#[inline(always)]
+pub fn ik_rot(k: IkV3, (c, s): IkTrig, p: IkV3) -> IkV3 {
+    let kxp = ik_cross(k, p);
+    let w = (1.0 - c) * ik_dot(k, p);
+    [
+        c * p[0] + s * kxp[0] + w * k[0],
+        c * p[1] + s * kxp[1] + w * k[1],
+        c * p[2] + s * kxp[2] + w * k[2],
+    ]
+}
+
+/// `(a, b) / |(a, b)|`, or the angle 0 for the zero vector.
+#[inline(always)]
+fn ik_unit<M: Math>(c: f64, s: f64) -> IkTrig {
+    let n = M::sqrt(c * c + s * s);
+    if n > 0.0 { (c / n, s / n) } else { (1.0, 0.0) }
+}
+
+/// SP1: the angle `t` with `rot(k, t) p1 = p2`, in the least-squares sense
+/// (the angle between the components of `p1` and `p2` normal to `k`).
+#[inline(always)]
+pub fn ik_sp1<M: Math>(k: IkV3, p1: IkV3, p2: IkV3) -> IkTrig {
+    // rot(k, t) p1 = (k.p1) k + c p1_perp + s (k x p1).
+    let kxp = ik_cross(k, p1);
+    let perp = ik_axpy(p1, -ik_dot(k, p1), k);
+    ik_unit::<M>(ik_dot(perp, p2), ik_dot(kxp, p2))
+}
+
+/// SP4: every `t` with `h . rot(k, t) p = d`. `scale` is the size of `|h| |p|`
+/// the degeneracy test is relative to.
+#[inline(always)]
+pub fn ik_sp4<M: Math>(h: IkV3, k: IkV3, p: IkV3, d: f64) -> IkRoots<IkTrig> {
+    // h . rot(k, t) p = (h.k)(k.p) + c h.p_perp + s h.(k x p) = d:
+    // a_c c + a_s s = b.
+    let kp = ik_dot(k, p);
+    let perp = ik_axpy(p, -kp, k);
+    let a_c = ik_dot(h, perp);
+    let a_s = ik_dot(h, ik_cross(k, p));
+    let b = d - ik_dot(h, k) * kp;
+    let n = a_c * a_c + a_s * a_s;
+    let scale = ik_dot(h, h) * ik_dot(p, p);
+    if n <= 1e-24 * scale {
+        // The left side does not depend on t: every angle or none.
+        return if b * b <= 1e-20 * scale.max(1e-300) {
+            ([(1.0, 0.0); 2], 1)
+        } else {
+            ([(1.0, 0.0); 2], 0)
+        };
+    }
+    let gap = n - b * b;
+    if gap < -IK_TANGENCY * n {
+        return ([(1.0, 0.0); 2], 0);
+    }
+    // (c, s) = (a_c b -+ a_s xi, a_s b +- a_c xi) / n, xi = sqrt(n - b^2).
+    let xi = M::sqrt(gap.max(0.0));
+    let one = ik_unit::<M>(a_c * b - a_s * xi, a_s * b + a_c * xi);
+    if xi == 0.0 {
+        return ([one; 2], 1);
+    }
+    let two = ik_unit::<M>(a_c * b + a_s * xi, a_s * b - a_c * xi);
+    ([one, two], 2)
+}
+
+/// SP3: every `t` with `|rot(k, t) p1 - p2| = d`. It is SP4 with `h = p2`:
+/// `p2 . rot(k, t) p1 = (|p1|^2 + |p2|^2 - d^2) / 2`.
+#[inline(always)]
+pub fn ik_sp3<M: Math>(k: IkV3, p1: IkV3, p2: IkV3, d: f64) -> IkRoots<IkTrig> {
+    let rhs = 0.5 * (ik_dot(p1, p1) + ik_dot(p2, p2) - d * d);
+    ik_sp4::<M>(p2, k, p1, rhs)
+}
+
+/// SP2: every `(t1, t2)` with `rot(k1, t1) p1 = rot(k2, t2) p2` (`|p1| = |p2|`
+/// up to rounding). `t1` solves `k2 . rot(k1, t1) p1 = k2 . p2` (SP4), then
+/// `t2` is SP1 for each `t1`. With `p1` on `k1`, `t1` is held at 0.
+#[inline(always)]
+pub fn ik_sp2<M: Math>(k1: IkV3, p1: IkV3, k2: IkV3, p2: IkV3) -> IkRoots<(IkTrig, IkTrig)> {
+    let (t1, n) = ik_sp4::<M>(k2, k1, p1, ik_dot(k2, p2));
+    let mut out = [((1.0, 0.0), (1.0, 0.0)); 2];
+    for i in 0..n {
+        let v = ik_rot(k1, t1[i], p1);
+        out[i] = (t1[i], ik_sp1::<M>(k2, p2, v));
+    }
+    (out, n)
+}
