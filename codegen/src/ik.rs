@@ -109,9 +109,13 @@ impl Family {
                     IkPosition::Parallel12 => (1, 2, "parallel"),
                     IkPosition::Meet12 => (1, 2, "meet"),
                     IkPosition::Meet23 => (2, 3, "meet"),
-                    IkPosition::Meet12Prismatic3 => (1, 2, "meet, joint 3 prismatic,"),
+                    IkPosition::Meet12Prismatic3 => (1, 2, "meet"),
                 };
-                let arm = format!("axes {} and {} {relation}", axis(i), axis(j));
+                let (i, j) = (axis(i).min(axis(j)), axis(i).max(axis(j)));
+                let mut arm = format!("axes {i} and {j} {relation}");
+                if *position == IkPosition::Meet12Prismatic3 {
+                    arm += &format!(", joint {} prismatic", axis(3));
+                }
                 return format!(
                     "{place}, {arm}: closed form by subproblems (product of exponentials), up to 8 branches"
                 );

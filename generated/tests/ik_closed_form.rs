@@ -1,8 +1,8 @@
 //! Closed-form IK round trips: for 20,000 random configurations within the
 //! limits, `ik(fk(q))` contains q (within 1e-7 after wrapping) and every
-//! solution reproduces the target (the full pose for ur5; the tool point and
-//! axis for the five-joint excavator). Misses are counted and must lie within
-//! 1e-6 of a singularity.
+//! solution reproduces the target to 1e-9 (the full pose for six joints; the
+//! tool point and axis for the five-joint excavator). Misses are counted and
+//! must lie near a singularity.
 
 use dhgen_generated::dhgen_runtime::SplitMix64;
 use dhgen_generated::{excavator5, planar2, ur5};
@@ -22,38 +22,6 @@ fn max_diff(a: &[[f64; 4]; 4], b: &[[f64; 4]; 4], cols: std::ops::Range<usize>) 
         }
     }
     m
-}
-
-#[test]
-fn ur5_round_trip() {
-    let mut rng = SplitMix64::new(0x0c1);
-    let mut misses = 0;
-    let mut branches = 0;
-    for _ in 0..CONFIGS {
-        let q = rng.within(&ur5::LIMITS, 2.0 * std::f64::consts::PI);
-        let target = ur5::fk(&q);
-        let sols = ur5::ik(&target);
-        branches += sols.len();
-        for s in sols.as_slice() {
-            let err = max_diff(&ur5::fk(s), &target, 0..4);
-            assert!(err < 1e-9, "solution {s:?} of {q:?} is off by {err:e}");
-        }
-        let found = sols
-            .as_slice()
-            .iter()
-            .any(|s| s.iter().zip(&q).all(|(a, b)| angle_diff(*a, *b) < 1e-7));
-        if !found {
-            // Only near the wrist (sin q5 = 0) or elbow (sin q3 = 0) singularity.
-            let near = q[4].sin().abs() < 1e-6 || q[2].sin().abs() < 1e-6;
-            assert!(near, "ik(fk(q)) misses q = {q:?}: {:?}", sols.as_slice());
-            misses += 1;
-        }
-    }
-    eprintln!(
-        "ur5: {misses} misses in {CONFIGS}; {:.2} solutions per target",
-        branches as f64 / CONFIGS as f64
-    );
-    assert!(misses as f64 <= 1e-4 * CONFIGS as f64);
 }
 
 #[test]
@@ -187,19 +155,45 @@ fn planar2_round_trip() {
     assert!(misses as f64 <= 1e-4 * CONFIGS as f64);
 }
 
-/// Round trip of a spherical-wrist arm over `CONFIGS` configurations within
-/// its limits: every solution reproduces the pose, and q is among them except
-/// at the wrist singularity.
-fn spherical_wrist_round_trip(
-    name: &str,
-    seed: u64,
-    (limits, prismatic): (&[[f64; 2]; 6], &[bool; 6]),
+/// Near a singular configuration: the geometric Jacobian's smallest
+/// singular value below 1e-5. There the pose pins q down only to about
+/// 1e-16 / sigma_min, and a round trip to 1e-7 cannot be asked for.
+fn near_singular(j: &[[f64; 6]; 6]) -> bool {
+    let m = dhgen_generated::dhgen_runtime::nalgebra::Matrix6::<f64>::from_fn(|r, c| j[r][c]);
+    (m.transpose() * m).symmetric_eigen().eigenvalues.min() < 1e-10
+}
+
+/// A six-joint arm's generated functions, for the round trip.
+struct Arm {
+    name: &'static str,
+    limits: [[f64; 2]; 6],
+    prismatic: [bool; 6],
     fk: fn(&[f64; 6]) -> [[f64; 4]; 4],
+    jacobian: fn(&[f64; 6]) -> [[f64; 6]; 6],
     ik: fn(&[[f64; 4]; 4]) -> Vec<[f64; 6]>,
-) {
+}
+
+macro_rules! arm {
+    ($m:ident) => {{
+        use dhgen_generated::$m;
+        Arm {
+            name: stringify!($m),
+            limits: $m::LIMITS,
+            prismatic: $m::PRISMATIC,
+            fk: $m::fk,
+            jacobian: $m::jacobian,
+            ik: |t| $m::ik(t).as_slice().to_vec(),
+        }
+    }};
+}
+
+/// Round trip of a six-joint arm over `CONFIGS` configurations within its
+/// limits: every solution reproduces the pose to 1e-9, and q is among them
+/// (1e-7) except within 1e-5 of a singularity; at most 1e-4 misses.
+fn six_joint_round_trip(arm: Arm, seed: u64) {
     // Revolute joints compare up to whole turns, prismatic ones as lengths.
     let diff = |j: usize, a: f64, b: f64| {
-        if prismatic[j] {
+        if arm.prismatic[j] {
             (a - b).abs()
         } else {
             angle_diff(a, b)
@@ -209,23 +203,30 @@ fn spherical_wrist_round_trip(
     let mut misses = 0;
     let mut count = 0;
     for _ in 0..CONFIGS {
-        let q = rng.within(limits, 2.0 * std::f64::consts::PI);
-        let target = fk(&q);
-        let sols = ik(&target);
+        let q = rng.within(&arm.limits, 2.0 * std::f64::consts::PI);
+        let target = (arm.fk)(&q);
+        let sols = (arm.ik)(&target);
         count += sols.len();
         for s in &sols {
-            assert!(max_diff(&fk(s), &target, 0..4) < 1e-9, "{s:?} for {q:?}");
+            assert!(s.iter().all(|x| x.is_finite()), "{s:?}");
+            let err = max_diff(&(arm.fk)(s), &target, 0..4);
+            assert!(err < 1e-9, "{}: {s:?} for {q:?} off by {err:e}", arm.name);
         }
         if !sols
             .iter()
             .any(|s| (0..6).all(|j| diff(j, s[j], q[j]) < 1e-7))
         {
-            assert!(q[4].sin().abs() < 1e-6, "misses {q:?}: {sols:?}");
+            assert!(
+                near_singular(&(arm.jacobian)(&q)),
+                "{}: misses {q:?}: {sols:?}",
+                arm.name
+            );
             misses += 1;
         }
     }
     eprintln!(
-        "{name}: {misses} misses in {CONFIGS}; {:.2} solutions per target",
+        "{}: {misses} misses in {CONFIGS}; {:.2} solutions per target",
+        arm.name,
         count as f64 / CONFIGS as f64
     );
     assert!(misses as f64 <= 1e-4 * CONFIGS as f64);
@@ -233,52 +234,42 @@ fn spherical_wrist_round_trip(
 
 #[test]
 fn puma560_round_trip() {
-    use dhgen_generated::puma560;
-    spherical_wrist_round_trip(
-        "puma560",
-        0x0c4,
-        (&puma560::LIMITS, &puma560::PRISMATIC),
-        puma560::fk,
-        |t| puma560::ik(t).as_slice().to_vec(),
-    );
+    six_joint_round_trip(arm!(puma560), 0x0c4);
 }
 
 /// The RX-90 is described in modified DH: its closed form goes through the
 /// rewriting as a standard chain.
 #[test]
 fn rx90_round_trip() {
-    use dhgen_generated::rx90;
-    spherical_wrist_round_trip(
-        "rx90",
-        0x90,
-        (&rx90::LIMITS, &rx90::PRISMATIC),
-        rx90::fk,
-        |t| rx90::ik(t).as_slice().to_vec(),
-    );
+    six_joint_round_trip(arm!(rx90), 0x90);
 }
 
 /// ABB's IRB 2400: a spherical wrist with a shoulder offset a1 = 0.1 m.
 #[test]
 fn irb2400_round_trip() {
-    use dhgen_generated::irb2400;
-    spherical_wrist_round_trip(
-        "irb2400",
-        0x2400,
-        (&irb2400::LIMITS, &irb2400::PRISMATIC),
-        irb2400::fk,
-        |t| irb2400::ik(t).as_slice().to_vec(),
-    );
+    six_joint_round_trip(arm!(irb2400), 0x2400);
 }
 
 /// The Stanford arm: a spherical wrist on an RRP arm (joint 3 prismatic).
 #[test]
 fn stanford_round_trip() {
-    use dhgen_generated::stanford;
-    spherical_wrist_round_trip(
-        "stanford",
-        0x57a,
-        (&stanford::LIMITS, &stanford::PRISMATIC),
-        stanford::fk,
-        |t| stanford::ik(t).as_slice().to_vec(),
-    );
+    six_joint_round_trip(arm!(stanford), 0x57a);
+}
+
+/// Robotics Toolbox's Stanford arm: its a3 = 0.0203 m keeps it off the
+/// DH-aligned Stanford type; the general decomposition solves it.
+#[test]
+fn stanford_rtb_round_trip() {
+    six_joint_round_trip(arm!(stanford_rtb), 0x57b);
+}
+
+/// A spherical shoulder: solved on the chain read backwards.
+#[test]
+fn shoulder6_round_trip() {
+    six_joint_round_trip(arm!(shoulder6), 0x5d6);
+}
+
+#[test]
+fn ur5_round_trip() {
+    six_joint_round_trip(arm!(ur5), 0x0c1);
 }
