@@ -13,7 +13,7 @@ use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use dhgen_benches::IterKept;
-use dhgen_generated::{excavator5, irb2400, puma560, rx90, ur5};
+use dhgen_generated::{excavator5, irb2400, puma560, rx90, shoulder6, stanford_rtb, ur5};
 use k::nalgebra as kna;
 use rs_opw_kinematics::kinematic_traits::Kinematics;
 
@@ -136,6 +136,20 @@ fn closed_form(c: &mut Criterion) {
     assert_eq!(rx90::ik(&target_r).len(), 8);
     g.bench_function("dhgen_rx90", |b| {
         b.iter_kept(|| rx90::ik(black_box(&target_r)))
+    });
+    // The general decomposition (three axes meeting, product of exponentials):
+    // Robotics Toolbox's Stanford arm (prismatic joint 3 with an offset) and a
+    // spherical shoulder (solved on the reversed chain).
+    let qs = [0.4, 0.6, 0.7, 0.5, 0.7, 0.9];
+    let target_s = stanford_rtb::fk(&qs);
+    assert_eq!(stanford_rtb::ik(&target_s).len(), 8);
+    g.bench_function("dhgen_stanford_rtb", |b| {
+        b.iter_kept(|| stanford_rtb::ik(black_box(&target_s)))
+    });
+    let target_h = shoulder6::fk(&qp);
+    assert_eq!(shoulder6::ik(&target_h).len(), 8);
+    g.bench_function("dhgen_shoulder6", |b| {
+        b.iter_kept(|| shoulder6::ik(black_box(&target_h)))
     });
     g.bench_function("rs_opw_irb2400", |b| {
         b.iter_kept(|| opw.inverse(black_box(&pose)))

@@ -20,7 +20,7 @@ use super::numeric_ik::ik_is_rigid;
 use super::rotations::IkAngles;
 use super::solutions::{IkBranch, IkSolutionSet, ik_wrap};
 use super::subproblems::{
-    IkTrig, IkV3, ik_axpy, ik_dot, ik_rot, ik_sp1, ik_sp2, ik_sp3, ik_sp4, ik_sub,
+    IkTrig, IkV3, ik_axpy, ik_dot, ik_rot, ik_sp1, ik_sp1_scaled, ik_sp2, ik_sp3, ik_sp4, ik_sub,
 };
 use super::tables::{IkPieperTable, IkPosition};
 
@@ -234,7 +234,7 @@ pub fn ik_pieper<M: Math>(
         // R4^T a = R5 h6 (SP2), then R6 u = R5^T R4^T b (SP1).
         let (t45, n45) = ik_sp2::<M>(ik_neg(h4), a, h5, h6);
         for (i, &(q4, q5)) in t45[..n45].iter().enumerate() {
-            let q6 = ik_sp1::<M>(h6, u, ik_rot_t(h5, q5, ik_rot_t(h4, q4, b)));
+            let q6 = ik_sp1_scaled(h6, u, ik_rot_t(h5, q5, ik_rot_t(h4, q4, b)));
             sols[ns] = (
                 k,
                 i,

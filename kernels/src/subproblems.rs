@@ -54,7 +54,7 @@ pub fn ik_axpy(a: IkV3, s: f64, b: IkV3) -> IkV3 {
 /// `a - b`.
 #[inline(always)]
 pub fn ik_sub(a: IkV3, b: IkV3) -> IkV3 {
-    ik_axpy(a, -1.0, b)
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
 }
 
 /// `rot(k, t) p` by Rodrigues' formula, from `(cos t, sin t)`:
@@ -81,10 +81,18 @@ fn ik_unit<M: Math>(c: f64, s: f64) -> IkTrig {
 /// (the angle between the components of `p1` and `p2` normal to `k`).
 #[inline(always)]
 pub fn ik_sp1<M: Math>(k: IkV3, p1: IkV3, p2: IkV3) -> IkTrig {
+    let (c, s) = ik_sp1_scaled(k, p1, p2);
+    ik_unit::<M>(c, s)
+}
+
+/// SP1 as `(r cos t, r sin t)` for some `r >= 0`, without the normalisation:
+/// enough for an angle that only goes to atan2.
+#[inline(always)]
+pub fn ik_sp1_scaled(k: IkV3, p1: IkV3, p2: IkV3) -> IkTrig {
     // rot(k, t) p1 = (k.p1) k + c p1_perp + s (k x p1).
     let kxp = ik_cross(k, p1);
     let perp = ik_axpy(p1, -ik_dot(k, p1), k);
-    ik_unit::<M>(ik_dot(perp, p2), ik_dot(kxp, p2))
+    (ik_dot(perp, p2), ik_dot(kxp, p2))
 }
 
 /// SP4: every `t` with `h . rot(k, t) p = d`. `scale` is the size of `|h| |p|`
@@ -112,13 +120,16 @@ pub fn ik_sp4<M: Math>(h: IkV3, k: IkV3, p: IkV3, d: f64) -> IkRoots<IkTrig> {
     if gap < -IK_TANGENCY * n {
         return ([(1.0, 0.0); 2], 0);
     }
-    // (c, s) = (a_c b -+ a_s xi, a_s b +- a_c xi) / n, xi = sqrt(n - b^2).
+    // (c, s) = (a_c b -+ a_s xi, a_s b +- a_c xi) / n, xi = sqrt(n - b^2):
+    // unit vectors exactly (up to rounding), so one division serves both.
     let xi = M::sqrt(gap.max(0.0));
-    let one = ik_unit::<M>(a_c * b - a_s * xi, a_s * b + a_c * xi);
+    let inv = 1.0 / n;
+    let one = ((a_c * b - a_s * xi) * inv, (a_s * b + a_c * xi) * inv);
     if xi == 0.0 {
-        return ([one; 2], 1);
+        // At a tangency b^2 may exceed n by the tolerance: renormalise.
+        return ([ik_unit::<M>(one.0, one.1); 2], 1);
     }
-    let two = ik_unit::<M>(a_c * b + a_s * xi, a_s * b - a_c * xi);
+    let two = ((a_c * b + a_s * xi) * inv, (a_s * b - a_c * xi) * inv);
     ([one, two], 2)
 }
 
