@@ -7,7 +7,7 @@ use std::fmt::Write as _;
 
 use dhgen_codegen::ik::Solver;
 use dhgen_runtime::ik::{
-    IkBranch, IkSolutionSet, ik_is_rigid, ik_pieper, ik_planar, ik_ur, ik_wrist,
+    IkBranch, IkSolutionSet, ik_free, ik_is_rigid, ik_pieper, ik_planar, ik_ur, ik_wrist,
 };
 use dhgen_runtime::nalgebra::{Matrix4, Rotation3, SVector};
 use dhgen_runtime::{Robot, SplitMix64};
@@ -50,7 +50,11 @@ pub fn target(pose: Option<&[f64]>, matrix: Option<&[f64]>) -> Result<Matrix4<f6
 }
 
 /// Runs the command and prints the solutions.
-pub fn run(path: &std::path::Path, target: Matrix4<f64>) -> Result<(), CliError> {
+pub fn run(
+    path: &std::path::Path,
+    target: Matrix4<f64>,
+    free: Option<f64>,
+) -> Result<(), CliError> {
     let loaded = crate::load(path)?;
     let revolute: Vec<bool> = loaded
         .robot
@@ -60,10 +64,16 @@ pub fn run(path: &std::path::Path, target: Matrix4<f64>) -> Result<(), CliError>
         .collect();
     let family = dhgen_codegen::ik::recognise(&loaded.robot);
     let table = family.as_ref().ok().map(|(_, solver)| *solver);
+    if free.is_some() && !matches!(table, Some(Solver::Free(_))) {
+        return Err(CliError::Argument(
+            "--free is for seven-joint arms with a closed form (dhgen check tells)".into(),
+        ));
+    }
     let task = Solve {
         target,
         revolute: &revolute,
         table,
+        free,
     };
     let (source, result) = crate::robots::with_kinematics(&loaded, task);
     println!("{}", source.describe(&loaded.robot.name));
@@ -83,6 +93,8 @@ struct Solve<'a> {
     revolute: &'a [bool],
     /// The closed-form solver, when the robot has one.
     table: Option<Solver>,
+    /// The free joint's angle (rad), seven joints.
+    free: Option<f64>,
 }
 
 impl crate::robots::KinematicsTask for Solve<'_> {
@@ -91,7 +103,7 @@ impl crate::robots::KinematicsTask for Solve<'_> {
     fn run<const N: usize, R: Robot<N> + Copy>(self, robot: R) -> Self::Output {
         let limits = robot.limits();
         if let Some(table) = &self.table {
-            return closed_form::<N, R>(&robot, table, &self.target, self.revolute);
+            return closed_form::<N, R>(&robot, table, &self.target, self.revolute, self.free);
         }
         let mut rng = SplitMix64::new(0x5eed5);
         let mut seeds = vec![robot.home()];
@@ -196,6 +208,7 @@ fn closed_form<const N: usize, R: Robot<N>>(
     solver: &Solver,
     target: &Matrix4<f64>,
     revolute: &[bool],
+    free: Option<f64>,
 ) -> Result<String, CliError> {
     let t: [[f64; 4]; 4] = std::array::from_fn(|r| std::array::from_fn(|c| target[(r, c)]));
     if !ik_is_rigid(&t) {
@@ -206,6 +219,21 @@ fn closed_form<const N: usize, R: Robot<N>>(
         Solver::Ur(table) => report(&ik_ur::<N>(table, &robot.limits(), &t), revolute),
         Solver::Wrist(table) => report(&ik_wrist(table, &limits6(), &t), revolute),
         Solver::Pieper(table) => report(&ik_pieper(table, &limits6(), &t), revolute),
+        Solver::Free(table) => {
+            let limits7: [[f64; 2]; 7] = std::array::from_fn(|i| robot.limits()[i.min(N - 1)]);
+            let value = free.unwrap_or(robot.home()[table.free.min(N - 1)]);
+            let head = format!(
+                "joint {} held at {:.4} deg{}\n",
+                table.free + 1,
+                value.to_degrees(),
+                if free.is_none() {
+                    " (its home; --free sets it)"
+                } else {
+                    ""
+                }
+            );
+            report(&ik_free(table, &limits7, &t, value), revolute).map(|r| head + &r)
+        }
         Solver::Planar(table) => {
             let fk = |q: &[f64; N]| {
                 let m = robot.fk(&SVector::from(*q));

@@ -62,6 +62,10 @@ enum Command {
         /// Target as a row-major 4x4 homogeneous matrix (16 numbers).
         #[arg(long, num_args = 16, allow_negative_numbers = true)]
         matrix: Option<Vec<f64>>,
+        /// Seven joints: the angle (deg) the closed form holds its free joint
+        /// at (default: the joint's home).
+        #[arg(long, allow_negative_numbers = true)]
+        free: Option<f64>,
     },
     /// How generation scales with the number of joints (random general chains).
     Stats {
@@ -111,7 +115,9 @@ fn main() -> ExitCode {
             robot,
             pose,
             matrix,
-        } => ik::target(pose.as_deref(), matrix.as_deref()).and_then(|t| ik::run(&robot, t)),
+            free,
+        } => ik::target(pose.as_deref(), matrix.as_deref())
+            .and_then(|t| ik::run(&robot, t, free.map(f64::to_radians))),
         Command::Simulate {
             robot,
             payload,
@@ -146,6 +152,7 @@ fn main() -> ExitCode {
                 lean,
                 fma,
                 standalone,
+                free_joint: None,
             },
         ),
     };

@@ -88,6 +88,13 @@ impl Builder {
         self
     }
 
+    /// Holds this joint (0-based) in a seven-joint arm's closed form
+    /// (`ik_free`) instead of the one chosen automatically.
+    pub fn free_joint(mut self, joint: usize) -> Self {
+        self.options.free_joint = Some(joint);
+        self
+    }
+
     /// Leaves out `coriolis_matrix` and `regressor_slotine_li`, the two
     /// largest functions (most of the release build time of a module; the
     /// adaptive controllers of the runtime need them, the rest does not).
@@ -179,7 +186,7 @@ pub fn emit_loaded(loaded: &Loaded, options: EmitOptions) -> Module {
         |f| f.to_string_lossy().into_owned(),
     );
     render::render(
-        &model::derive(&loaded.robot),
+        &model::derive_with(&loaded.robot, options.free_joint),
         Origin {
             label: &label,
             text: &loaded.source_text,

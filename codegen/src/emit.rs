@@ -36,6 +36,9 @@ pub struct EmitOptions {
     /// crate: one file that needs nothing but `core` (and `libm` with
     /// `no_std`).
     pub standalone: bool,
+    /// The free joint of a seven-joint arm's closed form (`ik_free`),
+    /// 0-based; `None` chooses it (see `decomposition::free_joint`).
+    pub free_joint: Option<usize>,
 }
 
 /// What one emitted function costs.

@@ -37,9 +37,10 @@ use crate::description::{Convention, DhRow, JointKind, Robot};
 pub const TOLERANCE: f64 = 1e-9;
 
 pub use dhgen_kernels::tables::{
-    IkFrame, IkPieperTable, IkPlanarTable, IkPosition, IkUrTable, IkWristTable,
+    IkFrame, IkFreeTable, IkPieperTable, IkPlanarTable, IkPosition, IkUrTable, IkWristTable,
 };
 
+use crate::decomposition;
 use crate::poe::Poe;
 
 /// A recognised closed-form family.
@@ -64,6 +65,16 @@ pub enum Family {
         /// The meeting axes are the first three (a spherical shoulder).
         reversed: bool,
     },
+    /// Seven revolute joints, one held at a given angle (`ik_free`), the
+    /// other six of the `Pieper` kind.
+    FreeJoint {
+        /// The free joint (0-based).
+        free: usize,
+        /// How the six-joint position problem splits.
+        position: IkPosition,
+        /// The six-joint chain is solved reversed.
+        reversed: bool,
+    },
 }
 
 /// The solver a family uses, with its constants.
@@ -77,6 +88,8 @@ pub enum Solver {
     Planar(IkPlanarTable),
     /// The product-of-exponentials solver for three axes meeting in a point.
     Pieper(IkPieperTable),
+    /// The seven-joint solver with one joint held.
+    Free(IkFreeTable),
 }
 
 impl Family {
@@ -96,6 +109,21 @@ impl Family {
                 "spherical wrist, Stanford type (RRP arm, last three axes intersect; Pieper): closed form, 8 branches"
             }
             Family::Planar => "planar chain (all twists 0): closed form, elbow up and down",
+            Family::FreeJoint {
+                free,
+                position,
+                reversed,
+            } => {
+                let six = Family::Pieper {
+                    position: *position,
+                    reversed: *reversed,
+                }
+                .describe();
+                return format!(
+                    "seven joints, joint {} held at a given angle (ik_free); the other six, numbered without it: {six}",
+                    free + 1
+                );
+            }
             Family::Pieper { position, reversed } => {
                 let place = if *reversed {
                     "axes 1, 2, 3 meet (spherical shoulder; solved on the reversed chain)"
@@ -259,8 +287,28 @@ fn no_twist(x: f64) -> bool {
 
 /// The family of `robot` and its solver, or why it has none.
 pub fn recognise(robot: &Robot) -> Result<(Family, Solver), String> {
+    recognise_with(robot, None)
+}
+
+/// As `recognise`, with the free joint of a seven-joint arm chosen (0-based;
+/// `None`: the first that leaves a closed form, see
+/// `decomposition::free_joint`).
+pub fn recognise_with(
+    robot: &Robot,
+    free_joint: Option<usize>,
+) -> Result<(Family, Solver), String> {
     let n = robot.dof();
     let chain = standard_chain(robot);
+    if n == 7 {
+        return decomposition::free_joint(&chain.poe(), free_joint).map(|t| {
+            let family = Family::FreeJoint {
+                free: t.free,
+                position: t.position,
+                reversed: t.reversed,
+            };
+            (family, Solver::Free(t))
+        });
+    }
     if n == 2 || n == 3 {
         if chain.kinds.iter().any(|k| *k != JointKind::Revolute) {
             return Err(
@@ -275,7 +323,7 @@ pub fn recognise(robot: &Robot) -> Result<(Family, Solver), String> {
     }
     if !(n == 5 || n == 6) {
         return Err(format!(
-            "{n} joints: the families are planar 2R/3R, 5R and 6R"
+            "{n} joints: the closed forms take 2, 3, 5, 6 or 7 joints"
         ));
     }
     let ur = ur(&chain);
@@ -288,80 +336,16 @@ pub fn recognise(robot: &Robot) -> Result<(Family, Solver), String> {
         })
     })
     .or_else(|why| {
-        let poe = chain.poe();
-        pieper(&poe, false).or_else(|at_wrist| {
-            pieper(&poe.reversed(), true).map_err(|at_shoulder| {
-                format!(
-                    "{why}; in general form: at the wrist {at_wrist}; at the shoulder {at_shoulder}"
-                )
+        decomposition::six_joint(&chain.poe())
+            .map(|t| {
+                let family = Family::Pieper {
+                    position: t.position,
+                    reversed: t.reversed,
+                };
+                (family, Solver::Pieper(t))
             })
-        })
+            .map_err(|general| format!("{why}; in general form: {general}"))
     })
-}
-
-/// The Pieper table of a six-joint chain whose axes 4, 5, 6 meet (for
-/// `reversed`, `poe` is the reversed chain), or why there is none.
-fn pieper(poe: &Poe, reversed: bool) -> Result<(Family, Solver), String> {
-    let (a1, a2, a3) = (0, 1, 2);
-    let Some(c) = poe.spherical(3) else {
-        return Err("axes 4, 5, 6 do not meet in one point".into());
-    };
-    if poe.prismatic[3..].iter().any(|p| *p) {
-        return Err("a prismatic joint among the meeting axes".into());
-    }
-    let mut o = poe.o.clone();
-    o[3] = c;
-    o[4] = c;
-    o[5] = c;
-    let revolute = !poe.prismatic[a1] && !poe.prismatic[a2];
-    let position = if revolute && poe.prismatic[a3] {
-        let m = poe.meet(a1, a2).ok_or(
-            "joint 3 prismatic with axes 1 and 2 not meeting (only the meeting case is solved)",
-        )?;
-        o[a1] = m;
-        o[a2] = m;
-        IkPosition::Meet12Prismatic3
-    } else if !revolute {
-        return Err("a prismatic joint among joints 1 and 2".into());
-    } else if poe.parallel(a2, a3) {
-        if poe.parallel(a1, a2) {
-            return Err("axes 1, 2, 3 all parallel (the wrist centre stays in a plane)".into());
-        }
-        IkPosition::Parallel23
-    } else if let Some(m) = poe.meet(a1, a2) {
-        o[a1] = m;
-        o[a2] = m;
-        IkPosition::Meet12
-    } else if poe.parallel(a1, a2) {
-        IkPosition::Parallel12
-    } else if let Some(m) = poe.meet(a2, a3) {
-        o[a2] = m;
-        o[a3] = m;
-        IkPosition::Meet23
-    } else {
-        return Err(
-            "axes 1, 2, 3 have no pair parallel or meeting (the general position problem)".into(),
-        );
-    };
-    let v = |x: nalgebra::Vector3<f64>| [x[0], x[1], x[2]];
-    let tool_p = poe.tool.fixed_view::<3, 1>(0, 3).into_owned();
-    let mut p = [[0.0; 3]; 7];
-    p[0] = v(o[0]);
-    for i in 1..6 {
-        p[i] = v(o[i] - o[i - 1]);
-    }
-    p[6] = v(tool_p - o[5]);
-    let r6t = core::array::from_fn(|i| core::array::from_fn(|j| poe.tool[(i, j)]));
-    Ok((
-        Family::Pieper { position, reversed },
-        Solver::Pieper(IkPieperTable {
-            h: core::array::from_fn(|i| v(poe.h[i])),
-            p,
-            r6t,
-            position,
-            reversed,
-        }),
-    ))
 }
 
 fn ur(chain: &StandardChain) -> Result<(Family, Solver), String> {

@@ -22,6 +22,7 @@ pub mod base_params;
 pub mod builder;
 pub mod christoffel;
 pub mod crba;
+pub mod decomposition;
 pub mod description;
 pub mod diagnostic;
 pub mod dynamics;

@@ -58,6 +58,12 @@ impl Model {
 
 /// Derives every quantity of `robot`.
 pub fn derive(robot: &Robot) -> Model {
+    derive_with(robot, None)
+}
+
+/// As `derive`, with the free joint of a seven-joint arm's closed form chosen
+/// (0-based; `None`: chosen automatically).
+pub fn derive_with(robot: &Robot, free_joint: Option<usize>) -> Model {
     let mut graph = Graph::new();
     let kinematics = kinematics::derive(&mut graph, robot);
     let dynamics = match dynamics_missing(robot) {
@@ -69,7 +75,7 @@ pub fn derive(robot: &Robot) -> Model {
         graph,
         kinematics,
         dynamics,
-        ik: ik::recognise(robot),
+        ik: ik::recognise_with(robot, free_joint),
     }
 }
 

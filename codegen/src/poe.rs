@@ -51,6 +51,32 @@ impl Poe {
         }
     }
 
+    /// `exp(xi_i q)`: joint `i`'s motion by `q` as a rigid transform.
+    pub fn joint_motion(&self, i: usize, q: f64) -> Matrix4<f64> {
+        let mut e = Matrix4::<f64>::identity();
+        if self.prismatic[i] {
+            e.fixed_view_mut::<3, 1>(0, 3).copy_from(&(self.h[i] * q));
+        } else {
+            let axis = nalgebra::Unit::new_normalize(self.h[i]);
+            let r = nalgebra::Rotation3::from_axis_angle(&axis, q).into_inner();
+            e.fixed_view_mut::<3, 3>(0, 0).copy_from(&r);
+            let p = self.o[i] - r * self.o[i];
+            e.fixed_view_mut::<3, 1>(0, 3).copy_from(&p);
+        }
+        e
+    }
+
+    /// The tool pose at `q`: `prod_i exp(xi_i q_i) M`, a revolute joint
+    /// turning about its axis through its point, a prismatic one sliding
+    /// along it.
+    pub fn fk(&self, q: &[f64]) -> Matrix4<f64> {
+        let mut t = Matrix4::<f64>::identity();
+        for (i, &qi) in q.iter().enumerate().take(self.dof()) {
+            t *= self.joint_motion(i, qi);
+        }
+        t * self.tool
+    }
+
     /// Number of joints.
     pub fn dof(&self) -> usize {
         self.h.len()

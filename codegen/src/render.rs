@@ -31,7 +31,17 @@ pub struct Module {
 impl Module {
     /// Whether the module has `ik`, every closed-form branch.
     pub fn has_closed_form_ik(&self) -> bool {
-        self.ik.is_ok()
+        self.ik
+            .as_ref()
+            .is_ok_and(|f| !matches!(f, Family::FreeJoint { .. }))
+    }
+
+    /// The free joint of a seven-joint arm whose module has `ik_free`.
+    pub fn free_joint(&self) -> Option<usize> {
+        match self.ik {
+            Ok(Family::FreeJoint { free, .. }) => Some(free),
+            _ => None,
+        }
     }
 
     /// Whether the module has the dynamics functions.
@@ -332,6 +342,40 @@ fn ik_closed_form_items(solver: &crate::ik::Solver) -> TokenStream {
                 #[must_use]
                 pub fn ik(target: &[[f64; 4]; 4]) -> IkSolutions {
                     kernels::pieper::ik_pieper::<PlatformMath>(&IK_PIEPER_TABLE, &LIMITS, target)
+                }
+            }
+        }
+        crate::ik::Solver::Free(t) => {
+            let vectors = |v: &[[f64; 3]]| {
+                let rows = v.iter().map(|r| {
+                    let r = lits(r);
+                    quote!([#(#r),*])
+                });
+                quote!([#(#rows),*])
+            };
+            let (h, o, tool_r) = (vectors(&t.h), vectors(&t.o), vectors(&t.tool_r));
+            let tool_p = lits(&t.tool_p);
+            let position =
+                syn::Ident::new(&format!("{:?}", t.position), proc_macro2::Span::call_site());
+            let (reversed, free) = (t.reversed, proc_macro2::Literal::usize_unsuffixed(t.free));
+            quote! {
+                pub use kernels::tables::{IkFreeTable, IkPosition};
+                /// The joint `ik_free` holds (0-based).
+                pub const IK_FREE_JOINT: usize = #free;
+                /// This robot's constants for the free-joint solver: its chain in
+                /// product-of-exponentials form at q = 0.
+                #allow
+                pub const IK_FREE_TABLE: IkFreeTable = IkFreeTable {
+                    h: #h, o: #o, tool_r: #tool_r, tool_p: [#(#tool_p),*], free: IK_FREE_JOINT,
+                    position: IkPosition::#position, reversed: #reversed,
+                };
+                /// Closed-form inverse kinematics with joint `IK_FREE_JOINT` held at
+                /// `free` (rad): every branch of the other six (see
+                /// `dhgen_kernels::free_joint::ik_free`). Sweeping `free` traces the
+                /// arm's self-motion.
+                #[must_use]
+                pub fn ik_free(target: &[[f64; 4]; 4], free: f64) -> IkSolutions {
+                    kernels::free_joint::ik_free::<PlatformMath>(&IK_FREE_TABLE, &LIMITS, target, free)
                 }
             }
         }

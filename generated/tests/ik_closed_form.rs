@@ -273,3 +273,59 @@ fn shoulder6_round_trip() {
 fn ur5_round_trip() {
     six_joint_round_trip(arm!(ur5), 0x0c1);
 }
+
+/// Round trip of a seven-joint arm with its free joint held at the
+/// configuration's own value: every solution keeps that joint, reproduces the
+/// pose to 1e-9, and q is among them except where the other six joints'
+/// Jacobian is singular (1e-5).
+macro_rules! seven_joint_round_trip {
+    ($m:ident, $seed:expr) => {{
+        use dhgen_generated::$m;
+        let f = $m::IK_FREE_JOINT;
+        let mut rng = SplitMix64::new($seed);
+        let (mut misses, mut count) = (0, 0);
+        for _ in 0..CONFIGS {
+            let q = rng.within(&$m::LIMITS, 2.0 * std::f64::consts::PI);
+            let target = $m::fk(&q);
+            let sols = $m::ik_free(&target, q[f]);
+            count += sols.len();
+            for s in sols.as_slice() {
+                assert_eq!(s[f], q[f]);
+                let err = max_diff(&$m::fk(s), &target, 0..4);
+                assert!(err < 1e-9, "{s:?} for {q:?} off by {err:e}");
+            }
+            let found = sols
+                .as_slice()
+                .iter()
+                .any(|s| s.iter().zip(&q).all(|(a, b)| angle_diff(*a, *b) < 1e-7));
+            if !found {
+                let j = $m::jacobian(&q);
+                let six: [[f64; 6]; 6] = std::array::from_fn(|r| {
+                    std::array::from_fn(|c| j[r][if c < f { c } else { c + 1 }])
+                });
+                assert!(near_singular(&six), "misses {q:?}: {:?}", sols.as_slice());
+                misses += 1;
+            }
+        }
+        eprintln!(
+            "{}: {misses} misses in {CONFIGS}; {:.2} solutions per target",
+            stringify!($m),
+            count as f64 / CONFIGS as f64
+        );
+        assert!(misses as f64 <= 1e-4 * CONFIGS as f64);
+    }};
+}
+
+/// KUKA LBR iiwa 14: joint 3 held.
+#[test]
+fn iiwa14_round_trip_with_joint_3_held() {
+    assert_eq!(dhgen_generated::iiwa14::IK_FREE_JOINT, 2);
+    seven_joint_round_trip!(iiwa14, 0x14);
+}
+
+/// Franka Panda: joint 7 held.
+#[test]
+fn panda_round_trip_with_joint_7_held() {
+    assert_eq!(dhgen_generated::panda::IK_FREE_JOINT, 6);
+    seven_joint_round_trip!(panda, 0xfa);
+}

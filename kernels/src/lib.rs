@@ -8,7 +8,8 @@
 //!   Stanford-type arms), [`planar`] (2R and 3R), built on [`rotations`];
 //!   [`pieper`] (any six-joint chain with three consecutive axes meeting in
 //!   a point, in product-of-exponentials form), built on the Paden-Kahan
-//!   [`subproblems`]; each
+//!   [`subproblems`]; [`free_joint`] (seven-joint arms with one joint held);
+//!   each
 //!   returning a [`solutions::IkSolutionSet`], configured by the constant
 //!   tables of [`tables`];
 //! - [`numeric_ik`]: Levenberg-Marquardt on any robot's fk and Jacobian;
@@ -29,6 +30,7 @@
 #![warn(missing_docs)]
 
 pub mod dh;
+pub mod free_joint;
 pub mod math;
 pub mod numeric_ik;
 pub mod params;
@@ -49,14 +51,17 @@ pub use numeric_ik::{IkError, ik_is_rigid, ik_solve};
 pub use params::{JointParams, PARAMS_PER_JOINT};
 pub use rng::SplitMix64;
 pub use solutions::{IkBranch, IkSolutionSet, MAX_IK_SOLUTIONS};
-pub use tables::{IkFrame, IkPieperTable, IkPlanarTable, IkPosition, IkUrTable, IkWristTable};
+pub use tables::{
+    IkFrame, IkFreeTable, IkPieperTable, IkPlanarTable, IkPosition, IkUrTable, IkWristTable,
+};
 
 /// The source text of every module of this crate, `(name, text)`, exactly as
 /// compiled here. Each refers to its siblings through `super::`, so the set
 /// pasted as `mod kernels { pub mod name { text } ... }` compiles as it does
 /// here.
-pub const SOURCES: [(&str, &str); 14] = [
+pub const SOURCES: [(&str, &str); 15] = [
     ("dh", include_str!("dh.rs")),
+    ("free_joint", include_str!("free_joint.rs")),
     ("math", include_str!("math.rs")),
     ("numeric_ik", include_str!("numeric_ik.rs")),
     ("params", include_str!("params.rs")),

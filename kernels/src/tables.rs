@@ -107,3 +107,27 @@ pub struct IkPieperTable {
     /// target and reads the joints backwards.
     pub reversed: bool,
 }
+
+/// The constants of the free-joint solver (`free_joint::ik_free`): a
+/// seven-joint revolute chain in product-of-exponentials form at `q = 0`
+/// (axes `h`, a point `o` on each, the tool pose), one joint of which is
+/// held at a given angle so that the other six form a chain with three axes
+/// meeting in a point. The points are chosen so that the coincidences the
+/// six-joint solver needs hold for every angle of the free joint.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct IkFreeTable {
+    /// The joint axes.
+    pub h: [[f64; 3]; 7],
+    /// A point on each axis.
+    pub o: [[f64; 3]; 7],
+    /// The tool's orientation at `q = 0` (row-major).
+    pub tool_r: [[f64; 3]; 3],
+    /// The tool's position at `q = 0`.
+    pub tool_p: [f64; 3],
+    /// The free joint (0-based).
+    pub free: usize,
+    /// The split of the six-joint problem.
+    pub position: IkPosition,
+    /// The six-joint chain is solved reversed (its first three axes meet).
+    pub reversed: bool,
+}

@@ -1,0 +1,265 @@
+//! Which subproblem decomposition a chain in product-of-exponentials form
+//! admits (Elias & Wen 2022, "IK-Geo"; Ostermeier et al. 2025, "EAIK"), and
+//! its constant table for the kernels: six joints with three consecutive
+//! axes meeting in a point (`dhgen_kernels::pieper`), and seven joints with
+//! one joint held (`dhgen_kernels::free_joint`). A seven-joint table is
+//! accepted only after the kernel has solved random configurations of it
+//! exactly, at several angles of the free joint.
+
+use nalgebra::Vector3;
+
+use crate::poe::Poe;
+use dhgen_kernels::tables::{IkFreeTable, IkPieperTable, IkPosition};
+
+type V3 = Vector3<f64>;
+
+/// The split of the position problem of a six-joint chain whose axes 4, 5,
+/// 6 meet, and a point on each axis chosen as the split needs (the wrist
+/// centre on axes 4-6, the meeting point of a meeting pair), or why there is
+/// none.
+fn pieper_points(poe: &Poe) -> Result<(IkPosition, Vec<V3>), String> {
+    let (a1, a2, a3) = (0, 1, 2);
+    let Some(c) = poe.spherical(3) else {
+        return Err("axes 4, 5, 6 do not meet in one point".into());
+    };
+    if poe.prismatic[3..].iter().any(|p| *p) {
+        return Err("a prismatic joint among the meeting axes".into());
+    }
+    let mut o = poe.o.clone();
+    o[3] = c;
+    o[4] = c;
+    o[5] = c;
+    let revolute = !poe.prismatic[a1] && !poe.prismatic[a2];
+    let position = if revolute && poe.prismatic[a3] {
+        let m = poe.meet(a1, a2).ok_or(
+            "joint 3 prismatic with axes 1 and 2 not meeting (only the meeting case is solved)",
+        )?;
+        o[a1] = m;
+        o[a2] = m;
+        IkPosition::Meet12Prismatic3
+    } else if !revolute {
+        return Err("a prismatic joint among joints 1 and 2".into());
+    } else if poe.parallel(a2, a3) {
+        if poe.parallel(a1, a2) {
+            return Err("axes 1, 2, 3 all parallel (the wrist centre stays in a plane)".into());
+        }
+        IkPosition::Parallel23
+    } else if let Some(m) = poe.meet(a1, a2) {
+        o[a1] = m;
+        o[a2] = m;
+        IkPosition::Meet12
+    } else if poe.parallel(a1, a2) {
+        IkPosition::Parallel12
+    } else if let Some(m) = poe.meet(a2, a3) {
+        o[a2] = m;
+        o[a3] = m;
+        IkPosition::Meet23
+    } else {
+        return Err(
+            "axes 1, 2, 3 have no pair parallel or meeting (the general position problem)".into(),
+        );
+    };
+    Ok((position, o))
+}
+
+fn arr(x: V3) -> [f64; 3] {
+    [x[0], x[1], x[2]]
+}
+
+/// The Pieper table of `poe` with the points `o`.
+fn pieper_table(poe: &Poe, o: &[V3], position: IkPosition, reversed: bool) -> IkPieperTable {
+    let tool_p = poe.tool.fixed_view::<3, 1>(0, 3).into_owned();
+    let mut p = [[0.0; 3]; 7];
+    p[0] = arr(o[0]);
+    for i in 1..6 {
+        p[i] = arr(o[i] - o[i - 1]);
+    }
+    p[6] = arr(tool_p - o[5]);
+    IkPieperTable {
+        h: core::array::from_fn(|i| arr(poe.h[i])),
+        p,
+        r6t: core::array::from_fn(|i| core::array::from_fn(|j| poe.tool[(i, j)])),
+        position,
+        reversed,
+    }
+}
+
+/// The split and points of a six-joint chain: axes 4-6 meeting, else axes
+/// 1-3 (the reversed chain, its points mapped back to the forward chain).
+fn six_joint_points(poe: &Poe) -> Result<(IkPosition, Vec<V3>, bool), String> {
+    pieper_points(poe)
+        .map(|(p, o)| (p, o, false))
+        .or_else(|at_wrist| {
+            pieper_points(&poe.reversed())
+                .map(|(p, o)| {
+                    // Reversed joint k is joint 5 - k; its points are in the
+                    // tool's frame: x = M x'.
+                    let forward = (0..6)
+                        .map(|k| (poe.tool * o[5 - k].push(1.0)).xyz())
+                        .collect();
+                    (p, forward, true)
+                })
+                .map_err(|at_shoulder| {
+                    format!("at the wrist {at_wrist}; at the shoulder {at_shoulder}")
+                })
+        })
+}
+
+/// The Pieper table of a six-joint chain, or why it has none.
+pub fn six_joint(poe: &Poe) -> Result<IkPieperTable, String> {
+    let (position, o, reversed) = six_joint_points(poe)?;
+    Ok(if reversed {
+        let rev = poe.reversed();
+        let inv = rev.tool;
+        let o_rev: Vec<V3> = (0..6).map(|k| (inv * o[5 - k].push(1.0)).xyz()).collect();
+        pieper_table(&rev, &o_rev, position, true)
+    } else {
+        pieper_table(poe, &o, position, false)
+    })
+}
+
+/// The order in which joints are tried as the free joint of a seven-joint
+/// arm (0-based): joint 3, the elbow rotation of KUKA's arms, then joint 7,
+/// the convention for Franka's, then the others.
+const FREE_JOINT_ORDER: [usize; 7] = [2, 6, 0, 1, 3, 4, 5];
+
+/// The free-joint table of a seven-joint revolute chain, with the free joint
+/// given or the first of `FREE_JOINT_ORDER` that works, or why there is none.
+pub fn free_joint(poe: &Poe, choice: Option<usize>) -> Result<IkFreeTable, String> {
+    if poe.dof() != 7 || poe.prismatic.iter().any(|p| *p) {
+        return Err("the free-joint solver takes seven revolute joints".into());
+    }
+    let candidates: Vec<usize> = match choice {
+        Some(f) if f < 7 => vec![f],
+        Some(f) => return Err(format!("free joint {f} (0-based) out of range")),
+        None => FREE_JOINT_ORDER.to_vec(),
+    };
+    let mut why = Vec::new();
+    for f in candidates {
+        match free_joint_table(poe, f) {
+            Ok(t) => return Ok(t),
+            Err(e) => why.push(format!("holding joint {}: {e}", f + 1)),
+        }
+    }
+    Err(why.join("; "))
+}
+
+/// The six-joint chain left when joint `f` of `poe` is held at `v`: the
+/// joints after it, and the tool, moved by its rotation `E_f(v)`.
+fn held(poe: &Poe, f: usize, v: f64) -> Poe {
+    let e = poe.joint_motion(f, v);
+    let moved = |j: usize| {
+        if j > f {
+            (
+                e.fixed_view::<3, 3>(0, 0) * poe.h[j],
+                (e * poe.o[j].push(1.0)).xyz(),
+            )
+        } else {
+            (poe.h[j], poe.o[j])
+        }
+    };
+    let (h, o) = (0..7).filter(|&j| j != f).map(moved).unzip();
+    Poe {
+        h,
+        o,
+        prismatic: vec![false; 6],
+        tool: e * poe.tool,
+    }
+}
+
+/// Generic angles of the free joint: relations that hold at both are taken
+/// to be structural (the self-check then confirms them).
+const GENERIC_ANGLES: [f64; 2] = [0.7, -1.9];
+
+fn free_joint_table(poe: &Poe, f: usize) -> Result<IkFreeTable, String> {
+    let [v0, v1] = GENERIC_ANGLES;
+    let (position, o6, reversed) = six_joint_points(&held(poe, f, v0))?;
+    match six_joint_points(&held(poe, f, v1)) {
+        Ok((p, _, r)) if p == position && r == reversed => {}
+        _ => return Err("the structure of the other six depends on its angle".into()),
+    }
+    // The points were chosen with the joints after f moved by E_f(v0): move
+    // them back to q = 0.
+    let back = poe.joint_motion(f, -v0);
+    let keep: Vec<usize> = (0..7).filter(|&j| j != f).collect();
+    let mut o = poe.o.clone();
+    for (k, &j) in keep.iter().enumerate() {
+        o[j] = if j > f {
+            (back * o6[k].push(1.0)).xyz()
+        } else {
+            o6[k]
+        };
+    }
+    let table = IkFreeTable {
+        h: core::array::from_fn(|i| arr(poe.h[i])),
+        o: core::array::from_fn(|i| arr(o[i])),
+        tool_r: core::array::from_fn(|i| core::array::from_fn(|j| poe.tool[(i, j)])),
+        tool_p: arr(poe.tool.fixed_view::<3, 1>(0, 3).into_owned()),
+        free: f,
+        position,
+        reversed,
+    };
+    self_check(poe, &table)?;
+    Ok(table)
+}
+
+/// f64's own functions as the kernels' maths library, for the self-check.
+struct StdMath;
+
+impl dhgen_kernels::Math for StdMath {
+    fn sqrt(x: f64) -> f64 {
+        x.sqrt()
+    }
+    fn sin(x: f64) -> f64 {
+        x.sin()
+    }
+    fn cos(x: f64) -> f64 {
+        x.cos()
+    }
+    fn atan2(y: f64, x: f64) -> f64 {
+        y.atan2(x)
+    }
+}
+
+/// The kernel on the table must return random configurations (the free
+/// joint anywhere in its turn) among its solutions, every solution reaching
+/// the target: the relations found at one angle of the free joint hold at
+/// every angle only if the structure does not depend on it.
+fn self_check(poe: &Poe, table: &IkFreeTable) -> Result<(), String> {
+    let mut rng = dhgen_kernels::SplitMix64::new(0x7f7e);
+    let mut hits = 0;
+    const TRIES: usize = 8;
+    for _ in 0..TRIES {
+        let q: [f64; 7] = core::array::from_fn(|_| rng.uniform(-3.0, 3.0));
+        let m = poe.fk(&q);
+        let target: [[f64; 4]; 4] = core::array::from_fn(|i| core::array::from_fn(|j| m[(i, j)]));
+        let sols = dhgen_kernels::free_joint::ik_free::<StdMath>(
+            table,
+            &[[f64::NEG_INFINITY, f64::INFINITY]; 7],
+            &target,
+            q[table.free],
+        );
+        for s in sols.as_slice() {
+            if (poe.fk(s) - m).amax() > 1e-8 {
+                return Err("a solution misses the target at another angle of it".into());
+            }
+        }
+        let wrap = |d: f64| {
+            (d + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI) - std::f64::consts::PI
+        };
+        if sols
+            .as_slice()
+            .iter()
+            .any(|s| s.iter().zip(&q).all(|(a, b)| wrap(a - b).abs() < 1e-6))
+        {
+            hits += 1;
+        }
+    }
+    // A random configuration near a singularity may be missed; most may not.
+    if hits + 1 < TRIES {
+        return Err(format!(
+            "the remaining six joints are not solved at every angle of it ({hits} of {TRIES} checks)"
+        ));
+    }
+    Ok(())
+}
