@@ -1,5 +1,8 @@
 //! Inverse kinematics: dhgen's closed form (all branches) for ur5, the
-//! five-joint excavator, puma560 and rx90 (spherical wrist; rx90 in modified DH), rs-opw-kinematics' analytic solver on a comparable
+//! five-joint excavator, puma560 and rx90 (spherical wrist; rx90 in modified
+//! DH), the general subproblem decomposition (stanford_rtb, shoulder6), the
+//! seven-joint arms with a free joint (iiwa14, panda), rs-opw-kinematics'
+//! analytic solver on a comparable
 //! 6R arm (its ABB IRB 2400 parameters: a spherical wrist, which OPW covers),
 //! and numeric IK from a near and a far seed against k's JacobianIkSolver on
 //! a k chain built from the same UR5 DH table, with the same tolerance.
@@ -13,7 +16,9 @@ use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use dhgen_benches::IterKept;
-use dhgen_generated::{excavator5, irb2400, puma560, rx90, shoulder6, stanford_rtb, ur5};
+use dhgen_generated::{
+    excavator5, iiwa14, irb2400, panda, puma560, rx90, shoulder6, stanford_rtb, ur5,
+};
 use k::nalgebra as kna;
 use rs_opw_kinematics::kinematic_traits::Kinematics;
 
@@ -157,6 +162,28 @@ fn closed_form(c: &mut Criterion) {
     g.finish();
 }
 
+/// Seven joints: every solution with the free joint held (iiwa 14: joint 3;
+/// Panda: joint 7), the six-joint table built per call.
+fn free_joint(c: &mut Criterion) {
+    let qi = [0.3, 0.6, -0.4, -1.1, 0.5, 0.8, 0.2];
+    let target_i = iiwa14::fk(&qi);
+    assert_eq!(
+        iiwa14::ik_free(&target_i, qi[iiwa14::IK_FREE_JOINT]).len(),
+        8
+    );
+    let qp = [0.3, -0.5, 0.2, -2.0, 0.4, 1.6, 0.7];
+    let target_p = panda::fk(&qp);
+    assert!(!panda::ik_free(&target_p, qp[panda::IK_FREE_JOINT]).is_empty());
+    let mut g = c.benchmark_group("ik/free_joint_all_branches");
+    g.bench_function("dhgen_iiwa14", |b| {
+        b.iter_kept(|| iiwa14::ik_free(black_box(&target_i), black_box(qi[2])))
+    });
+    g.bench_function("dhgen_panda", |b| {
+        b.iter_kept(|| panda::ik_free(black_box(&target_p), black_box(qp[6])))
+    });
+    g.finish();
+}
+
 fn numeric(c: &mut Criterion) {
     let q = [0.4, -1.1, 1.3, 0.5, 0.7, 0.9];
     let target = ur5::fk(&q);
@@ -209,5 +236,5 @@ fn numeric(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, same_arm, closed_form, numeric);
+criterion_group!(benches, same_arm, closed_form, free_joint, numeric);
 criterion_main!(benches);

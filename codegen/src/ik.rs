@@ -28,6 +28,10 @@
 //!   (`alpha = 0`), no base transform: 2 branches (3R), the pose-consistent
 //!   branch (2R).
 //!
+//! These DH-aligned families run on specialised kernels. Any other chain is
+//! put in product-of-exponentials form (`poe`) and tried on the subproblem
+//! decomposition (`decomposition`): six joints with three consecutive axes
+//! meeting in a point, anywhere, and seven joints with one joint held.
 //! Everything else gets the numeric solver only, and `dhgen check` says why.
 //! Equalities hold to `TOLERANCE` (1e-9 rad or m).
 
