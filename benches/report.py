@@ -256,8 +256,16 @@ def render():
     if cf:
         peer = "ik/closed_form_all_branches/rs_opw_irb2400"
         rows = [(i.rsplit("dhgen_", 1)[1], i, peer) for i in cf]
-        out += ["", "All branches of one target, each robot, against rs-opw's IRB 2400 in the same group:", "",
+        out += ["", "All branches of one target, each robot, against rs-opw's IRB 2400 in the same group",
+                "(ur5, excavator5, puma560, rx90: the DH-aligned kernels; stanford_rtb, shoulder6: the",
+                "general subproblem decomposition):", "",
                 pair_table(rd, ["robot", "dhgen", "rs-opw (irb2400)", "rs-opw / dhgen"], rows)]
+    fj = [i for i in ids if i.startswith("ik/free_joint_all_branches/dhgen_")]
+    if fj:
+        out += ["", "Seven joints, every branch with the free joint held (`ik_free`: iiwa14 joint 3,",
+                "panda joint 7; the six-joint table is built per call):", "",
+                "| robot | dhgen |", "|---|---|"]
+        out += [f"| {i.rsplit('dhgen_', 1)[1]} | {rd.cell(i)} |" for i in fj]
     rows = [(f"ur5 numeric, {seed} seed", f"ik/numeric_ur5/dhgen_{seed}_seed", f"ik/numeric_ur5/k_{seed}_seed")
             for seed in ("near", "far") if f"ik/numeric_ur5/dhgen_{seed}_seed" in ids]
     if rows:
