@@ -75,6 +75,14 @@ fn pieper_table(poe: &Poe, o: &[V3], position: IkPosition, reversed: bool) -> Ik
         p[i] = arr(o[i] - o[i - 1]);
     }
     p[6] = arr(tool_p - o[5]);
+    // Rounding noise of the meeting points (1e-17 m where 0 is meant) off,
+    // so that the kernel's products with zero entries fold away.
+    let size = p.iter().flatten().fold(1.0f64, |m, x| m.max(x.abs()));
+    for x in p.iter_mut().flatten() {
+        if x.abs() < 1e-14 * size {
+            *x = 0.0;
+        }
+    }
     IkPieperTable {
         h: core::array::from_fn(|i| arr(poe.h[i])),
         p,

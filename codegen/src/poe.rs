@@ -49,6 +49,39 @@ impl Poe {
             prismatic,
             tool: t * screw(tool),
         }
+        .cleaned()
+    }
+
+    /// The form with rounding noise removed: entries within 1e-14 (relative
+    /// to the chain's size for points) of 0 set to 0 and the axes
+    /// renormalised. A twist of 90 degrees leaves cos = 6e-17 in the frames;
+    /// as exact zeros they let the solvers' products with them fold away.
+    fn cleaned(mut self) -> Poe {
+        let size = self
+            .o
+            .iter()
+            .map(|o| o.amax())
+            .fold(self.tool.fixed_view::<3, 1>(0, 3).amax(), f64::max)
+            .max(1.0);
+        let snap = |x: &mut f64, tol: f64| {
+            if x.abs() < tol {
+                *x = 0.0;
+            }
+        };
+        for h in &mut self.h {
+            h.iter_mut().for_each(|x| snap(x, 1e-14));
+            *h = h.normalize();
+        }
+        for o in &mut self.o {
+            o.iter_mut().for_each(|x| snap(x, 1e-14 * size));
+        }
+        for i in 0..3 {
+            for j in 0..3 {
+                snap(&mut self.tool[(i, j)], 1e-14);
+            }
+            snap(&mut self.tool[(i, 3)], 1e-14 * size);
+        }
+        self
     }
 
     /// `exp(xi_i q)`: joint `i`'s motion by `q` as a rigid transform.

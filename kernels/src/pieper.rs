@@ -192,11 +192,13 @@ pub fn ik_pieper<M: Math>(
     let mut r06 = [[0.0; 3]; 3];
     for i in 0..3 {
         for j in 0..3 {
-            r06[i][j] = r[i][0] * t.r6t[j][0] + r[i][1] * t.r6t[j][1] + r[i][2] * t.r6t[j][2];
+            // The constant first: its zero entries drop out (see `subproblems`).
+            r06[i][j] = ik_dot(t.r6t[j], r[i]);
         }
     }
+    // R06 v for a constant v: the constant first in each product.
     let apply = |m: &[[f64; 3]; 3], v: IkV3| -> IkV3 {
-        [ik_dot(m[0], v), ik_dot(m[1], v), ik_dot(m[2], v)]
+        [ik_dot(v, m[0]), ik_dot(v, m[1]), ik_dot(v, m[2])]
     };
     let [h1, h2, h3, h4, h5, h6] = t.h;
     let w = ik_sub(ik_sub(p, t.p[0]), apply(&r06, t.p[6]));
@@ -207,30 +209,42 @@ pub fn ik_pieper<M: Math>(
     let u = ik_axpy(h5, -ik_dot(h5, h6), h6);
     let (a6, u6) = (apply(&r06, h6), apply(&r06, u));
     let mut ang = IkAngles::new();
+    // The joint the position problem solves first (its roots are the arms'
+    // shoulder or elbow flags), and its lanes.
+    let shared = match t.position {
+        IkPosition::Parallel23 | IkPosition::Meet23 => 0,
+        IkPosition::Parallel12 | IkPosition::Meet12 => 2,
+        IkPosition::Meet12Prismatic3 => 3,
+    };
+    let mut shared_lanes = [usize::MAX; 2];
     // Per wrist solution: the arm it belongs to, its root, the six lanes.
     let mut sols = [(0usize, 0usize, [0usize; 6]); 8];
     let mut ns = 0;
     for k in 0..na {
         let arm = arms[k];
-        let back = |v: IkV3| {
-            let v = ik_rot_t(h1, arm.t[0], v);
-            let v = ik_rot_t(h2, arm.t[1], v);
-            if prismatic3 {
-                v
-            } else {
-                ik_rot_t(h3, arm.t[2], v)
+        // (R1 R2 R3)^T applied to both vectors, one rotation at a time.
+        let (mut a, mut b) = (ik_rot_t(h1, arm.t[0], a6), ik_rot_t(h1, arm.t[0], u6));
+        (a, b) = (ik_rot_t(h2, arm.t[1], a), ik_rot_t(h2, arm.t[1], b));
+        if !prismatic3 {
+            (a, b) = (ik_rot_t(h3, arm.t[2], a), ik_rot_t(h3, arm.t[2], b));
+        }
+        // The angle solved first is common to the arms of one of its roots:
+        // one atan2 lane per root.
+        let root = usize::from(if shared == 0 { arm.shoulder } else { arm.elbow });
+        let mut arm_lanes = [0; 3];
+        for j in 0..3 {
+            if j == 2 && prismatic3 {
+                continue;
             }
-        };
-        let (a, b) = (back(a6), back(u6));
-        let arm_lanes = [
-            ang.add(arm.t[0].1, arm.t[0].0),
-            ang.add(arm.t[1].1, arm.t[1].0),
-            if prismatic3 {
-                0
+            arm_lanes[j] = if j == shared && shared_lanes[root] != usize::MAX {
+                shared_lanes[root]
             } else {
-                ang.add(arm.t[2].1, arm.t[2].0)
-            },
-        ];
+                ang.add(arm.t[j].1, arm.t[j].0)
+            };
+            if j == shared {
+                shared_lanes[root] = arm_lanes[j];
+            }
+        }
         // R4^T a = R5 h6 (SP2), then R6 u = R5^T R4^T b (SP1).
         let (t45, n45) = ik_sp2::<M>(ik_neg(h4), a, h5, h6);
         for (i, &(q4, q5)) in t45[..n45].iter().enumerate() {

@@ -29,19 +29,43 @@ pub type IkRoots<T> = ([T; 2], usize);
 /// range by less than this (relative to the range) has the one double root.
 pub const IK_TANGENCY: f64 = 1e-10;
 
-/// `a . b`.
+// The products below skip a factor of the axis (or first argument) that is
+// exactly zero. Axes and offsets come from a constant table, most of whose
+// entries are 0 for an arm drawn along its base axes; the compiler may not
+// drop `0 * x` itself (x might be NaN or infinite), but once the table is
+// inlined these tests fold and the zero terms vanish from the code.
+
+/// `x + a b`, unchanged when `a` is 0.
 #[inline(always)]
-pub fn ik_dot(a: IkV3, b: IkV3) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+fn ik_fma(x: f64, a: f64, b: f64) -> f64 {
+    if a == 0.0 { x } else { x + a * b }
 }
 
-/// `a x b`.
+/// `a b - c d`, the terms whose first factor is 0 left out.
+#[inline(always)]
+fn ik_det(a: f64, b: f64, c: f64, d: f64) -> f64 {
+    match (a == 0.0, c == 0.0) {
+        (true, true) => 0.0,
+        (true, false) => -(c * d),
+        (false, true) => a * b,
+        (false, false) => a * b - c * d,
+    }
+}
+
+/// `a . b`, terms with a zero component of `a` left out.
+#[inline(always)]
+pub fn ik_dot(a: IkV3, b: IkV3) -> f64 {
+    let first = if a[0] == 0.0 { 0.0 } else { a[0] * b[0] };
+    ik_fma(ik_fma(first, a[1], b[1]), a[2], b[2])
+}
+
+/// `a x b`, terms with a zero component of `a` left out.
 #[inline(always)]
 pub fn ik_cross(a: IkV3, b: IkV3) -> IkV3 {
     [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
+        ik_det(a[1], b[2], a[2], b[1]),
+        ik_det(a[2], b[0], a[0], b[2]),
+        ik_det(a[0], b[1], a[1], b[0]),
     ]
 }
 
@@ -58,23 +82,36 @@ pub fn ik_sub(a: IkV3, b: IkV3) -> IkV3 {
 }
 
 /// `rot(k, t) p` by Rodrigues' formula, from `(cos t, sin t)`:
-/// `c p + s (k x p) + (1 - c)(k . p) k`.
+/// `c p + s (k x p) + (1 - c)(k . p) k`. For an axis along a base axis (a
+/// constant of the table) it folds to a plane rotation.
 #[inline(always)]
 pub fn ik_rot(k: IkV3, (c, s): IkTrig, p: IkV3) -> IkV3 {
     let kxp = ik_cross(k, p);
     let w = (1.0 - c) * ik_dot(k, p);
-    [
-        c * p[0] + s * kxp[0] + w * k[0],
-        c * p[1] + s * kxp[1] + w * k[1],
-        c * p[2] + s * kxp[2] + w * k[2],
-    ]
+    let mut out = [0.0; 3];
+    for i in 0..3 {
+        // Component i of k x p vanishes when k's other two components do.
+        let (j, l) = ((i + 1) % 3, (i + 2) % 3);
+        let x = if k[j] == 0.0 && k[l] == 0.0 {
+            c * p[i]
+        } else {
+            c * p[i] + s * kxp[i]
+        };
+        out[i] = ik_fma(x, k[i], w);
+    }
+    out
 }
 
 /// `(a, b) / |(a, b)|`, or the angle 0 for the zero vector.
 #[inline(always)]
 fn ik_unit<M: Math>(c: f64, s: f64) -> IkTrig {
     let n = M::sqrt(c * c + s * s);
-    if n > 0.0 { (c / n, s / n) } else { (1.0, 0.0) }
+    if n > 0.0 {
+        let inv = 1.0 / n;
+        (c * inv, s * inv)
+    } else {
+        (1.0, 0.0)
+    }
 }
 
 /// SP1: the angle `t` with `rot(k, t) p1 = p2`, in the least-squares sense
@@ -142,15 +179,22 @@ pub fn ik_sp3<M: Math>(k: IkV3, p1: IkV3, p2: IkV3, d: f64) -> IkRoots<IkTrig> {
 }
 
 /// SP2: every `(t1, t2)` with `rot(k1, t1) p1 = rot(k2, t2) p2` (`|p1| = |p2|`
-/// up to rounding). `t1` solves `k2 . rot(k1, t1) p1 = k2 . p2` (SP4), then
-/// `t2` is SP1 for each `t1`. With `p1` on `k1`, `t1` is held at 0.
+/// up to rounding). Both sides lie on the two circles' intersection
+/// `x = a k1 + b k2 +- g (k1 x k2)`: `t1` solves `k2 . rot(k1, t1) p1 = k2 . p2`
+/// and `t2` solves `k1 . rot(k2, t2) p2 = k1 . p1` (SP4 each). The first root
+/// of SP4 `h . rot(k, t) p = d` puts `rot(k, t) p` on the `+(k x h)` side
+/// (its component there is `+sqrt(n - b^2)`), so `t1`'s first root (side
+/// `+(k1 x k2)`) pairs with `t2`'s second (side `-(k2 x k1)`), and the other
+/// way round. With `p1` on `k1` (or `p2` on `k2`) that angle is held at 0.
 #[inline(always)]
 pub fn ik_sp2<M: Math>(k1: IkV3, p1: IkV3, k2: IkV3, p2: IkV3) -> IkRoots<(IkTrig, IkTrig)> {
-    let (t1, n) = ik_sp4::<M>(k2, k1, p1, ik_dot(k2, p2));
+    let (t1, n1) = ik_sp4::<M>(k2, k1, p1, ik_dot(k2, p2));
+    let (t2, n2) = ik_sp4::<M>(k1, k2, p2, ik_dot(k1, p1));
     let mut out = [((1.0, 0.0), (1.0, 0.0)); 2];
+    // A tangency may be seen on one side only (rounding): it pairs with both.
+    let n = if n1 == 0 || n2 == 0 { 0 } else { n1.max(n2) };
     for i in 0..n {
-        let v = ik_rot(k1, t1[i], p1);
-        out[i] = (t1[i], ik_sp1::<M>(k2, p2, v));
+        out[i] = (t1[i.min(n1 - 1)], t2[if n2 == 2 { 1 - i } else { 0 }]);
     }
     (out, n)
 }
