@@ -7,7 +7,7 @@ use std::fmt::Write as _;
 
 use dhgen_codegen::ik::Solver;
 use dhgen_runtime::ik::{
-    IkBranch, IkSolutionSet, ik_free, ik_is_rigid, ik_pieper, ik_planar, ik_ur, ik_wrist,
+    IkBranch, IkSolutionSet, ik_free, ik_is_rigid, ik_pieper, ik_planar, ik_polish, ik_ur, ik_wrist,
 };
 use dhgen_runtime::nalgebra::{Matrix4, Rotation3, SVector};
 use dhgen_runtime::{Robot, SplitMix64};
@@ -63,7 +63,7 @@ pub fn run(
         .map(|j| j.kind == dhgen_codegen::description::JointKind::Revolute)
         .collect();
     let family = dhgen_codegen::ik::recognise(&loaded.robot);
-    let table = family.as_ref().ok().map(|(_, solver)| *solver);
+    let table = family.as_ref().ok().map(|(_, solver)| solver.clone());
     if free.is_some() && !matches!(table, Some(Solver::Free(_))) {
         return Err(CliError::Argument(
             "--free is for seven-joint arms with a closed form (dhgen check tells)".into(),
@@ -215,10 +215,34 @@ fn closed_form<const N: usize, R: Robot<N>>(
         return Err(not_rigid());
     }
     let limits6 = || -> [[f64; 2]; 6] { std::array::from_fn(|i| robot.limits()[i.min(N - 1)]) };
+    // The six-joint solvers, as a set of six-joint solutions.
+    let six = |solver: &Solver| match solver {
+        Solver::Ur(table) => Some(ik_ur::<6>(table, &limits6(), &t)),
+        Solver::Wrist(table) => Some(ik_wrist(table, &limits6(), &t)),
+        Solver::Pieper(table) => Some(ik_pieper(table, &limits6(), &t)),
+        _ => None,
+    };
     match solver {
-        Solver::Ur(table) => report(&ik_ur::<N>(table, &robot.limits(), &t), revolute),
-        Solver::Wrist(table) => report(&ik_wrist(table, &limits6(), &t), revolute),
-        Solver::Pieper(table) => report(&ik_pieper(table, &limits6(), &t), revolute),
+        Solver::Ur(table) if N == 5 => report(&ik_ur::<N>(table, &robot.limits(), &t), revolute),
+        Solver::Ur(_) | Solver::Wrist(_) | Solver::Pieper(_) => {
+            report(&six(solver).unwrap_or(IkSolutionSet::empty()), revolute)
+        }
+        Solver::Calibrated(nominal) => {
+            // Newton on the robot's own fk and Jacobian (six joints).
+            let pad = |q: &[f64; 6]| SVector::<f64, N>::from_fn(|i, _| q[i.min(5)]);
+            let fk = |q: &[f64; 6]| {
+                let m = robot.fk(&pad(q));
+                std::array::from_fn(|r| std::array::from_fn(|c| m[(r, c)]))
+            };
+            let jacobian = |q: &[f64; 6]| {
+                let j = robot.jacobian(&pad(q));
+                std::array::from_fn(|r| std::array::from_fn(|c| j[(r, c.min(N - 1))]))
+            };
+            let prismatic: [bool; 6] = std::array::from_fn(|i| !revolute[i.min(N - 1)]);
+            let nominal = six(nominal).unwrap_or(IkSolutionSet::empty());
+            let sols = ik_polish(fk, jacobian, &limits6(), &prismatic, &nominal, &t);
+            report(&sols, revolute)
+        }
         Solver::Free(table) => {
             let limits7: [[f64; 2]; 7] = std::array::from_fn(|i| robot.limits()[i.min(N - 1)]);
             let value = free.unwrap_or(robot.home()[table.free.min(N - 1)]);

@@ -18,6 +18,7 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use dhgen_benches::IterKept;
 use dhgen_generated::{
     excavator5, iiwa14, irb2400, panda, puma560, rx90, shoulder6, stanford_rtb, ur5,
+    ur10e_calibrated,
 };
 use k::nalgebra as kna;
 use rs_opw_kinematics::kinematic_traits::Kinematics;
@@ -155,6 +156,13 @@ fn closed_form(c: &mut Criterion) {
     assert_eq!(shoulder6::ik(&target_h).len(), 8);
     g.bench_function("dhgen_shoulder6", |b| {
         b.iter_kept(|| shoulder6::ik(black_box(&target_h)))
+    });
+    // A calibrated UR10e: the nominal UR closed form, every branch polished
+    // by Newton's method on the real table.
+    let target_c = ur10e_calibrated::fk(&q);
+    assert_eq!(ur10e_calibrated::ik(&target_c).len(), 8);
+    g.bench_function("dhgen_ur10e_calibrated", |b| {
+        b.iter_kept(|| ur10e_calibrated::ik(black_box(&target_c)))
     });
     g.bench_function("rs_opw_irb2400", |b| {
         b.iter_kept(|| opw.inverse(black_box(&pose)))

@@ -40,6 +40,19 @@ use crate::description::{Convention, DhRow, JointKind, Robot};
 /// Tolerance of the structural tests.
 pub const TOLERANCE: f64 = 1e-9;
 
+/// How far (m) a length may be from 0 for a six-joint table to count as a
+/// calibrated instance of the structure with that length 0.
+pub const CALIBRATION_LENGTH: f64 = 1e-3;
+
+/// The reach slack of a calibrated arm's nominal UR table (see
+/// `IkUrTable::slack`): 1 %, far more than calibration offsets move the reach.
+pub const CALIBRATION_SLACK: f64 = 1e-2;
+
+/// How far (rad) a twist may be from a multiple of 90 degrees for a
+/// six-joint table to count as a calibrated instance of the structure with
+/// that twist.
+pub const CALIBRATION_ANGLE: f64 = 1e-2;
+
 pub use dhgen_kernels::tables::{
     IkFrame, IkFreeTable, IkPieperTable, IkPlanarTable, IkPosition, IkUrTable, IkWristTable,
 };
@@ -48,7 +61,7 @@ use crate::decomposition;
 use crate::poe::Poe;
 
 /// A recognised closed-form family.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum Family {
     /// Six joints of Universal Robots' geometry.
     UrType,
@@ -69,6 +82,18 @@ pub enum Family {
         /// The meeting axes are the first three (a spherical shoulder).
         reversed: bool,
     },
+    /// Six joints within calibration distance of a solvable structure
+    /// (`CALIBRATION_LENGTH`, `CALIBRATION_ANGLE`) but not on it: the
+    /// nominal structure's closed form, every branch polished by Newton's
+    /// method on the real table.
+    Calibrated {
+        /// The family of the nominal table.
+        nominal: Box<Family>,
+        /// The largest length moved to reach it (m).
+        length: f64,
+        /// The largest twist moved to reach it (rad).
+        angle: f64,
+    },
     /// Seven revolute joints, one held at a given angle (`ik_free`), the
     /// other six of the `Pieper` kind.
     FreeJoint {
@@ -82,7 +107,7 @@ pub enum Family {
 }
 
 /// The solver a family uses, with its constants.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum Solver {
     /// The UR / paper solver.
     Ur(IkUrTable),
@@ -94,6 +119,8 @@ pub enum Solver {
     Pieper(IkPieperTable),
     /// The seven-joint solver with one joint held.
     Free(IkFreeTable),
+    /// The nominal structure's solver, polished on the real table.
+    Calibrated(Box<Solver>),
 }
 
 impl Family {
@@ -113,6 +140,16 @@ impl Family {
                 "spherical wrist, Stanford type (RRP arm, last three axes intersect; Pieper): closed form, 8 branches"
             }
             Family::Planar => "planar chain (all twists 0): closed form, elbow up and down",
+            Family::Calibrated {
+                nominal,
+                length,
+                angle,
+            } => {
+                return format!(
+                    "calibrated: within {length:.1e} m and {angle:.1e} rad of a solvable table; its closed form ({}), every branch polished by Newton's method on the real table (non-converging branches dropped)",
+                    nominal.describe()
+                );
+            }
             Family::FreeJoint {
                 free,
                 position,
@@ -334,8 +371,71 @@ pub fn recognise_with(
     if n == 5 {
         return ur.map_err(|why| format!("not the paper's geometry: {why}"));
     }
+    six_joint(&chain, ur).or_else(|why| match snapped(robot) {
+        Some((nominal, length, angle)) => {
+            let chain = standard_chain(&nominal);
+            six_joint(&chain, self::ur(&chain))
+                .map(|(family, mut solver)| {
+                    if let Solver::Ur(t) = &mut solver {
+                        t.slack = CALIBRATION_SLACK;
+                    }
+                    let family = Family::Calibrated {
+                        nominal: Box::new(family),
+                        length,
+                        angle,
+                    };
+                    (family, Solver::Calibrated(Box::new(solver)))
+                })
+                .map_err(|_| why)
+        }
+        None => Err(why),
+    })
+}
+
+/// The table with every twist within `CALIBRATION_ANGLE` of a multiple of 90
+/// degrees set to it and every length (`a`, and `d` of a revolute joint)
+/// within `CALIBRATION_LENGTH` of 0 set to 0, with the largest length and
+/// twist moved; `None` when nothing moves.
+fn snapped(robot: &Robot) -> Option<(Robot, f64, f64)> {
+    let quarter = std::f64::consts::FRAC_PI_2;
+    let (mut length, mut angle) = (0.0f64, 0.0f64);
+    let mut snap_row = |r: &mut DhRow, revolute: bool| {
+        let k = (r.alpha / quarter).round() * quarter;
+        let da = (r.alpha - k).abs();
+        if da > 0.0 && da < CALIBRATION_ANGLE {
+            r.alpha = k;
+            angle = angle.max(da);
+        }
+        let mut lengths = vec![&mut r.a];
+        if revolute {
+            lengths.push(&mut r.d);
+        }
+        for x in lengths {
+            if x.abs() > 0.0 && x.abs() < CALIBRATION_LENGTH {
+                length = length.max(x.abs());
+                *x = 0.0;
+            }
+        }
+    };
+    let mut nominal = robot.clone();
+    for j in &mut nominal.joints {
+        let revolute = j.kind == JointKind::Revolute;
+        snap_row(&mut j.dh, revolute);
+    }
+    if let Some(t) = &mut nominal.tool {
+        snap_row(t, true);
+    }
+    (length > 0.0 || angle > 0.0).then_some((nominal, length, angle))
+}
+
+/// The six-joint closed forms in order: the UR family (`ur`, already
+/// tried), the DH-aligned wrists, the subproblem decomposition.
+fn six_joint(
+    chain: &StandardChain,
+    ur: Result<(Family, Solver), String>,
+) -> Result<(Family, Solver), String> {
     ur.or_else(|why| {
-        wrist(&chain).map_err(|w| {
+        wrist(chain).map_err(|w| {
             format!("not the UR geometry ({why}) nor a DH-aligned spherical wrist ({w})")
         })
     })
@@ -405,6 +505,7 @@ fn ur(chain: &StandardChain) -> Result<(Family, Solver), String> {
             s5: s5.unwrap_or(1.0),
             base_inv,
             tool_inv,
+            slack: 0.0,
         }),
     ))
 }

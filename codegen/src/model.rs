@@ -52,7 +52,7 @@ pub struct DynamicsModel {
 impl Model {
     /// The closed-form family, if the table has one.
     pub fn family(&self) -> Option<Family> {
-        self.ik.as_ref().ok().map(|(f, _)| *f)
+        self.ik.as_ref().ok().map(|(f, _)| f.clone())
     }
 }
 

@@ -153,7 +153,11 @@ pub fn render(model: &Model, origin: Origin<'_>, opts: EmitOptions) -> Module {
         source,
         source_hash,
         functions,
-        ik: model.ik.as_ref().map(|(f, _)| *f).map_err(Clone::clone),
+        ik: model
+            .ik
+            .as_ref()
+            .map(|(f, _)| f.clone())
+            .map_err(Clone::clone),
         dynamics_missing: model.dynamics.as_ref().err().cloned(),
         base_params,
     }
@@ -255,127 +259,39 @@ fn ik_numeric_items() -> TokenStream {
 
 /// The closed-form solver of the robot's family, with this robot's table.
 fn ik_closed_form_items(solver: &crate::ik::Solver) -> TokenStream {
-    let lits = |v: &[f64]| v.iter().map(|&x| emit::literal(x)).collect::<Vec<_>>();
-    let frame = |f: &crate::ik::IkFrame| {
-        let rows = f.iter().map(|r| {
-            let r = lits(r);
-            quote!([#(#r),*])
-        });
-        quote!([#(#rows),*])
-    };
-    let allow = emit::allow_attrs();
     let specific = match solver {
-        crate::ik::Solver::Ur(t) => {
-            let (theta, d) = (lits(&t.theta), lits(&t.d));
-            let (base_inv, tool_inv) = (frame(&t.base_inv), frame(&t.tool_inv));
-            let [a2, a3, s1, s4, s5] = [t.a2, t.a3, t.s1, t.s4, t.s5].map(emit::literal);
+        crate::ik::Solver::Free(t) => free_joint_items(t),
+        crate::ik::Solver::Calibrated(nominal) => {
+            let (table, call, kernel) = solver_table(nominal);
+            let doc = format!(
+                " The closed form of the nominal structure this calibrated table lies near (see `{kernel}`): every branch, to about the calibration offsets."
+            );
             quote! {
-                pub use kernels::tables::IkUrTable;
-                /// This robot's constants for the closed-form solver.
-                #allow
-                pub const IK_TABLE: IkUrTable = IkUrTable {
-                    theta: [#(#theta),*], d: [#(#d),*], a2: #a2, a3: #a3, s1: #s1, s4: #s4, s5: #s5,
-                    base_inv: #base_inv, tool_inv: #tool_inv,
-                };
-                /// Closed-form inverse kinematics: every branch (see `dhgen_kernels::ur::ik_ur`).
+                #table
+                #[doc = #doc]
+                #[must_use]
+                pub fn ik_nominal(target: &[[f64; 4]; 4]) -> IkSolutions {
+                    #call
+                }
+                /// Closed-form inverse kinematics of this calibrated arm: every branch of
+                /// `ik_nominal` polished by Newton's method on `fk` and `jacobian` (see
+                /// `dhgen_kernels::polish::ik_polish`); a branch that does not converge
+                /// is dropped.
                 #[must_use]
                 pub fn ik(target: &[[f64; 4]; 4]) -> IkSolutions {
-                    kernels::ur::ik_ur::<PlatformMath, DOF>(&IK_TABLE, &LIMITS, target)
+                    kernels::polish::ik_polish(fk, jacobian, &LIMITS, &PRISMATIC, &ik_nominal(target), target)
                 }
             }
         }
-        crate::ik::Solver::Wrist(t) => {
-            let (theta, d, sg) = (lits(&t.theta), lits(&t.d), lits(&t.s));
-            let (base_inv, tool_inv) = (frame(&t.base_inv), frame(&t.tool_inv));
-            let [a1, a2, a3] = [t.a1, t.a2, t.a3].map(emit::literal);
-            let prismatic3 = t.prismatic3;
+        other => {
+            let (table, call, kernel) = solver_table(other);
+            let doc = format!(" Closed-form inverse kinematics: every branch (see `{kernel}`).");
             quote! {
-                pub use kernels::tables::IkWristTable;
-                /// This robot's constants for the closed-form solver.
-                #allow
-                pub const IK_WRIST_TABLE: IkWristTable = IkWristTable {
-                    theta: [#(#theta),*], d: [#(#d),*], a1: #a1, a2: #a2, a3: #a3, prismatic3: #prismatic3, s: [#(#sg),*],
-                    base_inv: #base_inv, tool_inv: #tool_inv,
-                };
-                /// Closed-form inverse kinematics: every branch (see `dhgen_kernels::wrist::ik_wrist`).
+                #table
+                #[doc = #doc]
                 #[must_use]
                 pub fn ik(target: &[[f64; 4]; 4]) -> IkSolutions {
-                    kernels::wrist::ik_wrist::<PlatformMath>(&IK_WRIST_TABLE, &LIMITS, target)
-                }
-            }
-        }
-        crate::ik::Solver::Planar(t) => {
-            let (theta, a, tool) = (lits(&t.theta), lits(&t.a), lits(&t.tool));
-            quote! {
-                pub use kernels::tables::IkPlanarTable;
-                /// This robot's constants for the closed-form solver.
-                #allow
-                pub const IK_PLANAR_TABLE: IkPlanarTable = IkPlanarTable { theta: [#(#theta),*], a: [#(#a),*], tool: [#(#tool),*] };
-                /// Closed-form inverse kinematics: every branch (see `dhgen_kernels::planar::ik_planar`).
-                #[must_use]
-                pub fn ik(target: &[[f64; 4]; 4]) -> IkSolutions {
-                    kernels::planar::ik_planar::<PlatformMath, DOF>(&IK_PLANAR_TABLE, &LIMITS, fk, target)
-                }
-            }
-        }
-        crate::ik::Solver::Pieper(t) => {
-            let vectors = |v: &[[f64; 3]]| {
-                let rows = v.iter().map(|r| {
-                    let r = lits(r);
-                    quote!([#(#r),*])
-                });
-                quote!([#(#rows),*])
-            };
-            let (h, p, r6t) = (vectors(&t.h), vectors(&t.p), vectors(&t.r6t));
-            let position =
-                syn::Ident::new(&format!("{:?}", t.position), proc_macro2::Span::call_site());
-            let reversed = t.reversed;
-            quote! {
-                pub use kernels::tables::{IkPieperTable, IkPosition};
-                /// This robot's constants for the closed-form solver: its chain in
-                /// product-of-exponentials form at q = 0.
-                #allow
-                pub const IK_PIEPER_TABLE: IkPieperTable = IkPieperTable {
-                    h: #h, p: #p, r6t: #r6t, position: IkPosition::#position, reversed: #reversed,
-                };
-                /// Closed-form inverse kinematics: every branch (see `dhgen_kernels::pieper::ik_pieper`).
-                #[must_use]
-                pub fn ik(target: &[[f64; 4]; 4]) -> IkSolutions {
-                    kernels::pieper::ik_pieper::<PlatformMath>(&IK_PIEPER_TABLE, &LIMITS, target)
-                }
-            }
-        }
-        crate::ik::Solver::Free(t) => {
-            let vectors = |v: &[[f64; 3]]| {
-                let rows = v.iter().map(|r| {
-                    let r = lits(r);
-                    quote!([#(#r),*])
-                });
-                quote!([#(#rows),*])
-            };
-            let (h, o, tool_r) = (vectors(&t.h), vectors(&t.o), vectors(&t.tool_r));
-            let tool_p = lits(&t.tool_p);
-            let position =
-                syn::Ident::new(&format!("{:?}", t.position), proc_macro2::Span::call_site());
-            let (reversed, free) = (t.reversed, proc_macro2::Literal::usize_unsuffixed(t.free));
-            quote! {
-                pub use kernels::tables::{IkFreeTable, IkPosition};
-                /// The joint `ik_free` holds (0-based).
-                pub const IK_FREE_JOINT: usize = #free;
-                /// This robot's constants for the free-joint solver: its chain in
-                /// product-of-exponentials form at q = 0.
-                #allow
-                pub const IK_FREE_TABLE: IkFreeTable = IkFreeTable {
-                    h: #h, o: #o, tool_r: #tool_r, tool_p: [#(#tool_p),*], free: IK_FREE_JOINT,
-                    position: IkPosition::#position, reversed: #reversed,
-                };
-                /// Closed-form inverse kinematics with joint `IK_FREE_JOINT` held at
-                /// `free` (rad): every branch of the other six (see
-                /// `dhgen_kernels::free_joint::ik_free`). Sweeping `free` traces the
-                /// arm's self-motion.
-                #[must_use]
-                pub fn ik_free(target: &[[f64; 4]; 4], free: f64) -> IkSolutions {
-                    kernels::free_joint::ik_free::<PlatformMath>(&IK_FREE_TABLE, &LIMITS, target, free)
+                    #call
                 }
             }
         }
@@ -385,6 +301,145 @@ fn ik_closed_form_items(solver: &crate::ik::Solver) -> TokenStream {
         /// The solutions of a closed-form query for this robot.
         pub type IkSolutions = IkSolutionSet<DOF>;
         #specific
+    }
+}
+
+fn literals(v: &[f64]) -> Vec<TokenStream> {
+    v.iter().map(|&x| emit::literal(x)).collect()
+}
+
+/// Rows of numbers as nested array literals.
+fn rows<const N: usize>(v: &[[f64; N]]) -> TokenStream {
+    let rows = v.iter().map(|r| {
+        let r = literals(r);
+        quote!([#(#r),*])
+    });
+    quote!([#(#rows),*])
+}
+
+/// A six-joint (or planar) solver's table constant, the kernel call on
+/// `target`, and the kernel's path.
+fn solver_table(solver: &crate::ik::Solver) -> (TokenStream, TokenStream, &'static str) {
+    let allow = emit::allow_attrs();
+    match solver {
+        crate::ik::Solver::Ur(t) => {
+            let (theta, d) = (literals(&t.theta), literals(&t.d));
+            let (base_inv, tool_inv) = (rows(&t.base_inv), rows(&t.tool_inv));
+            let [a2, a3, s1, s4, s5, slack] =
+                [t.a2, t.a3, t.s1, t.s4, t.s5, t.slack].map(emit::literal);
+            (
+                quote! {
+                    pub use kernels::tables::IkUrTable;
+                    /// This robot's constants for the closed-form solver.
+                    #allow
+                    pub const IK_TABLE: IkUrTable = IkUrTable {
+                        theta: [#(#theta),*], d: [#(#d),*], a2: #a2, a3: #a3, s1: #s1, s4: #s4, s5: #s5,
+                        base_inv: #base_inv, tool_inv: #tool_inv, slack: #slack,
+                    };
+                },
+                quote!(kernels::ur::ik_ur::<PlatformMath, DOF>(
+                    &IK_TABLE, &LIMITS, target
+                )),
+                "dhgen_kernels::ur::ik_ur",
+            )
+        }
+        crate::ik::Solver::Wrist(t) => {
+            let (theta, d, sg) = (literals(&t.theta), literals(&t.d), literals(&t.s));
+            let (base_inv, tool_inv) = (rows(&t.base_inv), rows(&t.tool_inv));
+            let [a1, a2, a3] = [t.a1, t.a2, t.a3].map(emit::literal);
+            let prismatic3 = t.prismatic3;
+            (
+                quote! {
+                    pub use kernels::tables::IkWristTable;
+                    /// This robot's constants for the closed-form solver.
+                    #allow
+                    pub const IK_WRIST_TABLE: IkWristTable = IkWristTable {
+                        theta: [#(#theta),*], d: [#(#d),*], a1: #a1, a2: #a2, a3: #a3, prismatic3: #prismatic3, s: [#(#sg),*],
+                        base_inv: #base_inv, tool_inv: #tool_inv,
+                    };
+                },
+                quote!(kernels::wrist::ik_wrist::<PlatformMath>(
+                    &IK_WRIST_TABLE,
+                    &LIMITS,
+                    target
+                )),
+                "dhgen_kernels::wrist::ik_wrist",
+            )
+        }
+        crate::ik::Solver::Planar(t) => {
+            let (theta, a, tool) = (literals(&t.theta), literals(&t.a), literals(&t.tool));
+            (
+                quote! {
+                    pub use kernels::tables::IkPlanarTable;
+                    /// This robot's constants for the closed-form solver.
+                    #allow
+                    pub const IK_PLANAR_TABLE: IkPlanarTable = IkPlanarTable { theta: [#(#theta),*], a: [#(#a),*], tool: [#(#tool),*] };
+                },
+                quote!(kernels::planar::ik_planar::<PlatformMath, DOF>(
+                    &IK_PLANAR_TABLE,
+                    &LIMITS,
+                    fk,
+                    target
+                )),
+                "dhgen_kernels::planar::ik_planar",
+            )
+        }
+        crate::ik::Solver::Pieper(t) => {
+            let (h, p, r6t) = (rows(&t.h), rows(&t.p), rows(&t.r6t));
+            let position =
+                syn::Ident::new(&format!("{:?}", t.position), proc_macro2::Span::call_site());
+            let reversed = t.reversed;
+            (
+                quote! {
+                    pub use kernels::tables::{IkPieperTable, IkPosition};
+                    /// This robot's constants for the closed-form solver: its chain in
+                    /// product-of-exponentials form at q = 0.
+                    #allow
+                    pub const IK_PIEPER_TABLE: IkPieperTable = IkPieperTable {
+                        h: #h, p: #p, r6t: #r6t, position: IkPosition::#position, reversed: #reversed,
+                    };
+                },
+                quote!(kernels::pieper::ik_pieper::<PlatformMath>(
+                    &IK_PIEPER_TABLE,
+                    &LIMITS,
+                    target
+                )),
+                "dhgen_kernels::pieper::ik_pieper",
+            )
+        }
+        // Not nested: `derive` wraps only six-joint solvers.
+        crate::ik::Solver::Free(_) | crate::ik::Solver::Calibrated(_) => {
+            (quote!(), quote!(IkSolutionSet::empty()), "")
+        }
+    }
+}
+
+/// `IK_FREE_JOINT`, the table and `ik_free` of a seven-joint arm.
+fn free_joint_items(t: &crate::ik::IkFreeTable) -> TokenStream {
+    let allow = emit::allow_attrs();
+    let (h, o, tool_r) = (rows(&t.h), rows(&t.o), rows(&t.tool_r));
+    let tool_p = literals(&t.tool_p);
+    let position = syn::Ident::new(&format!("{:?}", t.position), proc_macro2::Span::call_site());
+    let (reversed, free) = (t.reversed, proc_macro2::Literal::usize_unsuffixed(t.free));
+    quote! {
+        pub use kernels::tables::{IkFreeTable, IkPosition};
+        /// The joint `ik_free` holds (0-based).
+        pub const IK_FREE_JOINT: usize = #free;
+        /// This robot's constants for the free-joint solver: its chain in
+        /// product-of-exponentials form at q = 0.
+        #allow
+        pub const IK_FREE_TABLE: IkFreeTable = IkFreeTable {
+            h: #h, o: #o, tool_r: #tool_r, tool_p: [#(#tool_p),*], free: IK_FREE_JOINT,
+            position: IkPosition::#position, reversed: #reversed,
+        };
+        /// Closed-form inverse kinematics with joint `IK_FREE_JOINT` held at
+        /// `free` (rad): every branch of the other six (see
+        /// `dhgen_kernels::free_joint::ik_free`). Sweeping `free` traces the
+        /// arm's self-motion.
+        #[must_use]
+        pub fn ik_free(target: &[[f64; 4]; 4], free: f64) -> IkSolutions {
+            kernels::free_joint::ik_free::<PlatformMath>(&IK_FREE_TABLE, &LIMITS, target, free)
+        }
     }
 }
 

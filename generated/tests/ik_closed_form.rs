@@ -171,6 +171,10 @@ struct Arm {
     fk: fn(&[f64; 6]) -> [[f64; 4]; 4],
     jacobian: fn(&[f64; 6]) -> [[f64; 6]; 6],
     ik: fn(&[[f64; 4]; 4]) -> Vec<[f64; 6]>,
+    /// Where a miss is allowed (by default: near a singularity).
+    excused: fn(&[f64; 6], &[[f64; 6]; 6]) -> bool,
+    /// The largest fraction of misses allowed.
+    miss_rate: f64,
 }
 
 macro_rules! arm {
@@ -183,6 +187,8 @@ macro_rules! arm {
             fk: $m::fk,
             jacobian: $m::jacobian,
             ik: |t| $m::ik(t).as_slice().to_vec(),
+            excused: |_, j| near_singular(j),
+            miss_rate: 1e-4,
         }
     }};
 }
@@ -217,7 +223,7 @@ fn six_joint_round_trip(arm: Arm, seed: u64) {
             .any(|s| (0..6).all(|j| diff(j, s[j], q[j]) < 1e-7))
         {
             assert!(
-                near_singular(&(arm.jacobian)(&q)),
+                (arm.excused)(&q, &(arm.jacobian)(&q)),
                 "{}: misses {q:?}: {sols:?}",
                 arm.name
             );
@@ -229,7 +235,7 @@ fn six_joint_round_trip(arm: Arm, seed: u64) {
         arm.name,
         count as f64 / CONFIGS as f64
     );
-    assert!(misses as f64 <= 1e-4 * CONFIGS as f64);
+    assert!(misses as f64 <= arm.miss_rate * CONFIGS as f64);
 }
 
 #[test]
@@ -328,4 +334,19 @@ fn iiwa14_round_trip_with_joint_3_held() {
 fn panda_round_trip_with_joint_7_held() {
     assert_eq!(dhgen_generated::panda::IK_FREE_JOINT, 6);
     seven_joint_round_trip!(panda, 0xfa);
+}
+
+/// A calibrated UR10e (every DH entry off by up to 2e-4): the nominal UR
+/// closed form polished by Newton's method on the real table. Within about
+/// 0.2 rad of the nominal arm's elbow (sin q3 = 0) or wrist (sin q5 = 0)
+/// singularity a branch may be lost (its Newton iteration leaves for the
+/// other root or stalls): at most 1 in 1,000 configurations, and only there.
+#[test]
+fn ur10e_calibrated_round_trip() {
+    let arm = Arm {
+        excused: |q, _| q[2].sin().abs() < 0.2 || q[4].sin().abs() < 0.2,
+        miss_rate: 1e-3,
+        ..arm!(ur10e_calibrated)
+    };
+    six_joint_round_trip(arm, 0x10e);
 }

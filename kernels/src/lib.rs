@@ -9,6 +9,7 @@
 //!   [`pieper`] (any six-joint chain with three consecutive axes meeting in
 //!   a point, in product-of-exponentials form), built on the Paden-Kahan
 //!   [`subproblems`]; [`free_joint`] (seven-joint arms with one joint held);
+//!   [`polish`] (Newton refinement for calibrated arms);
 //!   each
 //!   returning a [`solutions::IkSolutionSet`], configured by the constant
 //!   tables of [`tables`];
@@ -36,6 +37,7 @@ pub mod numeric_ik;
 pub mod params;
 pub mod pieper;
 pub mod planar;
+pub mod polish;
 pub mod rng;
 pub mod rotations;
 pub mod sin_cos;
@@ -59,7 +61,7 @@ pub use tables::{
 /// compiled here. Each refers to its siblings through `super::`, so the set
 /// pasted as `mod kernels { pub mod name { text } ... }` compiles as it does
 /// here.
-pub const SOURCES: [(&str, &str); 15] = [
+pub const SOURCES: [(&str, &str); 16] = [
     ("dh", include_str!("dh.rs")),
     ("free_joint", include_str!("free_joint.rs")),
     ("math", include_str!("math.rs")),
@@ -67,6 +69,7 @@ pub const SOURCES: [(&str, &str); 15] = [
     ("params", include_str!("params.rs")),
     ("pieper", include_str!("pieper.rs")),
     ("planar", include_str!("planar.rs")),
+    ("polish", include_str!("polish.rs")),
     ("rng", include_str!("rng.rs")),
     ("rotations", include_str!("rotations.rs")),
     ("sin_cos", include_str!("sin_cos.rs")),

@@ -203,18 +203,32 @@ impl IkAngles {
 /// `a cos t + b sin t = k`: up to two roots `(cos t, sin t)`, merged when
 /// tangent. With `phi = atan2(b, a)` and `delta = acos(k / r)` the roots are
 /// `phi +- delta`; their cosines and sines come from the angle-sum formulas.
+/// With `slack > 0` (a calibrated arm's nominal table) `|k| / r` may exceed
+/// 1 by up to `slack`: it is reflected about 1 (`2 - |k| / r`), which splits
+/// the double root by about what the real arm's two roots are apart.
 #[inline]
-pub(crate) fn ik_trig<M: Math>(a: f64, b: f64, k: f64) -> ([(f64, f64); 2], usize) {
+pub(crate) fn ik_trig<M: Math>(a: f64, b: f64, k: f64, slack: f64) -> ([(f64, f64); 2], usize) {
     let r = M::sqrt(a * a + b * b);
-    if r < 1e-12 || k.abs() > r * (1.0 + 1e-12) || k.is_nan() {
+    if r < 1e-12 || k.abs() > r * (1.0 + 1e-12 + slack) || k.is_nan() {
         return ([(1.0, 0.0); 2], 0);
     }
     let (cp, sp) = (a / r, b / r);
-    let cd = (k / r).clamp(-1.0, 1.0);
+    let cd = ik_reflect(k / r, slack);
     let sd = M::sqrt((1.0 - cd * cd).max(0.0));
     let plus = (cp * cd - sp * sd, sp * cd + cp * sd);
     let minus = (cp * cd + sp * sd, sp * cd - cp * sd);
     ([plus, minus], if sd == 0.0 { 1 } else { 2 })
+}
+
+/// A cosine `c` clamped into [-1, 1]; with `slack > 0`, reflected about
+/// +-1 instead (`+-2 - c`), for the starting points of a calibrated arm.
+#[inline]
+pub(crate) fn ik_reflect(c: f64, slack: f64) -> f64 {
+    if slack > 0.0 && c.abs() > 1.0 {
+        2.0f64.copysign(c) - c
+    } else {
+        c.clamp(-1.0, 1.0)
+    }
 }
 
 /// `atan2(-y, -x)` from `atan2(y, x)`: the angle plus or minus pi, in (-pi, pi].

@@ -28,6 +28,12 @@ pub struct IkUrTable {
     /// The inverse of the fixed transform from the last standard DH frame to
     /// the tool frame.
     pub tool_inv: IkFrame,
+    /// 0 for an exact table. For the nominal table of a calibrated arm, how
+    /// far (relative) a target may lie beyond the reach of theta1's and the
+    /// elbow's equations and still give starting points: their double roots
+    /// are split as if reflected back into reach, so that Newton's method on
+    /// the real arm finds both roots it has there.
+    pub slack: f64,
 }
 
 /// The constants of the spherical-wrist solver (`wrist::ik_wrist`), read off the DH table.

@@ -10,7 +10,7 @@
 use super::math::Math;
 use super::numeric_ik::ik_is_rigid;
 use super::rotations::{
-    IkAngles, IkWristRoot, ik_chain_pose, ik_column, ik_rx_quarter_t, ik_rz_t, ik_trig,
+    IkAngles, IkWristRoot, ik_chain_pose, ik_column, ik_reflect, ik_rx_quarter_t, ik_rz_t, ik_trig,
     ik_wrist_angles,
 };
 use super::solutions::{IkBranch, IkSolutionSet, ik_wrap};
@@ -49,7 +49,7 @@ pub fn ik_ur<M: Math, const N: usize>(
     // theta1 (2-4..2-6): in frame 1 the wrist point sits at height d2 + d3 + d4
     // above the arm plane: s1 (sin th1 x - cos th1 y) = d2 + d3 + d4.
     let h = t.d[1] + t.d[2] + t.d[3];
-    let (th1s, n1) = ik_trig::<M>(-c[1], c[0], h / t.s1);
+    let (th1s, n1) = ik_trig::<M>(-c[1], c[0], h / t.s1, t.slack);
     // Five joints: no joint 6, and the roll stays free (c of the wrist is the roll error).
     let c_singular = if N == 6 { -t.theta[5] } else { 0.0 };
     // First every angle as an atan2 argument pair, then all the atan2 at once.
@@ -72,10 +72,10 @@ pub fn ik_ur<M: Math, const N: usize>(
             let x = w1[0] - t.d[4] * t.s4 * wr.sa;
             let y = w1[1] + t.d[4] * t.s4 * wr.ca;
             let c3 = (x * x + y * y - t.a2 * t.a2 - t.a3 * t.a3) / (2.0 * t.a2 * t.a3);
-            if c3.abs() > 1.0 + 1e-12 || c3.is_nan() {
+            if c3.abs() > 1.0 + 1e-12 + t.slack || c3.is_nan() {
                 continue;
             }
-            let c3 = c3.clamp(-1.0, 1.0);
+            let c3 = ik_reflect(c3, t.slack);
             let s3 = M::sqrt((1.0 - c3 * c3).max(0.0));
             let lanes = [
                 ang.add(s3, c3),

@@ -100,7 +100,7 @@ pub fn ik_wrist<M: Math>(
     } else {
         t.d[1] + t.d[2]
     };
-    let (th1s, n1) = ik_trig::<M>(-c[1], c[0], lateral / s1);
+    let (th1s, n1) = ik_trig::<M>(-c[1], c[0], lateral / s1, 0.0);
     // First every angle as an atan2 argument pair, then all the atan2 at once.
     let mut ang = IkAngles::new();
     // PUMA type: the forearm, frame 3 to the wrist centre, is (a3, -s3 d4) in the arm plane.

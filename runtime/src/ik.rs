@@ -80,6 +80,8 @@ pub fn ik_free(
     dhgen_kernels::free_joint::ik_free::<Libm>(t, limits, target, free)
 }
 
+pub use dhgen_kernels::polish::ik_polish;
+
 /// Every closed-form solution of a planar 2R or 3R chain with table `t` and
 /// forward kinematics `fk` (see [`dhgen_kernels::planar::ik_planar`]).
 pub fn ik_planar<const N: usize>(
