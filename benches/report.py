@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Measures dhgen and writes BENCHMARKS.md: the one script behind that file.
 
-    python3 benches/report.py measure      # criterion benches, two rounds (~25 min)
+    python3 benches/report.py measure      # criterion benches, two rounds (~40 min)
+    python3 benches/report.py measure ik   # only the benches named, the others' results kept
     python3 benches/report.py stats        # generation and rustc times by joint count
     python3 benches/report.py fresh-clone  # quick start from a fresh clone (~7 min)
     python3 benches/report.py render       # BENCHMARKS.md from benches/results/
@@ -78,11 +79,16 @@ def parse_medians(output):
     return medians
 
 
-def measure():
-    """Every bench, ROUNDS times, interleaved."""
+def measure(names=None):
+    """Every bench (or those named), ROUNDS times, interleaved. Named benches
+    overwrite their own results in criterion.json and keep the others'."""
+    names = names or BENCHES
     runs = [dict() for _ in range(ROUNDS)]
+    old = RESULTS / "criterion.json"
+    if names != BENCHES and old.exists():
+        runs = json.loads(old.read_text())["rounds"]
     for r in range(ROUNDS):
-        for name in BENCHES:
+        for name in names:
             print(f"== round {r + 1}: {name}", flush=True)
             out = subprocess.run(bench_command(name), cwd=REPO, capture_output=True, text=True)
             if out.returncode != 0:
@@ -395,6 +401,8 @@ def main():
     if what == "all":
         for f in (measure, stats, fresh_clone, render):
             f()
+    elif what == "measure":
+        measure(sys.argv[2:])
     elif what in steps:
         steps[what]()
     else:

@@ -7,14 +7,15 @@
 
 use super::solutions::{IkSolutionSet, ik_wrap};
 
-/// Newton iterations per branch at most (the Jacobian is refreshed on every
-/// third one; between refreshes its factorisation is reused).
+/// Newton iterations per branch at most. The Jacobian and its factorisation
+/// are kept from one iteration to the next while the error falls at least a
+/// hundredfold per step (the chord method), and refreshed otherwise.
 pub const IK_POLISH_ITERATIONS: usize = 24;
 
 /// The pose error below which a branch has converged: the largest entry of
 /// the difference of the two poses' top three rows (m for the position,
 /// dimensionless for the rotation).
-pub const IK_POLISH_TOLERANCE: f64 = 1e-13;
+pub const IK_POLISH_TOLERANCE: f64 = 1e-12;
 
 /// The error of pose `c` from target `t`: the position difference and half
 /// the skew part of `R_t R_c^T` (the rotation vector to first order; the
@@ -118,15 +119,17 @@ pub fn ik_polish(
         let mut q = nominal.as_slice()[k];
         let mut lu = None;
         let mut converged = false;
-        for it in 0..IK_POLISH_ITERATIONS {
+        let mut last = f64::INFINITY;
+        for _ in 0..IK_POLISH_ITERATIONS {
             let (e, worst) = ik_error(&fk(&q), target);
             if worst < IK_POLISH_TOLERANCE {
                 converged = true;
                 break;
             }
-            if it < 4 || it % 2 == 0 {
+            if lu.is_none() || worst > 1e-2 * last {
                 lu = ik_lu(jacobian(&q));
             }
+            last = worst;
             let Some(f) = &lu else { break };
             let dq = ik_lu_solve(f, &e);
             for j in 0..6 {
