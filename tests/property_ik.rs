@@ -426,8 +426,9 @@ proptest! {
 /// false): a4 = a5 = d5 = 0, and `kind` relates the first three axes: 0 axes
 /// 2 and 3 parallel (alpha2 = 0), 1 axes 1 and 2 meeting (a1 = 0), 2 axes 1
 /// and 2 parallel (alpha1 = 0), 3 axes 2 and 3 meeting (a2 = 0), 4 as 1 with
-/// joint 3 prismatic. At the shoulder: a1 = a2 = d2 = 0, and `kind` relates
-/// the last three the same way, mirrored.
+/// joint 3 prismatic, 5 no relation (the general position problem). At the
+/// shoulder: a1 = a2 = d2 = 0, and `kind` relates the last three the same
+/// way, mirrored.
 fn pieper_robot(
     kind: u8,
     twists: &[f64],
@@ -444,6 +445,7 @@ fn pieper_robot(
             0 => alpha[3] = 0.0,
             2 => alpha[4] = 0.0,
             3 => a[3] = 0.0,
+            5 => {}
             _ => a[4] = 0.0,
         }
     } else {
@@ -452,6 +454,7 @@ fn pieper_robot(
             0 => alpha[1] = 0.0,
             2 => alpha[0] = 0.0,
             3 => a[1] = 0.0,
+            5 => {}
             _ => a[0] = 0.0,
         }
     }
@@ -509,7 +512,7 @@ proptest! {
 
     #[test]
     fn random_arms_with_three_meeting_axes_round_trip(
-        kind in 0u8..5,
+        kind in 0u8..6,
         shoulder in any::<bool>(),
         twists in prop::collection::vec(prop_oneof![0.3f64..2.8, -2.8f64..-0.3], 6),
         lengths in prop::collection::vec(prop_oneof![0.05f64..0.6, -0.6f64..-0.05], 8),

@@ -55,9 +55,27 @@ fn pieper_points(poe: &Poe) -> Result<(IkPosition, Vec<V3>), String> {
         o[a3] = m;
         IkPosition::Meet23
     } else {
-        return Err(
-            "axes 1, 2, 3 have no pair parallel or meeting (the general position problem)".into(),
+        // The general split inverts a 2x2 matrix of the table (see
+        // `dhgen_kernels::pieper`, `IkPosition::General`).
+        let (p23, p34) = (o[a3] - o[a2], c - o[a3]);
+        let (h2, h3) = (poe.h[a2], poe.h[a3]);
+        let perp = p34 - h3 * h3.dot(&p34);
+        let cross = h3.cross(&p34);
+        let m = nalgebra::Matrix2::new(
+            h2.dot(&perp),
+            h2.dot(&cross),
+            2.0 * p23.dot(&perp),
+            2.0 * p23.dot(&cross),
         );
+        let rows = m.row(0).norm() * m.row(1).norm();
+        let det = m.determinant().abs();
+        if det.is_nan() || det <= 1e-9 * rows {
+            return Err(
+                "axes 1, 2, 3 have no pair parallel or meeting, and the quartic's constant matrix is singular"
+                    .into(),
+            );
+        }
+        IkPosition::General
     };
     Ok((position, o))
 }

@@ -179,9 +179,14 @@ impl Family {
                     IkPosition::Meet12 => (1, 2, "meet"),
                     IkPosition::Meet23 => (2, 3, "meet"),
                     IkPosition::Meet12Prismatic3 => (1, 2, "meet"),
+                    IkPosition::General => (1, 3, "in general position"),
                 };
                 let (i, j) = (axis(i).min(axis(j)), axis(i).max(axis(j)));
-                let mut arm = format!("axes {i} and {j} {relation}");
+                let mut arm = if *position == IkPosition::General {
+                    format!("axes {i} to {j} {relation} (a quartic)")
+                } else {
+                    format!("axes {i} and {j} {relation}")
+                };
                 if *position == IkPosition::Meet12Prismatic3 {
                     arm += &format!(", joint {} prismatic", axis(3));
                 }

@@ -114,8 +114,8 @@ pub fn render(model: &Model, origin: Origin<'_>, opts: EmitOptions) -> Module {
         items.push(function(g, &mut functions, opts, f));
     }
     items.push(ik_numeric_items());
-    if let Ok((_, solver)) = &model.ik {
-        items.push(ik_closed_form_items(solver));
+    if let Ok((family, solver)) = &model.ik {
+        items.push(ik_closed_form_items(family, solver));
     }
     let mut base_params = None;
     if let Ok(dynamics) = &model.dynamics {
@@ -258,7 +258,8 @@ fn ik_numeric_items() -> TokenStream {
 }
 
 /// The closed-form solver of the robot's family, with this robot's table.
-fn ik_closed_form_items(solver: &crate::ik::Solver) -> TokenStream {
+fn ik_closed_form_items(family: &Family, solver: &crate::ik::Solver) -> TokenStream {
+    let method = family.describe();
     let specific = match solver {
         crate::ik::Solver::Free(t) => free_joint_items(t),
         crate::ik::Solver::Calibrated(nominal) => {
@@ -300,6 +301,9 @@ fn ik_closed_form_items(solver: &crate::ik::Solver) -> TokenStream {
         pub use kernels::solutions::{IkBranch, IkSolutionSet, MAX_IK_SOLUTIONS};
         /// The solutions of a closed-form query for this robot.
         pub type IkSolutions = IkSolutionSet<DOF>;
+        /// The structure dhgen found in this robot's table and the method its
+        /// closed form uses (what `dhgen check` prints).
+        pub const IK_METHOD: &str = #method;
         #specific
     }
 }

@@ -350,3 +350,14 @@ fn ur10e_calibrated_round_trip() {
     };
     six_joint_round_trip(arm, 0x10e);
 }
+
+/// Each module says which structure its closed form was derived from.
+#[test]
+fn modules_state_their_method() {
+    use dhgen_generated::{iiwa14, shoulder6, stanford_rtb, ur10e_calibrated};
+    assert!(ur5::IK_METHOD.starts_with("UR type"), "{}", ur5::IK_METHOD);
+    assert!(stanford_rtb::IK_METHOD.contains("joint 3 prismatic"));
+    assert!(shoulder6::IK_METHOD.contains("spherical shoulder"));
+    assert!(iiwa14::IK_METHOD.contains("joint 3 held"));
+    assert!(ur10e_calibrated::IK_METHOD.starts_with("calibrated"));
+}

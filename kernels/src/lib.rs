@@ -38,6 +38,7 @@ pub mod params;
 pub mod pieper;
 pub mod planar;
 pub mod polish;
+pub mod polynomial;
 pub mod rng;
 pub mod rotations;
 pub mod sin_cos;
@@ -61,7 +62,7 @@ pub use tables::{
 /// compiled here. Each refers to its siblings through `super::`, so the set
 /// pasted as `mod kernels { pub mod name { text } ... }` compiles as it does
 /// here.
-pub const SOURCES: [(&str, &str); 16] = [
+pub const SOURCES: [(&str, &str); 17] = [
     ("dh", include_str!("dh.rs")),
     ("free_joint", include_str!("free_joint.rs")),
     ("math", include_str!("math.rs")),
@@ -70,6 +71,7 @@ pub const SOURCES: [(&str, &str); 16] = [
     ("pieper", include_str!("pieper.rs")),
     ("planar", include_str!("planar.rs")),
     ("polish", include_str!("polish.rs")),
+    ("polynomial", include_str!("polynomial.rs")),
     ("rng", include_str!("rng.rs")),
     ("rotations", include_str!("rotations.rs")),
     ("sin_cos", include_str!("sin_cos.rs")),

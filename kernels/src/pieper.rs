@@ -17,10 +17,12 @@
 
 use super::math::Math;
 use super::numeric_ik::ik_is_rigid;
+use super::polynomial::{IK_MAX_ROOTS, ik_real_roots};
 use super::rotations::IkAngles;
 use super::solutions::{IkBranch, IkSolutionSet, ik_wrap};
 use super::subproblems::{
-    IkTrig, IkV3, ik_axpy, ik_dot, ik_rot, ik_sp1, ik_sp1_scaled, ik_sp2, ik_sp3, ik_sp4, ik_sub,
+    IkTrig, IkV3, ik_axpy, ik_cross, ik_dot, ik_rot, ik_sp1, ik_sp1_scaled, ik_sp2, ik_sp3, ik_sp4,
+    ik_sub,
 };
 use super::tables::{IkPieperTable, IkPosition};
 
@@ -66,6 +68,9 @@ fn ik_position<M: Math>(t: &IkPieperTable, w: IkV3) -> ([IkArm; 4], usize) {
     }; 4];
     let mut n = 0;
     let mut push = |t: [IkTrig; 3], d3: f64, i: usize, j: usize| {
+        if n == arms.len() {
+            return;
+        }
         arms[n] = IkArm {
             t,
             d3,
@@ -123,6 +128,95 @@ fn ik_position<M: Math>(t: &IkPieperTable, w: IkV3) -> ([IkArm; 4], usize) {
                 for (j, &(q2, q3)) in t23[..n23].iter().enumerate() {
                     push([q1, q2, q3], 0.0, i, j);
                 }
+            }
+        }
+        IkPosition::General => {
+            // R1^T w - p12 = R2 (p23 + R3 p34) (SP5 of IK-Geo, eliminated our
+            // way): both sides have the same component H along h2 and the same
+            // squared norm N. As q1 turns, (H, N) runs over an ellipse
+            // o1 + M1 (c1, s1); as q3 turns, over o3 + M3 (c3, s3). Where they
+            // meet, (c3, s3) = M3^-1 ((H, N) - o3) is a unit vector: with
+            // t = tan(q1 / 2) a quartic in t.
+            let k = ik_neg(h1);
+            let kw = ik_dot(k, w);
+            let w_perp = ik_axpy(w, -kw, k);
+            let kxw = ik_cross(k, w);
+            let m1 = [
+                [ik_dot(h2, w_perp), ik_dot(h2, kxw)],
+                [-2.0 * ik_dot(p12, w_perp), -2.0 * ik_dot(p12, kxw)],
+            ];
+            let o1 = [
+                ik_dot(h2, k) * kw - ik_dot(h2, p12),
+                ik_dot(w, w) + ik_dot(p12, p12) - 2.0 * ik_dot(p12, k) * kw,
+            ];
+            let k3p = ik_dot(h3, p34);
+            let p34_perp = ik_axpy(p34, -k3p, h3);
+            let h3xp = ik_cross(h3, p34);
+            let m3 = [
+                [ik_dot(h2, p34_perp), ik_dot(h2, h3xp)],
+                [2.0 * ik_dot(p23, p34_perp), 2.0 * ik_dot(p23, h3xp)],
+            ];
+            let o3 = [
+                ik_dot(h2, p23) + ik_dot(h2, h3) * k3p,
+                ik_dot(p23, p23) + ik_dot(p34, p34) + 2.0 * ik_dot(p23, h3) * k3p,
+            ];
+            // M3 is a constant of the table (invertible, checked when the
+            // table was made).
+            let det3 = m3[0][0] * m3[1][1] - m3[0][1] * m3[1][0];
+            let inv3 = [
+                [m3[1][1] / det3, -m3[0][1] / det3],
+                [-m3[1][0] / det3, m3[0][0] / det3],
+            ];
+            let mul = |m: &[[f64; 2]; 2], v: [f64; 2]| {
+                [
+                    m[0][0] * v[0] + m[0][1] * v[1],
+                    m[1][0] * v[0] + m[1][1] * v[1],
+                ]
+            };
+            // z(c1, s1) = a + B (c1, s1); |z|^2 - 1 = al + be c + ga s + de c^2 + ep c s + ze s^2.
+            let a = mul(&inv3, [o1[0] - o3[0], o1[1] - o3[1]]);
+            let bc = mul(&inv3, [m1[0][0], m1[1][0]]);
+            let bs = mul(&inv3, [m1[0][1], m1[1][1]]);
+            let dot2 = |x: [f64; 2], y: [f64; 2]| x[0] * y[0] + x[1] * y[1];
+            let (al, be, ga) = (dot2(a, a) - 1.0, 2.0 * dot2(a, bc), 2.0 * dot2(a, bs));
+            let (de, ep, ze) = (dot2(bc, bc), 2.0 * dot2(bc, bs), dot2(bs, bs));
+            // Times (1 + t^2)^2, with c = (1 - t^2)/(1 + t^2), s = 2t/(1 + t^2).
+            let poly = [
+                al + be + de,
+                2.0 * (ga + ep),
+                2.0 * (al - de) + 4.0 * ze,
+                2.0 * (ga - ep),
+                al - be + de,
+            ];
+            let (ts, nt) = ik_real_roots::<M>(&poly, 4);
+            let mut cands = [zero; IK_MAX_ROOTS + 1];
+            let mut nq = 0;
+            for &t1 in &ts[..nt] {
+                let d = 1.0 / (1.0 + t1 * t1);
+                cands[nq] = ((1.0 - t1 * t1) * d, 2.0 * t1 * d);
+                nq += 1;
+            }
+            // q1 = pi is t = infinity: a root when the leading coefficient
+            // vanishes (relative to the others).
+            let size = poly.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+            if poly[4].abs() <= 1e-10 * size {
+                cands[nq] = (-1.0, 0.0);
+                nq += 1;
+            }
+            for (i, &q1) in cands[..nq].iter().enumerate() {
+                // (c3, s3) = a + B (c1, s1), a unit vector up to rounding.
+                let z = [
+                    a[0] + bc[0] * q1.0 + bs[0] * q1.1,
+                    a[1] + bc[1] * q1.0 + bs[1] * q1.1,
+                ];
+                let nz = M::sqrt(z[0] * z[0] + z[1] * z[1]);
+                if nz.is_nan() || nz <= 0.0 {
+                    continue;
+                }
+                let q3 = (z[0] / nz, z[1] / nz);
+                let x1 = ik_sub(ik_rot(k, q1, w), p12);
+                let x3 = ik_axpy(p23, 1.0, ik_rot(h3, q3, p34));
+                push([q1, ik_sp1::<M>(h2, x3, x1), q3], 0.0, i & 1, i >> 1);
             }
         }
         IkPosition::Meet12Prismatic3 => {
@@ -214,7 +308,7 @@ pub fn ik_pieper<M: Math>(
     let shared = match t.position {
         IkPosition::Parallel23 | IkPosition::Meet23 => 0,
         IkPosition::Parallel12 | IkPosition::Meet12 => 2,
-        IkPosition::Meet12Prismatic3 => 3,
+        IkPosition::Meet12Prismatic3 | IkPosition::General => 3,
     };
     let mut shared_lanes = [usize::MAX; 2];
     // Per wrist solution: the arm it belongs to, its root, the six lanes.

@@ -88,6 +88,9 @@ pub enum IkPosition {
     /// Axes 1 and 2 meet, joint 3 prismatic: q3 from a quadratic, then q1
     /// and q2 by SP2.
     Meet12Prismatic3,
+    /// No pair of the three parallel or meeting: q1 from a quartic (the
+    /// intersection of two ellipses, IK-Geo's SP5), then q3 and q2.
+    General,
 }
 
 /// The constants of the product-of-exponentials spherical-wrist solver

@@ -284,3 +284,84 @@ fn subproblems_recover_the_angles_they_were_built_from() {
         }
     }
 }
+
+/// The quartic's real roots: polynomials built from known real roots (and a
+/// complex pair, which must give none), double roots included, found to
+/// 1e-9 relative.
+#[test]
+fn real_roots_of_quartics_built_from_their_roots() {
+    use crate::polynomial::ik_real_roots;
+    let mut rng = SplitMix64::new(0x4);
+    // (x - r) times a polynomial of degree k, coefficients ascending.
+    let times = |p: [f64; 5], r: f64| {
+        let mut q = [0.0; 5];
+        for i in (0..5).rev() {
+            q[i] = if i > 0 { p[i - 1] } else { 0.0 } - r * p[i];
+        }
+        q
+    };
+    for case in 0..20_000 {
+        let real = case % 3; // 0: four real roots, 1: two real and a complex pair, 2: a double root
+        let mut r: Vec<f64> = (0..4).map(|_| rng.uniform(-5.0, 5.0)).collect();
+        if real == 2 {
+            r[1] = r[0];
+        }
+        let mut p = [1.0, 0.0, 0.0, 0.0, 0.0];
+        let wanted: Vec<f64> = if real == 1 {
+            // (x - r0)(x - r1)((x - u)^2 + v^2), v > 0.
+            p = times(times(p, r[0]), r[1]);
+            let (u, v) = (r[2], rng.uniform(0.5, 3.0));
+            let quad = [u * u + v * v, -2.0 * u, 1.0];
+            let mut q = [0.0; 5];
+            for i in 0..3 {
+                for j in 0..3 {
+                    if i + j < 5 {
+                        q[i + j] += p[i] * quad[j];
+                    }
+                }
+            }
+            p = q;
+            r[..2].to_vec()
+        } else {
+            for &x in &r {
+                p = times(p, x);
+            }
+            r.clone()
+        };
+        let scale = rng.uniform(0.1, 10.0);
+        let p = p.map(|c| c * scale);
+        let (roots, n) = ik_real_roots::<Libm>(&p, 4);
+        let mut want = wanted.clone();
+        want.sort_by(f64::total_cmp);
+        want.dedup_by(|a, b| (*a - *b).abs() < 1e-6 * (1.0 + a.abs()));
+        // Roots closer than 1e-2 (relative) are an ill-conditioned cluster:
+        // their count may differ, each root found must still be near a true
+        // one; a double root is found to about sqrt(eps).
+        let clustered = want
+            .windows(2)
+            .any(|w| w[1] - w[0] < 1e-2 * (1.0 + w[1].abs()));
+        let tol = if clustered {
+            1e-2
+        } else if real == 2 {
+            1e-5
+        } else {
+            1e-9
+        };
+        for &x in &roots[..n] {
+            let near = want.iter().any(|w| (x - w).abs() < tol * (1.0 + w.abs()));
+            assert!(
+                near,
+                "case {case}: root {x} not among {want:?} ({:?})",
+                &roots[..n]
+            );
+        }
+        if !clustered {
+            assert_eq!(
+                n,
+                want.len(),
+                "case {case}: {:?} against {want:?}",
+                &roots[..n]
+            );
+        }
+    }
+}

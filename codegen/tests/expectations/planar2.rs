@@ -180,6 +180,9 @@ pub fn ik_numeric(
 pub use kernels::solutions::{IkBranch, IkSolutionSet, MAX_IK_SOLUTIONS};
 /// The solutions of a closed-form query for this robot.
 pub type IkSolutions = IkSolutionSet<DOF>;
+/// The structure dhgen found in this robot's table and the method its
+/// closed form uses (what `dhgen check` prints).
+pub const IK_METHOD: &str = "planar chain (all twists 0): closed form, elbow up and down";
 pub use kernels::tables::IkPlanarTable;
 /// This robot's constants for the closed-form solver.
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
