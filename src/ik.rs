@@ -7,7 +7,8 @@ use std::fmt::Write as _;
 
 use dhgen_codegen::ik::Solver;
 use dhgen_runtime::ik::{
-    IkBranch, IkSolutionSet, ik_free, ik_is_rigid, ik_pieper, ik_planar, ik_polish, ik_ur, ik_wrist,
+    IkBranch, IkSolutionSet, ik_free, ik_is_rigid, ik_pieper, ik_planar, ik_polish,
+    ik_three_parallel, ik_ur, ik_wrist,
 };
 use dhgen_runtime::nalgebra::{Matrix4, Rotation3, SVector};
 use dhgen_runtime::{Robot, SplitMix64};
@@ -220,11 +221,12 @@ fn closed_form<const N: usize, R: Robot<N>>(
         Solver::Ur(table) => Some(ik_ur::<6>(table, &limits6(), &t)),
         Solver::Wrist(table) => Some(ik_wrist(table, &limits6(), &t)),
         Solver::Pieper(table) => Some(ik_pieper(table, &limits6(), &t)),
+        Solver::Parallel(table) => Some(ik_three_parallel(table, &limits6(), &t)),
         _ => None,
     };
     match solver {
         Solver::Ur(table) if N == 5 => report(&ik_ur::<N>(table, &robot.limits(), &t), revolute),
-        Solver::Ur(_) | Solver::Wrist(_) | Solver::Pieper(_) => {
+        Solver::Ur(_) | Solver::Wrist(_) | Solver::Pieper(_) | Solver::Parallel(_) => {
             report(&six(solver).unwrap_or(IkSolutionSet::empty()), revolute)
         }
         Solver::Calibrated(nominal) => {

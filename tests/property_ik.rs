@@ -11,7 +11,7 @@ mod common;
 use dhgen_codegen::description::{Actuator, Convention, DhRow, Joint, JointKind, Robot};
 use dhgen_codegen::ik::{Family, Solver, recognise};
 use dhgen_runtime::DhChain;
-use dhgen_runtime::ik::{ik_pieper, ik_planar, ik_ur, ik_wrist};
+use dhgen_runtime::ik::{ik_pieper, ik_planar, ik_three_parallel, ik_ur, ik_wrist};
 use dhgen_runtime::nalgebra::SVector;
 use proptest::prelude::*;
 use std::f64::consts::FRAC_PI_2;
@@ -479,17 +479,20 @@ fn pieper_robot(
     r
 }
 
-fn pieper_round_trip(r: &Robot, q: &[f64]) -> Result<usize, String> {
+/// Round trip of a six-joint robot through the subproblem solver `solve`
+/// picks from its recognised solver (`None`: not the solver expected).
+fn subproblem_round_trip(
+    r: &Robot,
+    q: &[f64],
+    solve: impl Fn(&Solver, &[[f64; 4]; 4]) -> Option<Vec<[f64; 6]>>,
+) -> Result<(), String> {
     let (family, solver) = recognise(r).map_err(|e| format!("not recognised: {e}"))?;
-    let Solver::Pieper(t) = solver else {
-        return Err(format!("{family:?}"));
-    };
     let chain = chain_of::<6>(r);
     let qa: [f64; 6] = std::array::from_fn(|i| q[i]);
     let m = chain.fk(&SVector::from(qa));
     let target: [[f64; 4]; 4] = std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)]));
-    let sols = ik_pieper(&t, &[[f64::NEG_INFINITY, f64::INFINITY]; 6], &target);
-    for s in sols.as_slice() {
+    let sols = solve(&solver, &target).ok_or_else(|| format!("{family:?}"))?;
+    for s in &sols {
         let f = chain.fk(&SVector::from(*s));
         if (f - m).amax() > 1e-9 {
             return Err(format!(
@@ -498,13 +501,26 @@ fn pieper_round_trip(r: &Robot, q: &[f64]) -> Result<usize, String> {
             ));
         }
     }
-    if !near_singular(&chain, &qa) && !contains(r, sols.as_slice(), &qa) {
-        return Err(format!(
-            "{family:?}: q = {q:?} not among {:?}",
-            sols.as_slice()
-        ));
+    if !near_singular(&chain, &qa) && !contains(r, &sols, &qa) {
+        return Err(format!("{family:?}: q = {q:?} not among {sols:?}"));
     }
-    Ok(sols.len())
+    Ok(())
+}
+
+const FREE: [[f64; 2]; 6] = [[f64::NEG_INFINITY, f64::INFINITY]; 6];
+
+fn pieper_round_trip(r: &Robot, q: &[f64]) -> Result<(), String> {
+    subproblem_round_trip(r, q, |s, t| match s {
+        Solver::Pieper(p) => Some(ik_pieper(p, &FREE, t).as_slice().to_vec()),
+        _ => None,
+    })
+}
+
+fn parallel_round_trip(r: &Robot, q: &[f64]) -> Result<(), String> {
+    subproblem_round_trip(r, q, |s, t| match s {
+        Solver::Parallel(p) => Some(ik_three_parallel(p, &FREE, t).as_slice().to_vec()),
+        _ => None,
+    })
 }
 
 proptest! {
@@ -525,6 +541,76 @@ proptest! {
         for r in [&standard, &modified] {
             for q in &qs {
                 let res = pieper_round_trip(r, q);
+                prop_assert!(res.is_ok(), "{:?}: {}", r.convention, res.unwrap_err());
+            }
+        }
+    }
+}
+
+/// A six-joint arm with three consecutive parallel axes, 2-4 (`late` false:
+/// alpha2 = alpha3 = 0) or 3-5 (alpha3 = alpha4 = 0), and otherwise random
+/// geometry; with `meet`, the two axes beyond them meet (a5 = 0, or a1 = 0
+/// for 3-5). `flip` turns either parallel twist to 180 degrees (an axis
+/// anti-parallel to the others).
+fn parallel_robot(
+    twists: &[f64],
+    lengths: &[f64],
+    offsets: &[f64],
+    (meet, late): (bool, bool),
+    flip: [bool; 2],
+) -> Robot {
+    let twist = |f: bool| if f { std::f64::consts::PI } else { 0.0 };
+    let mut alpha: [f64; 6] = std::array::from_fn(|i| twists[i]);
+    let mut a: [f64; 6] = std::array::from_fn(|i| lengths[i]);
+    let d: [f64; 6] = std::array::from_fn(|i| lengths[i + 2]);
+    if late {
+        (alpha[2], alpha[3]) = (twist(flip[0]), twist(flip[1]));
+        if meet {
+            a[0] = 0.0;
+        }
+    } else {
+        (alpha[1], alpha[2]) = (twist(flip[0]), twist(flip[1]));
+        if meet {
+            a[4] = 0.0;
+        }
+    }
+    let mut r = robot(6, &[0.0; 8], [true; 3], offsets, 0.0);
+    for (i, j) in r.joints.iter_mut().enumerate() {
+        j.dh = DhRow {
+            alpha: alpha[i],
+            a: a[i],
+            d: d[i],
+            theta: offsets[i],
+        };
+    }
+    r.tool = Some(DhRow {
+        alpha: 0.0,
+        a: 0.0,
+        d: lengths[7],
+        theta: offsets[5],
+    });
+    r
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+
+    #[test]
+    fn random_arms_with_three_parallel_axes_round_trip(
+        meet in any::<bool>(),
+        late in any::<bool>(),
+        flip in any::<[bool; 2]>(),
+        twists in prop::collection::vec(prop_oneof![0.3f64..2.8, -2.8f64..-0.3], 6),
+        lengths in prop::collection::vec(prop_oneof![0.05f64..0.6, -0.6f64..-0.05], 8),
+        offsets in prop::collection::vec(-3.0f64..3.0, 6),
+        qs in prop::collection::vec(prop::collection::vec(-3.1f64..3.1, 6), 20),
+        base in (-3.0f64..3.0, -0.5f64..0.5),
+    ) {
+        let standard = parallel_robot(&twists, &lengths, &offsets, (meet, late), flip);
+        let modified = to_modified(&standard, base.0, base.1);
+        for r in [&standard, &modified] {
+            for q in &qs {
+                let res = parallel_round_trip(r, q);
                 prop_assert!(res.is_ok(), "{:?}: {}", r.convention, res.unwrap_err());
             }
         }

@@ -9,7 +9,7 @@
 use nalgebra::Vector3;
 
 use crate::poe::Poe;
-use dhgen_kernels::tables::{IkFreeTable, IkPieperTable, IkPosition};
+use dhgen_kernels::tables::{IkFreeTable, IkParallelTable, IkPieperTable, IkPosition};
 
 type V3 = Vector3<f64>;
 
@@ -288,4 +288,56 @@ fn self_check(poe: &Poe, table: &IkFreeTable) -> Result<(), String> {
         ));
     }
     Ok(())
+}
+
+/// The three-parallel table of a six-joint revolute chain whose axes 2, 3, 4
+/// (or, reversed, 3, 4, 5) are parallel, or why there is none.
+pub fn three_parallel(poe: &Poe) -> Result<IkParallelTable, String> {
+    parallel_table(poe, false).or_else(|forward| {
+        parallel_table(&poe.reversed(), true)
+            .map_err(|backward| format!("axes 2-4: {forward}; axes 3-5: {backward}"))
+    })
+}
+
+fn parallel_table(poe: &Poe, reversed: bool) -> Result<IkParallelTable, String> {
+    if poe.prismatic.iter().any(|p| *p) {
+        return Err("a prismatic joint".into());
+    }
+    if !(poe.parallel(1, 2) && poe.parallel(1, 3)) {
+        return Err("not parallel".into());
+    }
+    if poe.parallel(0, 1) || poe.parallel(1, 4) {
+        return Err("axis 1 or 5 parallel to them too (a planar arm)".into());
+    }
+    let mut o = poe.o.clone();
+    let decoupled = match poe.meet(4, 5) {
+        Some(m) => {
+            o[4] = m;
+            o[5] = m;
+            true
+        }
+        None => {
+            // The quartic inverts the constant matrix of h2 . R5 (p56, h6).
+            let (h2, h5) = (poe.h[1], poe.h[4]);
+            let row = |x: V3| {
+                let perp = x - h5 * h5.dot(&x);
+                [h2.dot(&perp), h2.dot(&h5.cross(&x))]
+            };
+            let (a, b) = (row(o[5] - o[4]), row(poe.h[5]));
+            let det = a[0] * b[1] - a[1] * b[0];
+            let size = (a[0].hypot(a[1])) * (b[0].hypot(b[1]));
+            if det.is_nan() || det.abs() <= 1e-9 * size {
+                return Err("axes 5 and 6 neither meet nor leave the quartic solvable".into());
+            }
+            false
+        }
+    };
+    let t = pieper_table(poe, &o, IkPosition::General, reversed);
+    Ok(IkParallelTable {
+        h: t.h,
+        p: t.p,
+        r6t: t.r6t,
+        decoupled,
+        reversed,
+    })
 }

@@ -31,7 +31,9 @@
 //! These DH-aligned families run on specialised kernels. Any other chain is
 //! put in product-of-exponentials form (`poe`) and tried on the subproblem
 //! decomposition (`decomposition`): six joints with three consecutive axes
-//! meeting in a point, anywhere, and seven joints with one joint held.
+//! meeting in a point or parallel, and seven joints with one joint held. A
+//! six-joint table within calibration distance of one of these structures
+//! gets the nominal structure's solver, polished by Newton's method.
 //! Everything else gets the numeric solver only, and `dhgen check` says why.
 //! Equalities hold to `TOLERANCE` (1e-9 rad or m).
 
@@ -54,7 +56,8 @@ pub const CALIBRATION_SLACK: f64 = 1e-2;
 pub const CALIBRATION_ANGLE: f64 = 1e-2;
 
 pub use dhgen_kernels::tables::{
-    IkFrame, IkFreeTable, IkPieperTable, IkPlanarTable, IkPosition, IkUrTable, IkWristTable,
+    IkFrame, IkFreeTable, IkParallelTable, IkPieperTable, IkPlanarTable, IkPosition, IkUrTable,
+    IkWristTable,
 };
 
 use crate::decomposition;
@@ -94,6 +97,15 @@ pub enum Family {
         /// The largest twist moved to reach it (rad).
         angle: f64,
     },
+    /// Six revolute joints, three consecutive axes parallel (2-4, or 3-5
+    /// when `reversed`), any other geometry: the product-of-exponentials
+    /// solver of `three_parallel`.
+    ThreeParallel {
+        /// Axes 5 and 6 meet (2 and 1 when reversed): no quartic.
+        decoupled: bool,
+        /// The parallel axes are 3, 4, 5.
+        reversed: bool,
+    },
     /// Seven revolute joints, one held at a given angle (`ik_free`), the
     /// other six of the `Pieper` kind.
     FreeJoint {
@@ -117,6 +129,8 @@ pub enum Solver {
     Planar(IkPlanarTable),
     /// The product-of-exponentials solver for three axes meeting in a point.
     Pieper(IkPieperTable),
+    /// The three-parallel-axes solver.
+    Parallel(IkParallelTable),
     /// The seven-joint solver with one joint held.
     Free(IkFreeTable),
     /// The nominal structure's solver, polished on the real table.
@@ -148,6 +162,24 @@ impl Family {
                 return format!(
                     "calibrated: within {length:.1e} m and {angle:.1e} rad of a solvable table; its closed form ({}), every branch polished by Newton's method on the real table (non-converging branches dropped)",
                     nominal.describe()
+                );
+            }
+            Family::ThreeParallel {
+                decoupled,
+                reversed,
+            } => {
+                let (axes, pair) = if *reversed {
+                    ("3, 4, 5", "1 and 2")
+                } else {
+                    ("2, 3, 4", "5 and 6")
+                };
+                let how = if *decoupled {
+                    format!("axes {pair} meet: q1 and the wrist by SP4")
+                } else {
+                    "q1 and the wrist from a quartic".to_string()
+                };
+                return format!(
+                    "axes {axes} parallel, {how}: closed form by subproblems (product of exponentials), up to 8 branches"
                 );
             }
             Family::FreeJoint {
@@ -445,7 +477,8 @@ fn six_joint(
         })
     })
     .or_else(|why| {
-        decomposition::six_joint(&chain.poe())
+        let poe = chain.poe();
+        decomposition::six_joint(&poe)
             .map(|t| {
                 let family = Family::Pieper {
                     position: t.position,
@@ -453,7 +486,21 @@ fn six_joint(
                 };
                 (family, Solver::Pieper(t))
             })
-            .map_err(|general| format!("{why}; in general form: {general}"))
+            .or_else(|meeting| {
+                decomposition::three_parallel(&poe)
+                    .map(|t| {
+                        let family = Family::ThreeParallel {
+                            decoupled: t.decoupled,
+                            reversed: t.reversed,
+                        };
+                        (family, Solver::Parallel(t))
+                    })
+                    .map_err(|parallel| {
+                        format!(
+                            "{why}; in general form: three axes meeting {meeting}; three parallel {parallel}"
+                        )
+                    })
+            })
     })
 }
 

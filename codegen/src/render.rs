@@ -411,6 +411,27 @@ fn solver_table(solver: &crate::ik::Solver) -> (TokenStream, TokenStream, &'stat
                 "dhgen_kernels::pieper::ik_pieper",
             )
         }
+        crate::ik::Solver::Parallel(t) => {
+            let (h, p, r6t) = (rows(&t.h), rows(&t.p), rows(&t.r6t));
+            let (decoupled, reversed) = (t.decoupled, t.reversed);
+            (
+                quote! {
+                    pub use kernels::tables::IkParallelTable;
+                    /// This robot's constants for the closed-form solver: its chain in
+                    /// product-of-exponentials form at q = 0.
+                    #allow
+                    pub const IK_PARALLEL_TABLE: IkParallelTable = IkParallelTable {
+                        h: #h, p: #p, r6t: #r6t, decoupled: #decoupled, reversed: #reversed,
+                    };
+                },
+                quote!(kernels::three_parallel::ik_three_parallel::<PlatformMath>(
+                    &IK_PARALLEL_TABLE,
+                    &LIMITS,
+                    target
+                )),
+                "dhgen_kernels::three_parallel::ik_three_parallel",
+            )
+        }
         // Not nested: `derive` wraps only six-joint solvers.
         crate::ik::Solver::Free(_) | crate::ik::Solver::Calibrated(_) => {
             (quote!(), quote!(IkSolutionSet::empty()), "")

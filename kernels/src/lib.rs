@@ -9,6 +9,7 @@
 //!   [`pieper`] (any six-joint chain with three consecutive axes meeting in
 //!   a point, in product-of-exponentials form), built on the Paden-Kahan
 //!   [`subproblems`]; [`free_joint`] (seven-joint arms with one joint held);
+//!   [`three_parallel`] (six joints with three consecutive parallel axes);
 //!   [`polish`] (Newton refinement for calibrated arms);
 //!   each
 //!   returning a [`solutions::IkSolutionSet`], configured by the constant
@@ -45,6 +46,7 @@ pub mod sin_cos;
 pub mod solutions;
 pub mod subproblems;
 pub mod tables;
+pub mod three_parallel;
 pub mod ur;
 pub mod wrist;
 
@@ -55,14 +57,15 @@ pub use params::{JointParams, PARAMS_PER_JOINT};
 pub use rng::SplitMix64;
 pub use solutions::{IkBranch, IkSolutionSet, MAX_IK_SOLUTIONS};
 pub use tables::{
-    IkFrame, IkFreeTable, IkPieperTable, IkPlanarTable, IkPosition, IkUrTable, IkWristTable,
+    IkFrame, IkFreeTable, IkParallelTable, IkPieperTable, IkPlanarTable, IkPosition, IkUrTable,
+    IkWristTable,
 };
 
 /// The source text of every module of this crate, `(name, text)`, exactly as
 /// compiled here. Each refers to its siblings through `super::`, so the set
 /// pasted as `mod kernels { pub mod name { text } ... }` compiles as it does
 /// here.
-pub const SOURCES: [(&str, &str); 17] = [
+pub const SOURCES: [(&str, &str); 18] = [
     ("dh", include_str!("dh.rs")),
     ("free_joint", include_str!("free_joint.rs")),
     ("math", include_str!("math.rs")),
@@ -78,6 +81,7 @@ pub const SOURCES: [(&str, &str); 17] = [
     ("solutions", include_str!("solutions.rs")),
     ("subproblems", include_str!("subproblems.rs")),
     ("tables", include_str!("tables.rs")),
+    ("three_parallel", include_str!("three_parallel.rs")),
     ("ur", include_str!("ur.rs")),
     ("wrist", include_str!("wrist.rs")),
 ];

@@ -17,12 +17,11 @@
 
 use super::math::Math;
 use super::numeric_ik::ik_is_rigid;
-use super::polynomial::{IK_MAX_ROOTS, ik_real_roots};
 use super::rotations::IkAngles;
 use super::solutions::{IkBranch, IkSolutionSet, ik_wrap};
 use super::subproblems::{
-    IkTrig, IkV3, ik_axpy, ik_cross, ik_dot, ik_rot, ik_sp1, ik_sp1_scaled, ik_sp2, ik_sp3, ik_sp4,
-    ik_sub,
+    IkTrig, IkV3, ik_axpy, ik_cross, ik_dot, ik_ellipses, ik_rot, ik_sp1, ik_sp1_scaled, ik_sp2,
+    ik_sp3, ik_sp4, ik_sub,
 };
 use super::tables::{IkPieperTable, IkPosition};
 
@@ -160,60 +159,8 @@ fn ik_position<M: Math>(t: &IkPieperTable, w: IkV3) -> ([IkArm; 4], usize) {
                 ik_dot(h2, p23) + ik_dot(h2, h3) * k3p,
                 ik_dot(p23, p23) + ik_dot(p34, p34) + 2.0 * ik_dot(p23, h3) * k3p,
             ];
-            // M3 is a constant of the table (invertible, checked when the
-            // table was made).
-            let det3 = m3[0][0] * m3[1][1] - m3[0][1] * m3[1][0];
-            let inv3 = [
-                [m3[1][1] / det3, -m3[0][1] / det3],
-                [-m3[1][0] / det3, m3[0][0] / det3],
-            ];
-            let mul = |m: &[[f64; 2]; 2], v: [f64; 2]| {
-                [
-                    m[0][0] * v[0] + m[0][1] * v[1],
-                    m[1][0] * v[0] + m[1][1] * v[1],
-                ]
-            };
-            // z(c1, s1) = a + B (c1, s1); |z|^2 - 1 = al + be c + ga s + de c^2 + ep c s + ze s^2.
-            let a = mul(&inv3, [o1[0] - o3[0], o1[1] - o3[1]]);
-            let bc = mul(&inv3, [m1[0][0], m1[1][0]]);
-            let bs = mul(&inv3, [m1[0][1], m1[1][1]]);
-            let dot2 = |x: [f64; 2], y: [f64; 2]| x[0] * y[0] + x[1] * y[1];
-            let (al, be, ga) = (dot2(a, a) - 1.0, 2.0 * dot2(a, bc), 2.0 * dot2(a, bs));
-            let (de, ep, ze) = (dot2(bc, bc), 2.0 * dot2(bc, bs), dot2(bs, bs));
-            // Times (1 + t^2)^2, with c = (1 - t^2)/(1 + t^2), s = 2t/(1 + t^2).
-            let poly = [
-                al + be + de,
-                2.0 * (ga + ep),
-                2.0 * (al - de) + 4.0 * ze,
-                2.0 * (ga - ep),
-                al - be + de,
-            ];
-            let (ts, nt) = ik_real_roots::<M>(&poly, 4);
-            let mut cands = [zero; IK_MAX_ROOTS + 1];
-            let mut nq = 0;
-            for &t1 in &ts[..nt] {
-                let d = 1.0 / (1.0 + t1 * t1);
-                cands[nq] = ((1.0 - t1 * t1) * d, 2.0 * t1 * d);
-                nq += 1;
-            }
-            // q1 = pi is t = infinity: a root when the leading coefficient
-            // vanishes (relative to the others).
-            let size = poly.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-            if poly[4].abs() <= 1e-10 * size {
-                cands[nq] = (-1.0, 0.0);
-                nq += 1;
-            }
-            for (i, &q1) in cands[..nq].iter().enumerate() {
-                // (c3, s3) = a + B (c1, s1), a unit vector up to rounding.
-                let z = [
-                    a[0] + bc[0] * q1.0 + bs[0] * q1.1,
-                    a[1] + bc[1] * q1.0 + bs[1] * q1.1,
-                ];
-                let nz = M::sqrt(z[0] * z[0] + z[1] * z[1]);
-                if nz.is_nan() || nz <= 0.0 {
-                    continue;
-                }
-                let q3 = (z[0] / nz, z[1] / nz);
+            let (pairs, np) = ik_ellipses::<M>(m1, o1, m3, o3);
+            for (i, &(q1, q3)) in pairs[..np].iter().enumerate() {
                 let x1 = ik_sub(ik_rot(k, q1, w), p12);
                 let x3 = ik_axpy(p23, 1.0, ik_rot(h3, q3, p34));
                 push([q1, ik_sp1::<M>(h2, x3, x1), q3], 0.0, i & 1, i >> 1);
@@ -243,6 +190,40 @@ fn ik_position<M: Math>(t: &IkPieperTable, w: IkV3) -> ([IkArm; 4], usize) {
     (arms, n)
 }
 
+/// The pose a chain in product-of-exponentials form must reach, as `R_06`
+/// (the target's rotation times `R_6T^T`) and the target's position: for a
+/// chain read backwards, the target's inverse.
+#[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
+#[inline(always)]
+pub(crate) fn ik_chain_target(
+    reversed: bool,
+    r6t: &[[f64; 3]; 3],
+    target: &[[f64; 4]; 4],
+) -> ([[f64; 3]; 3], IkV3) {
+    let mut r = [[0.0; 3]; 3];
+    let mut p = [0.0; 3];
+    for i in 0..3 {
+        for j in 0..3 {
+            r[i][j] = if reversed { target[j][i] } else { target[i][j] };
+        }
+    }
+    for i in 0..3 {
+        p[i] = if reversed {
+            -(r[i][0] * target[0][3] + r[i][1] * target[1][3] + r[i][2] * target[2][3])
+        } else {
+            target[i][3]
+        };
+    }
+    let mut r06 = [[0.0; 3]; 3];
+    for i in 0..3 {
+        for j in 0..3 {
+            // The constant first: its zero entries drop out (see `subproblems`).
+            r06[i][j] = ik_dot(r6t[j], r[i]);
+        }
+    }
+    (r06, p)
+}
+
 /// Relative tolerance of a double root of the prismatic quadratic.
 const IK_DISC_TOLERANCE: f64 = 1e-12;
 
@@ -263,33 +244,7 @@ pub fn ik_pieper<M: Math>(
     if !ik_is_rigid(target) {
         return out;
     }
-    // The pose the table's chain must reach: the target, or its inverse.
-    let mut r = [[0.0; 3]; 3];
-    let mut p = [0.0; 3];
-    for i in 0..3 {
-        for j in 0..3 {
-            r[i][j] = if t.reversed {
-                target[j][i]
-            } else {
-                target[i][j]
-            };
-        }
-    }
-    for i in 0..3 {
-        p[i] = if t.reversed {
-            -(r[i][0] * target[0][3] + r[i][1] * target[1][3] + r[i][2] * target[2][3])
-        } else {
-            target[i][3]
-        };
-    }
-    // R06 = R_0T R_6T^T, as columns applied to vectors: R06 v.
-    let mut r06 = [[0.0; 3]; 3];
-    for i in 0..3 {
-        for j in 0..3 {
-            // The constant first: its zero entries drop out (see `subproblems`).
-            r06[i][j] = ik_dot(t.r6t[j], r[i]);
-        }
-    }
+    let (r06, p) = ik_chain_target(t.reversed, &t.r6t, target);
     // R06 v for a constant v: the constant first in each product.
     let apply = |m: &[[f64; 3]; 3], v: IkV3| -> IkV3 {
         [ik_dot(v, m[0]), ik_dot(v, m[1]), ik_dot(v, m[2])]

@@ -6,7 +6,10 @@
 //! - **SP1** `rot(k, t) p1 = p2`: one angle;
 //! - **SP2** `rot(k1, t1) p1 = rot(k2, t2) p2`: up to two angle pairs;
 //! - **SP3** `|rot(k, t) p1 - p2| = d`: up to two angles;
-//! - **SP4** `h . rot(k, t) p = d`: up to two angles.
+//! - **SP4** `h . rot(k, t) p = d`: up to two angles;
+//! - two ellipses `o1 + M1 (cos t1, sin t1) = o3 + M3 (cos t3, sin t3)` in the
+//!   plane: up to four angle pairs, from a quartic (the core of IK-Geo's SP5
+//!   and SP6).
 //!
 //! Axes are unit vectors. Every angle is returned as its `(cos, sin)` pair, so
 //! a solver chains rotations without trigonometric calls and takes one atan2
@@ -15,6 +18,7 @@
 //! `(1, 0)`; one without a solution gives none.
 
 use super::math::Math;
+use super::polynomial::{IK_MAX_ROOTS, ik_real_roots};
 
 /// A vector in R^3.
 pub type IkV3 = [f64; 3];
@@ -195,6 +199,76 @@ pub fn ik_sp2<M: Math>(k1: IkV3, p1: IkV3, k2: IkV3, p2: IkV3) -> IkRoots<(IkTri
     let n = if n1 == 0 || n2 == 0 { 0 } else { n1.max(n2) };
     for i in 0..n {
         out[i] = (t1[i.min(n1 - 1)], t2[if n2 == 2 { 1 - i } else { 0 }]);
+    }
+    (out, n)
+}
+
+/// Every `(t1, t3)` with `o1 + M1 (cos t1, sin t1) = o3 + M3 (cos t3, sin t3)`
+/// (2x2 matrices, row-major), `M3` invertible: `z = M3^-1 (o1 - o3 + M1 (c1,
+/// s1))` must be a unit vector, `(cos t3, sin t3)`; with `t = tan(t1 / 2)`,
+/// `(|z|^2 - 1)(1 + t^2)^2` is a quartic in `t`. `t1 = pi` (t infinite) is a
+/// root when the quartic's leading coefficient vanishes. Up to 4 pairs (5
+/// slots: a root at infinity may come on top of a degenerate quartic's).
+#[inline(always)]
+pub fn ik_ellipses<M: Math>(
+    m1: [[f64; 2]; 2],
+    o1: [f64; 2],
+    m3: [[f64; 2]; 2],
+    o3: [f64; 2],
+) -> ([(IkTrig, IkTrig); IK_MAX_ROOTS + 1], usize) {
+    let mut out = [((1.0, 0.0), (1.0, 0.0)); IK_MAX_ROOTS + 1];
+    let det3 = m3[0][0] * m3[1][1] - m3[0][1] * m3[1][0];
+    let inv3 = [
+        [m3[1][1] / det3, -m3[0][1] / det3],
+        [-m3[1][0] / det3, m3[0][0] / det3],
+    ];
+    let mul = |m: &[[f64; 2]; 2], v: [f64; 2]| {
+        [
+            m[0][0] * v[0] + m[0][1] * v[1],
+            m[1][0] * v[0] + m[1][1] * v[1],
+        ]
+    };
+    // z(c, s) = a + B (c, s); |z|^2 - 1 = al + be c + ga s + de c^2 + ep c s + ze s^2.
+    let a = mul(&inv3, [o1[0] - o3[0], o1[1] - o3[1]]);
+    let bc = mul(&inv3, [m1[0][0], m1[1][0]]);
+    let bs = mul(&inv3, [m1[0][1], m1[1][1]]);
+    let dot2 = |x: [f64; 2], y: [f64; 2]| x[0] * y[0] + x[1] * y[1];
+    let (al, be, ga) = (dot2(a, a) - 1.0, 2.0 * dot2(a, bc), 2.0 * dot2(a, bs));
+    let (de, ep, ze) = (dot2(bc, bc), 2.0 * dot2(bc, bs), dot2(bs, bs));
+    // Times (1 + t^2)^2, with c = (1 - t^2)/(1 + t^2), s = 2t/(1 + t^2).
+    let poly = [
+        al + be + de,
+        2.0 * (ga + ep),
+        2.0 * (al - de) + 4.0 * ze,
+        2.0 * (ga - ep),
+        al - be + de,
+    ];
+    let (ts, nt) = ik_real_roots::<M>(&poly, 4);
+    let mut t1s = [(1.0, 0.0); IK_MAX_ROOTS + 1];
+    let mut n1 = 0;
+    for &t in &ts[..nt] {
+        let d = 1.0 / (1.0 + t * t);
+        t1s[n1] = ((1.0 - t * t) * d, 2.0 * t * d);
+        n1 += 1;
+    }
+    let size = poly.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    if poly[4].abs() <= 1e-10 * size {
+        t1s[n1] = (-1.0, 0.0);
+        n1 += 1;
+    }
+    let mut n = 0;
+    for &t1 in &t1s[..n1] {
+        // (c3, s3) = a + B (c1, s1), a unit vector up to rounding.
+        let z = [
+            a[0] + bc[0] * t1.0 + bs[0] * t1.1,
+            a[1] + bc[1] * t1.0 + bs[1] * t1.1,
+        ];
+        let nz = M::sqrt(z[0] * z[0] + z[1] * z[1]);
+        if nz.is_nan() || nz <= 0.0 {
+            continue;
+        }
+        out[n] = (t1, (z[0] / nz, z[1] / nz));
+        n += 1;
     }
     (out, n)
 }

@@ -140,3 +140,23 @@ pub struct IkFreeTable {
     /// The six-joint chain is solved reversed (its first three axes meet).
     pub reversed: bool,
 }
+
+/// The constants of the three-parallel-axes solver
+/// (`three_parallel::ik_three_parallel`): a six-joint revolute chain whose
+/// axes 2, 3, 4 are parallel, in the product-of-exponentials form of
+/// `IkPieperTable` (`p_56 = 0` where axes 5 and 6 meet).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct IkParallelTable {
+    /// The joint axes `h_1 .. h_6`.
+    pub h: [[f64; 3]; 6],
+    /// `p_01, p_12, .., p_56, p_6T`.
+    pub p: [[f64; 3]; 7],
+    /// `R_6T`, the tool's orientation at `q = 0` (row-major).
+    pub r6t: [[f64; 3]; 3],
+    /// Axes 5 and 6 meet (`p_56 = 0`): q1 and q5 come from one SP4 each
+    /// instead of a quartic.
+    pub decoupled: bool,
+    /// The table describes the chain reversed (the robot's axes 3, 4, 5 are
+    /// the parallel ones).
+    pub reversed: bool,
+}

@@ -7,8 +7,8 @@ pub use dhgen_kernels::numeric_ik::{
     IK_MAX_ITERATIONS, IK_MAX_WINDOWS, IK_RESTARTS, IK_TOLERANCE, ik_pose_error,
 };
 pub use dhgen_kernels::{
-    IkBranch, IkError, IkFrame, IkFreeTable, IkPieperTable, IkPlanarTable, IkPosition,
-    IkSolutionSet, IkUrTable, IkWristTable, MAX_IK_SOLUTIONS, Math, ik_is_rigid,
+    IkBranch, IkError, IkFrame, IkFreeTable, IkParallelTable, IkPieperTable, IkPlanarTable,
+    IkPosition, IkSolutionSet, IkUrTable, IkWristTable, MAX_IK_SOLUTIONS, Math, ik_is_rigid,
 };
 
 /// libm as the kernels' maths library (`no_std`).
@@ -67,6 +67,17 @@ pub fn ik_pieper(
     target: &[[f64; 4]; 4],
 ) -> IkSolutionSet<6> {
     dhgen_kernels::pieper::ik_pieper::<Libm>(t, limits, target)
+}
+
+/// Every closed-form solution of a six-joint chain with three consecutive
+/// parallel axes, with table `t` (see
+/// [`dhgen_kernels::three_parallel::ik_three_parallel`]).
+pub fn ik_three_parallel(
+    t: &IkParallelTable,
+    limits: &[[f64; 2]; 6],
+    target: &[[f64; 4]; 4],
+) -> IkSolutionSet<6> {
+    dhgen_kernels::three_parallel::ik_three_parallel::<Libm>(t, limits, target)
 }
 
 /// Every closed-form solution of a seven-joint arm with joint `t.free` held
