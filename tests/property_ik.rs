@@ -11,7 +11,7 @@ mod common;
 use dhgen_codegen::description::{Actuator, Convention, DhRow, Joint, JointKind, Robot};
 use dhgen_codegen::ik::{Family, Solver, recognise};
 use dhgen_runtime::DhChain;
-use dhgen_runtime::ik::{ik_pieper, ik_planar, ik_three_parallel, ik_ur, ik_wrist};
+use dhgen_runtime::ik::{ik_free, ik_pieper, ik_planar, ik_three_parallel, ik_ur, ik_wrist};
 use dhgen_runtime::nalgebra::SVector;
 use proptest::prelude::*;
 use std::f64::consts::FRAC_PI_2;
@@ -611,6 +611,104 @@ proptest! {
         for r in [&standard, &modified] {
             for q in &qs {
                 let res = parallel_round_trip(r, q);
+                prop_assert!(res.is_ok(), "{:?}: {}", r.convention, res.unwrap_err());
+            }
+        }
+    }
+}
+
+/// A seven-joint arm with random twists and lengths: `srs` an S-R-S arm
+/// (axes 1-3 meet at the shoulder, 3-5 at the elbow, 5-7 at the wrist, as
+/// on KUKA's iiwa: a = 0, d2 = d4 = d6 = 0), otherwise a Panda-like arm
+/// (axes 1-3 meet, axes 5 and 6 meet, offsets a3, a4, a6).
+fn seven_joint_robot(srs: bool, twists: &[f64], lengths: &[f64], offsets: &[f64]) -> Robot {
+    let mut r = robot(6, &[0.0; 8], [true; 3], offsets, 0.0);
+    r.joints.push(r.joints[5].clone());
+    for (i, j) in r.joints.iter_mut().enumerate() {
+        let (a, d) = if srs {
+            (0.0, if i % 2 == 1 { 0.0 } else { lengths[i] })
+        } else {
+            let a = if matches!(i, 2 | 3 | 5) {
+                lengths[i + 1]
+            } else {
+                0.0
+            };
+            (a, if i == 1 { 0.0 } else { lengths[i] })
+        };
+        j.name = format!("j{i}");
+        j.dh = DhRow {
+            alpha: twists[i],
+            a,
+            d,
+            theta: offsets[i % 6],
+        };
+    }
+    r.tool = Some(DhRow {
+        alpha: 0.0,
+        a: 0.0,
+        d: lengths[7],
+        theta: offsets[5],
+    });
+    r
+}
+
+fn free_joint_round_trip(r: &Robot, q: &[f64], srs: bool) -> Result<(), String> {
+    let (family, solver) = recognise(r).map_err(|e| format!("not recognised: {e}"))?;
+    let Solver::Free(t) = solver else {
+        return Err(format!("{family:?}"));
+    };
+    // Joint 3 held on an S-R-S arm, joint 7 on the Panda-like one.
+    if t.free != if srs { 2 } else { 6 } {
+        return Err(format!("{family:?}: free joint {}", t.free));
+    }
+    let chain = chain_of::<7>(r);
+    let qa: [f64; 7] = std::array::from_fn(|i| q[i]);
+    let m = chain.fk(&SVector::from(qa));
+    let target: [[f64; 4]; 4] = std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)]));
+    let sols = ik_free(
+        &t,
+        &[[f64::NEG_INFINITY, f64::INFINITY]; 7],
+        &target,
+        q[t.free],
+    );
+    for s in sols.as_slice() {
+        let f = chain.fk(&SVector::from(*s));
+        if (f - m).amax() > 1e-9 {
+            return Err(format!("{family:?}: {s:?} off by {:e}", (f - m).amax()));
+        }
+    }
+    // Near-singular for the six joints left: the Jacobian without column f.
+    let j = chain.jacobian(&SVector::from(qa));
+    let six = dhgen_runtime::nalgebra::Matrix6::<f64>::from_fn(|r, c| {
+        j[(r, if c < t.free { c } else { c + 1 })]
+    });
+    let singular = (six.transpose() * six).symmetric_eigen().eigenvalues.min() < 1e-10;
+    if !singular && !contains(r, sols.as_slice(), &qa) {
+        return Err(format!(
+            "{family:?}: q = {q:?} not among {:?}",
+            sols.as_slice()
+        ));
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(200))]
+
+    #[test]
+    fn random_seven_joint_arms_round_trip_with_a_free_joint(
+        srs in any::<bool>(),
+        twists in prop::collection::vec(prop_oneof![0.3f64..2.8, -2.8f64..-0.3], 7),
+        lengths in prop::collection::vec(prop_oneof![0.05f64..0.6, -0.6f64..-0.05], 8),
+        offsets in prop::collection::vec(-3.0f64..3.0, 6),
+        qs in prop::collection::vec(prop::collection::vec(-3.1f64..3.1, 7), 10),
+        base in (-3.0f64..3.0, -0.5f64..0.5),
+    ) {
+        let standard = seven_joint_robot(srs, &twists, &lengths, &offsets);
+        let modified = to_modified(&standard, base.0, base.1);
+        for r in [&standard, &modified] {
+            for q in &qs {
+                let res = free_joint_round_trip(r, q, srs);
                 prop_assert!(res.is_ok(), "{:?}: {}", r.convention, res.unwrap_err());
             }
         }
