@@ -361,3 +361,82 @@ fn modules_state_their_method() {
     assert!(iiwa14::IK_METHOD.contains("joint 3 held"));
     assert!(ur10e_calibrated::IK_METHOD.starts_with("calibrated"));
 }
+
+/// Bad and degenerate targets on the subproblem solvers: a target out of
+/// reach or with NaN gives no solution; a singular configuration (two joint
+/// axes aligned) gives a finite set on the target, without near-duplicates
+/// (no two solutions within 1e-6 on every joint).
+#[test]
+fn subproblem_solvers_on_bad_and_singular_targets() {
+    use dhgen_generated::{iiwa14, shoulder6, stanford_rtb};
+    let check = |name: &str,
+                 sols: &[Vec<f64>],
+                 target: &[[f64; 4]; 4],
+                 fk: &dyn Fn(&[f64]) -> [[f64; 4]; 4]| {
+        assert!(
+            !sols.is_empty(),
+            "{name}: the configuration itself is a solution"
+        );
+        for (i, s) in sols.iter().enumerate() {
+            assert!(s.iter().all(|x| x.is_finite()), "{name}: {s:?}");
+            assert!(
+                max_diff(&fk(s), target, 0..4) < 1e-9,
+                "{name}: {s:?} off target"
+            );
+            for t in &sols[..i] {
+                let far = s.iter().zip(t).any(|(a, b)| angle_diff(*a, *b) > 1e-6);
+                assert!(far, "{name}: near-duplicates {s:?} and {t:?}");
+            }
+        }
+    };
+    let far_and_nan = |t: [[f64; 4]; 4]| {
+        let mut far = t;
+        far[0][3] += 10.0;
+        let mut nan = t;
+        nan[2][3] = f64::NAN;
+        [far, nan]
+    };
+    // Stanford (RTB): q5 = 0 aligns the wrist's first and last axes.
+    let q = [0.3, 0.5, 0.6, 0.4, 0.0, 0.2];
+    let t = stanford_rtb::fk(&q);
+    let sols: Vec<Vec<f64>> = stanford_rtb::ik(&t)
+        .as_slice()
+        .iter()
+        .map(|s| s.to_vec())
+        .collect();
+    check("stanford_rtb", &sols, &t, &|s| {
+        stanford_rtb::fk(&s.try_into().unwrap())
+    });
+    // The prism reaches any distance: 10 m away the solutions exist but lie
+    // outside its travel.
+    let [far, nan] = far_and_nan(t);
+    assert_eq!(stanford_rtb::ik(&far).within_limits().count(), 0);
+    assert!(stanford_rtb::ik(&nan).is_empty());
+    // Spherical shoulder: q2 = 0 aligns axes 1 and 3.
+    let q = [0.3, 0.0, 0.6, 0.4, 0.7, 0.2];
+    let t = shoulder6::fk(&q);
+    let sols: Vec<Vec<f64>> = shoulder6::ik(&t)
+        .as_slice()
+        .iter()
+        .map(|s| s.to_vec())
+        .collect();
+    check("shoulder6", &sols, &t, &|s| {
+        shoulder6::fk(&s.try_into().unwrap())
+    });
+    for bad in far_and_nan(t) {
+        assert!(shoulder6::ik(&bad).is_empty());
+    }
+    // iiwa with joint 3 held: q2 = 0 and q6 = 0 align axes 1, 3 and 5, 7.
+    let q = [0.3, 0.0, 0.4, -1.0, 0.5, 0.0, 0.2];
+    let t = iiwa14::fk(&q);
+    let sols: Vec<Vec<f64>> = iiwa14::ik_free(&t, q[2])
+        .as_slice()
+        .iter()
+        .map(|s| s.to_vec())
+        .collect();
+    check("iiwa14", &sols, &t, &|s| iiwa14::fk(&s.try_into().unwrap()));
+    for bad in far_and_nan(t) {
+        assert!(iiwa14::ik_free(&bad, q[2]).is_empty());
+    }
+    assert!(iiwa14::ik_free(&t, f64::NAN).is_empty());
+}
