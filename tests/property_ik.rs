@@ -11,7 +11,9 @@ mod common;
 use dhgen_codegen::description::{Actuator, Convention, DhRow, Joint, JointKind, Robot};
 use dhgen_codegen::ik::{Family, Solver, recognise};
 use dhgen_runtime::DhChain;
-use dhgen_runtime::ik::{ik_free, ik_pieper, ik_planar, ik_three_parallel, ik_ur, ik_wrist};
+use dhgen_runtime::ik::{
+    ik_free, ik_pieper, ik_planar, ik_polish, ik_three_parallel, ik_ur, ik_wrist,
+};
 use dhgen_runtime::nalgebra::SVector;
 use proptest::prelude::*;
 use std::f64::consts::FRAC_PI_2;
@@ -712,5 +714,80 @@ proptest! {
                 prop_assert!(res.is_ok(), "{:?}: {}", r.convention, res.unwrap_err());
             }
         }
+    }
+}
+
+/// The arms of `pieper_robot` with every DH entry moved by up to 2e-4 (a
+/// calibration): recognised as calibrated, solved on the nominal table and
+/// polished on the real one. Every solution returned is exact; q is found in
+/// at least 15 of every 20 configurations (branches may be lost near the
+/// nominal structure's singularities, never returned wrong).
+fn calibrated_round_trip(r: &Robot, qs: &[Vec<f64>]) -> Result<(), String> {
+    let (family, solver) = recognise(r).map_err(|e| format!("not recognised: {e}"))?;
+    let Solver::Calibrated(nominal) = solver else {
+        return Err(format!("{family:?}"));
+    };
+    let chain = chain_of::<6>(r);
+    let fk = |q: &[f64; 6]| {
+        let m = chain.fk(&SVector::from(*q));
+        std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)]))
+    };
+    let jacobian = |q: &[f64; 6]| {
+        let j = chain.jacobian(&SVector::from(*q));
+        std::array::from_fn(|i| std::array::from_fn(|c| j[(i, c)]))
+    };
+    let mut hits = 0;
+    for q in qs {
+        let qa: [f64; 6] = std::array::from_fn(|i| q[i]);
+        let target = fk(&qa);
+        let rough = match nominal.as_ref() {
+            Solver::Pieper(t) => ik_pieper(t, &FREE, &target),
+            Solver::Parallel(t) => ik_three_parallel(t, &FREE, &target),
+            other => return Err(format!("nominal {other:?}")),
+        };
+        let sols = ik_polish(fk, jacobian, &FREE, &[false; 6], &rough, &target);
+        for s in sols.as_slice() {
+            let err = (0..3)
+                .flat_map(|i| (0..4).map(move |j| (i, j)))
+                .map(|(i, j)| (fk(s)[i][j] - target[i][j]).abs())
+                .fold(0.0, f64::max);
+            if err > 1e-9 {
+                return Err(format!("{family:?}: {s:?} off by {err:e}"));
+            }
+        }
+        if contains(r, sols.as_slice(), &qa) || near_singular(&chain, &qa) {
+            hits += 1;
+        }
+    }
+    if hits * 4 < qs.len() * 3 {
+        return Err(format!("{family:?}: {hits} of {} found", qs.len()));
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(100))]
+
+    #[test]
+    fn random_calibrated_arms_round_trip(
+        kind in prop_oneof![0u8..4, Just(5u8)],
+        shoulder in any::<bool>(),
+        twists in prop::collection::vec(prop_oneof![0.3f64..2.8, -2.8f64..-0.3], 6),
+        lengths in prop::collection::vec(prop_oneof![0.05f64..0.6, -0.6f64..-0.05], 8),
+        offsets in prop::collection::vec(-3.0f64..3.0, 6),
+        offsets_cal in prop::collection::vec(prop_oneof![1e-5f64..2e-4, -2e-4f64..-1e-5], 18),
+        qs in prop::collection::vec(prop::collection::vec(-3.1f64..3.1, 6), 20),
+    ) {
+        // Twists near 90 degrees would be snapped too: a larger offset than
+        // the calibration this test is about.
+        prop_assume!(twists.iter().all(|t| (t.abs() - FRAC_PI_2).abs() > 0.02));
+        let mut r = pieper_robot(kind, &twists, &lengths, &offsets, shoulder);
+        for (i, j) in r.joints.iter_mut().enumerate() {
+            j.dh.alpha += offsets_cal[3 * i];
+            j.dh.a += offsets_cal[3 * i + 1];
+            j.dh.d += offsets_cal[3 * i + 2];
+        }
+        let res = calibrated_round_trip(&r, &qs);
+        prop_assert!(res.is_ok(), "{}", res.unwrap_err());
     }
 }

@@ -107,6 +107,7 @@ fn pieper_table(poe: &Poe, o: &[V3], position: IkPosition, reversed: bool) -> Ik
         r6t: core::array::from_fn(|i| core::array::from_fn(|j| poe.tool[(i, j)])),
         position,
         reversed,
+        slack: 0.0,
     }
 }
 
@@ -339,5 +340,6 @@ fn parallel_table(poe: &Poe, reversed: bool) -> Result<IkParallelTable, String> 
         r6t: t.r6t,
         decoupled,
         reversed,
+        slack: 0.0,
     })
 }

@@ -46,8 +46,9 @@ pub const TOLERANCE: f64 = 1e-9;
 /// calibrated instance of the structure with that length 0.
 pub const CALIBRATION_LENGTH: f64 = 1e-3;
 
-/// The reach slack of a calibrated arm's nominal UR table (see
-/// `IkUrTable::slack`): 1 %, far more than calibration offsets move the reach.
+/// The reach slack of a calibrated arm's nominal table (UR family and the
+/// subproblem solvers; see `IkUrTable::slack`, `subproblems::ik_sp4`): 1 %,
+/// far more than calibration offsets move the reach.
 pub const CALIBRATION_SLACK: f64 = 1e-2;
 
 /// How far (rad) a twist may be from a multiple of 90 degrees for a
@@ -413,8 +414,11 @@ pub fn recognise_with(
             let chain = standard_chain(&nominal);
             six_joint(&chain, self::ur(&chain))
                 .map(|(family, mut solver)| {
-                    if let Solver::Ur(t) = &mut solver {
-                        t.slack = CALIBRATION_SLACK;
+                    match &mut solver {
+                        Solver::Ur(t) => t.slack = CALIBRATION_SLACK,
+                        Solver::Pieper(t) => t.slack = CALIBRATION_SLACK,
+                        Solver::Parallel(t) => t.slack = CALIBRATION_SLACK,
+                        _ => {}
                     }
                     let family = Family::Calibrated {
                         nominal: Box::new(family),

@@ -392,7 +392,7 @@ fn solver_table(solver: &crate::ik::Solver) -> (TokenStream, TokenStream, &'stat
             let (h, p, r6t) = (rows(&t.h), rows(&t.p), rows(&t.r6t));
             let position =
                 syn::Ident::new(&format!("{:?}", t.position), proc_macro2::Span::call_site());
-            let reversed = t.reversed;
+            let (reversed, slack) = (t.reversed, emit::literal(t.slack));
             (
                 quote! {
                     pub use kernels::tables::{IkPieperTable, IkPosition};
@@ -401,6 +401,7 @@ fn solver_table(solver: &crate::ik::Solver) -> (TokenStream, TokenStream, &'stat
                     #allow
                     pub const IK_PIEPER_TABLE: IkPieperTable = IkPieperTable {
                         h: #h, p: #p, r6t: #r6t, position: IkPosition::#position, reversed: #reversed,
+                        slack: #slack,
                     };
                 },
                 quote!(kernels::pieper::ik_pieper::<PlatformMath>(
@@ -413,7 +414,7 @@ fn solver_table(solver: &crate::ik::Solver) -> (TokenStream, TokenStream, &'stat
         }
         crate::ik::Solver::Parallel(t) => {
             let (h, p, r6t) = (rows(&t.h), rows(&t.p), rows(&t.r6t));
-            let (decoupled, reversed) = (t.decoupled, t.reversed);
+            let (decoupled, reversed, slack) = (t.decoupled, t.reversed, emit::literal(t.slack));
             (
                 quote! {
                     pub use kernels::tables::IkParallelTable;
@@ -422,6 +423,7 @@ fn solver_table(solver: &crate::ik::Solver) -> (TokenStream, TokenStream, &'stat
                     #allow
                     pub const IK_PARALLEL_TABLE: IkParallelTable = IkParallelTable {
                         h: #h, p: #p, r6t: #r6t, decoupled: #decoupled, reversed: #reversed,
+                        slack: #slack,
                     };
                 },
                 quote!(kernels::three_parallel::ik_three_parallel::<PlatformMath>(

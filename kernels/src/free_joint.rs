@@ -92,6 +92,7 @@ pub fn ik_free<M: Math>(
         r6t: tool_r,
         position: t.position,
         reversed: t.reversed,
+        slack: 0.0,
     };
     let six = ik_pieper::<M>(&table, &lim, target);
     let within_free = free >= limits[f][0] && free <= limits[f][1];

@@ -82,11 +82,11 @@ fn ik_position<M: Math>(t: &IkPieperTable, w: IkV3) -> ([IkArm; 4], usize) {
         IkPosition::Parallel23 => {
             // h2 . R1^T w = h2 . (p12 + p23 + p34), since R2 and R3 turn about h2.
             let d = ik_dot(h2, ik_axpy(ik_axpy(p12, 1.0, p23), 1.0, p34));
-            let (t1, n1) = ik_sp4::<M>(h2, ik_neg(h1), w, d);
+            let (t1, n1) = ik_sp4::<M>(h2, ik_neg(h1), w, d, t.slack);
             for (i, &q1) in t1[..n1].iter().enumerate() {
                 // |R1^T w - p12| = |p23 + R3 p34|.
                 let u = ik_sub(ik_rot_t(h1, q1, w), p12);
-                let (t3, n3) = ik_sp3::<M>(h3, p34, ik_neg(p23), ik_norm::<M>(u));
+                let (t3, n3) = ik_sp3::<M>(h3, p34, ik_neg(p23), ik_norm::<M>(u), t.slack);
                 for (j, &q3) in t3[..n3].iter().enumerate() {
                     let v = ik_axpy(p23, 1.0, ik_rot(h3, q3, p34));
                     push([q1, ik_sp1::<M>(h2, v, u), q3], 0.0, i, j);
@@ -96,11 +96,11 @@ fn ik_position<M: Math>(t: &IkPieperTable, w: IkV3) -> ([IkArm; 4], usize) {
         IkPosition::Parallel12 => {
             // h1 . w = h1 . (p12 + p23 + R3 p34), since R1 and R2 turn about h1.
             let d = ik_dot(h1, ik_sub(ik_sub(w, p12), p23));
-            let (t3, n3) = ik_sp4::<M>(h1, h3, p34, d);
+            let (t3, n3) = ik_sp4::<M>(h1, h3, p34, d, t.slack);
             for (j, &q3) in t3[..n3].iter().enumerate() {
                 let v = ik_axpy(p23, 1.0, ik_rot(h3, q3, p34));
                 // |p12 + R2 v| = |w|.
-                let (t2, n2) = ik_sp3::<M>(h2, v, ik_neg(p12), ik_norm::<M>(w));
+                let (t2, n2) = ik_sp3::<M>(h2, v, ik_neg(p12), ik_norm::<M>(w), t.slack);
                 for (i, &q2) in t2[..n2].iter().enumerate() {
                     let u = ik_axpy(p12, 1.0, ik_rot(h2, q2, v));
                     push([ik_sp1::<M>(h1, u, w), q2, q3], 0.0, i, j);
@@ -109,10 +109,10 @@ fn ik_position<M: Math>(t: &IkPieperTable, w: IkV3) -> ([IkArm; 4], usize) {
         }
         IkPosition::Meet12 => {
             // p12 = 0: |w| = |p23 + R3 p34|, then R1^T w = R2 (p23 + R3 p34).
-            let (t3, n3) = ik_sp3::<M>(h3, p34, ik_neg(p23), ik_norm::<M>(w));
+            let (t3, n3) = ik_sp3::<M>(h3, p34, ik_neg(p23), ik_norm::<M>(w), t.slack);
             for (j, &q3) in t3[..n3].iter().enumerate() {
                 let v = ik_axpy(p23, 1.0, ik_rot(h3, q3, p34));
-                let (t12, n12) = ik_sp2::<M>(ik_neg(h1), w, h2, v);
+                let (t12, n12) = ik_sp2::<M>(ik_neg(h1), w, h2, v, t.slack);
                 for (i, &(q1, q2)) in t12[..n12].iter().enumerate() {
                     push([q1, q2, q3], 0.0, i, j);
                 }
@@ -120,10 +120,10 @@ fn ik_position<M: Math>(t: &IkPieperTable, w: IkV3) -> ([IkArm; 4], usize) {
         }
         IkPosition::Meet23 => {
             // p23 = 0: |R1^T w - p12| = |p34|, then R2^T (R1^T w - p12) = R3 p34.
-            let (t1, n1) = ik_sp3::<M>(ik_neg(h1), w, p12, ik_norm::<M>(p34));
+            let (t1, n1) = ik_sp3::<M>(ik_neg(h1), w, p12, ik_norm::<M>(p34), t.slack);
             for (i, &q1) in t1[..n1].iter().enumerate() {
                 let u = ik_sub(ik_rot_t(h1, q1, w), p12);
-                let (t23, n23) = ik_sp2::<M>(ik_neg(h2), u, h3, p34);
+                let (t23, n23) = ik_sp2::<M>(ik_neg(h2), u, h3, p34, t.slack);
                 for (j, &(q2, q3)) in t23[..n23].iter().enumerate() {
                     push([q1, q2, q3], 0.0, i, j);
                 }
@@ -180,7 +180,7 @@ fn ik_position<M: Math>(t: &IkPieperTable, w: IkV3) -> ([IkArm; 4], usize) {
             let roots = [-b + r, -b - r];
             for (j, &d3) in roots[..(if r == 0.0 { 1 } else { 2 })].iter().enumerate() {
                 let v = ik_axpy(c, d3, h3);
-                let (t12, n12) = ik_sp2::<M>(ik_neg(h1), w, h2, v);
+                let (t12, n12) = ik_sp2::<M>(ik_neg(h1), w, h2, v, t.slack);
                 for (i, &(q1, q2)) in t12[..n12].iter().enumerate() {
                     push([q1, q2, zero], d3, i, j);
                 }
@@ -295,7 +295,7 @@ pub fn ik_pieper<M: Math>(
             }
         }
         // R4^T a = R5 h6 (SP2), then R6 u = R5^T R4^T b (SP1).
-        let (t45, n45) = ik_sp2::<M>(ik_neg(h4), a, h5, h6);
+        let (t45, n45) = ik_sp2::<M>(ik_neg(h4), a, h5, h6, t.slack);
         for (i, &(q4, q5)) in t45[..n45].iter().enumerate() {
             let q6 = ik_sp1_scaled(h6, u, ik_rot_t(h5, q5, ik_rot_t(h4, q4, b)));
             sols[ns] = (

@@ -136,10 +136,13 @@ pub fn ik_sp1_scaled(k: IkV3, p1: IkV3, p2: IkV3) -> IkTrig {
     (ik_dot(perp, p2), ik_dot(kxp, p2))
 }
 
-/// SP4: every `t` with `h . rot(k, t) p = d`. `scale` is the size of `|h| |p|`
-/// the degeneracy test is relative to.
+/// SP4: every `t` with `h . rot(k, t) p = d`. The degeneracy test is
+/// relative to `|h| |p|`. `slack` is 0 for an exact table; for a calibrated
+/// arm's nominal table an equation beyond its range by up to `slack`
+/// (relative) still gives two roots, its gap reflected back into range, as
+/// starting points for Newton's method on the real arm.
 #[inline(always)]
-pub fn ik_sp4<M: Math>(h: IkV3, k: IkV3, p: IkV3, d: f64) -> IkRoots<IkTrig> {
+pub fn ik_sp4<M: Math>(h: IkV3, k: IkV3, p: IkV3, d: f64, slack: f64) -> IkRoots<IkTrig> {
     // h . rot(k, t) p = (h.k)(k.p) + c h.p_perp + s h.(k x p) = d:
     // a_c c + a_s s = b.
     let kp = ik_dot(k, p);
@@ -158,12 +161,19 @@ pub fn ik_sp4<M: Math>(h: IkV3, k: IkV3, p: IkV3, d: f64) -> IkRoots<IkTrig> {
         };
     }
     let gap = n - b * b;
-    if gap < -IK_TANGENCY * n {
+    if gap < -(IK_TANGENCY + slack) * n {
         return ([(1.0, 0.0); 2], 0);
     }
     // (c, s) = (a_c b -+ a_s xi, a_s b +- a_c xi) / n, xi = sqrt(n - b^2):
     // unit vectors exactly (up to rounding), so one division serves both.
-    let xi = M::sqrt(gap.max(0.0));
+    // Reflected (|gap|) with slack: then b^2 > n and the pair is renormalised.
+    let xi = M::sqrt(if slack > 0.0 { gap.abs() } else { gap.max(0.0) });
+    if slack > 0.0 && gap < 0.0 {
+        let b = b.signum() * M::sqrt(n + gap);
+        let one = ik_unit::<M>(a_c * b - a_s * xi, a_s * b + a_c * xi);
+        let two = ik_unit::<M>(a_c * b + a_s * xi, a_s * b - a_c * xi);
+        return ([one, two], 2);
+    }
     let inv = 1.0 / n;
     let one = ((a_c * b - a_s * xi) * inv, (a_s * b + a_c * xi) * inv);
     if xi == 0.0 {
@@ -174,12 +184,13 @@ pub fn ik_sp4<M: Math>(h: IkV3, k: IkV3, p: IkV3, d: f64) -> IkRoots<IkTrig> {
     ([one, two], 2)
 }
 
-/// SP3: every `t` with `|rot(k, t) p1 - p2| = d`. It is SP4 with `h = p2`:
+/// SP3: every `t` with `|rot(k, t) p1 - p2| = d` (`slack` as for SP4). It
+/// is SP4 with `h = p2`:
 /// `p2 . rot(k, t) p1 = (|p1|^2 + |p2|^2 - d^2) / 2`.
 #[inline(always)]
-pub fn ik_sp3<M: Math>(k: IkV3, p1: IkV3, p2: IkV3, d: f64) -> IkRoots<IkTrig> {
+pub fn ik_sp3<M: Math>(k: IkV3, p1: IkV3, p2: IkV3, d: f64, slack: f64) -> IkRoots<IkTrig> {
     let rhs = 0.5 * (ik_dot(p1, p1) + ik_dot(p2, p2) - d * d);
-    ik_sp4::<M>(p2, k, p1, rhs)
+    ik_sp4::<M>(p2, k, p1, rhs, slack)
 }
 
 /// SP2: every `(t1, t2)` with `rot(k1, t1) p1 = rot(k2, t2) p2` (`|p1| = |p2|`
@@ -190,10 +201,17 @@ pub fn ik_sp3<M: Math>(k: IkV3, p1: IkV3, p2: IkV3, d: f64) -> IkRoots<IkTrig> {
 /// (its component there is `+sqrt(n - b^2)`), so `t1`'s first root (side
 /// `+(k1 x k2)`) pairs with `t2`'s second (side `-(k2 x k1)`), and the other
 /// way round. With `p1` on `k1` (or `p2` on `k2`) that angle is held at 0.
+/// `slack` as for SP4.
 #[inline(always)]
-pub fn ik_sp2<M: Math>(k1: IkV3, p1: IkV3, k2: IkV3, p2: IkV3) -> IkRoots<(IkTrig, IkTrig)> {
-    let (t1, n1) = ik_sp4::<M>(k2, k1, p1, ik_dot(k2, p2));
-    let (t2, n2) = ik_sp4::<M>(k1, k2, p2, ik_dot(k1, p1));
+pub fn ik_sp2<M: Math>(
+    k1: IkV3,
+    p1: IkV3,
+    k2: IkV3,
+    p2: IkV3,
+    slack: f64,
+) -> IkRoots<(IkTrig, IkTrig)> {
+    let (t1, n1) = ik_sp4::<M>(k2, k1, p1, ik_dot(k2, p2), slack);
+    let (t2, n2) = ik_sp4::<M>(k1, k2, p2, ik_dot(k1, p1), slack);
     let mut out = [((1.0, 0.0), (1.0, 0.0)); 2];
     // A tangency may be seen on one side only (rounding): it pairs with both.
     let n = if n1 == 0 || n2 == 0 { 0 } else { n1.max(n2) };

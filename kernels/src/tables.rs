@@ -115,6 +115,9 @@ pub struct IkPieperTable {
     /// first three axes meet, a spherical shoulder). The solver inverts the
     /// target and reads the joints backwards.
     pub reversed: bool,
+    /// 0 for an exact table; for a calibrated arm's nominal table, the
+    /// relative reach slack of its subproblems (see `subproblems::ik_sp4`).
+    pub slack: f64,
 }
 
 /// The constants of the free-joint solver (`free_joint::ik_free`): a
@@ -159,4 +162,7 @@ pub struct IkParallelTable {
     /// The table describes the chain reversed (the robot's axes 3, 4, 5 are
     /// the parallel ones).
     pub reversed: bool,
+    /// 0 for an exact table; for a calibrated arm's nominal table, the
+    /// relative reach slack of its subproblems (see `subproblems::ik_sp4`).
+    pub slack: f64,
 }

@@ -259,14 +259,14 @@ fn subproblems_recover_the_angles_they_were_built_from() {
         assert!(same(ik_sp1::<Libm>(k, p1, target), t1));
         // SP4: h . rot(k, t) p1 = d.
         let d = ik_dot(h, target);
-        let (roots, n) = ik_sp4::<Libm>(h, k, p1, d);
+        let (roots, n) = ik_sp4::<Libm>(h, k, p1, d, 0.0);
         assert!(roots[..n].iter().any(|r| same(*r, t1)));
         for r in &roots[..n] {
             assert!((ik_dot(h, ik_rot(k, *r, p1)) - d).abs() < 1e-9 * s);
         }
         // SP3: |rot(k, t) p1 - p2| = d.
         let dist = libm::sqrt(ik_dot(ik_sub(target, p2), ik_sub(target, p2)));
-        let (roots, n) = ik_sp3::<Libm>(k, p1, p2, dist);
+        let (roots, n) = ik_sp3::<Libm>(k, p1, p2, dist, 0.0);
         assert!(roots[..n].iter().any(|r| same(*r, t1)));
         for r in &roots[..n] {
             let e = ik_sub(ik_rot(k, *r, p1), p2);
@@ -274,10 +274,10 @@ fn subproblems_recover_the_angles_they_were_built_from() {
         }
         // SP3 beyond the range of distances has no root.
         let far = 3.0 * (libm::sqrt(ik_dot(p1, p1)) + libm::sqrt(ik_dot(p2, p2)));
-        assert_eq!(ik_sp3::<Libm>(k, p1, p2, far).1, 0);
+        assert_eq!(ik_sp3::<Libm>(k, p1, p2, far, 0.0).1, 0);
         // SP2: rot(k, t1) p1 = rot(k2, t2) q with q = rot(k2, -t2) rot(k, t1) p1.
         let q = ik_rot(k2, (t2.0, -t2.1), target);
-        let (pairs, n) = ik_sp2::<Libm>(k, p1, k2, q);
+        let (pairs, n) = ik_sp2::<Libm>(k, p1, k2, q, 0.0);
         assert!(pairs[..n].iter().any(|(a, b)| same(*a, t1) && same(*b, t2)));
         for (a, b) in &pairs[..n] {
             assert!(close(ik_rot(k, *a, p1), ik_rot(k2, *b, q), 1e-9 * s));

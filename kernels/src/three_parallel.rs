@@ -76,10 +76,10 @@ pub fn ik_three_parallel<M: Math>(
     let mut np = 0;
     if t.decoupled {
         // h2 . R1^T p16 = h2 . sum (p56 = 0), then h2 . R5 h6 = h2 . R1^T a6.
-        let (t1, n1) = ik_sp4::<M>(h2, k1, p16, ik_dot(h2, sum));
+        let (t1, n1) = ik_sp4::<M>(h2, k1, p16, ik_dot(h2, sum), t.slack);
         for (i, &q1) in t1[..n1].iter().enumerate() {
             let d = ik_dot(h2, ik_rot(k1, q1, a6));
-            let (t5, n5) = ik_sp4::<M>(h2, h5, h6, d);
+            let (t5, n5) = ik_sp4::<M>(h2, h5, h6, d, t.slack);
             for (j, &q5) in t5[..n5].iter().enumerate() {
                 pairs[np] = (q1, q5, i == 1, j == 1);
                 np += 1;
@@ -123,7 +123,7 @@ pub fn ik_three_parallel<M: Math>(
         let tail = ik_rot(h2, q234, ik_axpy(p45, 1.0, ik_rot(h5, q5, p56)));
         let w = ik_sub(ik_sub(ik_rot(k1, q1, p16), p12), tail);
         let d = M::sqrt(ik_dot(w, w));
-        let (t3, n3) = ik_sp3::<M>(h3, p34, [-p23[0], -p23[1], -p23[2]], d);
+        let (t3, n3) = ik_sp3::<M>(h3, p34, [-p23[0], -p23[1], -p23[2]], d, t.slack);
         let lanes15 = [
             ang.add(q1.1, q1.0),
             ang.add(q5.1, q5.0),
