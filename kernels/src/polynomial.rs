@@ -125,8 +125,8 @@ pub fn ik_real_roots<M: Math>(c: &[f64; 5], n: usize) -> ([f64; IK_MAX_ROOTS], u
                     None
                 };
                 // A double root is resolved only to about sqrt(eps): two
-                // roots closer than 1e-6 (relative), or closer than 1e-3 with
-                // the polynomial vanishing between them, are one.
+                // roots closer than 1e-6 (relative), or closer than 1e-4 with
+                // the polynomial vanishing to rounding between them, are one.
                 if let Some(r) = root {
                     let split = len > 0 && {
                         let last = out[len - 1];
@@ -137,8 +137,8 @@ pub fn ik_real_roots<M: Math>(c: &[f64; 5], n: usize) -> ([f64; IK_MAX_ROOTS], u
                             size *= 1.0 + mid.abs();
                         }
                         gap <= 1e-6 * (1.0 + r.abs())
-                            || (gap <= 1e-3 * (1.0 + r.abs())
-                                && ik_horner(c, n, mid).abs() <= 1e-10 * scale * size)
+                            || (gap <= 1e-4 * (1.0 + r.abs())
+                                && ik_horner(c, n, mid).abs() <= 1e-13 * scale * size)
                     };
                     if !split {
                         out[len] = r;
