@@ -71,6 +71,32 @@ fn robot(n: usize, lengths: &[f64], signs: [bool; 3], offsets: &[f64], tool_d: f
     }
 }
 
+/// A revolute robot in standard DH with the rows `(alpha, a, d, offsets)`
+/// and the tool row `Rz(offsets[5]) Tz(tool_d)`.
+fn dh_robot(alpha: &[f64], a: &[f64], d: &[f64], offsets: &[f64], tool_d: f64) -> Robot {
+    let mut r = robot(6, &[0.0; 8], [true; 3], &[0.0; 6], 0.0);
+    let template = r.joints[0].clone();
+    r.joints = (0..alpha.len())
+        .map(|i| Joint {
+            name: format!("j{i}"),
+            dh: DhRow {
+                alpha: alpha[i],
+                a: a[i],
+                d: d[i],
+                theta: offsets[i],
+            },
+            ..template.clone()
+        })
+        .collect();
+    r.tool = Some(DhRow {
+        alpha: 0.0,
+        a: 0.0,
+        d: tool_d,
+        theta: offsets[5],
+    });
+    r
+}
+
 /// The reference model of `r`, straight from its description (any
 /// convention, any joint kinds): independent of the IK tables.
 fn chain_of<const N: usize>(r: &Robot) -> DhChain<N> {
@@ -341,24 +367,10 @@ fn wrist_robot(lengths: &[f64], signs: [bool; 4], offsets: &[f64], stanford: boo
     let d = [
         lengths[2], lengths[3], lengths[4], lengths[5], 0.0, lengths[6],
     ];
-    let mut r = robot(6, &[0.0; 8], [true; 3], offsets, 0.0);
-    for (i, j) in r.joints.iter_mut().enumerate() {
-        j.dh = DhRow {
-            alpha: alpha[i],
-            a: a[i],
-            d: d[i],
-            theta: offsets[i],
-        };
-    }
+    let mut r = dh_robot(&alpha, &a, &d, offsets, 0.1);
     if stanford {
         r.joints[2].kind = JointKind::Prismatic;
     }
-    r.tool = Some(DhRow {
-        alpha: 0.0,
-        a: 0.0,
-        d: 0.1,
-        theta: offsets[5],
-    });
     r
 }
 
@@ -460,24 +472,10 @@ fn pieper_robot(
             _ => a[0] = 0.0,
         }
     }
-    let mut r = robot(6, &[0.0; 8], [true; 3], offsets, 0.0);
-    for (i, j) in r.joints.iter_mut().enumerate() {
-        j.dh = DhRow {
-            alpha: alpha[i],
-            a: a[i],
-            d: d[i],
-            theta: offsets[i],
-        };
-    }
+    let mut r = dh_robot(&alpha, &a, &d, offsets, lengths[7]);
     if kind == 4 && !shoulder {
         r.joints[2].kind = JointKind::Prismatic;
     }
-    r.tool = Some(DhRow {
-        alpha: 0.0,
-        a: 0.0,
-        d: lengths[7],
-        theta: offsets[5],
-    });
     r
 }
 
@@ -576,22 +574,7 @@ fn parallel_robot(
             a[4] = 0.0;
         }
     }
-    let mut r = robot(6, &[0.0; 8], [true; 3], offsets, 0.0);
-    for (i, j) in r.joints.iter_mut().enumerate() {
-        j.dh = DhRow {
-            alpha: alpha[i],
-            a: a[i],
-            d: d[i],
-            theta: offsets[i],
-        };
-    }
-    r.tool = Some(DhRow {
-        alpha: 0.0,
-        a: 0.0,
-        d: lengths[7],
-        theta: offsets[5],
-    });
-    r
+    dh_robot(&alpha, &a, &d, offsets, lengths[7])
 }
 
 proptest! {
@@ -624,34 +607,21 @@ proptest! {
 /// on KUKA's iiwa: a = 0, d2 = d4 = d6 = 0), otherwise a Panda-like arm
 /// (axes 1-3 meet, axes 5 and 6 meet, offsets a3, a4, a6).
 fn seven_joint_robot(srs: bool, twists: &[f64], lengths: &[f64], offsets: &[f64]) -> Robot {
-    let mut r = robot(6, &[0.0; 8], [true; 3], offsets, 0.0);
-    r.joints.push(r.joints[5].clone());
-    for (i, j) in r.joints.iter_mut().enumerate() {
-        let (a, d) = if srs {
-            (0.0, if i % 2 == 1 { 0.0 } else { lengths[i] })
+    let (mut a, mut d) = ([0.0; 7], [0.0; 7]);
+    for i in 0..7 {
+        if srs {
+            d[i] = if i % 2 == 1 { 0.0 } else { lengths[i] };
         } else {
-            let a = if matches!(i, 2 | 3 | 5) {
+            a[i] = if matches!(i, 2 | 3 | 5) {
                 lengths[i + 1]
             } else {
                 0.0
             };
-            (a, if i == 1 { 0.0 } else { lengths[i] })
-        };
-        j.name = format!("j{i}");
-        j.dh = DhRow {
-            alpha: twists[i],
-            a,
-            d,
-            theta: offsets[i % 6],
-        };
+            d[i] = if i == 1 { 0.0 } else { lengths[i] };
+        }
     }
-    r.tool = Some(DhRow {
-        alpha: 0.0,
-        a: 0.0,
-        d: lengths[7],
-        theta: offsets[5],
-    });
-    r
+    let theta: Vec<f64> = (0..7).map(|i| offsets[i % 6]).collect();
+    dh_robot(&twists[..7], &a, &d, &theta, lengths[7])
 }
 
 fn free_joint_round_trip(r: &Robot, q: &[f64], srs: bool) -> Result<(), String> {

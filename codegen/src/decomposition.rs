@@ -9,7 +9,7 @@
 use nalgebra::Vector3;
 
 use crate::poe::Poe;
-use dhgen_kernels::tables::{IkFreeTable, IkParallelTable, IkPieperTable, IkPosition};
+use dhgen_kernels::tables::{IkChain, IkFreeTable, IkParallelTable, IkPieperTable, IkPosition};
 
 type V3 = Vector3<f64>;
 
@@ -84,8 +84,8 @@ fn arr(x: V3) -> [f64; 3] {
     [x[0], x[1], x[2]]
 }
 
-/// The Pieper table of `poe` with the points `o`.
-fn pieper_table(poe: &Poe, o: &[V3], position: IkPosition, reversed: bool) -> IkPieperTable {
+/// The kernels' form of `poe` with the points `o` (one on each axis).
+fn chain_table(poe: &Poe, o: &[V3], reversed: bool) -> IkChain {
     let tool_p = poe.tool.fixed_view::<3, 1>(0, 3).into_owned();
     let mut p = [[0.0; 3]; 7];
     p[0] = arr(o[0]);
@@ -101,31 +101,25 @@ fn pieper_table(poe: &Poe, o: &[V3], position: IkPosition, reversed: bool) -> Ik
             *x = 0.0;
         }
     }
-    IkPieperTable {
+    IkChain {
         h: core::array::from_fn(|i| arr(poe.h[i])),
         p,
         r6t: core::array::from_fn(|i| core::array::from_fn(|j| poe.tool[(i, j)])),
-        position,
         reversed,
         slack: 0.0,
     }
 }
 
-/// The split and points of a six-joint chain: axes 4-6 meeting, else axes
-/// 1-3 (the reversed chain, its points mapped back to the forward chain).
-fn six_joint_points(poe: &Poe) -> Result<(IkPosition, Vec<V3>, bool), String> {
+/// The chain a six-joint solver works on (`poe`, or `poe` reversed when its
+/// axes 1-3 meet rather than 4-6), the split of its position problem, its
+/// points, and whether it is reversed.
+fn pieper_split(poe: &Poe) -> Result<(Poe, IkPosition, Vec<V3>, bool), String> {
     pieper_points(poe)
-        .map(|(p, o)| (p, o, false))
+        .map(|(p, o)| (poe.clone(), p, o, false))
         .or_else(|at_wrist| {
-            pieper_points(&poe.reversed())
-                .map(|(p, o)| {
-                    // Reversed joint k is joint 5 - k; its points are in the
-                    // tool's frame: x = M x'.
-                    let forward = (0..6)
-                        .map(|k| (poe.tool * o[5 - k].push(1.0)).xyz())
-                        .collect();
-                    (p, forward, true)
-                })
+            let rev = poe.reversed();
+            pieper_points(&rev)
+                .map(|(p, o)| (rev.clone(), p, o, true))
                 .map_err(|at_shoulder| {
                     format!("at the wrist {at_wrist}; at the shoulder {at_shoulder}")
                 })
@@ -134,14 +128,10 @@ fn six_joint_points(poe: &Poe) -> Result<(IkPosition, Vec<V3>, bool), String> {
 
 /// The Pieper table of a six-joint chain, or why it has none.
 pub fn six_joint(poe: &Poe) -> Result<IkPieperTable, String> {
-    let (position, o, reversed) = six_joint_points(poe)?;
-    Ok(if reversed {
-        let rev = poe.reversed();
-        let inv = rev.tool;
-        let o_rev: Vec<V3> = (0..6).map(|k| (inv * o[5 - k].push(1.0)).xyz()).collect();
-        pieper_table(&rev, &o_rev, position, true)
-    } else {
-        pieper_table(poe, &o, position, false)
+    let (chain, position, o, reversed) = pieper_split(poe)?;
+    Ok(IkPieperTable {
+        chain: chain_table(&chain, &o, reversed),
+        position,
     })
 }
 
@@ -200,11 +190,21 @@ const GENERIC_ANGLES: [f64; 2] = [0.7, -1.9];
 
 fn free_joint_table(poe: &Poe, f: usize) -> Result<IkFreeTable, String> {
     let [v0, v1] = GENERIC_ANGLES;
-    let (position, o6, reversed) = six_joint_points(&held(poe, f, v0))?;
-    match six_joint_points(&held(poe, f, v1)) {
-        Ok((p, _, r)) if p == position && r == reversed => {}
+    let six = held(poe, f, v0);
+    let (_, position, points, reversed) = pieper_split(&six)?;
+    match pieper_split(&held(poe, f, v1)) {
+        Ok((_, p, _, r)) if p == position && r == reversed => {}
         _ => return Err("the structure of the other six depends on its angle".into()),
     }
+    // Points of a reversed split are in the tool's frame (joint k is joint
+    // 5 - k): x = M x'.
+    let o6: Vec<V3> = if reversed {
+        (0..6)
+            .map(|k| (six.tool * points[5 - k].push(1.0)).xyz())
+            .collect()
+    } else {
+        points
+    };
     // The points were chosen with the joints after f moved by E_f(v0): move
     // them back to q = 0.
     let back = poe.joint_motion(f, -v0);
@@ -333,13 +333,8 @@ fn parallel_table(poe: &Poe, reversed: bool) -> Result<IkParallelTable, String> 
             false
         }
     };
-    let t = pieper_table(poe, &o, IkPosition::General, reversed);
     Ok(IkParallelTable {
-        h: t.h,
-        p: t.p,
-        r6t: t.r6t,
+        chain: chain_table(poe, &o, reversed),
         decoupled,
-        reversed,
-        slack: 0.0,
     })
 }

@@ -57,8 +57,8 @@ pub const CALIBRATION_SLACK: f64 = 1e-2;
 pub const CALIBRATION_ANGLE: f64 = 1e-2;
 
 pub use dhgen_kernels::tables::{
-    IkFrame, IkFreeTable, IkParallelTable, IkPieperTable, IkPlanarTable, IkPosition, IkUrTable,
-    IkWristTable,
+    IkChain, IkFrame, IkFreeTable, IkParallelTable, IkPieperTable, IkPlanarTable, IkPosition,
+    IkUrTable, IkWristTable,
 };
 
 use crate::decomposition;
@@ -416,8 +416,8 @@ pub fn recognise_with(
                 .map(|(family, mut solver)| {
                     match &mut solver {
                         Solver::Ur(t) => t.slack = CALIBRATION_SLACK,
-                        Solver::Pieper(t) => t.slack = CALIBRATION_SLACK,
-                        Solver::Parallel(t) => t.slack = CALIBRATION_SLACK,
+                        Solver::Pieper(t) => t.chain.slack = CALIBRATION_SLACK,
+                        Solver::Parallel(t) => t.chain.slack = CALIBRATION_SLACK,
                         _ => {}
                     }
                     let family = Family::Calibrated {
@@ -486,7 +486,7 @@ fn six_joint(
             .map(|t| {
                 let family = Family::Pieper {
                     position: t.position,
-                    reversed: t.reversed,
+                    reversed: t.chain.reversed,
                 };
                 (family, Solver::Pieper(t))
             })
@@ -495,7 +495,7 @@ fn six_joint(
                     .map(|t| {
                         let family = Family::ThreeParallel {
                             decoupled: t.decoupled,
-                            reversed: t.reversed,
+                            reversed: t.chain.reversed,
                         };
                         (family, Solver::Parallel(t))
                     })

@@ -389,19 +389,17 @@ fn solver_table(solver: &crate::ik::Solver) -> (TokenStream, TokenStream, &'stat
             )
         }
         crate::ik::Solver::Pieper(t) => {
-            let (h, p, r6t) = (rows(&t.h), rows(&t.p), rows(&t.r6t));
+            let chain = chain_literal(&t.chain);
             let position =
                 syn::Ident::new(&format!("{:?}", t.position), proc_macro2::Span::call_site());
-            let (reversed, slack) = (t.reversed, emit::literal(t.slack));
             (
                 quote! {
-                    pub use kernels::tables::{IkPieperTable, IkPosition};
+                    pub use kernels::tables::{IkChain, IkPieperTable, IkPosition};
                     /// This robot's constants for the closed-form solver: its chain in
                     /// product-of-exponentials form at q = 0.
                     #allow
                     pub const IK_PIEPER_TABLE: IkPieperTable = IkPieperTable {
-                        h: #h, p: #p, r6t: #r6t, position: IkPosition::#position, reversed: #reversed,
-                        slack: #slack,
+                        chain: #chain, position: IkPosition::#position,
                     };
                 },
                 quote!(kernels::pieper::ik_pieper::<PlatformMath>(
@@ -413,17 +411,15 @@ fn solver_table(solver: &crate::ik::Solver) -> (TokenStream, TokenStream, &'stat
             )
         }
         crate::ik::Solver::Parallel(t) => {
-            let (h, p, r6t) = (rows(&t.h), rows(&t.p), rows(&t.r6t));
-            let (decoupled, reversed, slack) = (t.decoupled, t.reversed, emit::literal(t.slack));
+            let (chain, decoupled) = (chain_literal(&t.chain), t.decoupled);
             (
                 quote! {
-                    pub use kernels::tables::IkParallelTable;
+                    pub use kernels::tables::{IkChain, IkParallelTable};
                     /// This robot's constants for the closed-form solver: its chain in
                     /// product-of-exponentials form at q = 0.
                     #allow
                     pub const IK_PARALLEL_TABLE: IkParallelTable = IkParallelTable {
-                        h: #h, p: #p, r6t: #r6t, decoupled: #decoupled, reversed: #reversed,
-                        slack: #slack,
+                        chain: #chain, decoupled: #decoupled,
                     };
                 },
                 quote!(kernels::three_parallel::ik_three_parallel::<PlatformMath>(
@@ -439,6 +435,13 @@ fn solver_table(solver: &crate::ik::Solver) -> (TokenStream, TokenStream, &'stat
             (quote!(), quote!(IkSolutionSet::empty()), "")
         }
     }
+}
+
+/// An `IkChain` literal.
+fn chain_literal(c: &crate::ik::IkChain) -> TokenStream {
+    let (h, p, r6t) = (rows(&c.h), rows(&c.p), rows(&c.r6t));
+    let (reversed, slack) = (c.reversed, emit::literal(c.slack));
+    quote!(IkChain { h: #h, p: #p, r6t: #r6t, reversed: #reversed, slack: #slack })
 }
 
 /// `IK_FREE_JOINT`, the table and `ik_free` of a seven-joint arm.

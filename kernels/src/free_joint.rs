@@ -7,9 +7,10 @@
 
 use super::math::Math;
 use super::pieper::ik_pieper;
+use super::rotations::{ik_apply_t, ik_column};
 use super::solutions::IkSolutionSet;
-use super::subproblems::{IkV3, ik_axpy, ik_rot, ik_sub};
-use super::tables::{IkFreeTable, IkPieperTable};
+use super::subproblems::{IkV3, ik_axpy, ik_neg, ik_rot, ik_sub};
+use super::tables::{IkChain, IkFreeTable, IkPieperTable};
 
 /// Every solution for a target pose (base to tool, row-major) with joint
 /// `t.free` at `free` (rad). A non-finite `free` gives no solution; a `free`
@@ -44,10 +45,10 @@ pub fn ik_free<M: Math>(
         };
         lim[k] = limits[j];
     }
-    let cols = |r: &[[f64; 3]; 3], j: usize| [r[0][j], r[1][j], r[2][j]];
+    // The tool turned by joint f: its columns rotated, its origin moved.
     let mut tool_r = [[0.0; 3]; 3];
     for j in 0..3 {
-        let col = ik_rot(hf, (c, s), cols(&t.tool_r, j));
+        let col = ik_rot(hf, (c, s), ik_column(&t.tool_r, j));
         for i in 0..3 {
             tool_r[i][j] = col[i];
         }
@@ -56,23 +57,12 @@ pub fn ik_free<M: Math>(
     if t.reversed {
         // The chain read backwards (see dhgen's poe module): joint k is joint
         // 5 - k, its axis -R_M^T h through R_M^T (o - p_M); the tool M^-1.
-        let rt = |v: IkV3| {
-            core::array::from_fn(|i| {
-                cols(&tool_r, i)
-                    .iter()
-                    .zip(&v)
-                    .map(|(a, b)| a * b)
-                    .sum::<f64>()
-            })
-        };
         let (h0, o0) = (h, o);
         for k in 0..6 {
-            let v = rt(h0[5 - k]);
-            h[k] = [-v[0], -v[1], -v[2]];
-            o[k] = rt(ik_sub(o0[5 - k], tool_p));
+            h[k] = ik_neg(ik_apply_t(&tool_r, h0[5 - k]));
+            o[k] = ik_apply_t(&tool_r, ik_sub(o0[5 - k], tool_p));
         }
-        let p = rt(tool_p);
-        tool_p = [-p[0], -p[1], -p[2]];
+        tool_p = ik_neg(ik_apply_t(&tool_r, tool_p));
         let r = tool_r;
         for i in 0..3 {
             for j in 0..3 {
@@ -87,12 +77,14 @@ pub fn ik_free<M: Math>(
     }
     p[6] = ik_sub(tool_p, o[5]);
     let table = IkPieperTable {
-        h,
-        p,
-        r6t: tool_r,
+        chain: IkChain {
+            h,
+            p,
+            r6t: tool_r,
+            reversed: t.reversed,
+            slack: 0.0,
+        },
         position: t.position,
-        reversed: t.reversed,
-        slack: 0.0,
     };
     let six = ik_pieper::<M>(&table, &lim, target);
     let within_free = free >= limits[f][0] && free <= limits[f][1];

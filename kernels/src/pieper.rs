@@ -17,11 +17,11 @@
 
 use super::math::Math;
 use super::numeric_ik::ik_is_rigid;
-use super::rotations::IkAngles;
-use super::solutions::{IkBranch, IkSolutionSet, ik_wrap};
+use super::rotations::{IkAngles, ik_apply, ik_chain_target};
+use super::solutions::{IkBranch, IkSolutionSet};
 use super::subproblems::{
-    IkTrig, IkV3, ik_axpy, ik_cross, ik_dot, ik_ellipses, ik_rot, ik_sp1, ik_sp1_scaled, ik_sp2,
-    ik_sp3, ik_sp4, ik_sub,
+    IkTrig, IkV3, ik_axpy, ik_cross, ik_dot, ik_ellipses, ik_neg, ik_norm, ik_rot, ik_rot_t,
+    ik_sp1, ik_sp1_scaled, ik_sp2, ik_sp3, ik_sp4, ik_sub,
 };
 use super::tables::{IkPieperTable, IkPosition};
 
@@ -35,29 +35,12 @@ struct IkArm {
     elbow: bool,
 }
 
-/// `rot(k, -t) v`, the transpose.
-#[inline(always)]
-fn ik_rot_t(k: IkV3, (c, s): IkTrig, v: IkV3) -> IkV3 {
-    ik_rot(k, (c, -s), v)
-}
-
-/// `|v|`.
-#[inline(always)]
-fn ik_norm<M: Math>(v: IkV3) -> f64 {
-    M::sqrt(ik_dot(v, v))
-}
-
-/// `-v`.
-#[inline(always)]
-fn ik_neg(v: IkV3) -> IkV3 {
-    [-v[0], -v[1], -v[2]]
-}
-
 /// The first three joints for the wrist centre `w = p_16` (up to 4).
 #[inline(always)]
 fn ik_position<M: Math>(t: &IkPieperTable, w: IkV3) -> ([IkArm; 4], usize) {
-    let [h1, h2, h3, ..] = t.h;
-    let [_, p12, p23, p34, ..] = t.p;
+    let [h1, h2, h3, ..] = t.chain.h;
+    let [_, p12, p23, p34, ..] = t.chain.p;
+    let slack = t.chain.slack;
     let zero = (1.0, 0.0);
     let mut arms = [IkArm {
         t: [zero; 3],
@@ -82,11 +65,11 @@ fn ik_position<M: Math>(t: &IkPieperTable, w: IkV3) -> ([IkArm; 4], usize) {
         IkPosition::Parallel23 => {
             // h2 . R1^T w = h2 . (p12 + p23 + p34), since R2 and R3 turn about h2.
             let d = ik_dot(h2, ik_axpy(ik_axpy(p12, 1.0, p23), 1.0, p34));
-            let (t1, n1) = ik_sp4::<M>(h2, ik_neg(h1), w, d, t.slack);
+            let (t1, n1) = ik_sp4::<M>(h2, ik_neg(h1), w, d, slack);
             for (i, &q1) in t1[..n1].iter().enumerate() {
                 // |R1^T w - p12| = |p23 + R3 p34|.
                 let u = ik_sub(ik_rot_t(h1, q1, w), p12);
-                let (t3, n3) = ik_sp3::<M>(h3, p34, ik_neg(p23), ik_norm::<M>(u), t.slack);
+                let (t3, n3) = ik_sp3::<M>(h3, p34, ik_neg(p23), ik_norm::<M>(u), slack);
                 for (j, &q3) in t3[..n3].iter().enumerate() {
                     let v = ik_axpy(p23, 1.0, ik_rot(h3, q3, p34));
                     push([q1, ik_sp1::<M>(h2, v, u), q3], 0.0, i, j);
@@ -96,11 +79,11 @@ fn ik_position<M: Math>(t: &IkPieperTable, w: IkV3) -> ([IkArm; 4], usize) {
         IkPosition::Parallel12 => {
             // h1 . w = h1 . (p12 + p23 + R3 p34), since R1 and R2 turn about h1.
             let d = ik_dot(h1, ik_sub(ik_sub(w, p12), p23));
-            let (t3, n3) = ik_sp4::<M>(h1, h3, p34, d, t.slack);
+            let (t3, n3) = ik_sp4::<M>(h1, h3, p34, d, slack);
             for (j, &q3) in t3[..n3].iter().enumerate() {
                 let v = ik_axpy(p23, 1.0, ik_rot(h3, q3, p34));
                 // |p12 + R2 v| = |w|.
-                let (t2, n2) = ik_sp3::<M>(h2, v, ik_neg(p12), ik_norm::<M>(w), t.slack);
+                let (t2, n2) = ik_sp3::<M>(h2, v, ik_neg(p12), ik_norm::<M>(w), slack);
                 for (i, &q2) in t2[..n2].iter().enumerate() {
                     let u = ik_axpy(p12, 1.0, ik_rot(h2, q2, v));
                     push([ik_sp1::<M>(h1, u, w), q2, q3], 0.0, i, j);
@@ -109,10 +92,10 @@ fn ik_position<M: Math>(t: &IkPieperTable, w: IkV3) -> ([IkArm; 4], usize) {
         }
         IkPosition::Meet12 => {
             // p12 = 0: |w| = |p23 + R3 p34|, then R1^T w = R2 (p23 + R3 p34).
-            let (t3, n3) = ik_sp3::<M>(h3, p34, ik_neg(p23), ik_norm::<M>(w), t.slack);
+            let (t3, n3) = ik_sp3::<M>(h3, p34, ik_neg(p23), ik_norm::<M>(w), slack);
             for (j, &q3) in t3[..n3].iter().enumerate() {
                 let v = ik_axpy(p23, 1.0, ik_rot(h3, q3, p34));
-                let (t12, n12) = ik_sp2::<M>(ik_neg(h1), w, h2, v, t.slack);
+                let (t12, n12) = ik_sp2::<M>(ik_neg(h1), w, h2, v, slack);
                 for (i, &(q1, q2)) in t12[..n12].iter().enumerate() {
                     push([q1, q2, q3], 0.0, i, j);
                 }
@@ -120,10 +103,10 @@ fn ik_position<M: Math>(t: &IkPieperTable, w: IkV3) -> ([IkArm; 4], usize) {
         }
         IkPosition::Meet23 => {
             // p23 = 0: |R1^T w - p12| = |p34|, then R2^T (R1^T w - p12) = R3 p34.
-            let (t1, n1) = ik_sp3::<M>(ik_neg(h1), w, p12, ik_norm::<M>(p34), t.slack);
+            let (t1, n1) = ik_sp3::<M>(ik_neg(h1), w, p12, ik_norm::<M>(p34), slack);
             for (i, &q1) in t1[..n1].iter().enumerate() {
                 let u = ik_sub(ik_rot_t(h1, q1, w), p12);
-                let (t23, n23) = ik_sp2::<M>(ik_neg(h2), u, h3, p34, t.slack);
+                let (t23, n23) = ik_sp2::<M>(ik_neg(h2), u, h3, p34, slack);
                 for (j, &(q2, q3)) in t23[..n23].iter().enumerate() {
                     push([q1, q2, q3], 0.0, i, j);
                 }
@@ -180,7 +163,7 @@ fn ik_position<M: Math>(t: &IkPieperTable, w: IkV3) -> ([IkArm; 4], usize) {
             let roots = [-b + r, -b - r];
             for (j, &d3) in roots[..(if r == 0.0 { 1 } else { 2 })].iter().enumerate() {
                 let v = ik_axpy(c, d3, h3);
-                let (t12, n12) = ik_sp2::<M>(ik_neg(h1), w, h2, v, t.slack);
+                let (t12, n12) = ik_sp2::<M>(ik_neg(h1), w, h2, v, slack);
                 for (i, &(q1, q2)) in t12[..n12].iter().enumerate() {
                     push([q1, q2, zero], d3, i, j);
                 }
@@ -188,40 +171,6 @@ fn ik_position<M: Math>(t: &IkPieperTable, w: IkV3) -> ([IkArm; 4], usize) {
         }
     }
     (arms, n)
-}
-
-/// The pose a chain in product-of-exponentials form must reach, as `R_06`
-/// (the target's rotation times `R_6T^T`) and the target's position: for a
-/// chain read backwards, the target's inverse.
-#[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
-#[inline(always)]
-pub(crate) fn ik_chain_target(
-    reversed: bool,
-    r6t: &[[f64; 3]; 3],
-    target: &[[f64; 4]; 4],
-) -> ([[f64; 3]; 3], IkV3) {
-    let mut r = [[0.0; 3]; 3];
-    let mut p = [0.0; 3];
-    for i in 0..3 {
-        for j in 0..3 {
-            r[i][j] = if reversed { target[j][i] } else { target[i][j] };
-        }
-    }
-    for i in 0..3 {
-        p[i] = if reversed {
-            -(r[i][0] * target[0][3] + r[i][1] * target[1][3] + r[i][2] * target[2][3])
-        } else {
-            target[i][3]
-        };
-    }
-    let mut r06 = [[0.0; 3]; 3];
-    for i in 0..3 {
-        for j in 0..3 {
-            // The constant first: its zero entries drop out (see `subproblems`).
-            r06[i][j] = ik_dot(r6t[j], r[i]);
-        }
-    }
-    (r06, p)
 }
 
 /// Relative tolerance of a double root of the prismatic quadratic.
@@ -244,19 +193,16 @@ pub fn ik_pieper<M: Math>(
     if !ik_is_rigid(target) {
         return out;
     }
-    let (r06, p) = ik_chain_target(t.reversed, &t.r6t, target);
-    // R06 v for a constant v: the constant first in each product.
-    let apply = |m: &[[f64; 3]; 3], v: IkV3| -> IkV3 {
-        [ik_dot(v, m[0]), ik_dot(v, m[1]), ik_dot(v, m[2])]
-    };
-    let [h1, h2, h3, h4, h5, h6] = t.h;
-    let w = ik_sub(ik_sub(p, t.p[0]), apply(&r06, t.p[6]));
+    let c = &t.chain;
+    let (r06, p) = ik_chain_target(c, target);
+    let [h1, h2, h3, h4, h5, h6] = c.h;
+    let w = ik_sub(ik_sub(p, c.p[0]), ik_apply(&r06, c.p[6]));
     let (arms, na) = ik_position::<M>(t, w);
     let prismatic3 = matches!(t.position, IkPosition::Meet12Prismatic3);
     // A vector normal to h6 (h5's normal part: h5 is not along h6 on a wrist
     // with three distinct axes) for SP1 on q6.
     let u = ik_axpy(h5, -ik_dot(h5, h6), h6);
-    let (a6, u6) = (apply(&r06, h6), apply(&r06, u));
+    let (a6, u6) = (ik_apply(&r06, h6), ik_apply(&r06, u));
     let mut ang = IkAngles::new();
     // The joint the position problem solves first (its roots are the arms'
     // shoulder or elbow flags), and its lanes.
@@ -295,7 +241,7 @@ pub fn ik_pieper<M: Math>(
             }
         }
         // R4^T a = R5 h6 (SP2), then R6 u = R5^T R4^T b (SP1).
-        let (t45, n45) = ik_sp2::<M>(ik_neg(h4), a, h5, h6, t.slack);
+        let (t45, n45) = ik_sp2::<M>(ik_neg(h4), a, h5, h6, c.slack);
         for (i, &(q4, q5)) in t45[..n45].iter().enumerate() {
             let q6 = ik_sp1_scaled(h6, u, ik_rot_t(h5, q5, ik_rot_t(h4, q4, b)));
             sols[ns] = (
@@ -316,30 +262,19 @@ pub fn ik_pieper<M: Math>(
     let angle = ang.solve::<M>();
     for &(k, i, lanes) in &sols[..ns] {
         let arm = arms[k];
-        let mut q = [0.0; 6];
-        let mut within = true;
-        for j in 0..6 {
-            // Joint j of the table's chain is the robot's joint 5 - j when reversed.
-            let robot_j = if t.reversed { 5 - j } else { j };
-            let [lo, hi] = limits[robot_j];
-            let v = if j == 2 && prismatic3 {
+        let q = core::array::from_fn(|j| {
+            if j == 2 && prismatic3 {
                 arm.d3
             } else {
-                ik_wrap(angle[lanes[j]], lo, hi)
-            };
-            within &= v >= lo && v <= hi;
-            q[robot_j] = v;
-        }
-        out.push(
-            q,
-            IkBranch {
-                shoulder: arm.shoulder,
-                wrist: i == 1,
-                elbow: arm.elbow,
-            },
-            0.0,
-            within,
-        );
+                angle[lanes[j]]
+            }
+        });
+        let branch = IkBranch {
+            shoulder: arm.shoulder,
+            wrist: i == 1,
+            elbow: arm.elbow,
+        };
+        out.push_chain(q, c.reversed, prismatic3.then_some(2), limits, branch);
     }
     out
 }

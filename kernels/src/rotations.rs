@@ -1,11 +1,12 @@
-//! Rotation helpers shared by the UR-family and spherical-wrist solvers:
-//! elementary rotations applied to vectors from their (cos, sin) pairs, the
-//! fixed base and tool frames, the trigonometric equation a cos t + b sin t = k
+//! Rotation helpers shared by the closed-form solvers: elementary rotations
+//! applied to vectors from their (cos, sin) pairs, the fixed base and tool
+//! frames (of a DH chain, and of a product-of-exponentials `IkChain`), the trigonometric equation a cos t + b sin t = k
 //! and the wrist angles of Rz(a) Rx(+-90) Rz(b) Rx(+-90) Rz(c). Every angle is
 //! carried as its (cos, sin) pair; atan2 is called once per output angle.
 
 use super::math::Math;
-use super::tables::IkFrame;
+use super::subproblems::{IkV3, ik_dot};
+use super::tables::{IkChain, IkFrame};
 
 /// A 3x3 rotation, row-major.
 pub type IkM3 = [[f64; 3]; 3];
@@ -78,6 +79,50 @@ pub(crate) fn ik_chain_pose(
             + base_inv[i][3];
     }
     (r, p)
+}
+
+/// The pose a chain in product-of-exponentials form must reach, as `R_06`
+/// (the target's rotation times `R_6T^T`) and the target's position: for a
+/// chain read backwards, the target's inverse.
+#[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
+#[inline(always)]
+pub(crate) fn ik_chain_target(chain: &IkChain, target: &[[f64; 4]; 4]) -> (IkM3, IkV3) {
+    let (reversed, r6t) = (chain.reversed, &chain.r6t);
+    let mut r = [[0.0; 3]; 3];
+    let mut p = [0.0; 3];
+    for i in 0..3 {
+        for j in 0..3 {
+            r[i][j] = if reversed { target[j][i] } else { target[i][j] };
+        }
+    }
+    for i in 0..3 {
+        p[i] = if reversed {
+            -(r[i][0] * target[0][3] + r[i][1] * target[1][3] + r[i][2] * target[2][3])
+        } else {
+            target[i][3]
+        };
+    }
+    let mut r06 = [[0.0; 3]; 3];
+    for i in 0..3 {
+        for j in 0..3 {
+            // The constant first: its zero entries drop out (see `subproblems`).
+            r06[i][j] = ik_dot(r6t[j], r[i]);
+        }
+    }
+    (r06, p)
+}
+
+/// `R v` for a rotation `R` and a constant `v` (the constant first in each
+/// product, so its zero entries drop out).
+#[inline(always)]
+pub(crate) fn ik_apply(r: &IkM3, v: IkV3) -> IkV3 {
+    [ik_dot(v, r[0]), ik_dot(v, r[1]), ik_dot(v, r[2])]
+}
+
+/// `R^T v`.
+#[inline(always)]
+pub(crate) fn ik_apply_t(r: &IkM3, v: IkV3) -> IkV3 {
+    core::array::from_fn(|j| r[0][j] * v[0] + r[1][j] * v[1] + r[2][j] * v[2])
 }
 
 /// Column `j` of a rotation matrix.

@@ -115,6 +115,37 @@ impl<const N: usize> IkSolutionSet<N> {
     }
 }
 
+impl IkSolutionSet<6> {
+    /// Adds a solution of a six-joint table's chain, `q` in the table's
+    /// order (the robot's backwards when `reversed`): revolute angles wrapped
+    /// into the limits, the joint `prismatic` (if any, table order) kept as
+    /// it is, the limit status worked out.
+    #[inline(always)]
+    pub(crate) fn push_chain(
+        &mut self,
+        q: [f64; 6],
+        reversed: bool,
+        prismatic: Option<usize>,
+        limits: &[[f64; 2]; 6],
+        branch: IkBranch,
+    ) {
+        let mut out = [0.0; 6];
+        let mut within = true;
+        for (j, &v) in q.iter().enumerate() {
+            let robot_j = if reversed { 5 - j } else { j };
+            let [lo, hi] = limits[robot_j];
+            let v = if prismatic == Some(j) {
+                v
+            } else {
+                ik_wrap(v, lo, hi)
+            };
+            within &= v >= lo && v <= hi;
+            out[robot_j] = v;
+        }
+        self.push(out, branch, 0.0, within);
+    }
+}
+
 /// `t` moved by whole turns. Finite limits: into `[lo, hi]` where that is
 /// possible, the representative nearest their middle (the nearest to the
 /// middle anyway where none fits); an infinite limit: into [-pi, pi].

@@ -106,9 +106,33 @@ pub fn ik_rot(k: IkV3, (c, s): IkTrig, p: IkV3) -> IkV3 {
     out
 }
 
+/// `rot(k, -t) v`, the transpose.
+#[inline(always)]
+pub fn ik_rot_t(k: IkV3, (c, s): IkTrig, v: IkV3) -> IkV3 {
+    ik_rot(k, (c, -s), v)
+}
+
+/// `-v`.
+#[inline(always)]
+pub fn ik_neg(v: IkV3) -> IkV3 {
+    [-v[0], -v[1], -v[2]]
+}
+
+/// `|v|`.
+#[inline(always)]
+pub fn ik_norm<M: Math>(v: IkV3) -> f64 {
+    M::sqrt(ik_dot(v, v))
+}
+
+/// `(a + ib)(c + id)`: the angle sum of two (cos, sin) pairs.
+#[inline(always)]
+pub fn ik_cmul(x: IkTrig, y: IkTrig) -> IkTrig {
+    (x.0 * y.0 - x.1 * y.1, x.0 * y.1 + x.1 * y.0)
+}
+
 /// `(a, b) / |(a, b)|`, or the angle 0 for the zero vector.
 #[inline(always)]
-fn ik_unit<M: Math>(c: f64, s: f64) -> IkTrig {
+pub fn ik_unit<M: Math>(c: f64, s: f64) -> IkTrig {
     let n = M::sqrt(c * c + s * s);
     if n > 0.0 {
         let inv = 1.0 / n;

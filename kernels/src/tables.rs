@@ -93,31 +93,40 @@ pub enum IkPosition {
     General,
 }
 
-/// The constants of the product-of-exponentials spherical-wrist solver
-/// (`pieper::ik_pieper`): a six-joint chain whose axes 4, 5, 6 meet in a
-/// point, in the form `R_0T = R_1 ... R_6 R_6T`, `p_0T = p_01 + R_1 p_12 +
-/// ... + R_1 ... R_6 p_6T`, each `R_i` a rotation by `q_i` about the unit
-/// axis `h_i` (a prismatic joint: `R_i = I` and `q_i h_i` added to
-/// `p_{i-1,i}`), every vector in the base frame at `q = 0`.
+/// A six-joint chain in product-of-exponentials form, the part the
+/// subproblem solvers (`pieper`, `three_parallel`) share: `R_0T = R_1 ...
+/// R_6 R_6T`, `p_0T = p_01 + R_1 p_12 + ... + R_1 ... R_6 p_6T`, each `R_i` a
+/// rotation by `q_i` about the unit axis `h_i` (a prismatic joint: `R_i = I`
+/// and `q_i h_i` added to `p_{i-1,i}`), every vector in the base frame at
+/// `q = 0`.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct IkPieperTable {
+pub struct IkChain {
     /// The joint axes `h_1 .. h_6`.
     pub h: [[f64; 3]; 6],
-    /// `p_01, p_12, .., p_56, p_6T`; `p_45 = p_56 = 0` (the wrist centre is
-    /// the point of axes 4, 5, 6), `p_12 = 0` where axes 1 and 2 meet and
-    /// `p_23 = 0` where axes 2 and 3 meet.
+    /// `p_01, p_12, .., p_56, p_6T`, from points on the axes chosen as the
+    /// solver needs (a common point of axes that meet).
     pub p: [[f64; 3]; 7],
     /// `R_6T`, the tool's orientation at `q = 0` (row-major).
     pub r6t: [[f64; 3]; 3],
-    /// How the first three joints are solved.
-    pub position: IkPosition,
-    /// The table describes the chain reversed (tool to base: the robot's
-    /// first three axes meet, a spherical shoulder). The solver inverts the
-    /// target and reads the joints backwards.
+    /// The table describes the robot's chain reversed (tool to base). The
+    /// solver inverts the target and reads the joints backwards.
     pub reversed: bool,
     /// 0 for an exact table; for a calibrated arm's nominal table, the
     /// relative reach slack of its subproblems (see `subproblems::ik_sp4`).
     pub slack: f64,
+}
+
+/// The constants of the spherical-wrist solver by subproblems
+/// (`pieper::ik_pieper`): a six-joint chain whose axes 4, 5, 6 meet in a
+/// point (`p_45 = p_56 = 0`; `p_12 = 0` where axes 1 and 2 meet, `p_23 = 0`
+/// where axes 2 and 3 meet); reversed, the robot's axes 1, 2, 3 meet (a
+/// spherical shoulder).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct IkPieperTable {
+    /// The chain.
+    pub chain: IkChain,
+    /// How the first three joints are solved.
+    pub position: IkPosition,
 }
 
 /// The constants of the free-joint solver (`free_joint::ik_free`): a
@@ -146,23 +155,13 @@ pub struct IkFreeTable {
 
 /// The constants of the three-parallel-axes solver
 /// (`three_parallel::ik_three_parallel`): a six-joint revolute chain whose
-/// axes 2, 3, 4 are parallel, in the product-of-exponentials form of
-/// `IkPieperTable` (`p_56 = 0` where axes 5 and 6 meet).
+/// axes 2, 3, 4 are parallel (reversed: the robot's axes 3, 4, 5), with
+/// `p_56 = 0` where axes 5 and 6 meet.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct IkParallelTable {
-    /// The joint axes `h_1 .. h_6`.
-    pub h: [[f64; 3]; 6],
-    /// `p_01, p_12, .., p_56, p_6T`.
-    pub p: [[f64; 3]; 7],
-    /// `R_6T`, the tool's orientation at `q = 0` (row-major).
-    pub r6t: [[f64; 3]; 3],
+    /// The chain.
+    pub chain: IkChain,
     /// Axes 5 and 6 meet (`p_56 = 0`): q1 and q5 come from one SP4 each
     /// instead of a quartic.
     pub decoupled: bool,
-    /// The table describes the chain reversed (the robot's axes 3, 4, 5 are
-    /// the parallel ones).
-    pub reversed: bool,
-    /// 0 for an exact table; for a calibrated arm's nominal table, the
-    /// relative reach slack of its subproblems (see `subproblems::ik_sp4`).
-    pub slack: f64,
 }

@@ -15,25 +15,13 @@
 
 use super::math::Math;
 use super::numeric_ik::ik_is_rigid;
-use super::pieper::ik_chain_target;
-use super::rotations::IkAngles;
-use super::solutions::{IkBranch, IkSolutionSet, ik_wrap};
+use super::rotations::{IkAngles, ik_apply, ik_apply_t, ik_chain_target};
+use super::solutions::{IkBranch, IkSolutionSet};
 use super::subproblems::{
-    IkTrig, IkV3, ik_axpy, ik_cross, ik_dot, ik_ellipses, ik_rot, ik_sp1, ik_sp3, ik_sp4, ik_sub,
+    IkV3, ik_axpy, ik_cmul, ik_cross, ik_dot, ik_ellipses, ik_neg, ik_rot, ik_rot_t, ik_sp1,
+    ik_sp3, ik_sp4, ik_sub,
 };
 use super::tables::IkParallelTable;
-
-/// `rot(k, -t) v`.
-#[inline(always)]
-fn ik_rot_t(k: IkV3, (c, s): IkTrig, v: IkV3) -> IkV3 {
-    ik_rot(k, (c, -s), v)
-}
-
-/// `e^{i a} e^{-i b}` on (cos, sin) pairs.
-#[inline(always)]
-fn ik_minus((ca, sa): IkTrig, (cb, sb): IkTrig) -> IkTrig {
-    (ca * cb + sa * sb, sa * cb - ca * sb)
-}
 
 /// The coefficients `(g . x_perp, g . (k x x))` and the constant
 /// `(g . k)(k . x)` of `g . rot(k, t) x` in `(cos t, sin t)`.
@@ -60,14 +48,12 @@ pub fn ik_three_parallel<M: Math>(
     if !ik_is_rigid(target) {
         return out;
     }
-    let (r06, p) = ik_chain_target(t.reversed, &t.r6t, target);
-    let apply = |v: IkV3| -> IkV3 { [ik_dot(v, r06[0]), ik_dot(v, r06[1]), ik_dot(v, r06[2])] };
-    let apply_t = |v: IkV3| -> IkV3 {
-        core::array::from_fn(|j| r06[0][j] * v[0] + r06[1][j] * v[1] + r06[2][j] * v[2])
-    };
-    let [h1, h2, h3, h4, h5, h6] = t.h;
-    let [p01, p12, p23, p34, p45, p56, p6t] = t.p;
-    let k1 = [-h1[0], -h1[1], -h1[2]];
+    let c = &t.chain;
+    let (r06, p) = ik_chain_target(c, target);
+    let apply = |v: IkV3| ik_apply(&r06, v);
+    let [h1, h2, h3, h4, h5, h6] = c.h;
+    let [p01, p12, p23, p34, p45, p56, p6t] = c.p;
+    let k1 = ik_neg(h1);
     let p16 = ik_sub(ik_sub(p, p01), apply(p6t));
     let a6 = apply(h6);
     let sum = ik_axpy(ik_axpy(ik_axpy(p12, 1.0, p23), 1.0, p34), 1.0, p45);
@@ -76,10 +62,10 @@ pub fn ik_three_parallel<M: Math>(
     let mut np = 0;
     if t.decoupled {
         // h2 . R1^T p16 = h2 . sum (p56 = 0), then h2 . R5 h6 = h2 . R1^T a6.
-        let (t1, n1) = ik_sp4::<M>(h2, k1, p16, ik_dot(h2, sum), t.slack);
+        let (t1, n1) = ik_sp4::<M>(h2, k1, p16, ik_dot(h2, sum), c.slack);
         for (i, &q1) in t1[..n1].iter().enumerate() {
             let d = ik_dot(h2, ik_rot(k1, q1, a6));
-            let (t5, n5) = ik_sp4::<M>(h2, h5, h6, d, t.slack);
+            let (t5, n5) = ik_sp4::<M>(h2, h5, h6, d, c.slack);
             for (j, &q5) in t5[..n5].iter().enumerate() {
                 pairs[np] = (q1, q5, i == 1, j == 1);
                 np += 1;
@@ -112,9 +98,9 @@ pub fn ik_three_parallel<M: Math>(
     for &(q1, q5, shoulder, wrist) in &pairs[..np] {
         // q6: R6^T (R5^T h2) = R06^T R1 h2.
         let q6 = ik_sp1::<M>(
-            [-h6[0], -h6[1], -h6[2]],
+            ik_neg(h6),
             ik_rot_t(h5, q5, h2),
-            apply_t(ik_rot(h1, q1, h2)),
+            ik_apply_t(&r06, ik_rot(h1, q1, h2)),
         );
         // The sum: rot(h2, q234) x = R1^T R06 R6^T R5^T x.
         let y = ik_rot_t(h1, q1, apply(ik_rot_t(h6, q6, ik_rot_t(h5, q5, x))));
@@ -123,7 +109,7 @@ pub fn ik_three_parallel<M: Math>(
         let tail = ik_rot(h2, q234, ik_axpy(p45, 1.0, ik_rot(h5, q5, p56)));
         let w = ik_sub(ik_sub(ik_rot(k1, q1, p16), p12), tail);
         let d = M::sqrt(ik_dot(w, w));
-        let (t3, n3) = ik_sp3::<M>(h3, p34, [-p23[0], -p23[1], -p23[2]], d, t.slack);
+        let (t3, n3) = ik_sp3::<M>(h3, p34, ik_neg(p23), d, c.slack);
         let lanes15 = [
             ang.add(q1.1, q1.0),
             ang.add(q5.1, q5.0),
@@ -132,8 +118,8 @@ pub fn ik_three_parallel<M: Math>(
         for (k, &q3) in t3[..n3].iter().enumerate() {
             let v = ik_axpy(p23, 1.0, ik_rot(h3, q3, p34));
             let q2 = ik_sp1::<M>(h2, v, w);
-            // s4 q4 = q234 - q2 - s3 q3.
-            let r = ik_minus(ik_minus(q234, q2), (q3.0, s3 * q3.1));
+            // s4 q4 = q234 - q2 - s3 q3: e^{i q234} e^{-i q2} e^{-i s3 q3}.
+            let r = ik_cmul(ik_cmul(q234, (q2.0, -q2.1)), (q3.0, -s3 * q3.1));
             let q4 = (r.0, s4 * r.1);
             if ns == sols.len() {
                 break;
@@ -158,16 +144,8 @@ pub fn ik_three_parallel<M: Math>(
     }
     let angle = ang.solve::<M>();
     for &(lanes, branch) in &sols[..ns] {
-        let mut q = [0.0; 6];
-        let mut within = true;
-        for j in 0..6 {
-            let robot_j = if t.reversed { 5 - j } else { j };
-            let [lo, hi] = limits[robot_j];
-            let v = ik_wrap(angle[lanes[j]], lo, hi);
-            within &= v >= lo && v <= hi;
-            q[robot_j] = v;
-        }
-        out.push(q, branch, 0.0, within);
+        let q = core::array::from_fn(|j| angle[lanes[j]]);
+        out.push_chain(q, c.reversed, None, limits, branch);
     }
     out
 }

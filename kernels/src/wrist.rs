@@ -21,6 +21,7 @@ use super::rotations::{
     ik_wrist_angles,
 };
 use super::solutions::{IkBranch, IkSolutionSet, ik_wrap};
+use super::subproblems::{ik_cmul, ik_unit};
 use super::tables::IkWristTable;
 
 /// The arm (first three joints) of one branch: its branch flags, the atan2
@@ -57,19 +58,6 @@ struct IkElbow {
     ephi: (f64, f64),
     egamma: (f64, f64),
     phi: (f64, f64),
-}
-
-/// `(a + ib)(c + id)`.
-#[inline]
-fn ik_cmul(x: (f64, f64), y: (f64, f64)) -> (f64, f64) {
-    (x.0 * y.0 - x.1 * y.1, x.0 * y.1 + x.1 * y.0)
-}
-
-/// `(a, b) / |(a, b)|`, or `(1, 0)` for the zero vector.
-#[inline]
-fn ik_unit<M: Math>(a: f64, b: f64) -> (f64, f64) {
-    let n = M::sqrt(a * a + b * b);
-    if n == 0.0 { (1.0, 0.0) } else { (a / n, b / n) }
 }
 
 /// Every closed-form solution for a target pose (base to tool, row-major).

@@ -7,8 +7,9 @@ pub use dhgen_kernels::numeric_ik::{
     IK_MAX_ITERATIONS, IK_MAX_WINDOWS, IK_RESTARTS, IK_TOLERANCE, ik_pose_error,
 };
 pub use dhgen_kernels::{
-    IkBranch, IkError, IkFrame, IkFreeTable, IkParallelTable, IkPieperTable, IkPlanarTable,
-    IkPosition, IkSolutionSet, IkUrTable, IkWristTable, MAX_IK_SOLUTIONS, Math, ik_is_rigid,
+    IkBranch, IkChain, IkError, IkFrame, IkFreeTable, IkParallelTable, IkPieperTable,
+    IkPlanarTable, IkPosition, IkSolutionSet, IkUrTable, IkWristTable, MAX_IK_SOLUTIONS, Math,
+    ik_is_rigid,
 };
 
 /// libm as the kernels' maths library (`no_std`).
