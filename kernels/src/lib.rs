@@ -11,6 +11,8 @@
 //!   [`subproblems`]; [`free_joint`] (seven-joint arms with one joint held);
 //!   [`three_parallel`] (six joints with three consecutive parallel axes);
 //!   [`polish`] (Newton refinement for calibrated arms);
+//!   [`raghavan_roth`] (the general six-joint arm, every real solution),
+//!   with the small dense linear algebra of [`dense`];
 //!   each
 //!   returning a [`solutions::IkSolutionSet`], configured by the constant
 //!   tables of [`tables`];
@@ -31,6 +33,7 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+pub mod dense;
 pub mod dh;
 pub mod free_joint;
 pub mod math;
@@ -40,6 +43,7 @@ pub mod pieper;
 pub mod planar;
 pub mod polish;
 pub mod polynomial;
+pub mod raghavan_roth;
 pub mod rng;
 pub mod rotations;
 pub mod sin_cos;
@@ -57,7 +61,7 @@ pub use params::{JointParams, PARAMS_PER_JOINT};
 pub use rng::SplitMix64;
 pub use solutions::{IkBranch, IkSolutionSet, MAX_IK_SOLUTIONS};
 pub use tables::{
-    IkChain, IkFrame, IkFreeTable, IkParallelTable, IkPieperTable, IkPlanarTable, IkPosition,
+    IkChain, IkFrame, IkFreeTable, IkGeneralTable, IkParallelTable, IkPieperTable, IkPlanarTable, IkPosition,
     IkUrTable, IkWristTable,
 };
 
@@ -65,7 +69,8 @@ pub use tables::{
 /// compiled here. Each refers to its siblings through `super::`, so the set
 /// pasted as `mod kernels { pub mod name { text } ... }` compiles as it does
 /// here.
-pub const SOURCES: [(&str, &str); 18] = [
+pub const SOURCES: [(&str, &str); 20] = [
+    ("dense", include_str!("dense.rs")),
     ("dh", include_str!("dh.rs")),
     ("free_joint", include_str!("free_joint.rs")),
     ("math", include_str!("math.rs")),
@@ -75,6 +80,7 @@ pub const SOURCES: [(&str, &str); 18] = [
     ("planar", include_str!("planar.rs")),
     ("polish", include_str!("polish.rs")),
     ("polynomial", include_str!("polynomial.rs")),
+    ("raghavan_roth", include_str!("raghavan_roth.rs")),
     ("rng", include_str!("rng.rs")),
     ("rotations", include_str!("rotations.rs")),
     ("sin_cos", include_str!("sin_cos.rs")),

@@ -4,7 +4,9 @@
 //! of the calibration offsets, and Newton's method on the real forward
 //! kinematics (with its geometric Jacobian) takes each branch to the exact
 //! solution. A branch that does not converge is dropped, never returned.
+//! The general six-joint solver (`raghavan_roth`) ends the same way.
 
+use super::dense::ik_lu;
 use super::solutions::{IkSolutionSet, ik_wrap};
 
 /// Newton iterations per branch at most. The Jacobian and its factorisation
@@ -43,77 +45,20 @@ fn ik_error(c: &[[f64; 4]; 4], t: &[[f64; 4]; 4]) -> ([f64; 6], f64) {
     (e, worst)
 }
 
-/// The LU factorisation (partial pivoting) of a 6x6 matrix, or `None` when
-/// it is singular to working precision.
-#[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
-#[inline(always)]
-fn ik_lu(mut a: [[f64; 6]; 6]) -> Option<([[f64; 6]; 6], [usize; 6])> {
-    let mut perm = [0, 1, 2, 3, 4, 5];
-    let scale = a.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
-    if !(scale > 0.0 && scale.is_finite()) {
-        return None;
-    }
-    for k in 0..6 {
-        let mut p = k;
-        for i in k + 1..6 {
-            if a[i][k].abs() > a[p][k].abs() {
-                p = i;
-            }
-        }
-        if a[p][k].abs() <= 1e-14 * scale {
-            return None;
-        }
-        a.swap(k, p);
-        perm.swap(k, p);
-        let inv = 1.0 / a[k][k];
-        for i in k + 1..6 {
-            let f = a[i][k] * inv;
-            a[i][k] = f;
-            for j in k + 1..6 {
-                a[i][j] -= f * a[k][j];
-            }
-        }
-    }
-    Some((a, perm))
-}
-
-/// Solves `A x = b` from `ik_lu`'s factors.
-#[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
-#[inline(always)]
-fn ik_lu_solve(lu: &([[f64; 6]; 6], [usize; 6]), b: &[f64; 6]) -> [f64; 6] {
-    let (a, perm) = lu;
-    let mut x = [0.0; 6];
-    for i in 0..6 {
-        let mut s = b[perm[i]];
-        for j in 0..i {
-            s -= a[i][j] * x[j];
-        }
-        x[i] = s;
-    }
-    for i in (0..6).rev() {
-        let mut s = x[i];
-        for j in i + 1..6 {
-            s -= a[i][j] * x[j];
-        }
-        x[i] = s / a[i][i];
-    }
-    x
-}
-
 /// Every solution in `nominal` (a closed form of the nearest solvable
 /// structure) refined by Newton's method on the arm's `fk` and `jacobian`
 /// until its pose is within `IK_POLISH_TOLERANCE` of `target`; the others
 /// are dropped. Branch flags are kept; angles are wrapped into the limits.
 #[allow(clippy::needless_range_loop)] // index loops over small fixed arrays
 #[inline(always)]
-pub fn ik_polish(
+pub fn ik_polish<const M: usize>(
     fk: impl Fn(&[f64; 6]) -> [[f64; 4]; 4],
     jacobian: impl Fn(&[f64; 6]) -> [[f64; 6]; 6],
     limits: &[[f64; 2]; 6],
     prismatic: &[bool; 6],
-    nominal: &IkSolutionSet<6>,
+    nominal: &IkSolutionSet<6, M>,
     target: &[[f64; 4]; 4],
-) -> IkSolutionSet<6> {
+) -> IkSolutionSet<6, M> {
     let mut out = IkSolutionSet::empty();
     for k in 0..nominal.len() {
         let mut q = nominal.as_slice()[k];
@@ -131,7 +76,7 @@ pub fn ik_polish(
             }
             last = worst;
             let Some(f) = &lu else { break };
-            let dq = ik_lu_solve(f, &e);
+            let dq = f.solve(&e);
             for j in 0..6 {
                 q[j] += dq[j];
             }

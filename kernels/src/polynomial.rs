@@ -1,5 +1,7 @@
-//! Real roots of polynomials of degree up to four, for the solvers whose
-//! last step is an eliminant (the general position problem of `pieper`).
+//! Real roots of polynomials, for the solvers whose last step is an
+//! eliminant: quartics (the general position problem of `pieper`, the
+//! ellipses of `subproblems`) and the degree-16 polynomial of the general
+//! six-joint arm (`raghavan_roth`).
 //! Roots are isolated between the real roots of the derivative (found the
 //! same way, down to degree two), then refined by Newton's method kept
 //! inside its bracket (bisection where a step would leave it). A double
@@ -8,12 +10,12 @@
 
 use super::math::Math;
 
-/// Most real roots returned.
+/// Most real roots of a quartic.
 pub const IK_MAX_ROOTS: usize = 4;
 
 /// `c[0] + c[1] x + ... + c[n] x^n` at `x` (Horner).
 #[inline(always)]
-fn ik_horner(c: &[f64; 5], n: usize, x: f64) -> f64 {
+fn ik_horner<const D: usize>(c: &[f64; D], n: usize, x: f64) -> f64 {
     let mut v = c[n];
     for i in (0..n).rev() {
         v = v * x + c[i];
@@ -21,18 +23,21 @@ fn ik_horner(c: &[f64; 5], n: usize, x: f64) -> f64 {
     v
 }
 
-/// The real roots of `c[0] + ... + c[n] x^n`, ascending, for `n <= 4`; the
+/// The real roots of `c[0] + ... + c[n] x^n`, ascending, for `n < D`; the
 /// degree drops while the leading coefficient is below `1e-14` of the
 /// largest one (a root gone to infinity: the caller checks it). A zero
 /// polynomial gives none.
 #[inline]
-pub fn ik_real_roots<M: Math>(c: &[f64; 5], n: usize) -> ([f64; IK_MAX_ROOTS], usize) {
-    let mut out = [0.0; IK_MAX_ROOTS];
-    let scale = c[..=n.min(4)].iter().fold(0.0f64, |m, x| m.max(x.abs()));
+pub fn ik_real_roots<M: Math, const D: usize>(c: &[f64; D], n: usize) -> ([f64; D], usize) {
+    let mut out = [0.0; D];
+    if D == 0 {
+        return (out, 0);
+    }
+    let mut n = n.min(D - 1);
+    let scale = c[..=n].iter().fold(0.0f64, |m, x| m.max(x.abs()));
     if !(scale > 0.0 && scale.is_finite()) {
         return (out, 0);
     }
-    let mut n = n.min(4);
     while n > 0 && c[n].abs() <= 1e-14 * scale {
         n -= 1;
     }
@@ -62,14 +67,14 @@ pub fn ik_real_roots<M: Math>(c: &[f64; 5], n: usize) -> ([f64; IK_MAX_ROOTS], u
         }
         _ => {
             // The derivative's roots split the line into monotone pieces.
-            let mut d = [0.0; 5];
+            let mut d = [0.0; D];
             for i in 1..=n {
                 d[i - 1] = c[i] * i as f64;
             }
-            let (crit, nc) = ik_real_roots::<M>(&d, n - 1);
+            let (crit, nc) = ik_real_roots::<M, D>(&d, n - 1);
             // Cauchy's bound: every root lies within it.
             let bound = 1.0 + (0..n).fold(0.0f64, |m, i| m.max((c[i] / c[n]).abs()));
-            let mut ends = [0.0; IK_MAX_ROOTS + 1];
+            let mut ends = [0.0; D];
             let mut ne = 0;
             ends[ne] = -bound;
             ne += 1;

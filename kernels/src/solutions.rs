@@ -3,7 +3,9 @@
 //! flags, limit status and (five-joint arms) roll error, and the wrapping of
 //! angles into the joint limits.
 
-/// Most solutions the closed-form solver returns (2 x 2 x 2 branches).
+/// Most solutions the structured closed-form solvers return (2 x 2 x 2
+/// branches); the general six-joint solver returns up to
+/// `raghavan_roth::IK_GENERAL_SOLUTIONS`.
 pub const MAX_IK_SOLUTIONS: usize = 8;
 
 /// Which branch a closed-form solution is on.
@@ -17,30 +19,37 @@ pub struct IkBranch {
     pub elbow: bool,
 }
 
-/// The solutions of one closed-form query: fixed capacity, no allocation.
+/// The solutions of one closed-form query for `N` joints, at most `M` of
+/// them (8 for the structured solvers, 16 for the general six-joint arm):
+/// fixed capacity, no allocation.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct IkSolutionSet<const N: usize> {
-    q: [[f64; N]; MAX_IK_SOLUTIONS],
-    branch: [IkBranch; MAX_IK_SOLUTIONS],
-    roll: [f64; MAX_IK_SOLUTIONS],
-    within: [bool; MAX_IK_SOLUTIONS],
+pub struct IkSolutionSet<const N: usize, const M: usize = MAX_IK_SOLUTIONS> {
+    q: [[f64; N]; M],
+    branch: [IkBranch; M],
+    roll: [f64; M],
+    within: [bool; M],
     len: usize,
 }
 
-impl<const N: usize> IkSolutionSet<N> {
+impl<const N: usize, const M: usize> IkSolutionSet<N, M> {
     /// No solution.
     pub const fn empty() -> Self {
         Self {
-            q: [[0.0; N]; MAX_IK_SOLUTIONS],
+            q: [[0.0; N]; M],
             branch: [IkBranch {
                 shoulder: false,
                 wrist: false,
                 elbow: false,
-            }; MAX_IK_SOLUTIONS],
-            roll: [0.0; MAX_IK_SOLUTIONS],
-            within: [false; MAX_IK_SOLUTIONS],
+            }; M],
+            roll: [0.0; M],
+            within: [false; M],
             len: 0,
         }
+    }
+
+    /// Most solutions this set holds.
+    pub const fn capacity(&self) -> usize {
+        M
     }
 
     /// Number of solutions.
@@ -98,7 +107,7 @@ impl<const N: usize> IkSolutionSet<N> {
     /// meet at a boundary are merged.
     #[inline]
     pub(crate) fn push(&mut self, q: [f64; N], branch: IkBranch, roll: f64, within: bool) {
-        if self.len == MAX_IK_SOLUTIONS || !q.iter().all(|x| x.is_finite()) {
+        if self.len == M || !q.iter().all(|x| x.is_finite()) {
             return;
         }
         if self.q[..self.len]
@@ -115,7 +124,7 @@ impl<const N: usize> IkSolutionSet<N> {
     }
 }
 
-impl IkSolutionSet<6> {
+impl<const M: usize> IkSolutionSet<6, M> {
     /// Adds a solution of a six-joint table's chain, `q` in the table's
     /// order (the robot's backwards when `reversed`): revolute angles wrapped
     /// into the limits, the joint `prismatic` (if any, table order) kept as

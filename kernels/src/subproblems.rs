@@ -285,7 +285,7 @@ pub fn ik_ellipses<M: Math>(
         2.0 * (ga - ep),
         al - be + de,
     ];
-    let (ts, nt) = ik_real_roots::<M>(&poly, 4);
+    let (ts, nt) = ik_real_roots::<M, 5>(&poly, 4);
     let mut t1s = [(1.0, 0.0); IK_MAX_ROOTS + 1];
     let mut n1 = 0;
     for &t in &ts[..nt] {

@@ -165,3 +165,30 @@ pub struct IkParallelTable {
     /// instead of a quartic.
     pub decoupled: bool,
 }
+
+/// The constants of the general six-joint solver
+/// (`raghavan_roth::ik_general`): a revolute chain with no structure the
+/// subproblem solvers use, its lengths in units of `length`, and the
+/// coefficients of the left side of Raghavan and Roth's 14 equations,
+/// derived from the chain by the code generator.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct IkGeneralTable {
+    /// The chain, lengths divided by `length` (so that the equations' rows,
+    /// of length dimensions 0 to 2, are of one size).
+    pub chain: IkChain,
+    /// The unit of the chain's lengths (m).
+    pub length: f64,
+    /// The first joint of the triple the elimination keeps (0-based, chain
+    /// order): 2 (joints 3, 4, 5 against joints 1 and 2, the line of axis
+    /// 6) or 1 (joints 2, 3, 4 against joints 1 and 6, the line of axis 5).
+    /// The hidden variable of the final polynomial is this joint's angle.
+    pub hidden: usize,
+    /// The six equations are multiplied by the half-angle tangent of the
+    /// triple's last joint (else of its middle one) to make the 12x12
+    /// matrix.
+    pub multiply_last: bool,
+    /// The left side's 14 quantities of the line as functions of the
+    /// triple's angles: `left[r][9 a + 3 b + c]` multiplies
+    /// `f_a(t_hidden) f_b(t_middle) f_c(t_last)`, with `f = (1, cos, sin)`.
+    pub left: [[f64; 27]; 14],
+}

@@ -330,7 +330,7 @@ fn real_roots_of_quartics_built_from_their_roots() {
         };
         let scale = rng.uniform(0.1, 10.0);
         let p = p.map(|c| c * scale);
-        let (roots, n) = ik_real_roots::<Libm>(&p, 4);
+        let (roots, n) = ik_real_roots::<Libm, 5>(&p, 4);
         let mut want = wanted.clone();
         want.sort_by(f64::total_cmp);
         want.dedup_by(|a, b| (*a - *b).abs() < 1e-6 * (1.0 + a.abs()));
@@ -364,4 +364,127 @@ fn real_roots_of_quartics_built_from_their_roots() {
             );
         }
     }
+}
+
+/// The pose of a product-of-exponentials chain at `q` (an independent
+/// forward kinematics: rotation matrices by Rodrigues' formula).
+fn chain_fk(c: &crate::tables::IkChain, q: &[f64; 6]) -> [[f64; 4]; 4] {
+    let mul = |a: &[[f64; 3]; 3], b: &[[f64; 3]; 3]| -> [[f64; 3]; 3] {
+        core::array::from_fn(|i| core::array::from_fn(|j| (0..3).map(|k| a[i][k] * b[k][j]).sum()))
+    };
+    let rodrigues = |h: [f64; 3], t: f64| -> [[f64; 3]; 3] {
+        let (c, s) = trig(t);
+        let k = [[0.0, -h[2], h[1]], [h[2], 0.0, -h[0]], [-h[1], h[0], 0.0]];
+        let k2 = mul(&k, &k);
+        core::array::from_fn(|i| {
+            core::array::from_fn(|j| f64::from(u8::from(i == j)) + s * k[i][j] + (1.0 - c) * k2[i][j])
+        })
+    };
+    let mut r = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    let mut p = c.p[0];
+    for i in 0..6 {
+        r = mul(&r, &rodrigues(c.h[i], q[i]));
+        for a in 0..3 {
+            p[a] += (0..3).map(|b| r[a][b] * c.p[i + 1][b]).sum::<f64>();
+        }
+    }
+    let r = mul(&r, &c.r6t);
+    core::array::from_fn(|i| {
+        if i == 3 {
+            [0.0, 0.0, 0.0, 1.0]
+        } else {
+            [r[i][0], r[i][1], r[i][2], p[i]]
+        }
+    })
+}
+
+/// The geometric Jacobian of a product-of-exponentials chain at `q` (rows:
+/// the tool origin's velocity, then the angular velocity, world frame).
+fn chain_jacobian(c: &crate::tables::IkChain, q: &[f64; 6]) -> [[f64; 6]; 6] {
+    use crate::subproblems::{ik_cross, ik_rot};
+    let mut axes = [[0.0; 3]; 6];
+    let mut points = [[0.0; 3]; 6];
+    let (mut o, mut frame) = (c.p[0], [(1.0, 0.0); 6]);
+    for i in 0..6 {
+        // R_(0,i-1) applied by rotating through the joints before i.
+        let world = |v: [f64; 3], frame: &[(f64, f64); 6]| {
+            (0..i).rev().fold(v, |v, j| ik_rot(c.h[j], frame[j], v))
+        };
+        axes[i] = world(c.h[i], &frame);
+        points[i] = o;
+        frame[i] = trig(q[i]);
+        let step = (0..=i).rev().fold(c.p[i + 1], |v, j| ik_rot(c.h[j], frame[j], v));
+        o = core::array::from_fn(|k| o[k] + step[k]);
+    }
+    let tool = o;
+    let mut jac = [[0.0; 6]; 6];
+    for i in 0..6 {
+        let v = ik_cross(axes[i], core::array::from_fn(|k| tool[k] - points[i][k]));
+        for k in 0..3 {
+            jac[k][i] = v[k];
+            jac[3 + k][i] = axes[i][k];
+        }
+    }
+    jac
+}
+
+/// The general solver on random chains (random axes, random offsets, both
+/// splits of the loop, either multiplied joint), polished as the generated
+/// modules do: the configuration the target came from is among the
+/// solutions (but for a few near singular ones), every solution reaches the
+/// target to 1e-11.
+#[test]
+fn general_six_joint_chains_round_trip() {
+    use crate::raghavan_roth::{ik_general, ik_rr_left_table};
+    use crate::tables::{IkChain, IkGeneralTable};
+    let mut rng = SplitMix64::new(0x66);
+    let limits = [[f64::NEG_INFINITY, f64::INFINITY]; 6];
+    let (mut hits, mut total, mut worst, mut dropped) = (0, 0, 0.0f64, 0);
+    for arm in 0..40 {
+        let chain = IkChain {
+            h: core::array::from_fn(|_| unit(&mut rng)),
+            p: core::array::from_fn(|_| core::array::from_fn(|_| rng.uniform(-0.5, 0.5))),
+            r6t: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+            reversed: false,
+            slack: 0.0,
+        };
+        let table = IkGeneralTable {
+            chain,
+            length: 1.0,
+            hidden: [2, 1][arm % 2],
+            multiply_last: arm % 4 >= 2,
+            left: ik_rr_left_table(&chain, [2, 1][arm % 2]),
+        };
+        for _ in 0..25 {
+            let q: [f64; 6] = core::array::from_fn(|_| rng.uniform(-3.0, 3.0));
+            let target = chain_fk(&chain, &q);
+            let raw = ik_general::<Libm>(&table, &limits, &target);
+            let sols = crate::polish::ik_polish(
+                |q| chain_fk(&chain, q),
+                |q| chain_jacobian(&chain, q),
+                &limits,
+                &[false; 6],
+                &raw,
+                &target,
+            );
+            dropped += raw.len() - sols.len();
+            total += 1;
+            let mut hit = false;
+            for s in sols.as_slice() {
+                let f = chain_fk(&chain, s);
+                let e = (0..3)
+                    .flat_map(|i| (0..4).map(move |j| (i, j)))
+                    .fold(0.0f64, |m, (i, j)| m.max((f[i][j] - target[i][j]).abs()));
+                worst = worst.max(e);
+                hit |= s.iter().zip(&q).all(|(a, b)| {
+                    let d = (a - b).rem_euclid(2.0 * core::f64::consts::PI);
+                    d.min(2.0 * core::f64::consts::PI - d) < 1e-6
+                });
+            }
+            hits += usize::from(hit);
+        }
+    }
+    eprintln!("general 6R: {hits} of {total} found, worst pose error {worst:.1e}, {dropped} dropped by the polish");
+    assert!(worst < 1e-11, "a solution off by {worst:e}");
+    assert!(hits * 1000 >= total * 995, "{hits} of {total}");
 }

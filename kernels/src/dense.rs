@@ -1,0 +1,261 @@
+//! Small dense linear algebra on fixed-size arrays, for the solvers that end
+//! in a linear system: the LU factorisation with partial pivoting (Newton
+//! steps of `polish`, determinants of `raghavan_roth`), the null vector of a
+//! singular matrix by complete pivoting, and the Householder QR
+//! factorisation (least squares and a left null space). Golub & Van Loan,
+//! "Matrix Computations", 4th ed., sections 3.2, 3.4 and 5.2.
+
+use super::math::Math;
+
+/// The LU factors of a square matrix with partial pivoting: `L` (unit
+/// diagonal, below it) and `U` in one array, and the row permutation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct IkLu<const N: usize> {
+    lu: [[f64; N]; N],
+    perm: [usize; N],
+}
+
+/// The LU factorisation of `a`, or `None` when a pivot falls below `1e-14`
+/// of the largest entry (singular to working precision) or `a` is not
+/// finite.
+#[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
+#[inline(always)]
+pub fn ik_lu<const N: usize>(mut a: [[f64; N]; N]) -> Option<IkLu<N>> {
+    let mut perm: [usize; N] = core::array::from_fn(|i| i);
+    let scale = a.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
+    if !(scale > 0.0 && scale.is_finite()) {
+        return None;
+    }
+    for k in 0..N {
+        let mut p = k;
+        for i in k + 1..N {
+            if a[i][k].abs() > a[p][k].abs() {
+                p = i;
+            }
+        }
+        if a[p][k].abs() <= 1e-14 * scale {
+            return None;
+        }
+        a.swap(k, p);
+        perm.swap(k, p);
+        let inv = 1.0 / a[k][k];
+        for i in k + 1..N {
+            let f = a[i][k] * inv;
+            a[i][k] = f;
+            for j in k + 1..N {
+                a[i][j] -= f * a[k][j];
+            }
+        }
+    }
+    Some(IkLu { lu: a, perm })
+}
+
+impl<const N: usize> IkLu<N> {
+    /// The solution of `A x = b`.
+    #[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
+    #[inline(always)]
+    pub fn solve(&self, b: &[f64; N]) -> [f64; N] {
+        let a = &self.lu;
+        let mut x = [0.0; N];
+        for i in 0..N {
+            let mut s = b[self.perm[i]];
+            for j in 0..i {
+                s -= a[i][j] * x[j];
+            }
+            x[i] = s;
+        }
+        for i in (0..N).rev() {
+            let mut s = x[i];
+            for j in i + 1..N {
+                s -= a[i][j] * x[j];
+            }
+            x[i] = s / a[i][i];
+        }
+        x
+    }
+}
+
+/// The determinant of `a` by elimination with partial pivoting (0 for an
+/// exactly singular matrix).
+#[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
+#[inline(always)]
+pub fn ik_det<const N: usize>(mut a: [[f64; N]; N]) -> f64 {
+    let mut det = 1.0;
+    for k in 0..N {
+        let mut p = k;
+        for i in k + 1..N {
+            if a[i][k].abs() > a[p][k].abs() {
+                p = i;
+            }
+        }
+        let pivot = a[p][k];
+        if pivot == 0.0 {
+            return 0.0;
+        }
+        if p != k {
+            a.swap(k, p);
+            det = -det;
+        }
+        det *= pivot;
+        let inv = 1.0 / pivot;
+        for i in k + 1..N {
+            let f = a[i][k] * inv;
+            for j in k + 1..N {
+                a[i][j] -= f * a[k][j];
+            }
+        }
+    }
+    det
+}
+
+/// A null vector of a matrix of rank `N - 1` (largest entry 1), by
+/// elimination with complete pivoting: the last pivot, the smallest, is
+/// taken as zero and its unknown as 1. For a matrix of full rank it is the
+/// vector the smallest pivot leaves least determined; `None` when `a` is
+/// not finite or zero.
+#[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
+#[inline(always)]
+pub fn ik_null_vector<const N: usize>(mut a: [[f64; N]; N]) -> Option<[f64; N]> {
+    let mut col: [usize; N] = core::array::from_fn(|i| i);
+    let scale = a.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
+    if !(scale > 0.0 && scale.is_finite()) {
+        return None;
+    }
+    for k in 0..N - 1 {
+        let (mut pi, mut pj) = (k, k);
+        for i in k..N {
+            for j in k..N {
+                if a[i][j].abs() > a[pi][pj].abs() {
+                    (pi, pj) = (i, j);
+                }
+            }
+        }
+        if a[pi][pj] == 0.0 {
+            break;
+        }
+        a.swap(k, pi);
+        for row in a.iter_mut() {
+            row.swap(k, pj);
+        }
+        col.swap(k, pj);
+        let inv = 1.0 / a[k][k];
+        for i in k + 1..N {
+            let f = a[i][k] * inv;
+            for j in k + 1..N {
+                a[i][j] -= f * a[k][j];
+            }
+        }
+    }
+    // U y = 0 with y_{N-1} = 1; unknowns of zero pivots (rank below N - 1)
+    // are set to 0.
+    let mut y = [0.0; N];
+    y[N - 1] = 1.0;
+    for i in (0..N - 1).rev() {
+        if a[i][i] == 0.0 {
+            continue;
+        }
+        let mut s = 0.0;
+        for j in i + 1..N {
+            s -= a[i][j] * y[j];
+        }
+        y[i] = s / a[i][i];
+    }
+    let big = y.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    if !(big.is_finite() && big > 0.0) {
+        return None;
+    }
+    let mut x = [0.0; N];
+    for k in 0..N {
+        x[col[k]] = y[k] / big;
+    }
+    Some(x)
+}
+
+/// The Householder QR factorisation of an `R x C` matrix (`R >= C`):
+/// `A = H_0 H_1 ... H_{C-1} [U; 0]`, each `H_k = I - beta_k v_k v_k^T`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct IkQr<const R: usize, const C: usize> {
+    /// The reflectors' vectors (zero above row `k`).
+    v: [[f64; R]; C],
+    beta: [f64; C],
+    /// `U`, upper triangular (`u[i][j]`, `j >= i`).
+    u: [[f64; C]; C],
+}
+
+/// The Householder QR factorisation of `a`.
+#[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
+#[inline(always)]
+pub fn ik_qr<M: Math, const R: usize, const C: usize>(mut a: [[f64; C]; R]) -> IkQr<R, C> {
+    let mut v = [[0.0; R]; C];
+    let mut beta = [0.0; C];
+    let mut u = [[0.0; C]; C];
+    for k in 0..C {
+        let mut norm2 = 0.0;
+        for i in k..R {
+            norm2 += a[i][k] * a[i][k];
+        }
+        let norm = M::sqrt(norm2);
+        let alpha = if a[k][k] > 0.0 { -norm } else { norm };
+        for i in k..R {
+            v[k][i] = a[i][k];
+        }
+        v[k][k] -= alpha;
+        let vv = norm2 - 2.0 * alpha * a[k][k] + alpha * alpha;
+        beta[k] = if vv > 0.0 { 2.0 / vv } else { 0.0 };
+        for j in k..C {
+            let mut s = 0.0;
+            for i in k..R {
+                s += v[k][i] * a[i][j];
+            }
+            s *= beta[k];
+            for i in k..R {
+                a[i][j] -= s * v[k][i];
+            }
+        }
+        for j in k..C {
+            u[k][j] = a[k][j];
+        }
+    }
+    IkQr { v, beta, u }
+}
+
+impl<const R: usize, const C: usize> IkQr<R, C> {
+    /// `H^T x = H_{C-1} ... H_0 x`: the first `C` entries are the least-
+    /// squares right-hand side, the last `R - C` the part of `x` outside the
+    /// range of `A` (its components on a basis of the left null space).
+    #[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
+    #[inline(always)]
+    pub fn apply_t(&self, x: &mut [f64; R]) {
+        for k in 0..C {
+            let mut s = 0.0;
+            for i in k..R {
+                s += self.v[k][i] * x[i];
+            }
+            s *= self.beta[k];
+            for i in k..R {
+                x[i] -= s * self.v[k][i];
+            }
+        }
+    }
+
+    /// The solution of `U x = b` (the least-squares solution of `A x = y`
+    /// for `b` the first `C` entries of `H^T y`); `None` when a diagonal
+    /// entry of `U` is below `1e-13` of the largest.
+    #[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
+    #[inline(always)]
+    pub fn solve_upper(&self, b: &[f64; C]) -> Option<[f64; C]> {
+        let big = (0..C).fold(0.0f64, |m, i| m.max(self.u[i][i].abs()));
+        let mut x = [0.0; C];
+        for i in (0..C).rev() {
+            if !(self.u[i][i].abs() > 1e-13 * big) {
+                return None;
+            }
+            let mut s = b[i];
+            for j in i + 1..C {
+                s -= self.u[i][j] * x[j];
+            }
+            x[i] = s / self.u[i][i];
+        }
+        Some(x)
+    }
+}

@@ -1,0 +1,431 @@
+//! The general six-joint revolute arm: every real solution (up to 16) by
+//! the elimination of Raghavan & Roth (1993), in the matrix form of Manocha
+//! & Canny (1994), for a chain with no structure the subproblem solvers use.
+//!
+//! The loop closure is split at a triple of consecutive joints (`hidden`,
+//! `hidden + 1`, `hidden + 2`) and the line of the axis after it: on one side
+//! the triple moves the line, on the other the target and the two remaining
+//! joints `a`, `b` do. Of that line (a point `p` on it, its direction `l`)
+//! the 14 quantities
+//!
+//! `p, l, p.p, p.l, p x l, (p.p) l - 2 (p.l) p`
+//!
+//! are transformed by a joint rotation linearly, with coefficients in
+//! `(1, cos t, sin t)` (Raghavan & Roth's lemma), so both sides are
+//! multilinear in the angles' `(1, cos, sin)`:
+//!
+//! `P(t_h) X = Q Y`, `X` the 9 products of the middle and last joints'
+//! `(1, cos, sin)`, `Y` the 8 non-constant ones of `a`'s and `b`'s.
+//!
+//! `P` (14 x 9, each entry in `(1, cos t_h, sin t_h)`) comes from the table,
+//! derived once by the code generator; `Q` (14 x 8) from the target, by
+//! evaluating the right side on a 3 x 3 grid of angles. The 6 rows of `P`
+//! in the left null space of `Q` (a Householder QR of `Q`) do not hold `Y`.
+//! With half-angle tangents for the middle and last joints they are 6
+//! polynomials in 9 monomials; with the same 6 times the tangent of one of
+//! the two they are 12 equations linear in 12 monomials, `S(t_h) m = 0`,
+//! solvable only where `det S(t_h) = 0`: a trigonometric polynomial of
+//! degree 8 (16 roots), found from 17 samples by a discrete Fourier
+//! transform and a half-angle substitution whose infinity is put at the
+//! largest sample. Each real root gives the middle and last joints from the
+//! null vector of `S`, `a` and `b` from the least-squares solution of `Q Y
+//! = P X`, and the sixth joint by subproblem 1. The solutions are accurate
+//! to about 1e-10; the generated module's `ik` ends with Newton steps on the
+//! exact arm (`polish::ik_polish`).
+
+use super::dense::{ik_det, ik_null_vector, ik_qr};
+use super::math::Math;
+use super::numeric_ik::ik_is_rigid;
+use super::rotations::{ik_apply, ik_chain_target};
+use super::solutions::{IkBranch, IkSolutionSet};
+use super::subproblems::{
+    IkTrig, IkV3, ik_cmul, ik_cross, ik_dot, ik_rot, ik_rot_t, ik_sp1_scaled, ik_sub, ik_unit,
+};
+use super::tables::{IkChain, IkGeneralTable};
+
+/// Most real solutions of a general six-joint arm.
+pub const IK_GENERAL_SOLUTIONS: usize = 16;
+
+/// The sample count of `det S(t)`, one more than its 16 roots.
+const SAMPLES: usize = 17;
+
+/// `(cos, sin)` of `2 pi m / 17` for `m = 0 .. 8`; the others by symmetry.
+const UNIT_17: [IkTrig; 9] = [
+    (1.0, 0.0),
+    (0.9324722294043558, 0.3612416661871529),
+    (0.7390089172206591, 0.6736956436465572),
+    (0.4457383557765383, 0.8951632913550623),
+    (0.09226835946330202, 0.9957341762950345),
+    (-0.2736629900720829, 0.961825643172819),
+    (-0.6026346363792563, 0.7980172272802396),
+    (-0.850217135729614, 0.5264321628773561),
+    (-0.9829730996839018, 0.18374951781657037),
+];
+
+/// `(cos, sin)` of `2 pi m / 17`.
+#[inline(always)]
+fn unit17(m: usize) -> IkTrig {
+    let m = m % SAMPLES;
+    if m <= 8 {
+        UNIT_17[m]
+    } else {
+        let (c, s) = UNIT_17[SAMPLES - m];
+        (c, -s)
+    }
+}
+
+/// The grid the sides are fitted on: 0, 2 pi / 3, 4 pi / 3.
+const GRID: [IkTrig; 3] = [
+    (1.0, 0.0),
+    (-0.5, 0.8660254037844386),
+    (-0.5, -0.8660254037844386),
+];
+
+/// The coefficients of `(1, cos t, sin t)` of a function in their span from
+/// its values on `GRID` (the inverse of the 3-point Fourier matrix).
+#[inline(always)]
+fn fit3(f: [f64; 3]) -> [f64; 3] {
+    const INV_SQRT3: f64 = 0.5773502691896258;
+    [
+        (f[0] + f[1] + f[2]) * (1.0 / 3.0),
+        (2.0 * f[0] - f[1] - f[2]) * (1.0 / 3.0),
+        (f[1] - f[2]) * INV_SQRT3,
+    ]
+}
+
+/// The polynomials `(1 + i x)^(2k) (1 + x^2)^(8 - k)`, `k = 0 .. 8`, real and
+/// imaginary parts, coefficients ascending: `e^(i k phi) (1 + x^2)^8` with
+/// `x = tan(phi / 2)`. Integers, exact in f64.
+const HALF_ANGLE: ([[f64; 17]; 9], [[f64; 17]; 9]) = half_angle_basis();
+
+const fn half_angle_basis() -> ([[f64; 17]; 9], [[f64; 17]; 9]) {
+    let mut re = [[0.0; 17]; 9];
+    let mut im = [[0.0; 17]; 9];
+    let mut k = 0;
+    while k < 9 {
+        // Multiply 1 by (1 + i x) 2k times, then by (1 + x^2) 8 - k times.
+        let mut r = [0.0; 17];
+        let mut m = [0.0; 17];
+        r[0] = 1.0;
+        let mut step = 0;
+        while step < 2 * k {
+            let mut d = 16;
+            while d > 0 {
+                // (r + i m)(1 + i x): new[d] = old[d] + i old[d - 1].
+                let (or, om) = (r[d], m[d]);
+                r[d] = or - m[d - 1];
+                m[d] = om + r[d - 1];
+                d -= 1;
+            }
+            step += 1;
+        }
+        let mut step = 0;
+        while step < 8 - k {
+            let mut d = 16;
+            while d > 1 {
+                r[d] += r[d - 2];
+                m[d] += m[d - 2];
+                d -= 1;
+            }
+            step += 1;
+        }
+        re[k] = r;
+        im[k] = m;
+        k += 1;
+    }
+    (re, im)
+}
+
+/// Raghavan and Roth's 14 quantities of the line through `p` along `l`.
+#[inline(always)]
+pub fn ik_rr_quantities(p: IkV3, l: IkV3) -> [f64; 14] {
+    let (pp, pl) = (ik_dot(p, p), ik_dot(p, l));
+    let x = ik_cross(p, l);
+    let w: IkV3 = core::array::from_fn(|i| pp * l[i] - 2.0 * pl * p[i]);
+    [
+        p[0], p[1], p[2], l[0], l[1], l[2], pp, pl, x[0], x[1], x[2], w[0], w[1], w[2],
+    ]
+}
+
+/// The left side: the line of axis `hidden + 3` moved by the triple's
+/// angles `t`, seen from the point on axis `hidden - 1` in the frame of the
+/// joints before the triple.
+#[inline(always)]
+pub fn ik_rr_left(chain: &IkChain, hidden: usize, t: [IkTrig; 3]) -> [f64; 14] {
+    let (h, p, k) = (&chain.h, &chain.p, hidden);
+    let mut v = ik_rot(h[k + 2], t[2], p[k + 3]);
+    let mut l = ik_rot(h[k + 2], t[2], h[k + 3]);
+    for j in (0..2).rev() {
+        let add: IkV3 = core::array::from_fn(|i| v[i] + p[k + j + 1][i]);
+        v = ik_rot(h[k + j], t[j], add);
+        l = ik_rot(h[k + j], t[j], l);
+    }
+    let v: IkV3 = core::array::from_fn(|i| v[i] + p[k][i]);
+    ik_rr_quantities(v, l)
+}
+
+/// The left side's coefficients for `IkGeneralTable::left`, fitted on the
+/// 3 x 3 x 3 grid (exact: the quantities lie in the span, see the module
+/// documentation). The code generator calls it once per arm.
+pub fn ik_rr_left_table(chain: &IkChain, hidden: usize) -> [[f64; 27]; 14] {
+    let mut samples = [[0.0; 27]; 14];
+    for a in 0..3 {
+        for b in 0..3 {
+            for c in 0..3 {
+                let q = ik_rr_left(chain, hidden, [GRID[a], GRID[b], GRID[c]]);
+                for r in 0..14 {
+                    samples[r][9 * a + 3 * b + c] = q[r];
+                }
+            }
+        }
+    }
+    // Fit along each angle in turn (the 3-d transform is separable).
+    for row in samples.iter_mut() {
+        for stride in [9, 3, 1] {
+            for base in 0..27 {
+                if (base / stride) % 3 != 0 {
+                    continue;
+                }
+                let f = fit3([row[base], row[base + stride], row[base + 2 * stride]]);
+                for (i, x) in f.into_iter().enumerate() {
+                    row[base + i * stride] = x;
+                }
+            }
+        }
+    }
+    samples
+}
+
+/// The right side's coefficients, `out[r][3 i + j]` multiplying `f_i(t_a)
+/// f_j(t_b)` (`f = (1, cos, sin)`), from the chain target's rotation `r06`
+/// and the point `o6` on the last axis (both in the table's units).
+#[inline(always)]
+fn right_side(t: &IkGeneralTable, r06: &[[f64; 3]; 3], o6: IkV3) -> [[f64; 9]; 14] {
+    let (h, p) = (&t.chain.h, &t.chain.p);
+    let mut samples = [[0.0; 9]; 14];
+    for i in 0..3 {
+        for j in 0..3 {
+            let (pt, l) = if t.hidden == 2 {
+                // Joints 1 and 2 before the triple, the line of axis 6:
+                // R2^T (R1^T (o6 - p01) - p12), R2^T R1^T R06 h6.
+                let u = ik_sub(ik_rot_t(h[0], GRID[i], ik_sub(o6, p[0])), p[1]);
+                let v = ik_rot_t(h[0], GRID[i], ik_apply(r06, h[5]));
+                (ik_rot_t(h[1], GRID[j], u), ik_rot_t(h[1], GRID[j], v))
+            } else {
+                // Joint 1 before the triple, joint 6 after it, the line of
+                // axis 5: R1^T (o6 - R06 R6^T p56 - p01), R1^T R06 R6^T h5.
+                let a = ik_apply(r06, ik_rot_t(h[5], GRID[j], p[5]));
+                let b = ik_apply(r06, ik_rot_t(h[5], GRID[j], h[4]));
+                let u = ik_sub(ik_sub(o6, a), p[0]);
+                (ik_rot_t(h[0], GRID[i], u), ik_rot_t(h[0], GRID[i], b))
+            };
+            let q = ik_rr_quantities(pt, l);
+            for r in 0..14 {
+                samples[r][3 * i + j] = q[r];
+            }
+        }
+    }
+    for row in samples.iter_mut() {
+        for stride in [3, 1] {
+            for base in 0..9 {
+                if (base / stride) % 3 != 0 {
+                    continue;
+                }
+                let f = fit3([row[base], row[base + stride], row[base + 2 * stride]]);
+                for (i, x) in f.into_iter().enumerate() {
+                    row[base + i * stride] = x;
+                }
+            }
+        }
+    }
+    samples
+}
+
+/// `(cos t, sin t)` from the half-angle pair `(cos t/2, sin t/2)` up to scale.
+#[inline(always)]
+fn from_half(den: f64, num: f64) -> IkTrig {
+    let n = den * den + num * num;
+    ((den * den - num * num) / n, 2.0 * den * num / n)
+}
+
+/// Every real solution for `target` of the general six-joint arm of table
+/// `t`, before the Newton polish (see the module documentation). Out of
+/// reach, NaN/inf or non-rigid targets give none. Branch flags are all
+/// false: the roots of the eliminant have no geometric names.
+#[allow(clippy::needless_range_loop)]
+// index loops over small fixed arrays
+#[inline(always)]
+pub fn ik_general<M: Math>(
+    t: &IkGeneralTable,
+    limits: &[[f64; 2]; 6],
+    target: &[[f64; 4]; 4],
+) -> IkSolutionSet<6, IK_GENERAL_SOLUTIONS> {
+    let mut out = IkSolutionSet::empty();
+    if !ik_is_rigid(target) {
+        return out;
+    }
+    let c = &t.chain;
+    let (r06, p) = ik_chain_target(c, target);
+    let p = p.map(|x| x / t.length);
+    // A target far beyond reach would overflow the squares below.
+    if !p.iter().all(|x| x.abs() < 1e100) {
+        return out;
+    }
+    let o6 = ik_sub(p, ik_apply(&r06, c.p[6]));
+    let rc = right_side(t, &r06, o6);
+    // P X = Q Y, the constant of the right side moved left.
+    let mut q = [[0.0; 8]; 14];
+    let mut pl = t.left;
+    for r in 0..14 {
+        q[r].copy_from_slice(&rc[r][1..]);
+        pl[r][0] -= rc[r][0];
+    }
+    let qr = ik_qr::<M, 14, 8>(q);
+    // H^T P, column by column: rows 8.. are the six equations free of Y.
+    let mut hp = [[0.0; 27]; 14];
+    for col in 0..27 {
+        let mut x: [f64; 14] = core::array::from_fn(|r| pl[r][col]);
+        qr.apply_t(&mut x);
+        for r in 0..14 {
+            hp[r][col] = x[r];
+        }
+    }
+    // The six equations in the monomials x_u^i x_v^j (i, j <= 2) of the
+    // half-angle tangents, u the multiplied joint: (1 + x^2) (1, cos, sin) =
+    // (1 + x^2, 1 - x^2, 2x).
+    const MONO: [[f64; 3]; 3] = [[1.0, 0.0, 1.0], [1.0, 0.0, -1.0], [0.0, 2.0, 0.0]];
+    let mut s = [[[0.0; 12]; 12]; 3];
+    for e in 0..6 {
+        for k in 0..3 {
+            for im in 0..3 {
+                for il in 0..3 {
+                    let coef = hp[8 + e][9 * k + 3 * im + il];
+                    if coef == 0.0 {
+                        continue;
+                    }
+                    for mm in 0..3 {
+                        for ml in 0..3 {
+                            let v = coef * MONO[im][mm] * MONO[il][ml];
+                            let (mu, nu) = if t.multiply_last { (ml, mm) } else { (mm, ml) };
+                            s[k][e][3 * mu + nu] += v;
+                            s[k][6 + e][3 * (mu + 1) + nu] += v;
+                        }
+                    }
+                }
+            }
+        }
+    }
+    let sigma = |(ct, st): IkTrig| -> [[f64; 12]; 12] {
+        core::array::from_fn(|i| core::array::from_fn(|j| s[0][i][j] + ct * s[1][i][j] + st * s[2][i][j]))
+    };
+    // det S(t) at t_m = 2 pi m / 17, its Fourier coefficients c_k, k <= 8.
+    let f: [f64; SAMPLES] = core::array::from_fn(|m| ik_det(sigma(unit17(m))));
+    let big = f.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    if !(big > 0.0 && big.is_finite()) {
+        return out;
+    }
+    let mut top = 0;
+    for m in 0..SAMPLES {
+        if f[m].abs() > f[top].abs() {
+            top = m;
+        }
+    }
+    // t = t_c + phi with t_c = t_top - pi: phi = pi (x infinite) falls on
+    // the largest sample, so the polynomial's leading coefficient is
+    // f[top], never small, and no root is near infinity.
+    let (cc, sc) = unit17(top);
+    let centre = (-cc, -sc);
+    let mut poly = [0.0; 17];
+    for k in 0..9 {
+        // c_k = (1/17) sum f_m e^{-i k t_m}; z_k = c_k e^{i k t_c} (doubled
+        // for k > 0: f = Re sum z_k e^{i k phi}).
+        let (mut re, mut imag) = (0.0, 0.0);
+        for m in 0..SAMPLES {
+            let (cm, sm) = unit17(k * m);
+            re += f[m] * cm;
+            imag -= f[m] * sm;
+        }
+        let w = if k == 0 { 1.0 } else { 2.0 } / SAMPLES as f64;
+        let (ek, sk) = unit17(k * top);
+        let sign = if k % 2 == 0 { 1.0 } else { -1.0 };
+        let (zr, zi) = ik_cmul((re * w, imag * w), (sign * ek, sign * sk));
+        for d in 0..17 {
+            poly[d] += zr * HALF_ANGLE.0[k][d] - zi * HALF_ANGLE.1[k][d];
+        }
+    }
+    let (xs, nx) = super::polynomial::ik_real_roots::<M, 17>(&poly, 16);
+    let (ja, jb, rem) = if t.hidden == 2 { (0, 1, 5) } else { (0, 5, 4) };
+    let (hm, hl) = (t.hidden + 1, t.hidden + 2);
+    // A unit vector normal to the remaining joint's axis, for subproblem 1.
+    let hr = c.h[rem];
+    let e = if hr[0].abs() <= hr[1].abs() && hr[0].abs() <= hr[2].abs() {
+        [1.0, 0.0, 0.0]
+    } else if hr[1].abs() <= hr[2].abs() {
+        [0.0, 1.0, 0.0]
+    } else {
+        [0.0, 0.0, 1.0]
+    };
+    let n = ik_cross(hr, e);
+    for &x in &xs[..nx] {
+        let d = 1.0 / (1.0 + x * x);
+        let th = ik_cmul(centre, ((1.0 - x * x) * d, 2.0 * x * d));
+        let Some(v) = ik_null_vector(sigma(th)) else {
+            continue;
+        };
+        // v[3 i + j] ~ x_u^i x_v^j: each angle from the best-scaled ratio.
+        let (mut du, mut nu, mut dv, mut nv) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+        for i in 0..4 {
+            for j in 0..3 {
+                if i < 3 && v[3 * i + j].abs() + v[3 * i + j + 3].abs() > du.abs() + nu.abs() {
+                    (du, nu) = (v[3 * i + j], v[3 * i + j + 3]);
+                }
+                if j < 2 && v[3 * i + j].abs() + v[3 * i + j + 1].abs() > dv.abs() + nv.abs() {
+                    (dv, nv) = (v[3 * i + j], v[3 * i + j + 1]);
+                }
+            }
+        }
+        let (tu, tv) = (from_half(du, nu), from_half(dv, nv));
+        let (tm, tl) = if t.multiply_last { (tv, tu) } else { (tu, tv) };
+        // Y from U Y = (H^T P X)[..8].
+        let fh = [1.0, th.0, th.1];
+        let fm = [1.0, tm.0, tm.1];
+        let fl = [1.0, tl.0, tl.1];
+        let mut rhs = [0.0; 8];
+        for r in 0..8 {
+            let mut acc = 0.0;
+            for k in 0..3 {
+                for im in 0..3 {
+                    for il in 0..3 {
+                        acc += hp[r][9 * k + 3 * im + il] * fh[k] * fm[im] * fl[il];
+                    }
+                }
+            }
+            rhs[r] = acc;
+        }
+        let Some(y) = qr.solve_upper(&rhs) else {
+            continue;
+        };
+        // Y[3 i + j - 1] ~ f_i(t_a) f_j(t_b).
+        let ta = ik_unit::<M>(y[2], y[5]);
+        let tb = ik_unit::<M>(y[0], y[1]);
+        let mut ang = [(1.0, 0.0); 6];
+        ang[ja] = ta;
+        ang[jb] = tb;
+        ang[t.hidden] = th;
+        ang[hm] = tm;
+        ang[hl] = tl;
+        // The remaining joint: R_rem n = (R_1 .. R_(rem-1))^T R06 (R_(rem+1) .. R_6)^T n.
+        let mut w = n;
+        for j in rem + 1..6 {
+            w = ik_rot_t(c.h[j], ang[j], w);
+        }
+        w = ik_apply(&r06, w);
+        for j in 0..rem {
+            w = ik_rot_t(c.h[j], ang[j], w);
+        }
+        ang[rem] = ik_sp1_scaled(hr, n, w);
+        let q = ang.map(|(cq, sq)| M::atan2(sq, cq));
+        out.push_chain(q, c.reversed, None, limits, IkBranch::default());
+    }
+    out
+}
