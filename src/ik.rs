@@ -7,8 +7,8 @@ use std::fmt::Write as _;
 
 use dhgen_codegen::ik::Solver;
 use dhgen_runtime::ik::{
-    IkBranch, IkSolutionSet, ik_free, ik_is_rigid, ik_pieper, ik_planar, ik_polish,
-    ik_three_parallel, ik_ur, ik_wrist,
+    IK_GENERAL_SOLUTIONS, IkBranch, IkSolutionSet, MAX_IK_SOLUTIONS, ik_free, ik_general,
+    ik_is_rigid, ik_pieper, ik_planar, ik_polish_to, ik_three_parallel, ik_ur, ik_wrist,
 };
 use dhgen_runtime::nalgebra::{Matrix4, Rotation3, SVector};
 use dhgen_runtime::{Robot, SplitMix64};
@@ -226,23 +226,20 @@ fn closed_form<const N: usize, R: Robot<N>>(
     };
     match solver {
         Solver::Ur(table) if N == 5 => report(&ik_ur::<N>(table, &robot.limits(), &t), revolute),
-        Solver::Ur(_) | Solver::Wrist(_) | Solver::Pieper(_) | Solver::Parallel(_) => {
-            report(&six(solver).unwrap_or(IkSolutionSet::empty()), revolute)
-        }
+        Solver::Ur(_) | Solver::Wrist(_) | Solver::Pieper(_) | Solver::Parallel(_) => report(
+            &six(solver).unwrap_or(IkSolutionSet::<6>::empty()),
+            revolute,
+        ),
         Solver::Calibrated(nominal) => {
-            // Newton on the robot's own fk and Jacobian (six joints).
-            let pad = |q: &[f64; 6]| SVector::<f64, N>::from_fn(|i, _| q[i.min(5)]);
-            let fk = |q: &[f64; 6]| {
-                let m = robot.fk(&pad(q));
-                std::array::from_fn(|r| std::array::from_fn(|c| m[(r, c)]))
-            };
-            let jacobian = |q: &[f64; 6]| {
-                let j = robot.jacobian(&pad(q));
-                std::array::from_fn(|r| std::array::from_fn(|c| j[(r, c.min(N - 1))]))
-            };
-            let prismatic: [bool; 6] = std::array::from_fn(|i| !revolute[i.min(N - 1)]);
             let nominal = six(nominal).unwrap_or(IkSolutionSet::empty());
-            let sols = ik_polish(fk, jacobian, &limits6(), &prismatic, &nominal, &t);
+            report(
+                &polish::<N, 8, 8, R>(robot, &nominal, &t, revolute),
+                revolute,
+            )
+        }
+        Solver::General(table) => {
+            let raw = ik_general(table, &limits6(), &t);
+            let sols: IkSolutionSet<6, IK_GENERAL_SOLUTIONS> = polish(robot, &raw, &t, revolute);
             report(&sols, revolute)
         }
         Solver::Free(table) => {
@@ -270,15 +267,46 @@ fn closed_form<const N: usize, R: Robot<N>>(
     }
 }
 
+/// `raw` (six-joint solutions near the target's) refined by Newton's method
+/// on the robot's own fk and Jacobian; the branches that do not converge
+/// dropped.
+fn polish<const N: usize, const CI: usize, const C: usize, R: Robot<N>>(
+    robot: &R,
+    raw: &IkSolutionSet<6, CI>,
+    t: &[[f64; 4]; 4],
+    revolute: &[bool],
+) -> IkSolutionSet<6, C> {
+    let pad = |q: &[f64; 6]| SVector::<f64, N>::from_fn(|i, _| q[i.min(5)]);
+    let fk = |q: &[f64; 6]| {
+        let m = robot.fk(&pad(q));
+        std::array::from_fn(|r| std::array::from_fn(|c| m[(r, c)]))
+    };
+    let jacobian = |q: &[f64; 6]| {
+        let j = robot.jacobian(&pad(q));
+        std::array::from_fn(|r| std::array::from_fn(|c| j[(r, c.min(N - 1))]))
+    };
+    let prismatic: [bool; 6] = std::array::from_fn(|i| !revolute[i.min(N - 1)]);
+    let limits: [[f64; 2]; 6] = std::array::from_fn(|i| robot.limits()[i.min(N - 1)]);
+    ik_polish_to(fk, jacobian, &limits, &prismatic, raw, t)
+}
+
 /// The solutions as text, one line each; five joints add the roll error.
-fn report<const M: usize>(sols: &IkSolutionSet<M>, revolute: &[bool]) -> Result<String, CliError> {
+fn report<const M: usize, const C: usize>(
+    sols: &IkSolutionSet<M, C>,
+    revolute: &[bool],
+) -> Result<String, CliError> {
     if sols.is_empty() {
         return Err(out_of_reach());
     }
     let mut out = format!("{} solution(s); angles in deg, lengths in m:\n", sols.len());
     for (k, q) in sols.as_slice().iter().enumerate() {
         let b = sols.branch(k).unwrap_or_default();
-        let mut extra = branch_words(b);
+        // The general solver's roots have no branch names.
+        let mut extra = if C > MAX_IK_SOLUTIONS {
+            String::new()
+        } else {
+            branch_words(b)
+        };
         if M == 5 {
             extra += &format!(
                 ", roll about the tool axis off by {:.4} deg",

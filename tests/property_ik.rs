@@ -12,7 +12,8 @@ use dhgen_codegen::description::{Actuator, Convention, DhRow, Joint, JointKind, 
 use dhgen_codegen::ik::{Family, Solver, recognise};
 use dhgen_runtime::DhChain;
 use dhgen_runtime::ik::{
-    ik_free, ik_pieper, ik_planar, ik_polish, ik_three_parallel, ik_ur, ik_wrist,
+    IK_GENERAL_SOLUTIONS, IkSolutionSet, ik_free, ik_general, ik_pieper, ik_planar, ik_polish,
+    ik_polish_to, ik_three_parallel, ik_ur, ik_wrist,
 };
 use dhgen_runtime::nalgebra::SVector;
 use proptest::prelude::*;
@@ -236,19 +237,25 @@ proptest! {
     }
 }
 
+/// A six-joint revolute table off every structure goes to the general
+/// solver; the other failures are reported with a reason.
 #[test]
-fn other_geometries_are_reported_numeric_only_with_a_reason() {
+fn other_geometries_get_the_general_solver_or_a_reason() {
     let lengths = [0.4, 0.3, 0.1, 0.0, 0.0, 0.1, 0.1, 0.1];
     let mut r = robot(6, &lengths, [true, true, false], &[0.0; 6], 0.1);
     r.joints[1].dh.alpha = 0.3;
-    let why = recognise(&r).unwrap_err();
-    assert!(why.contains("parallel"), "{why}");
+    let (family, _) = recognise(&r).unwrap();
+    assert!(matches!(family, Family::General { .. }), "{family:?}");
     let mut p = planar_robot(3, &[0.3, 0.2, 0.1], &[0.0; 3], (0.0, 0.0, 0.0));
     p.convention = Convention::Modified;
     p.joints[0].dh.a = 0.2;
     assert!(recognise(&p).unwrap_err().contains("base transform"));
     r.joints[1].kind = JointKind::Prismatic;
-    assert!(recognise(&r).unwrap_err().contains("revolute"));
+    let why = recognise(&r).unwrap_err();
+    assert!(
+        why.contains("revolute") && why.contains("parallel"),
+        "{why}"
+    );
 }
 
 /// A planar chain of `n` joints with random lengths, offsets and tool row.
@@ -759,5 +766,73 @@ proptest! {
         }
         let res = calibrated_round_trip(&r, &qs);
         prop_assert!(res.is_ok(), "{}", res.unwrap_err());
+    }
+}
+
+/// Round trip of a general six-joint arm through Raghavan and Roth's
+/// elimination and the polish on the reference model: every solution is
+/// exact, and q is found in at least 19 of every 20 configurations (a root
+/// pair that meets near a singularity may be lost, never returned wrong).
+fn general_round_trip(r: &Robot, qs: &[Vec<f64>]) -> Result<(), String> {
+    let (family, solver) = recognise(r).map_err(|e| format!("not recognised: {e}"))?;
+    let Solver::General(table) = solver else {
+        return Err(format!("{family:?}"));
+    };
+    let chain = chain_of::<6>(r);
+    let fk = |q: &[f64; 6]| {
+        let m = chain.fk(&SVector::from(*q));
+        std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)]))
+    };
+    let jacobian = |q: &[f64; 6]| {
+        let j = chain.jacobian(&SVector::from(*q));
+        std::array::from_fn(|i| std::array::from_fn(|c| j[(i, c)]))
+    };
+    let mut hits = 0;
+    for q in qs {
+        let qa: [f64; 6] = std::array::from_fn(|i| q[i]);
+        let target = fk(&qa);
+        let raw = ik_general(&table, &FREE, &target);
+        let sols: IkSolutionSet<6, IK_GENERAL_SOLUTIONS> =
+            ik_polish_to(fk, jacobian, &FREE, &[false; 6], &raw, &target);
+        for s in sols.as_slice() {
+            let err = (0..3)
+                .flat_map(|i| (0..4).map(move |j| (i, j)))
+                .map(|(i, j)| (fk(s)[i][j] - target[i][j]).abs())
+                .fold(0.0, f64::max);
+            if err > 1e-9 {
+                return Err(format!("{family:?}: {s:?} off by {err:e}"));
+            }
+        }
+        if contains(r, sols.as_slice(), &qa) || near_singular(&chain, &qa) {
+            hits += 1;
+        }
+    }
+    if hits * 20 < qs.len() * 19 {
+        return Err(format!("{family:?}: {hits} of {} found", qs.len()));
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(60))]
+
+    /// Random six-joint revolute tables with no twist near 0 or 180 degrees
+    /// and no length near 0 (so no structure a subproblem solver takes), in
+    /// both conventions.
+    #[test]
+    fn random_general_arms_round_trip(
+        twists in prop::collection::vec(prop_oneof![0.3f64..2.8, -2.8f64..-0.3], 6),
+        a in prop::collection::vec(prop_oneof![0.05f64..0.6, -0.6f64..-0.05], 6),
+        d in prop::collection::vec(prop_oneof![0.05f64..0.6, -0.6f64..-0.05], 6),
+        offsets in prop::collection::vec(-3.0f64..3.0, 6),
+        qs in prop::collection::vec(prop::collection::vec(-3.1f64..3.1, 6), 20),
+        base in (-3.0f64..3.0, -0.5f64..0.5),
+    ) {
+        let standard = dh_robot(&twists, &a, &d, &offsets, 0.1);
+        let modified = to_modified(&standard, base.0, base.1);
+        for r in [&standard, &modified] {
+            let res = general_round_trip(r, &qs);
+            prop_assert!(res.is_ok(), "{:?}: {}", r.convention, res.unwrap_err());
+        }
     }
 }

@@ -338,3 +338,118 @@ fn parallel_table(poe: &Poe, reversed: bool) -> Result<IkParallelTable, String> 
         decoupled,
     })
 }
+
+/// The general table of a six-joint revolute chain (Raghavan-Roth, see
+/// `dhgen_kernels::raghavan_roth`): the split of the loop (forward or
+/// reversed, the triple at joint 3 or 2, either joint multiplied) whose
+/// elimination is best conditioned, as the kernel shows on random
+/// configurations: fewest configurations missed, then the determinant's
+/// samples least spread (the median over the configurations of the
+/// smallest sample over the largest). For some geometries (pairs of meeting
+/// axes, as on Kinova's and FANUC's wrists) the 12x12 matrix is singular
+/// for every angle at one split and regular at another; at others the
+/// determinant spans many orders of magnitude over the hidden angle (a
+/// parallel pair next to the hidden joint), and its roots lose precision.
+pub fn general(poe: &Poe) -> Result<dhgen_kernels::tables::IkGeneralTable, String> {
+    if poe.dof() != 6 || poe.prismatic.iter().any(|p| *p) {
+        return Err("the general solver takes six revolute joints".into());
+    }
+    let mut best: Option<((usize, f64), dhgen_kernels::tables::IkGeneralTable)> = None;
+    for reversed in [false, true] {
+        let chain = if reversed {
+            poe.reversed()
+        } else {
+            poe.clone()
+        };
+        let mut c = chain_table(&chain, &chain.o, reversed);
+        let length = c.p.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
+        if !(length > 0.0 && length.is_finite()) {
+            return Err("the chain has no length".into());
+        }
+        for x in c.p.iter_mut().flatten() {
+            *x /= length;
+        }
+        for hidden in [2, 1] {
+            for multiply_last in [false, true] {
+                let mut left = dhgen_kernels::raghavan_roth::ik_rr_left_table(&c, hidden);
+                // The fit's rounding noise (1e-17 where 0 is meant) off, so
+                // that the kernel's products with zero entries fold away.
+                let size = left.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
+                for x in left.iter_mut().flatten() {
+                    if x.abs() < 1e-14 * size {
+                        *x = 0.0;
+                    }
+                }
+                let table = dhgen_kernels::tables::IkGeneralTable {
+                    chain: c,
+                    length,
+                    hidden,
+                    multiply_last,
+                    left,
+                };
+                let score = general_score(poe, &table);
+                let better =
+                    |(m, spread): (usize, f64)| score.0 < m || (score.0 == m && score.1 > spread);
+                if best.as_ref().is_none_or(|(s, _)| better(*s)) {
+                    best = Some((score, table));
+                }
+            }
+        }
+    }
+    match best {
+        Some(((missed, _), table)) if missed <= 2 => Ok(table),
+        _ => Err("the elimination degenerates at every split of the loop".into()),
+    }
+}
+
+/// Random configurations the general table is checked on: enough to tell
+/// a split whose eliminant has double roots by the arm's symmetry (two
+/// solutions sharing the hidden joint's angle, as on a CRX-type wrist) or
+/// loses precision from a regular one.
+const GENERAL_TRIES: usize = 48;
+
+/// Of `GENERAL_TRIES` random configurations, how many the kernel misses
+/// (none of its solutions within 1e-5, before the polish), and the median
+/// of `log10(min |det S| / max |det S|)` over the 17 samples (-300 where a
+/// sample is 0: a pencil singular at every angle).
+fn general_score(poe: &Poe, table: &dhgen_kernels::tables::IkGeneralTable) -> (usize, f64) {
+    let mut rng = dhgen_kernels::SplitMix64::new(0x6e6e);
+    let wrap = |d: f64| {
+        (d + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI) - std::f64::consts::PI
+    };
+    let (mut missed, mut spread) = (0, Vec::new());
+    for _ in 0..GENERAL_TRIES {
+        let q: [f64; 6] = core::array::from_fn(|_| rng.uniform(-3.0, 3.0));
+        let m = poe.fk(&q);
+        let target: [[f64; 4]; 4] = core::array::from_fn(|i| core::array::from_fn(|j| m[(i, j)]));
+        let sols = dhgen_kernels::raghavan_roth::ik_general::<StdMath>(
+            table,
+            &[[f64::NEG_INFINITY, f64::INFINITY]; 6],
+            &target,
+        );
+        let best = sols
+            .as_slice()
+            .iter()
+            .map(|s| {
+                s.iter()
+                    .zip(&q)
+                    .fold(0.0f64, |m, (a, b)| m.max(wrap(a - b).abs()))
+            })
+            .fold(f64::INFINITY, f64::min);
+        if best.is_nan() || best >= 1e-5 {
+            missed += 1;
+        }
+        let f = dhgen_kernels::raghavan_roth::ik_rr_samples::<StdMath>(table, &target)
+            .unwrap_or([0.0; 17]);
+        let (lo, hi) = f.iter().fold((f64::INFINITY, 0.0f64), |(l, h), x| {
+            (l.min(x.abs()), h.max(x.abs()))
+        });
+        spread.push(if lo > 0.0 && hi.is_finite() {
+            (lo / hi).log10()
+        } else {
+            -300.0
+        });
+    }
+    spread.sort_by(f64::total_cmp);
+    (missed, spread[spread.len() / 2])
+}

@@ -57,8 +57,8 @@ pub const CALIBRATION_SLACK: f64 = 1e-2;
 pub const CALIBRATION_ANGLE: f64 = 1e-2;
 
 pub use dhgen_kernels::tables::{
-    IkChain, IkFrame, IkFreeTable, IkParallelTable, IkPieperTable, IkPlanarTable, IkPosition,
-    IkUrTable, IkWristTable,
+    IkChain, IkFrame, IkFreeTable, IkGeneralTable, IkParallelTable, IkPieperTable, IkPlanarTable,
+    IkPosition, IkUrTable, IkWristTable,
 };
 
 use crate::decomposition;
@@ -107,6 +107,15 @@ pub enum Family {
         /// The parallel axes are 3, 4, 5.
         reversed: bool,
     },
+    /// Six revolute joints with none of the structures above: Raghavan and
+    /// Roth's elimination (`raghavan_roth`), every real solution.
+    General {
+        /// The first joint of the triple the elimination keeps (0-based,
+        /// in the solved chain's order).
+        hidden: usize,
+        /// The elimination runs on the reversed chain.
+        reversed: bool,
+    },
     /// Seven revolute joints, one held at a given angle (`ik_free`), the
     /// other six of the `Pieper` kind.
     FreeJoint {
@@ -136,6 +145,8 @@ pub enum Solver {
     Free(IkFreeTable),
     /// The nominal structure's solver, polished on the real table.
     Calibrated(Box<Solver>),
+    /// The general six-joint solver (its table is large: boxed).
+    General(Box<IkGeneralTable>),
 }
 
 impl Family {
@@ -181,6 +192,13 @@ impl Family {
                 };
                 return format!(
                     "axes {axes} parallel, {how}: closed form by subproblems (product of exponentials), up to 8 branches"
+                );
+            }
+            Family::General { hidden, reversed } => {
+                // The hidden joint in the robot's numbering.
+                let joint = if *reversed { 6 - hidden } else { hidden + 1 };
+                return format!(
+                    "no three consecutive axes meeting or parallel: general 6R by Raghavan-Roth elimination (a degree-16 polynomial in the half-angle tangent of joint {joint}), every real solution (up to 16), polished by Newton's method"
                 );
             }
             Family::FreeJoint {
@@ -409,28 +427,40 @@ pub fn recognise_with(
     if n == 5 {
         return ur.map_err(|why| format!("not the paper's geometry: {why}"));
     }
-    six_joint(&chain, ur).or_else(|why| match snapped(robot) {
-        Some((nominal, length, angle)) => {
-            let chain = standard_chain(&nominal);
-            six_joint(&chain, self::ur(&chain))
-                .map(|(family, mut solver)| {
-                    match &mut solver {
-                        Solver::Ur(t) => t.slack = CALIBRATION_SLACK,
-                        Solver::Pieper(t) => t.chain.slack = CALIBRATION_SLACK,
-                        Solver::Parallel(t) => t.chain.slack = CALIBRATION_SLACK,
-                        _ => {}
-                    }
-                    let family = Family::Calibrated {
-                        nominal: Box::new(family),
-                        length,
-                        angle,
+    six_joint(&chain, ur)
+        .or_else(|why| match snapped(robot) {
+            Some((nominal, length, angle)) => {
+                let chain = standard_chain(&nominal);
+                six_joint(&chain, self::ur(&chain))
+                    .map(|(family, mut solver)| {
+                        match &mut solver {
+                            Solver::Ur(t) => t.slack = CALIBRATION_SLACK,
+                            Solver::Pieper(t) => t.chain.slack = CALIBRATION_SLACK,
+                            Solver::Parallel(t) => t.chain.slack = CALIBRATION_SLACK,
+                            _ => {}
+                        }
+                        let family = Family::Calibrated {
+                            nominal: Box::new(family),
+                            length,
+                            angle,
+                        };
+                        (family, Solver::Calibrated(Box::new(solver)))
+                    })
+                    .map_err(|_| why)
+            }
+            None => Err(why),
+        })
+        .or_else(|why| {
+            decomposition::general(&chain.poe())
+                .map(|t| {
+                    let family = Family::General {
+                        hidden: t.hidden,
+                        reversed: t.chain.reversed,
                     };
-                    (family, Solver::Calibrated(Box::new(solver)))
+                    (family, Solver::General(Box::new(t)))
                 })
-                .map_err(|_| why)
-        }
-        None => Err(why),
-    })
+                .map_err(|general| format!("{why}; general 6R: {general}"))
+        })
 }
 
 /// The table with every twist within `CALIBRATION_ANGLE` of a multiple of 90

@@ -262,6 +262,7 @@ fn ik_closed_form_items(family: &Family, solver: &crate::ik::Solver) -> TokenStr
     let method = family.describe();
     let specific = match solver {
         crate::ik::Solver::Free(t) => free_joint_items(t),
+        crate::ik::Solver::General(t) => general_items(t),
         crate::ik::Solver::Calibrated(nominal) => {
             let (table, call, kernel) = solver_table(nominal);
             let doc = format!(
@@ -297,10 +298,16 @@ fn ik_closed_form_items(family: &Family, solver: &crate::ik::Solver) -> TokenStr
             }
         }
     };
+    let capacity = proc_macro2::Literal::usize_unsuffixed(match solver {
+        crate::ik::Solver::General(_) => dhgen_kernels::raghavan_roth::IK_GENERAL_SOLUTIONS,
+        _ => dhgen_kernels::MAX_IK_SOLUTIONS,
+    });
     quote! {
-        pub use kernels::solutions::{IkBranch, IkSolutionSet, MAX_IK_SOLUTIONS};
+        pub use kernels::solutions::{IkBranch, IkSolutionSet};
+        /// Most solutions a closed-form query for this robot returns.
+        pub const MAX_IK_SOLUTIONS: usize = #capacity;
         /// The solutions of a closed-form query for this robot.
-        pub type IkSolutions = IkSolutionSet<DOF>;
+        pub type IkSolutions = IkSolutionSet<DOF, MAX_IK_SOLUTIONS>;
         /// The structure dhgen found in this robot's table and the method its
         /// closed form uses (what `dhgen check` prints).
         pub const IK_METHOD: &str = #method;
@@ -430,10 +437,10 @@ fn solver_table(solver: &crate::ik::Solver) -> (TokenStream, TokenStream, &'stat
                 "dhgen_kernels::three_parallel::ik_three_parallel",
             )
         }
-        // Not nested: `derive` wraps only six-joint solvers.
-        crate::ik::Solver::Free(_) | crate::ik::Solver::Calibrated(_) => {
-            (quote!(), quote!(IkSolutionSet::empty()), "")
-        }
+        // Not nested: `derive` wraps only the structured six-joint solvers.
+        crate::ik::Solver::Free(_)
+        | crate::ik::Solver::Calibrated(_)
+        | crate::ik::Solver::General(_) => (quote!(), quote!(IkSolutionSet::empty()), ""),
     }
 }
 
@@ -442,6 +449,43 @@ fn chain_literal(c: &crate::ik::IkChain) -> TokenStream {
     let (h, p, r6t) = (rows(&c.h), rows(&c.p), rows(&c.r6t));
     let (reversed, slack) = (c.reversed, emit::literal(c.slack));
     quote!(IkChain { h: #h, p: #p, r6t: #r6t, reversed: #reversed, slack: #slack })
+}
+
+/// The table, `ik_unpolished` and `ik` of a general six-joint arm.
+fn general_items(t: &crate::ik::IkGeneralTable) -> TokenStream {
+    let allow = emit::allow_attrs();
+    let (chain, left) = (chain_literal(&t.chain), rows(&t.left));
+    let length = emit::literal(t.length);
+    let hidden = proc_macro2::Literal::usize_unsuffixed(t.hidden);
+    let multiply_last = t.multiply_last;
+    quote! {
+        pub use kernels::tables::{IkChain, IkGeneralTable};
+        /// This robot's constants for the general solver: its chain in
+        /// product-of-exponentials form at q = 0 (lengths in units of
+        /// `length`) and the left side of Raghavan and Roth's equations.
+        #allow
+        pub const IK_GENERAL_TABLE: IkGeneralTable = IkGeneralTable {
+            chain: #chain, length: #length, hidden: #hidden, multiply_last: #multiply_last,
+            left: #left,
+        };
+        /// Every real solution of the elimination, to about 1e-10 (see
+        /// `dhgen_kernels::raghavan_roth::ik_general`), before the polish: up
+        /// to `IK_GENERAL_CANDIDATES`, near-repeats of one solution included.
+        #[must_use]
+        pub fn ik_unpolished(
+            target: &[[f64; 4]; 4],
+        ) -> IkSolutionSet<DOF, { kernels::raghavan_roth::IK_GENERAL_CANDIDATES }> {
+            kernels::raghavan_roth::ik_general::<PlatformMath>(&IK_GENERAL_TABLE, &LIMITS, target)
+        }
+        /// Inverse kinematics of this general six-joint arm: every real
+        /// solution (up to 16) of `ik_unpolished`, polished by Newton's method
+        /// on `fk` and `jacobian` (see `dhgen_kernels::polish::ik_polish`); a
+        /// root that does not converge is dropped.
+        #[must_use]
+        pub fn ik(target: &[[f64; 4]; 4]) -> IkSolutions {
+            kernels::polish::ik_polish_to(fk, jacobian, &LIMITS, &PRISMATIC, &ik_unpolished(target), target)
+        }
+    }
 }
 
 /// `IK_FREE_JOINT`, the table and `ik_free` of a seven-joint arm.

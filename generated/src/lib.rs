@@ -171,11 +171,12 @@ macro_rules! robot_with_dynamics {
 /// module's own closed form.
 macro_rules! closed_form_ik {
     ($module:ident, $ty:ident) => {
-        impl dhgen_runtime::ClosedFormIk<{ $module::DOF }> for $ty {
+        impl dhgen_runtime::ClosedFormIk<{ $module::DOF }, { $module::MAX_IK_SOLUTIONS }> for $ty {
             fn ik(
                 &self,
                 target: &dhgen_runtime::nalgebra::Matrix4<f64>,
-            ) -> dhgen_runtime::ik::IkSolutionSet<{ $module::DOF }> {
+            ) -> dhgen_runtime::ik::IkSolutionSet<{ $module::DOF }, { $module::MAX_IK_SOLUTIONS }>
+            {
                 $module::ik(&$crate::rows(target))
             }
         }

@@ -193,6 +193,18 @@ macro_rules! arm {
     }};
 }
 
+/// A general 6R arm: a root of the eliminant may be lost where two meet
+/// (near a singularity, to within the polynomial's resolution), so a miss
+/// is allowed anywhere, at most 1e-3 of them.
+macro_rules! general_arm {
+    ($m:ident) => {{
+        let mut arm = arm!($m);
+        arm.excused = |_, _| true;
+        arm.miss_rate = 1e-3;
+        arm
+    }};
+}
+
 /// Round trip of a six-joint arm over `CONFIGS` configurations within its
 /// limits: every solution reproduces the pose to 1e-9, and q is among them
 /// (1e-7) except within 1e-5 of a singularity; at most 1e-4 misses.
@@ -273,6 +285,24 @@ fn stanford_rtb_round_trip() {
 #[test]
 fn shoulder6_round_trip() {
     six_joint_round_trip(arm!(shoulder6), 0x5d6);
+}
+
+/// Kinova's Jaco 2 (a curved wrist): the general 6R solver.
+#[test]
+fn jaco2_round_trip() {
+    six_joint_round_trip(general_arm!(jaco2), 0x1ac0);
+}
+
+/// A CRX-type offset wrist: the general 6R solver.
+#[test]
+fn crx_type_round_trip() {
+    six_joint_round_trip(general_arm!(crx_type), 0xc7c);
+}
+
+/// A 6R arm with no special structure: the general 6R solver.
+#[test]
+fn general6r_round_trip() {
+    six_joint_round_trip(general_arm!(general6r), 0x6e6);
 }
 
 #[test]

@@ -108,17 +108,20 @@ pub fn ik_det<const N: usize>(mut a: [[f64; N]; N]) -> f64 {
     det
 }
 
-/// A null vector of a matrix of rank `N - 1` (largest entry 1), by
-/// elimination with complete pivoting: the last pivot, the smallest, is
-/// taken as zero and its unknown as 1. For a matrix of full rank it is the
-/// vector the smallest pivot leaves least determined; `None` when `a` is
-/// not finite or zero.
+/// Two vectors spanning the (near) null space of a matrix of rank `N - 1`
+/// or `N - 2`, by elimination with complete pivoting, and the size of the
+/// second-smallest pivot relative to the largest. The first vector takes
+/// the last pivot, the smallest, as zero (its unknown 1): the null vector
+/// at rank `N - 1`. The second takes the last two as zero (unknowns 1 and
+/// 0): with the first, a basis of the null space at rank `N - 2` (a small
+/// relative pivot says so). Each has largest entry 1; `None` when `a` is
+/// zero or not finite.
 #[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
 #[inline(always)]
-pub fn ik_null_vector<const N: usize>(mut a: [[f64; N]; N]) -> Option<[f64; N]> {
+pub fn ik_null_space<const N: usize>(mut a: [[f64; N]; N]) -> Option<([[f64; N]; 2], f64)> {
     let mut col: [usize; N] = core::array::from_fn(|i| i);
     let scale = a.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
-    if !(scale > 0.0 && scale.is_finite()) {
+    if !(scale > 0.0 && scale.is_finite()) || N < 2 {
         return None;
     }
     for k in 0..N - 1 {
@@ -146,29 +149,32 @@ pub fn ik_null_vector<const N: usize>(mut a: [[f64; N]; N]) -> Option<[f64; N]> 
             }
         }
     }
-    // U y = 0 with y_{N-1} = 1; unknowns of zero pivots (rank below N - 1)
-    // are set to 0.
-    let mut y = [0.0; N];
-    y[N - 1] = 1.0;
-    for i in (0..N - 1).rev() {
-        if a[i][i] == 0.0 {
-            continue;
+    // U y = 0 with the last unknowns given; unknowns of zero pivots 0.
+    let solve = |last: usize| -> Option<[f64; N]> {
+        let mut y = [0.0; N];
+        y[last] = 1.0;
+        for i in (0..last).rev() {
+            if a[i][i] == 0.0 {
+                continue;
+            }
+            let mut s = 0.0;
+            for j in i + 1..N {
+                s -= a[i][j] * y[j];
+            }
+            y[i] = s / a[i][i];
         }
-        let mut s = 0.0;
-        for j in i + 1..N {
-            s -= a[i][j] * y[j];
+        let big = y.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        if !(big.is_finite() && big > 0.0) {
+            return None;
         }
-        y[i] = s / a[i][i];
-    }
-    let big = y.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-    if !(big.is_finite() && big > 0.0) {
-        return None;
-    }
-    let mut x = [0.0; N];
-    for k in 0..N {
-        x[col[k]] = y[k] / big;
-    }
-    Some(x)
+        let mut x = [0.0; N];
+        for k in 0..N {
+            x[col[k]] = y[k] / big;
+        }
+        Some(x)
+    };
+    let gap = a[N - 2][N - 2].abs() / a[0][0].abs();
+    Some(([solve(N - 1)?, solve(N - 2)?], gap))
 }
 
 /// The Householder QR factorisation of an `R x C` matrix (`R >= C`):
@@ -247,7 +253,9 @@ impl<const R: usize, const C: usize> IkQr<R, C> {
         let big = (0..C).fold(0.0f64, |m, i| m.max(self.u[i][i].abs()));
         let mut x = [0.0; C];
         for i in (0..C).rev() {
-            if !(self.u[i][i].abs() > 1e-13 * big) {
+            // NaN fails the test too.
+            if self.u[i][i].abs().partial_cmp(&(1e-13 * big)) != Some(core::cmp::Ordering::Greater)
+            {
                 return None;
             }
             let mut s = b[i];

@@ -61,8 +61,8 @@ pub use params::{JointParams, PARAMS_PER_JOINT};
 pub use rng::SplitMix64;
 pub use solutions::{IkBranch, IkSolutionSet, MAX_IK_SOLUTIONS};
 pub use tables::{
-    IkChain, IkFrame, IkFreeTable, IkGeneralTable, IkParallelTable, IkPieperTable, IkPlanarTable, IkPosition,
-    IkUrTable, IkWristTable,
+    IkChain, IkFrame, IkFreeTable, IkGeneralTable, IkParallelTable, IkPieperTable, IkPlanarTable,
+    IkPosition, IkUrTable, IkWristTable,
 };
 
 /// The source text of every module of this crate, `(name, text)`, exactly as

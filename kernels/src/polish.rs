@@ -48,17 +48,19 @@ fn ik_error(c: &[[f64; 4]; 4], t: &[[f64; 4]; 4]) -> ([f64; 6], f64) {
 /// Every solution in `nominal` (a closed form of the nearest solvable
 /// structure) refined by Newton's method on the arm's `fk` and `jacobian`
 /// until its pose is within `IK_POLISH_TOLERANCE` of `target`; the others
-/// are dropped. Branch flags are kept; angles are wrapped into the limits.
+/// are dropped, and those that converge to one already found (the output
+/// holds `MO`: the general solver's candidates are more than its
+/// solutions). Branch flags are kept; angles are wrapped into the limits.
 #[allow(clippy::needless_range_loop)] // index loops over small fixed arrays
 #[inline(always)]
-pub fn ik_polish<const M: usize>(
+pub fn ik_polish_to<const MI: usize, const MO: usize>(
     fk: impl Fn(&[f64; 6]) -> [[f64; 4]; 4],
     jacobian: impl Fn(&[f64; 6]) -> [[f64; 6]; 6],
     limits: &[[f64; 2]; 6],
     prismatic: &[bool; 6],
-    nominal: &IkSolutionSet<6, M>,
+    nominal: &IkSolutionSet<6, MI>,
     target: &[[f64; 4]; 4],
-) -> IkSolutionSet<6, M> {
+) -> IkSolutionSet<6, MO> {
     let mut out = IkSolutionSet::empty();
     for k in 0..nominal.len() {
         let mut q = nominal.as_slice()[k];
@@ -95,4 +97,17 @@ pub fn ik_polish<const M: usize>(
         out.push(q, nominal.branch(k).unwrap_or_default(), 0.0, within);
     }
     out
+}
+
+/// `ik_polish_to` into a set of the nominal one's capacity.
+#[inline(always)]
+pub fn ik_polish<const M: usize>(
+    fk: impl Fn(&[f64; 6]) -> [[f64; 4]; 4],
+    jacobian: impl Fn(&[f64; 6]) -> [[f64; 6]; 6],
+    limits: &[[f64; 2]; 6],
+    prismatic: &[bool; 6],
+    nominal: &IkSolutionSet<6, M>,
+    target: &[[f64; 4]; 4],
+) -> IkSolutionSet<6, M> {
+    ik_polish_to(fk, jacobian, limits, prismatic, nominal, target)
 }

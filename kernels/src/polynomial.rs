@@ -23,29 +23,80 @@ fn ik_horner<const D: usize>(c: &[f64; D], n: usize, x: f64) -> f64 {
     v
 }
 
+/// `|c[0]| + |c[1] x| + ... + |c[n] x^n|`: the size of the terms, which
+/// bounds the rounding error of `ik_horner` (a few ulps of it). Where the
+/// polynomial is below 1e-13 of it, it vanishes to rounding.
+#[inline(always)]
+fn ik_horner_abs<const D: usize>(c: &[f64; D], n: usize, x: f64) -> f64 {
+    let (x, mut v) = (x.abs(), c[n].abs());
+    for i in (0..n).rev() {
+        v = v * x + c[i].abs();
+    }
+    v
+}
+
 /// The real roots of `c[0] + ... + c[n] x^n`, ascending, for `n < D`; the
 /// degree drops while the leading coefficient is below `1e-14` of the
 /// largest one (a root gone to infinity: the caller checks it). A zero
 /// polynomial gives none.
 #[inline]
 pub fn ik_real_roots<M: Math, const D: usize>(c: &[f64; D], n: usize) -> ([f64; D], usize) {
-    let mut out = [0.0; D];
+    let n = ik_degree(c, n);
+    if n == 0 {
+        return ([0.0; D], 0);
+    }
+    // Cauchy's bound: every root lies within it.
+    let bound = 1.0 + (0..n).fold(0.0f64, |m, i| m.max((c[i] / c[n]).abs()));
+    ik_real_roots_between::<M, D>(c, n, -bound, bound)
+}
+
+/// The degree of `c[0] + ... + c[n] x^n` once leading coefficients below
+/// `1e-14` of the largest are dropped; 0 for a zero or non-finite one.
+#[inline]
+fn ik_degree<const D: usize>(c: &[f64; D], n: usize) -> usize {
     if D == 0 {
-        return (out, 0);
+        return 0;
     }
     let mut n = n.min(D - 1);
     let scale = c[..=n].iter().fold(0.0f64, |m, x| m.max(x.abs()));
     if !(scale > 0.0 && scale.is_finite()) {
-        return (out, 0);
+        return 0;
     }
     while n > 0 && c[n].abs() <= 1e-14 * scale {
         n -= 1;
     }
+    n
+}
+
+/// The real roots of `c[0] + ... + c[n] x^n` in `[lo, hi]`, ascending (the
+/// degree dropped as by `ik_real_roots`). Bounding the search keeps a
+/// polynomial whose leading coefficients are small but not negligible
+/// (a window's interpolant) from isolating its roots from critical points
+/// far outside the interval, where its values lose all precision.
+#[inline]
+pub fn ik_real_roots_between<M: Math, const D: usize>(
+    c: &[f64; D],
+    n: usize,
+    lo: f64,
+    hi: f64,
+) -> ([f64; D], usize) {
+    let mut out = [0.0; D];
+    let n = ik_degree(c, n);
+    let keep = |out: &mut [f64; D], roots: &[f64]| {
+        let mut len = 0;
+        for &r in roots {
+            if r >= lo && r <= hi {
+                out[len] = r;
+                len += 1;
+            }
+        }
+        len
+    };
     match n {
         0 => (out, 0),
         1 => {
-            out[0] = -c[0] / c[1];
-            (out, 1)
+            let len = keep(&mut out, &[-c[0] / c[1]]);
+            (out, len)
         }
         2 => {
             let (a, b, k) = (c[2], c[1], c[0]);
@@ -55,15 +106,18 @@ pub fn ik_real_roots<M: Math, const D: usize>(c: &[f64; D], n: usize) -> ([f64; 
                 return (out, 0);
             }
             if disc <= 0.0 {
-                out[0] = -b / (2.0 * a);
-                return (out, 1);
+                let len = keep(&mut out, &[-b / (2.0 * a)]);
+                return (out, len);
             }
             // The stable form: no cancellation between b and the root.
             let q = -0.5 * (b + M::sqrt(disc).copysign(b));
             let (r1, r2) = (q / a, k / q);
-            out[0] = r1.min(r2);
-            out[1] = r1.max(r2);
-            (out, if r1 == r2 { 1 } else { 2 })
+            let len = if r1 == r2 {
+                keep(&mut out, &[r1])
+            } else {
+                keep(&mut out, &[r1.min(r2), r1.max(r2)])
+            };
+            (out, len)
         }
         _ => {
             // The derivative's roots split the line into monotone pieces.
@@ -71,32 +125,24 @@ pub fn ik_real_roots<M: Math, const D: usize>(c: &[f64; D], n: usize) -> ([f64; 
             for i in 1..=n {
                 d[i - 1] = c[i] * i as f64;
             }
-            let (crit, nc) = ik_real_roots::<M, D>(&d, n - 1);
-            // Cauchy's bound: every root lies within it.
-            let bound = 1.0 + (0..n).fold(0.0f64, |m, i| m.max((c[i] / c[n]).abs()));
+            let (crit, nc) = ik_real_roots_between::<M, D>(&d, n - 1, lo, hi);
             let mut ends = [0.0; D];
             let mut ne = 0;
-            ends[ne] = -bound;
+            ends[ne] = lo;
             ne += 1;
             for &x in &crit[..nc] {
-                if x > -bound && x < bound {
+                if x > lo && x < hi {
                     ends[ne] = x;
                     ne += 1;
                 }
             }
-            ends[ne] = bound;
+            ends[ne] = hi;
             ne += 1;
             let mut len = 0;
-            let tiny = 1e-13 * scale;
             for k in 0..ne - 1 {
                 let (mut lo, mut hi) = (ends[k], ends[k + 1]);
                 let (flo, fhi) = (ik_horner(c, n, lo), ik_horner(c, n, hi));
-                // The size of the terms at lo, for the double-root test.
-                let mut size = 1.0;
-                for _ in 0..n {
-                    size *= 1.0 + lo.abs();
-                }
-                let root = if k > 0 && flo.abs() <= tiny * size {
+                let root = if k > 0 && flo.abs() <= 1e-13 * ik_horner_abs(c, n, lo) {
                     // A double root at the critical point.
                     Some(lo)
                 } else if (flo < 0.0) != (fhi < 0.0) {
@@ -137,13 +183,9 @@ pub fn ik_real_roots<M: Math, const D: usize>(c: &[f64; D], n: usize) -> ([f64; 
                         let last = out[len - 1];
                         let gap = r - last;
                         let mid = 0.5 * (r + last);
-                        let mut size = 1.0;
-                        for _ in 0..n {
-                            size *= 1.0 + mid.abs();
-                        }
                         gap <= 1e-6 * (1.0 + r.abs())
                             || (gap <= 1e-4 * (1.0 + r.abs())
-                                && ik_horner(c, n, mid).abs() <= 1e-13 * scale * size)
+                                && ik_horner(c, n, mid).abs() <= 1e-13 * ik_horner_abs(c, n, mid))
                     };
                     if !split {
                         out[len] = r;

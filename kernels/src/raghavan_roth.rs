@@ -27,15 +27,17 @@
 //! solvable only where `det S(t_h) = 0`: a trigonometric polynomial of
 //! degree 8 (16 roots), found from 17 samples by a discrete Fourier
 //! transform and a half-angle substitution whose infinity is put at the
-//! largest sample. Each real root gives the middle and last joints from the
+//! largest sample, each root refined by secant steps on the determinant
+//! itself. Each real root gives the middle and last joints from the
 //! null vector of `S`, `a` and `b` from the least-squares solution of `Q Y
 //! = P X`, and the sixth joint by subproblem 1. The solutions are accurate
 //! to about 1e-10; the generated module's `ik` ends with Newton steps on the
 //! exact arm (`polish::ik_polish`).
 
-use super::dense::{ik_det, ik_null_vector, ik_qr};
+use super::dense::{IkQr, ik_det, ik_null_space, ik_qr};
 use super::math::Math;
 use super::numeric_ik::ik_is_rigid;
+use super::polynomial::{ik_real_roots, ik_real_roots_between};
 use super::rotations::{ik_apply, ik_chain_target};
 use super::solutions::{IkBranch, IkSolutionSet};
 use super::subproblems::{
@@ -45,6 +47,11 @@ use super::tables::{IkChain, IkGeneralTable};
 
 /// Most real solutions of a general six-joint arm.
 pub const IK_GENERAL_SOLUTIONS: usize = 16;
+
+/// Most candidates `ik_general` returns for the polish: near a double root
+/// of the eliminant one solution can come from two roots and two null
+/// vectors, each to about the pair's separation; the polish merges them.
+pub const IK_GENERAL_CANDIDATES: usize = 32;
 
 /// The sample count of `det S(t)`, one more than its 16 roots.
 const SAMPLES: usize = 17;
@@ -134,6 +141,55 @@ const fn half_angle_basis() -> ([[f64; 17]; 9], [[f64; 17]; 9]) {
         k += 1;
     }
     (re, im)
+}
+
+/// `tan(pi / 17)`: the half-angle tangent of half a sample step, the
+/// half-width of a valley's window (see `ik_general`).
+const WINDOW_TAN: f64 = 0.18693239710797716;
+
+/// A sample below this fraction of the largest marks a valley.
+const VALLEY: f64 = 1e-3;
+
+/// The Chebyshev nodes `cos((2j + 1) pi / 34)`, `j = 0 .. 16`.
+const NODES: [f64; 17] = [
+    0.9957341762950345,
+    0.961825643172819,
+    0.8951632913550623,
+    0.7980172272802396,
+    0.6736956436465572,
+    0.5264321628773561,
+    0.36124166618715287,
+    0.18374951781657053,
+    0.0,
+    -0.18374951781657053,
+    -0.36124166618715287,
+    -0.5264321628773561,
+    -0.6736956436465572,
+    -0.7980172272802396,
+    -0.8951632913550623,
+    -0.961825643172819,
+    -0.9957341762950345,
+];
+
+/// The monomial coefficients of the Chebyshev polynomials `T_0 .. T_16`.
+const CHEBYSHEV: [[f64; 17]; 17] = chebyshev_basis();
+
+const fn chebyshev_basis() -> [[f64; 17]; 17] {
+    let mut t = [[0.0; 17]; 17];
+    t[0][0] = 1.0;
+    t[1][1] = 1.0;
+    let mut k = 2;
+    while k < 17 {
+        // T_k = 2 u T_(k-1) - T_(k-2).
+        let mut d = 0;
+        while d < 17 {
+            let up = if d > 0 { 2.0 * t[k - 1][d - 1] } else { 0.0 };
+            t[k][d] = up - t[k - 2][d];
+            d += 1;
+        }
+        k += 1;
+    }
+    t
 }
 
 /// Raghavan and Roth's 14 quantities of the line through `p` along `l`.
@@ -248,28 +304,42 @@ fn from_half(den: f64, num: f64) -> IkTrig {
     ((den * den - num * num) / n, 2.0 * den * num / n)
 }
 
-/// Every real solution for `target` of the general six-joint arm of table
-/// `t`, before the Newton polish (see the module documentation). Out of
-/// reach, NaN/inf or non-rigid targets give none. Branch flags are all
-/// false: the roots of the eliminant have no geometric names.
-#[allow(clippy::needless_range_loop)]
-// index loops over small fixed arrays
+/// The elimination for one target: the target's `R_06`, the QR of `Q`,
+/// `H^T P` (rows 8.. free of `Y`) and the 12x12 pencil `S = S_0 + cos t S_1 +
+/// sin t S_2`.
+struct IkRrSystem {
+    r06: [[f64; 3]; 3],
+    /// The target's point on the last axis (table units).
+    o6: IkV3,
+    qr: IkQr<14, 8>,
+    hp: [[f64; 27]; 14],
+    s: [[[f64; 12]; 12]; 3],
+}
+
+impl IkRrSystem {
+    /// `S(t)` from `(cos t, sin t)`.
+    #[inline(always)]
+    fn sigma(&self, (ct, st): IkTrig) -> [[f64; 12]; 12] {
+        let s = &self.s;
+        core::array::from_fn(|i| {
+            core::array::from_fn(|j| s[0][i][j] + ct * s[1][i][j] + st * s[2][i][j])
+        })
+    }
+}
+
+/// The system for `target`, or `None` for an invalid or absurdly far one.
+#[allow(clippy::needless_range_loop)] // index loops over small fixed arrays
 #[inline(always)]
-pub fn ik_general<M: Math>(
-    t: &IkGeneralTable,
-    limits: &[[f64; 2]; 6],
-    target: &[[f64; 4]; 4],
-) -> IkSolutionSet<6, IK_GENERAL_SOLUTIONS> {
-    let mut out = IkSolutionSet::empty();
+fn ik_rr_system<M: Math>(t: &IkGeneralTable, target: &[[f64; 4]; 4]) -> Option<IkRrSystem> {
     if !ik_is_rigid(target) {
-        return out;
+        return None;
     }
     let c = &t.chain;
     let (r06, p) = ik_chain_target(c, target);
     let p = p.map(|x| x / t.length);
     // A target far beyond reach would overflow the squares below.
     if !p.iter().all(|x| x.abs() < 1e100) {
-        return out;
+        return None;
     }
     let o6 = ik_sub(p, ik_apply(&r06, c.p[6]));
     let rc = right_side(t, &r06, o6);
@@ -315,9 +385,35 @@ pub fn ik_general<M: Math>(
             }
         }
     }
-    let sigma = |(ct, st): IkTrig| -> [[f64; 12]; 12] {
-        core::array::from_fn(|i| core::array::from_fn(|j| s[0][i][j] + ct * s[1][i][j] + st * s[2][i][j]))
+    Some(IkRrSystem { r06, o6, qr, hp, s })
+}
+
+/// `det S(t_m)` at the 17 sample angles `t_m = 2 pi m / 17` for `target`
+/// (`None` for an invalid target): the code generator's measure of how well
+/// a split of the loop is conditioned.
+pub fn ik_rr_samples<M: Math>(t: &IkGeneralTable, target: &[[f64; 4]; 4]) -> Option<[f64; 17]> {
+    let sys = ik_rr_system::<M>(t, target)?;
+    Some(core::array::from_fn(|m| ik_det(sys.sigma(unit17(m)))))
+}
+
+/// Every real solution for `target` of the general six-joint arm of table
+/// `t`, before the Newton polish (see the module documentation). Out of
+/// reach, NaN/inf or non-rigid targets give none. Branch flags are all
+/// false: the roots of the eliminant have no geometric names.
+#[allow(clippy::needless_range_loop)]
+// index loops over small fixed arrays
+#[inline(always)]
+pub fn ik_general<M: Math>(
+    t: &IkGeneralTable,
+    limits: &[[f64; 2]; 6],
+    target: &[[f64; 4]; 4],
+) -> IkSolutionSet<6, IK_GENERAL_CANDIDATES> {
+    let mut out = IkSolutionSet::empty();
+    let Some(sys) = ik_rr_system::<M>(t, target) else {
+        return out;
     };
+    let c = &t.chain;
+    let sigma = |th: IkTrig| sys.sigma(th);
     // det S(t) at t_m = 2 pi m / 17, its Fourier coefficients c_k, k <= 8.
     let f: [f64; SAMPLES] = core::array::from_fn(|m| ik_det(sigma(unit17(m))));
     let big = f.iter().fold(0.0f64, |m, x| m.max(x.abs()));
@@ -353,10 +449,293 @@ pub fn ik_general<M: Math>(
             poly[d] += zr * HALF_ANGLE.0[k][d] - zi * HALF_ANGLE.1[k][d];
         }
     }
-    let (xs, nx) = super::polynomial::ik_real_roots::<M, 17>(&poly, 16);
+    let (global, ng) = ik_real_roots::<M, 17>(&poly, 16);
+    let at = |x: f64| {
+        let d = 1.0 / (1.0 + x * x);
+        ik_cmul(centre, ((1.0 - x * x) * d, 2.0 * x * d))
+    };
+    // A valley: a sample far below the largest, at the bottom of its
+    // neighbours. Roots clustered there (symmetric poses of an arm with
+    // symmetries, as a CRX-type wrist's) are below the transform's
+    // resolution. Around the valley's sample, det S (1 + y^2)^8 is exactly a
+    // polynomial of degree 16 in y = tan((t - t_m) / 2); from 17 samples at
+    // Chebyshev nodes of |y| <= tan(pi / 17) it is found accurate relative to
+    // the window's own size, and the window's roots come from it instead.
+    let mut xs = [0.0; IK_GENERAL_CANDIDATES];
+    let mut nx = 0;
+    let mut valleys = [usize::MAX; 2];
+    let mut nv = 0;
+    for m in 0..SAMPLES {
+        let (prev, next) = (f[(m + SAMPLES - 1) % SAMPLES], f[(m + 1) % SAMPLES]);
+        if nv < 2
+            && f[m].abs() <= VALLEY * big
+            && f[m].abs() <= prev.abs()
+            && f[m].abs() < next.abs()
+        {
+            valleys[nv] = m;
+            nv += 1;
+        }
+    }
+    // x (the global variable) of the angle t_m + 2 atan(y).
+    let global_x = |m: usize, y: f64| {
+        let d = 1.0 / (1.0 + y * y);
+        let th = ik_cmul(unit17(m), ((1.0 - y * y) * d, 2.0 * y * d));
+        let (cp, sp) = ik_cmul(th, (centre.0, -centre.1));
+        sp / (1.0 + cp)
+    };
+    // The global roots outside the valleys' windows (|t - t_m| < 2 pi / 17).
+    const COS_STEP: f64 = 0.9324722294043558;
+    for &x in &global[..ng] {
+        let th = at(x);
+        let inside = valleys[..nv].iter().any(|&m| {
+            let (cm, sm) = unit17(m);
+            th.0 * cm + th.1 * sm > COS_STEP
+        });
+        if !inside {
+            xs[nx] = x;
+            nx += 1;
+        }
+    }
+    for &m in &valleys[..nv] {
+        let mut g = [0.0; 17];
+        for j in 0..17 {
+            let y = WINDOW_TAN * NODES[j];
+            let d = 1.0 / (1.0 + y * y);
+            let th = ik_cmul(unit17(m), ((1.0 - y * y) * d, 2.0 * y * d));
+            // (1 + y^2)^8 det S.
+            let w2 = (1.0 + y * y) * (1.0 + y * y);
+            g[j] = ik_det(sigma(th)) * (w2 * w2) * (w2 * w2);
+        }
+        // Chebyshev coefficients of the interpolant in v = y / tan(pi / 17),
+        // then its monomials.
+        let mut mono = [0.0; 17];
+        for k in 0..17 {
+            let mut a = 0.0;
+            for j in 0..17 {
+                // T_k(v_j) by the recurrence.
+                let (mut t0, mut t1) = (1.0, NODES[j]);
+                let tk = if k == 0 {
+                    1.0
+                } else {
+                    for _ in 1..k {
+                        (t0, t1) = (t1, 2.0 * NODES[j] * t1 - t0);
+                    }
+                    t1
+                };
+                a += g[j] * tk;
+            }
+            a *= if k == 0 { 1.0 } else { 2.0 } / 17.0;
+            for d in 0..17 {
+                mono[d] += a * CHEBYSHEV[k][d];
+            }
+        }
+        let (vs, nvr) = ik_real_roots_between::<M, 17>(&mono, 16, -1.0, 1.0);
+        for &v in &vs[..nvr] {
+            if nx < xs.len() {
+                xs[nx] = global_x(m, WINDOW_TAN * v);
+                nx += 1;
+            }
+        }
+    }
+    // Candidates off the target (a spurious vector of a near-double root)
+    // or repeating one already taken are left out before the polish.
+    let mut taken = [[0.0; 6]; IK_GENERAL_CANDIDATES];
+    let mut nt = 0;
+    for &x0 in &xs[..nx] {
+        let th = at(ik_rr_refine(&sys, &at, x0));
+        let (vectors, count) = ik_rr_monomials::<M>(&sys.sigma(th));
+        for v in &vectors[..count] {
+            let Some(ang) = ik_rr_back_substitute::<M>(t, &sys, th, v) else {
+                continue;
+            };
+            if ik_rr_residual(c, &sys.r06, sys.o6, &ang) > 1e-2 {
+                continue;
+            }
+            let q = ang.map(|(cq, sq)| M::atan2(sq, cq));
+            let repeat = taken[..nt].iter().any(|s| {
+                s.iter().zip(&q).all(|(a, b)| {
+                    let d = (a - b).abs();
+                    d < 1e-6 || (d - 2.0 * core::f64::consts::PI).abs() < 1e-6
+                })
+            });
+            if repeat || nt == IK_GENERAL_CANDIDATES {
+                continue;
+            }
+            taken[nt] = q;
+            nt += 1;
+            out.push_chain(q, c.reversed, None, limits, IkBranch::default());
+        }
+    }
+    out
+}
+
+/// The root `x0` of the polynomial refined by secant steps on `det S`
+/// itself. The polynomial's roots are as good as its coefficients, whose
+/// absolute error (the transform's, ~1e-16 of the largest sample) is large
+/// where det S is small over a stretch; det S is accurate to its relative
+/// rounding near a simple root. A step that would leave the root's
+/// neighbourhood (a double root, a root of the noise) is not taken.
+#[inline(always)]
+fn ik_rr_refine(sys: &IkRrSystem, at: &impl Fn(f64) -> IkTrig, x0: f64) -> f64 {
+    let det = |x: f64| ik_det(sys.sigma(at(x)));
+    let (mut a, mut b) = (x0, x0 + 1e-7 * (1.0 + x0.abs()));
+    let (mut fa, mut fb) = (det(a), det(b));
+    let mut x = x0;
+    for _ in 0..8 {
+        if fb == fa {
+            break;
+        }
+        let next = b - fb * (b - a) / (fb - fa);
+        // NaN stops too.
+        if (next - x0).abs().is_nan() || (next - x0).abs() > 1e-3 * (1.0 + x0.abs()) {
+            break;
+        }
+        (a, fa) = (b, fb);
+        b = next;
+        x = next;
+        if (b - a).abs() <= 1e-15 * (1.0 + b.abs()) {
+            break;
+        }
+        fb = det(b);
+        if fb == 0.0 {
+            break;
+        }
+    }
+    x
+}
+
+/// The monomial vectors `m[3 i + j] = x_u^i x_v^j` in the null space of
+/// `S(t)` at a root: one at a simple root; two at a double one (two
+/// solutions sharing the hidden angle, which an arm's symmetry can make the
+/// rule: a CRX-type wrist's pairs share joints 2 and 3). A double root shows
+/// as a second pivot of `S` near zero (then the rank-one null vector is
+/// returned as well, for a close pair of simple roots); its two-dimensional
+/// null space
+/// `N = [n1 n2]` holds the two monomial vectors, found by their shift
+/// structure (`m(i+1, j) = x_u m(i, j)`, and likewise in `j`): the 2x2
+/// pencil `(Lo N)^T (Hi N) - x (Lo N)^T (Lo N)` has them as eigenvectors.
+/// The shift in `u` is used unless the two share `x_u` too; then the one in
+/// `v`.
+#[inline(always)]
+fn ik_rr_monomials<M: Math>(s: &[[f64; 12]; 12]) -> ([[f64; 12]; 3], usize) {
+    let Some((basis, gap)) = ik_null_space(*s) else {
+        return ([[0.0; 12]; 3], 0);
+    };
+    if gap > 1e-5 {
+        return ([basis[0]; 3], 1);
+    }
+    // Shift pairs (lo, hi) of monomial indices, in u then in v.
+    let pairs_u = |k: usize| (3 * (k / 3) + k % 3, 3 * (k / 3 + 1) + k % 3);
+    let pairs_v = |k: usize| (3 * (k / 2) + k % 2, 3 * (k / 2) + k % 2 + 1);
+    let mut best: Option<([[f64; 12]; 2], f64)> = None;
+    for (shift, count) in [(0usize, 9usize), (1, 8)] {
+        // Normal equations of Hi N c = x Lo N c: A = (Lo N)^T (Lo N), B = (Lo N)^T (Hi N).
+        let (mut a, mut b) = ([[0.0; 2]; 2], [[0.0; 2]; 2]);
+        for k in 0..count {
+            let (lo, hi) = if shift == 0 { pairs_u(k) } else { pairs_v(k) };
+            for r in 0..2 {
+                for c in 0..2 {
+                    a[r][c] += basis[r][lo] * basis[c][lo];
+                    b[r][c] += basis[r][lo] * basis[c][hi];
+                }
+            }
+        }
+        // det(B - x A) = 0: a quadratic in x.
+        let qa = a[0][0] * a[1][1] - a[0][1] * a[1][0];
+        let qb = -(b[0][0] * a[1][1] + a[0][0] * b[1][1] - b[0][1] * a[1][0] - a[0][1] * b[1][0]);
+        let qc = b[0][0] * b[1][1] - b[0][1] * b[1][0];
+        let disc = qb * qb - 4.0 * qa * qc;
+        if !(disc > 0.0 && qa != 0.0) {
+            continue;
+        }
+        let root = M::sqrt((qb * qb).max((4.0 * qa * qc).abs()));
+        let sq = M::sqrt(disc);
+        // Well separated eigenvalues only (relative to their size).
+        let separation = sq / root.max(f64::MIN_POSITIVE);
+        let xs = [(-qb - sq) / (2.0 * qa), (-qb + sq) / (2.0 * qa)];
+        let mut vectors = [[0.0; 12]; 2];
+        for (v, &x) in vectors.iter_mut().zip(&xs) {
+            // (B - x A) c = 0: c from the row of larger size.
+            let m = [
+                [b[0][0] - x * a[0][0], b[0][1] - x * a[0][1]],
+                [b[1][0] - x * a[1][0], b[1][1] - x * a[1][1]],
+            ];
+            let row = if m[0][0].abs() + m[0][1].abs() >= m[1][0].abs() + m[1][1].abs() {
+                m[0]
+            } else {
+                m[1]
+            };
+            let c = [row[1], -row[0]];
+            for i in 0..12 {
+                v[i] = c[0] * basis[0][i] + c[1] * basis[1][i];
+            }
+        }
+        if best.as_ref().is_none_or(|(_, sep)| separation > *sep) {
+            best = Some((vectors, separation));
+        }
+    }
+    // The rank-one null vector too: a close pair of simple roots may pass
+    // for a double one.
+    match best {
+        Some((vectors, separation)) if separation > 1e-6 => ([basis[0], vectors[0], vectors[1]], 3),
+        _ => ([basis[0]; 3], 1),
+    }
+}
+
+/// The six angles (chain order, as (cos, sin) pairs) from the hidden angle `th` and the
+/// monomial vector `v`: the middle and last joints from the best-scaled
+/// ratios of `v`, joints `a` and `b` from the least-squares `U Y = (H^T P
+/// X)[..8]`, the remaining joint by subproblem 1.
+#[allow(clippy::needless_range_loop)] // index loops over small fixed arrays
+#[inline(always)]
+fn ik_rr_back_substitute<M: Math>(
+    t: &IkGeneralTable,
+    sys: &IkRrSystem,
+    th: IkTrig,
+    v: &[f64; 12],
+) -> Option<[IkTrig; 6]> {
+    let c = &t.chain;
+    // v[3 i + j] ~ x_u^i x_v^j: each angle from the best-scaled ratio.
+    let (mut du, mut nu, mut dv, mut nv) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+    for i in 0..4 {
+        for j in 0..3 {
+            if i < 3 && v[3 * i + j].abs() + v[3 * i + j + 3].abs() > du.abs() + nu.abs() {
+                (du, nu) = (v[3 * i + j], v[3 * i + j + 3]);
+            }
+            if j < 2 && v[3 * i + j].abs() + v[3 * i + j + 1].abs() > dv.abs() + nv.abs() {
+                (dv, nv) = (v[3 * i + j], v[3 * i + j + 1]);
+            }
+        }
+    }
+    let (tu, tv) = (from_half(du, nu), from_half(dv, nv));
+    let (tm, tl) = if t.multiply_last { (tv, tu) } else { (tu, tv) };
+    // Y from U Y = (H^T P X)[..8].
+    let fh = [1.0, th.0, th.1];
+    let fm = [1.0, tm.0, tm.1];
+    let fl = [1.0, tl.0, tl.1];
+    let mut rhs = [0.0; 8];
+    for r in 0..8 {
+        let mut acc = 0.0;
+        for k in 0..3 {
+            for im in 0..3 {
+                for il in 0..3 {
+                    acc += sys.hp[r][9 * k + 3 * im + il] * fh[k] * fm[im] * fl[il];
+                }
+            }
+        }
+        rhs[r] = acc;
+    }
+    let y = sys.qr.solve_upper(&rhs)?;
+    // Y[3 i + j - 1] ~ f_i(t_a) f_j(t_b).
     let (ja, jb, rem) = if t.hidden == 2 { (0, 1, 5) } else { (0, 5, 4) };
-    let (hm, hl) = (t.hidden + 1, t.hidden + 2);
-    // A unit vector normal to the remaining joint's axis, for subproblem 1.
+    let mut ang = [(1.0, 0.0); 6];
+    ang[ja] = ik_unit::<M>(y[2], y[5]);
+    ang[jb] = ik_unit::<M>(y[0], y[1]);
+    ang[t.hidden] = th;
+    ang[t.hidden + 1] = tm;
+    ang[t.hidden + 2] = tl;
+    // The remaining joint: R_rem n = (R_1 .. R_(rem-1))^T R06 (R_(rem+1) .. R_6)^T n,
+    // n a unit vector normal to its axis.
     let hr = c.h[rem];
     let e = if hr[0].abs() <= hr[1].abs() && hr[0].abs() <= hr[2].abs() {
         [1.0, 0.0, 0.0]
@@ -366,66 +745,43 @@ pub fn ik_general<M: Math>(
         [0.0, 0.0, 1.0]
     };
     let n = ik_cross(hr, e);
-    for &x in &xs[..nx] {
-        let d = 1.0 / (1.0 + x * x);
-        let th = ik_cmul(centre, ((1.0 - x * x) * d, 2.0 * x * d));
-        let Some(v) = ik_null_vector(sigma(th)) else {
-            continue;
-        };
-        // v[3 i + j] ~ x_u^i x_v^j: each angle from the best-scaled ratio.
-        let (mut du, mut nu, mut dv, mut nv) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
-        for i in 0..4 {
-            for j in 0..3 {
-                if i < 3 && v[3 * i + j].abs() + v[3 * i + j + 3].abs() > du.abs() + nu.abs() {
-                    (du, nu) = (v[3 * i + j], v[3 * i + j + 3]);
-                }
-                if j < 2 && v[3 * i + j].abs() + v[3 * i + j + 1].abs() > dv.abs() + nv.abs() {
-                    (dv, nv) = (v[3 * i + j], v[3 * i + j + 1]);
-                }
-            }
-        }
-        let (tu, tv) = (from_half(du, nu), from_half(dv, nv));
-        let (tm, tl) = if t.multiply_last { (tv, tu) } else { (tu, tv) };
-        // Y from U Y = (H^T P X)[..8].
-        let fh = [1.0, th.0, th.1];
-        let fm = [1.0, tm.0, tm.1];
-        let fl = [1.0, tl.0, tl.1];
-        let mut rhs = [0.0; 8];
-        for r in 0..8 {
-            let mut acc = 0.0;
-            for k in 0..3 {
-                for im in 0..3 {
-                    for il in 0..3 {
-                        acc += hp[r][9 * k + 3 * im + il] * fh[k] * fm[im] * fl[il];
-                    }
-                }
-            }
-            rhs[r] = acc;
-        }
-        let Some(y) = qr.solve_upper(&rhs) else {
-            continue;
-        };
-        // Y[3 i + j - 1] ~ f_i(t_a) f_j(t_b).
-        let ta = ik_unit::<M>(y[2], y[5]);
-        let tb = ik_unit::<M>(y[0], y[1]);
-        let mut ang = [(1.0, 0.0); 6];
-        ang[ja] = ta;
-        ang[jb] = tb;
-        ang[t.hidden] = th;
-        ang[hm] = tm;
-        ang[hl] = tl;
-        // The remaining joint: R_rem n = (R_1 .. R_(rem-1))^T R06 (R_(rem+1) .. R_6)^T n.
-        let mut w = n;
-        for j in rem + 1..6 {
-            w = ik_rot_t(c.h[j], ang[j], w);
-        }
-        w = ik_apply(&r06, w);
-        for j in 0..rem {
-            w = ik_rot_t(c.h[j], ang[j], w);
-        }
-        ang[rem] = ik_sp1_scaled(hr, n, w);
-        let q = ang.map(|(cq, sq)| M::atan2(sq, cq));
-        out.push_chain(q, c.reversed, None, limits, IkBranch::default());
+    let mut w = n;
+    for j in rem + 1..6 {
+        w = ik_rot_t(c.h[j], ang[j], w);
     }
-    out
+    w = ik_apply(&sys.r06, w);
+    for j in 0..rem {
+        w = ik_rot_t(c.h[j], ang[j], w);
+    }
+    let (cr, sr) = ik_sp1_scaled(hr, n, w);
+    ang[rem] = ik_unit::<M>(cr, sr);
+    Some(ang)
+}
+
+/// How far the chain at angles `ang` is from the target: the largest of the
+/// distance of the last axis' point from `o6` (in the table's units) and of
+/// the motion of two unit vectors from their places under `R_06`.
+#[inline(always)]
+fn ik_rr_residual(c: &IkChain, r06: &[[f64; 3]; 3], o6: IkV3, ang: &[IkTrig; 6]) -> f64 {
+    let mut p = c.p[5];
+    let (mut x, mut y) = ([1.0, 0.0, 0.0], [0.0, 1.0, 0.0]);
+    for j in (0..6).rev() {
+        (x, y) = (ik_rot(c.h[j], ang[j], x), ik_rot(c.h[j], ang[j], y));
+        if j < 5 {
+            p = ik_rot(c.h[j], ang[j], p);
+            p = core::array::from_fn(|i| p[i] + c.p[j][i]);
+        }
+    }
+    let (ax, ay) = (
+        ik_apply(r06, [1.0, 0.0, 0.0]),
+        ik_apply(r06, [0.0, 1.0, 0.0]),
+    );
+    let mut worst = 0.0f64;
+    for i in 0..3 {
+        worst = worst
+            .max((p[i] - o6[i]).abs())
+            .max((x[i] - ax[i]).abs())
+            .max((y[i] - ay[i]).abs());
+    }
+    if worst.is_nan() { f64::INFINITY } else { worst }
 }

@@ -103,16 +103,22 @@ impl<const N: usize, const M: usize> IkSolutionSet<N, M> {
             .min_by(|a, b| dist(a).total_cmp(&dist(b)))
     }
 
-    /// Adds a solution unless an equal one (to 1e-9) is there: branches that
-    /// meet at a boundary are merged.
+    /// Adds a solution unless an equal one (to 1e-9, angles also up to one
+    /// turn) is there: branches that meet at a boundary are merged.
     #[inline]
     pub(crate) fn push(&mut self, q: [f64; N], branch: IkBranch, roll: f64, within: bool) {
         if self.len == M || !q.iter().all(|x| x.is_finite()) {
             return;
         }
+        // Equal up to whole turns too: -pi and pi are one angle when both
+        // lie within the limits.
+        let same = |a: f64, b: f64| {
+            let d = (a - b).abs();
+            d < 1e-9 || (d - 2.0 * core::f64::consts::PI).abs() < 1e-9
+        };
         if self.q[..self.len]
             .iter()
-            .any(|s| s.iter().zip(&q).all(|(a, b)| (a - b).abs() < 1e-9))
+            .any(|s| s.iter().zip(&q).all(|(a, b)| same(*a, *b)))
         {
             return;
         }

@@ -377,13 +377,15 @@ fn chain_fk(c: &crate::tables::IkChain, q: &[f64; 6]) -> [[f64; 4]; 4] {
         let k = [[0.0, -h[2], h[1]], [h[2], 0.0, -h[0]], [-h[1], h[0], 0.0]];
         let k2 = mul(&k, &k);
         core::array::from_fn(|i| {
-            core::array::from_fn(|j| f64::from(u8::from(i == j)) + s * k[i][j] + (1.0 - c) * k2[i][j])
+            core::array::from_fn(|j| {
+                f64::from(u8::from(i == j)) + s * k[i][j] + (1.0 - c) * k2[i][j]
+            })
         })
     };
     let mut r = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
     let mut p = c.p[0];
-    for i in 0..6 {
-        r = mul(&r, &rodrigues(c.h[i], q[i]));
+    for (i, &qi) in q.iter().enumerate() {
+        r = mul(&r, &rodrigues(c.h[i], qi));
         for a in 0..3 {
             p[a] += (0..3).map(|b| r[a][b] * c.p[i + 1][b]).sum::<f64>();
         }
@@ -407,13 +409,14 @@ fn chain_jacobian(c: &crate::tables::IkChain, q: &[f64; 6]) -> [[f64; 6]; 6] {
     let (mut o, mut frame) = (c.p[0], [(1.0, 0.0); 6]);
     for i in 0..6 {
         // R_(0,i-1) applied by rotating through the joints before i.
-        let world = |v: [f64; 3], frame: &[(f64, f64); 6]| {
-            (0..i).rev().fold(v, |v, j| ik_rot(c.h[j], frame[j], v))
-        };
-        axes[i] = world(c.h[i], &frame);
+        axes[i] = (0..i)
+            .rev()
+            .fold(c.h[i], |v, j| ik_rot(c.h[j], frame[j], v));
         points[i] = o;
         frame[i] = trig(q[i]);
-        let step = (0..=i).rev().fold(c.p[i + 1], |v, j| ik_rot(c.h[j], frame[j], v));
+        let step = (0..=i)
+            .rev()
+            .fold(c.p[i + 1], |v, j| ik_rot(c.h[j], frame[j], v));
         o = core::array::from_fn(|k| o[k] + step[k]);
     }
     let tool = o;
@@ -459,7 +462,7 @@ fn general_six_joint_chains_round_trip() {
             let q: [f64; 6] = core::array::from_fn(|_| rng.uniform(-3.0, 3.0));
             let target = chain_fk(&chain, &q);
             let raw = ik_general::<Libm>(&table, &limits, &target);
-            let sols = crate::polish::ik_polish(
+            let sols: crate::solutions::IkSolutionSet<6, 16> = crate::polish::ik_polish_to(
                 |q| chain_fk(&chain, q),
                 |q| chain_jacobian(&chain, q),
                 &limits,
@@ -484,7 +487,9 @@ fn general_six_joint_chains_round_trip() {
             hits += usize::from(hit);
         }
     }
-    eprintln!("general 6R: {hits} of {total} found, worst pose error {worst:.1e}, {dropped} dropped by the polish");
+    eprintln!(
+        "general 6R: {hits} of {total} found, worst pose error {worst:.1e}, {dropped} dropped by the polish"
+    );
     assert!(worst < 1e-11, "a solution off by {worst:e}");
     assert!(hits * 1000 >= total * 995, "{hits} of {total}");
 }

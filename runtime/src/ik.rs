@@ -6,10 +6,11 @@
 pub use dhgen_kernels::numeric_ik::{
     IK_MAX_ITERATIONS, IK_MAX_WINDOWS, IK_RESTARTS, IK_TOLERANCE, ik_pose_error,
 };
+pub use dhgen_kernels::raghavan_roth::{IK_GENERAL_CANDIDATES, IK_GENERAL_SOLUTIONS};
 pub use dhgen_kernels::{
-    IkBranch, IkChain, IkError, IkFrame, IkFreeTable, IkParallelTable, IkPieperTable,
-    IkPlanarTable, IkPosition, IkSolutionSet, IkUrTable, IkWristTable, MAX_IK_SOLUTIONS, Math,
-    ik_is_rigid,
+    IkBranch, IkChain, IkError, IkFrame, IkFreeTable, IkGeneralTable, IkParallelTable,
+    IkPieperTable, IkPlanarTable, IkPosition, IkSolutionSet, IkUrTable, IkWristTable,
+    MAX_IK_SOLUTIONS, Math, ik_is_rigid,
 };
 
 /// libm as the kernels' maths library (`no_std`).
@@ -92,7 +93,18 @@ pub fn ik_free(
     dhgen_kernels::free_joint::ik_free::<Libm>(t, limits, target, free)
 }
 
-pub use dhgen_kernels::polish::ik_polish;
+pub use dhgen_kernels::polish::{ik_polish, ik_polish_to};
+
+/// Every real solution of a general six-joint arm with table `t`, before the
+/// Newton polish (see [`dhgen_kernels::raghavan_roth::ik_general`]; end with
+/// [`ik_polish`] on the robot's own fk and Jacobian).
+pub fn ik_general(
+    t: &IkGeneralTable,
+    limits: &[[f64; 2]; 6],
+    target: &[[f64; 4]; 4],
+) -> IkSolutionSet<6, IK_GENERAL_CANDIDATES> {
+    dhgen_kernels::raghavan_roth::ik_general::<Libm>(t, limits, target)
+}
 
 /// Every closed-form solution of a planar 2R or 3R chain with table `t` and
 /// forward kinematics `fk` (see [`dhgen_kernels::planar::ik_planar`]).

@@ -121,10 +121,13 @@ pub trait Dynamics<const N: usize>: Robot<N> {
 }
 
 /// A robot whose DH table admits a closed-form inverse kinematics (see
-/// `dhgen check`): every branch at once. Separate from [`Robot`], whose
-/// `ik_numeric` every robot has.
-pub trait ClosedFormIk<const N: usize>: Robot<N> {
+/// `dhgen check`): every branch at once, at most `M` solutions (16 for a
+/// general six-joint arm). Separate from [`Robot`], whose `ik_numeric`
+/// every robot has.
+pub trait ClosedFormIk<const N: usize, const M: usize = { crate::ik::MAX_IK_SOLUTIONS }>:
+    Robot<N>
+{
     /// Every closed-form solution for `target` (empty when out of reach or
     /// not a rigid transform).
-    fn ik(&self, target: &Matrix4<f64>) -> crate::ik::IkSolutionSet<N>;
+    fn ik(&self, target: &Matrix4<f64>) -> crate::ik::IkSolutionSet<N, M>;
 }

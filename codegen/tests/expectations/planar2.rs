@@ -177,9 +177,11 @@ pub fn ik_numeric(
         DOF,
     >(fk, jacobian, &LIMITS, target, seed)
 }
-pub use kernels::solutions::{IkBranch, IkSolutionSet, MAX_IK_SOLUTIONS};
+pub use kernels::solutions::{IkBranch, IkSolutionSet};
+/// Most solutions a closed-form query for this robot returns.
+pub const MAX_IK_SOLUTIONS: usize = 8;
 /// The solutions of a closed-form query for this robot.
-pub type IkSolutions = IkSolutionSet<DOF>;
+pub type IkSolutions = IkSolutionSet<DOF, MAX_IK_SOLUTIONS>;
 /// The structure dhgen found in this robot's table and the method its
 /// closed form uses (what `dhgen check` prints).
 pub const IK_METHOD: &str = "planar chain (all twists 0): closed form, elbow up and down";
