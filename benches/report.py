@@ -273,6 +273,15 @@ def render():
                 "panda joint 7; the six-joint table is built per call):", "",
                 "| robot | dhgen |", "|---|---|"]
         out += [f"| {i.rsplit('dhgen_', 1)[1]} | {rd.cell(i)} |" for i in fj]
+    gen = [i for i in ids if i.startswith("ik/general_6r_all_solutions/dhgen_")]
+    if gen:
+        peer = "ik/general_6r_all_solutions/k_general6r_near_seed"
+        rows = [(i.rsplit("dhgen_", 1)[1], i, peer) for i in gen]
+        out += ["", "General six-joint arms, every real solution (Raghavan-Roth elimination, each",
+                "root polished by Newton's method): general6r (no structure), jaco2 (Robotics",
+                "Toolbox's Jaco 2) and crx_type (CRX-10iA lengths), against k's numeric solver",
+                "finding one solution from a seed 0.05 rad away on general6r:", "",
+                pair_table(rd, ["robot", "dhgen (all solutions)", "k (one, general6r)", "k / dhgen"], rows)]
     rows = [(f"ur5 numeric, {seed} seed", f"ik/numeric_ur5/dhgen_{seed}_seed", f"ik/numeric_ur5/k_{seed}_seed")
             for seed in ("near", "far") if f"ik/numeric_ur5/dhgen_{seed}_seed" in ids]
     if rows:
@@ -359,6 +368,11 @@ def readme_speed(rd, ids):
         if d in ids:
             lines.append(f"| {label} | {rd.cell(d)} | rs-opw-kinematics {rd.cell(f'irb2400/{what}/rs_opw')} | "
                          f"{rd.ratios(f'irb2400/{what}/rs_opw', d)} |")
+    d = "ik/general_6r_all_solutions/dhgen_general6r"
+    if d in ids:
+        k = "ik/general_6r_all_solutions/k_general6r_near_seed"
+        lines.append(f"| general 6R IK (general6r), every real solution | {rd.cell(d)} | "
+                     f"k, one solution from a near seed {rd.cell(k)} | {rd.ratios(k, d)} |")
     for seed in ("near", "far"):
         d = f"ik/numeric_ur5/dhgen_{seed}_seed"
         if d in ids:

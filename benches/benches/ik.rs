@@ -1,7 +1,9 @@
 //! Inverse kinematics: dhgen's closed form (all branches) for ur5, the
 //! five-joint excavator, puma560 and rx90 (spherical wrist; rx90 in modified
 //! DH), the general subproblem decomposition (stanford_rtb, shoulder6), the
-//! seven-joint arms with a free joint (iiwa14, panda), rs-opw-kinematics'
+//! seven-joint arms with a free joint (iiwa14, panda), the general 6R
+//! solver (general6r, jaco2, crx_type) against k's numeric solver on the
+//! same general arm, rs-opw-kinematics'
 //! analytic solver on a comparable
 //! 6R arm (its ABB IRB 2400 parameters: a spherical wrist, which OPW covers),
 //! and numeric IK from a near and a far seed against k's JacobianIkSolver on
@@ -17,8 +19,8 @@ use std::hint::black_box;
 use criterion::{Criterion, criterion_group, criterion_main};
 use dhgen_benches::IterKept;
 use dhgen_generated::{
-    excavator5, iiwa14, irb2400, panda, puma560, rx90, shoulder6, stanford_rtb, ur5,
-    ur10e_calibrated,
+    crx_type, excavator5, general6r, iiwa14, irb2400, jaco2, panda, puma560, rx90, shoulder6,
+    stanford_rtb, ur5, ur10e_calibrated,
 };
 use k::nalgebra as kna;
 use rs_opw_kinematics::kinematic_traits::Kinematics;
@@ -244,5 +246,70 @@ fn numeric(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, same_arm, closed_form, free_joint, numeric);
+/// General six-joint arms (Raghavan-Roth elimination, every real solution,
+/// polished): a 6R table with no structure, RTB's Jaco 2 (curved wrist) and a
+/// CRX-type offset wrist; against k's numeric solver (one solution, from a
+/// seed 0.05 rad away) on the same general arm.
+fn general(c: &mut Criterion) {
+    let q = [0.4, -1.1, 1.3, 0.5, 0.7, 0.9];
+    let target = general6r::fk(&q);
+    let sols = general6r::ik(&target);
+    let close = |s: &[f64; 6], q: &[f64; 6]| {
+        s.iter().zip(q).all(|(a, b)| {
+            let d = (a - b).rem_euclid(2.0 * std::f64::consts::PI);
+            d.min(2.0 * std::f64::consts::PI - d) < 1e-9
+        })
+    };
+    assert!(sols.as_slice().iter().any(|s| close(s, &q)));
+    let target_j = jaco2::fk(&q);
+    assert!(jaco2::ik(&target_j).as_slice().iter().any(|s| close(s, &q)));
+    let target_c = crx_type::fk(&q);
+    assert!(
+        crx_type::ik(&target_c)
+            .as_slice()
+            .iter()
+            .any(|s| close(s, &q))
+    );
+    // k on the same table: the same pose at q, and its answer among ours.
+    let chain = dhgen_benches::k_chain(&general6r::DH);
+    chain.set_joint_positions(&q).unwrap();
+    let kt = chain.end_transform();
+    assert!(
+        (kt.translation.vector - kna::Vector3::new(target[0][3], target[1][3], target[2][3]))
+            .norm()
+            < 1e-12
+    );
+    let solver = k::JacobianIkSolver::new(1e-10, 1e-10, 0.5, 100);
+    let goal = iso(&target);
+    let near = q.map(|x| x + 0.05);
+    use k::InverseKinematicsSolver;
+    chain.set_joint_positions(&near).unwrap();
+    solver
+        .solve(&chain, &goal)
+        .expect("k converges from the near seed");
+    let kq: Vec<f64> = chain.joint_positions();
+    assert!(
+        close(&std::array::from_fn(|i| kq[i]), &q)
+            || kq.iter().zip(&q).all(|(a, b)| (a - b).abs() < 1e-6)
+    );
+    let mut g = c.benchmark_group("ik/general_6r_all_solutions");
+    g.bench_function("dhgen_general6r", |b| {
+        b.iter_kept(|| general6r::ik(black_box(&target)))
+    });
+    g.bench_function("dhgen_jaco2", |b| {
+        b.iter_kept(|| jaco2::ik(black_box(&target_j)))
+    });
+    g.bench_function("dhgen_crx_type", |b| {
+        b.iter_kept(|| crx_type::ik(black_box(&target_c)))
+    });
+    g.bench_function("k_general6r_near_seed", |b| {
+        b.iter_kept(|| {
+            chain.set_joint_positions_unchecked(&near);
+            solver.solve(&chain, black_box(&goal))
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, same_arm, closed_form, free_joint, general, numeric);
 criterion_main!(benches);

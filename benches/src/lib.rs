@@ -25,12 +25,18 @@ impl<M: criterion::measurement::Measurement> IterKept for criterion::Bencher<'_,
     }
 }
 
-/// The UR5 as a k chain: joint i sits at the previous row's constant part
-/// `Rz(theta) Tz(d) Tx(a) Rx(alpha)` and turns about its own z axis.
+/// The UR5 as a k chain (see `k_chain`).
 pub fn ur5_k_chain() -> k::SerialChain<f64> {
+    k_chain(&ur5::DH)
+}
+
+/// A standard-DH table `[alpha, a, d, theta]` per row (revolute joints, no
+/// tool row) as a k chain: joint i sits at the previous row's constant part
+/// `Rz(theta) Tz(d) Tx(a) Rx(alpha)` and turns about its own z axis.
+pub fn k_chain(dh: &[[f64; 4]]) -> k::SerialChain<f64> {
     let mut nodes: Vec<k::Node<f64>> = Vec::new();
     let mut placement = kna::Isometry3::identity();
-    for (i, row) in ur5::DH.iter().enumerate() {
+    for (i, row) in dh.iter().enumerate() {
         let [alpha, a, d, theta] = *row;
         let node: k::Node<f64> = k::NodeBuilder::new()
             .name(&format!("j{i}"))

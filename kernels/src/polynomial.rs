@@ -126,6 +126,10 @@ pub fn ik_real_roots_between<M: Math, const D: usize>(
                 d[i - 1] = c[i] * i as f64;
             }
             let (crit, nc) = ik_real_roots_between::<M, D>(&d, n - 1, lo, hi);
+            let mut dd = [0.0; D];
+            for i in 1..n {
+                dd[i - 1] = d[i] * i as f64;
+            }
             let mut ends = [0.0; D];
             let mut ne = 0;
             ends[ne] = lo;
@@ -140,14 +144,36 @@ pub fn ik_real_roots_between<M: Math, const D: usize>(
             ne += 1;
             let mut len = 0;
             for k in 0..ne - 1 {
-                let (mut lo, mut hi) = (ends[k], ends[k + 1]);
+                let (lo, hi) = (ends[k], ends[k + 1]);
                 let (flo, fhi) = (ik_horner(c, n, lo), ik_horner(c, n, hi));
                 let root = if k > 0 && flo.abs() <= 1e-13 * ik_horner_abs(c, n, lo) {
                     // A double root at the critical point.
                     Some(lo)
                 } else if (flo < 0.0) != (fhi < 0.0) {
                     let rising = fhi > flo;
+                    // Newton starts from the quadratic model at the end
+                    // nearer the root when that end is a critical point of
+                    // p (p' = 0 there, p + p'' h^2 / 2 = 0), else from the
+                    // middle.
+                    let near_lo = flo.abs() <= fhi.abs();
+                    let (end, fend, inner) = if near_lo {
+                        (lo, flo, k > 0)
+                    } else {
+                        (hi, fhi, k + 2 < ne)
+                    };
                     let mut x = 0.5 * (lo + hi);
+                    if inner {
+                        let curv = ik_horner(&dd, n.saturating_sub(2), end);
+                        let h2 = -2.0 * fend / curv;
+                        if h2 > 0.0 {
+                            let h = M::sqrt(h2);
+                            let guess = if near_lo { end + h } else { end - h };
+                            if guess > lo && guess < hi {
+                                x = guess;
+                            }
+                        }
+                    }
+                    let (mut lo, mut hi) = (lo, hi);
                     for _ in 0..100 {
                         let f = ik_horner(c, n, x);
                         if f == 0.0 {

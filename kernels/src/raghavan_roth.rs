@@ -37,7 +37,7 @@
 use super::dense::{IkQr, ik_det, ik_null_space, ik_qr};
 use super::math::Math;
 use super::numeric_ik::ik_is_rigid;
-use super::polynomial::{ik_real_roots, ik_real_roots_between};
+use super::polynomial::ik_real_roots_between;
 use super::rotations::{ik_apply, ik_chain_target};
 use super::solutions::{IkBranch, IkSolutionSet};
 use super::subproblems::{
@@ -149,6 +149,9 @@ const WINDOW_TAN: f64 = 0.18693239710797716;
 
 /// A sample below this fraction of the largest marks a valley.
 const VALLEY: f64 = 1e-3;
+
+/// Most windows re-fitted per target.
+const MAX_VALLEYS: usize = 6;
 
 /// The Chebyshev nodes `cos((2j + 1) pi / 34)`, `j = 0 .. 16`.
 const NODES: [f64; 17] = [
@@ -449,7 +452,10 @@ pub fn ik_general<M: Math>(
             poly[d] += zr * HALF_ANGLE.0[k][d] - zi * HALF_ANGLE.1[k][d];
         }
     }
-    let (global, ng) = ik_real_roots::<M, 17>(&poly, 16);
+    // No root lies within 0.045 rad of the largest sample (Bernstein: |f'| is
+    // at most 8 times f's largest value, itself at most 2.8 times the largest
+    // sample, the Lebesgue constant of 17 points): |x| < cot(0.0225) < 64.
+    let (global, ng) = ik_real_roots_between::<M, 17>(&poly, 16, -64.0, 64.0);
     let at = |x: f64| {
         let d = 1.0 / (1.0 + x * x);
         ik_cmul(centre, ((1.0 - x * x) * d, 2.0 * x * d))
@@ -463,15 +469,14 @@ pub fn ik_general<M: Math>(
     // the window's own size, and the window's roots come from it instead.
     let mut xs = [0.0; IK_GENERAL_CANDIDATES];
     let mut nx = 0;
-    let mut valleys = [usize::MAX; 2];
+    // Every sample of a valley gets its window (a broad valley spans
+    // several): at most `MAX_VALLEYS`, the deepest first.
+    let mut valleys = [usize::MAX; MAX_VALLEYS];
     let mut nv = 0;
-    for m in 0..SAMPLES {
-        let (prev, next) = (f[(m + SAMPLES - 1) % SAMPLES], f[(m + 1) % SAMPLES]);
-        if nv < 2
-            && f[m].abs() <= VALLEY * big
-            && f[m].abs() <= prev.abs()
-            && f[m].abs() < next.abs()
-        {
+    let mut order: [usize; SAMPLES] = core::array::from_fn(|m| m);
+    order.sort_unstable_by(|&a, &b| f[a].abs().total_cmp(&f[b].abs()));
+    for &m in &order {
+        if nv < MAX_VALLEYS && f[m].abs() <= VALLEY * big {
             valleys[nv] = m;
             nv += 1;
         }
@@ -542,7 +547,7 @@ pub fn ik_general<M: Math>(
     let mut taken = [[0.0; 6]; IK_GENERAL_CANDIDATES];
     let mut nt = 0;
     for &x0 in &xs[..nx] {
-        let th = at(ik_rr_refine(&sys, &at, x0));
+        let th = at(ik_rr_refine(&sys, &at, &poly, x0));
         let (vectors, count) = ik_rr_monomials::<M>(&sys.sigma(th));
         for v in &vectors[..count] {
             let Some(ang) = ik_rr_back_substitute::<M>(t, &sys, th, v) else {
@@ -569,37 +574,50 @@ pub fn ik_general<M: Math>(
     out
 }
 
-/// The root `x0` of the polynomial refined by secant steps on `det S`
-/// itself. The polynomial's roots are as good as its coefficients, whose
-/// absolute error (the transform's, ~1e-16 of the largest sample) is large
-/// where det S is small over a stretch; det S is accurate to its relative
-/// rounding near a simple root. A step that would leave the root's
+/// The root `x0` of the polynomial refined on `det S` itself. The
+/// polynomial's roots are as good as its coefficients, whose absolute error
+/// (the transform's, ~1e-16 of the largest sample) is large where det S is
+/// small over a stretch; det S is accurate to its relative rounding near a
+/// simple root. A Newton step with the polynomial's slope (`det S = p(x) /
+/// (1 + x^2)^8`, so `p'(x) / (1 + x^2)^8` at a root) is usually the last;
+/// else secant steps follow. A step that would leave the root's
 /// neighbourhood (a double root, a root of the noise) is not taken.
 #[inline(always)]
-fn ik_rr_refine(sys: &IkRrSystem, at: &impl Fn(f64) -> IkTrig, x0: f64) -> f64 {
+fn ik_rr_refine(sys: &IkRrSystem, at: &impl Fn(f64) -> IkTrig, poly: &[f64; 17], x0: f64) -> f64 {
     let det = |x: f64| ik_det(sys.sigma(at(x)));
-    let (mut a, mut b) = (x0, x0 + 1e-7 * (1.0 + x0.abs()));
-    let (mut fa, mut fb) = (det(a), det(b));
-    let mut x = x0;
-    for _ in 0..8 {
-        if fb == fa {
+    let far = |x: f64| (x - x0).abs().is_nan() || (x - x0).abs() > 1e-3 * (1.0 + x0.abs());
+    let f0 = det(x0);
+    let mut slope = 0.0;
+    for d in (1..17).rev() {
+        slope = slope * x0 + d as f64 * poly[d];
+    }
+    let w2 = (1.0 + x0 * x0) * (1.0 + x0 * x0);
+    slope /= (w2 * w2) * (w2 * w2);
+    let x1 = x0 - f0 / slope;
+    if far(x1) || f0 == 0.0 {
+        return x0;
+    }
+    if (x1 - x0).abs() <= 1e-12 * (1.0 + x0.abs()) {
+        return x1;
+    }
+    let (mut a, mut b) = (x0, x1);
+    let (mut fa, mut fb) = (f0, det(x1));
+    let mut x = x1;
+    for _ in 0..6 {
+        if fb == fa || fb == 0.0 {
             break;
         }
         let next = b - fb * (b - a) / (fb - fa);
-        // NaN stops too.
-        if (next - x0).abs().is_nan() || (next - x0).abs() > 1e-3 * (1.0 + x0.abs()) {
+        if far(next) {
             break;
         }
         (a, fa) = (b, fb);
         b = next;
         x = next;
-        if (b - a).abs() <= 1e-15 * (1.0 + b.abs()) {
+        if (b - a).abs() <= 1e-14 * (1.0 + b.abs()) {
             break;
         }
         fb = det(b);
-        if fb == 0.0 {
-            break;
-        }
     }
     x
 }
