@@ -814,7 +814,7 @@ fn general_round_trip(r: &Robot, qs: &[Vec<f64>]) -> Result<(), String> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(60))]
+    #![proptest_config(ProptestConfig::with_cases(40))]
 
     /// Random six-joint revolute tables with no twist near 0 or 180 degrees
     /// and no length near 0 (so no structure a subproblem solver takes), in

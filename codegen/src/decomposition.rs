@@ -343,9 +343,10 @@ fn parallel_table(poe: &Poe, reversed: bool) -> Result<IkParallelTable, String> 
 /// `dhgen_kernels::raghavan_roth`): the split of the loop (forward or
 /// reversed, the triple at joint 3 or 2, either joint multiplied) whose
 /// elimination is best conditioned, as the kernel shows on random
-/// configurations: fewest configurations missed, then the determinant's
-/// samples least spread (the median over the configurations of the
-/// smallest sample over the largest). For some geometries (pairs of meeting
+/// configurations: fewest configurations missed, then fewest double roots
+/// at the configurations' own hidden angle, then the determinant's samples
+/// least spread (the median over the configurations of the smallest sample
+/// over the largest). For some geometries (pairs of meeting
 /// axes, as on Kinova's and FANUC's wrists) the 12x12 matrix is singular
 /// for every angle at one split and regular at another; at others the
 /// determinant spans many orders of magnitude over the hidden angle (a
@@ -354,7 +355,7 @@ pub fn general(poe: &Poe) -> Result<dhgen_kernels::tables::IkGeneralTable, Strin
     if poe.dof() != 6 || poe.prismatic.iter().any(|p| *p) {
         return Err("the general solver takes six revolute joints".into());
     }
-    let mut best: Option<((usize, f64), dhgen_kernels::tables::IkGeneralTable)> = None;
+    let mut best: Option<((usize, usize, f64), dhgen_kernels::tables::IkGeneralTable)> = None;
     for reversed in [false, true] {
         let chain = if reversed {
             poe.reversed()
@@ -388,8 +389,11 @@ pub fn general(poe: &Poe) -> Result<dhgen_kernels::tables::IkGeneralTable, Strin
                     left,
                 };
                 let score = general_score(poe, &table);
-                let better =
-                    |(m, spread): (usize, f64)| score.0 < m || (score.0 == m && score.1 > spread);
+                // Fewer misses, then fewer double roots, then less spread.
+                let better = |(m, d, spread): (usize, usize, f64)| {
+                    (score.0, score.1) < (m, d)
+                        || ((score.0, score.1) == (m, d) && score.2 > spread)
+                };
                 if best.as_ref().is_none_or(|(s, _)| better(*s)) {
                     best = Some((score, table));
                 }
@@ -397,7 +401,7 @@ pub fn general(poe: &Poe) -> Result<dhgen_kernels::tables::IkGeneralTable, Strin
         }
     }
     match best {
-        Some(((missed, _), table)) if missed <= 2 => Ok(table),
+        Some(((missed, _, _), table)) if missed <= 1 => Ok(table),
         _ => Err("the elimination degenerates at every split of the loop".into()),
     }
 }
@@ -406,19 +410,31 @@ pub fn general(poe: &Poe) -> Result<dhgen_kernels::tables::IkGeneralTable, Strin
 /// a split whose eliminant has double roots by the arm's symmetry (two
 /// solutions sharing the hidden joint's angle, as on a CRX-type wrist) or
 /// loses precision from a regular one.
-const GENERAL_TRIES: usize = 48;
+const GENERAL_TRIES: usize = 24;
 
-/// Of `GENERAL_TRIES` random configurations, how many the kernel misses
-/// (none of its solutions within 1e-5, before the polish), and the median
-/// of `log10(min |det S| / max |det S|)` over the 17 samples (-300 where a
+/// Of those, the configurations the determinant's spread is measured on.
+const SPREAD_TRIES: usize = 8;
+
+/// Of `GENERAL_TRIES` random configurations: how many the kernel misses
+/// (none of its solutions within 1e-5, before the polish); at how many the
+/// hidden angle is a double root of the eliminant (two solutions sharing
+/// it, by a symmetry of the arm: the 2-D null space is resolved, but less
+/// reliably); and the median over the first `SPREAD_TRIES` of
+/// `log10(min |det S| / max |det S|)` over the 17 samples (-300 where a
 /// sample is 0: a pencil singular at every angle).
-fn general_score(poe: &Poe, table: &dhgen_kernels::tables::IkGeneralTable) -> (usize, f64) {
+fn general_score(poe: &Poe, table: &dhgen_kernels::tables::IkGeneralTable) -> (usize, usize, f64) {
     let mut rng = dhgen_kernels::SplitMix64::new(0x6e6e);
     let wrap = |d: f64| {
         (d + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI) - std::f64::consts::PI
     };
-    let (mut missed, mut spread) = (0, Vec::new());
-    for _ in 0..GENERAL_TRIES {
+    let (mut missed, mut double, mut spread) = (0, 0, Vec::new());
+    // The hidden joint in the robot's order.
+    let joint = if table.chain.reversed {
+        5 - table.hidden
+    } else {
+        table.hidden
+    };
+    for k in 0..GENERAL_TRIES {
         let q: [f64; 6] = core::array::from_fn(|_| rng.uniform(-3.0, 3.0));
         let m = poe.fk(&q);
         let target: [[f64; 4]; 4] = core::array::from_fn(|i| core::array::from_fn(|j| m[(i, j)]));
@@ -439,8 +455,20 @@ fn general_score(poe: &Poe, table: &dhgen_kernels::tables::IkGeneralTable) -> (u
         if best.is_nan() || best >= 1e-5 {
             missed += 1;
         }
-        let f = dhgen_kernels::raghavan_roth::ik_rr_samples::<StdMath>(table, &target)
-            .unwrap_or([0.0; 17]);
+        let Some((f, gap)) = dhgen_kernels::raghavan_roth::ik_rr_conditioning::<StdMath>(
+            table,
+            &target,
+            (q[joint].cos(), q[joint].sin()),
+        ) else {
+            missed += 1;
+            continue;
+        };
+        if gap < 1e-6 {
+            double += 1;
+        }
+        if k >= SPREAD_TRIES {
+            continue;
+        }
         let (lo, hi) = f.iter().fold((f64::INFINITY, 0.0f64), |(l, h), x| {
             (l.min(x.abs()), h.max(x.abs()))
         });
@@ -451,5 +479,5 @@ fn general_score(poe: &Poe, table: &dhgen_kernels::tables::IkGeneralTable) -> (u
         });
     }
     spread.sort_by(f64::total_cmp);
-    (missed, spread[spread.len() / 2])
+    (missed, double, spread[spread.len() / 2])
 }

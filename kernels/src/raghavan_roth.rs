@@ -391,12 +391,21 @@ fn ik_rr_system<M: Math>(t: &IkGeneralTable, target: &[[f64; 4]; 4]) -> Option<I
     Some(IkRrSystem { r06, o6, qr, hp, s })
 }
 
-/// `det S(t_m)` at the 17 sample angles `t_m = 2 pi m / 17` for `target`
-/// (`None` for an invalid target): the code generator's measure of how well
-/// a split of the loop is conditioned.
-pub fn ik_rr_samples<M: Math>(t: &IkGeneralTable, target: &[[f64; 4]; 4]) -> Option<[f64; 17]> {
+/// How well the elimination is conditioned for `target` (`None` for an
+/// invalid target): `det S(t_m)` at the 17 sample angles `t_m = 2 pi m /
+/// 17`, and the second-smallest pivot of `S(t)` relative to the largest at
+/// the hidden angle `t` of a configuration reaching `target` (near 0: two
+/// solutions share that angle, a double root). The code generator's
+/// measure of a split of the loop.
+pub fn ik_rr_conditioning<M: Math>(
+    t: &IkGeneralTable,
+    target: &[[f64; 4]; 4],
+    hidden: IkTrig,
+) -> Option<([f64; 17], f64)> {
     let sys = ik_rr_system::<M>(t, target)?;
-    Some(core::array::from_fn(|m| ik_det(sys.sigma(unit17(m)))))
+    let samples = core::array::from_fn(|m| ik_det(sys.sigma(unit17(m))));
+    let (_, gap) = ik_null_space(sys.sigma(hidden))?;
+    Some((samples, gap))
 }
 
 /// Every real solution for `target` of the general six-joint arm of table
