@@ -80,7 +80,22 @@ pub fn ik_real_roots_between<M: Math, const D: usize>(
     lo: f64,
     hi: f64,
 ) -> ([f64; D], usize) {
+    let (out, len, _, _) = ik_isolate::<M, D>(c, n, lo, hi);
+    (out, len)
+}
+
+/// The roots of `c` in `[lo, hi]` and the roots of its derivative there
+/// (the critical points that split it into monotone pieces, which the
+/// caller, one degree up, uses as inflection points).
+#[allow(clippy::type_complexity)]
+fn ik_isolate<M: Math, const D: usize>(
+    c: &[f64; D],
+    n: usize,
+    lo: f64,
+    hi: f64,
+) -> ([f64; D], usize, [f64; D], usize) {
     let mut out = [0.0; D];
+    let none = [0.0; D];
     let n = ik_degree(c, n);
     let keep = |out: &mut [f64; D], roots: &[f64]| {
         let mut len = 0;
@@ -93,21 +108,23 @@ pub fn ik_real_roots_between<M: Math, const D: usize>(
         len
     };
     match n {
-        0 => (out, 0),
+        0 => (out, 0, none, 0),
         1 => {
             let len = keep(&mut out, &[-c[0] / c[1]]);
-            (out, len)
+            (out, len, none, 0)
         }
         2 => {
             let (a, b, k) = (c[2], c[1], c[0]);
+            let mut crit = [0.0; D];
+            let nc = keep(&mut crit, &[-b / (2.0 * a)]);
             let disc = b * b - 4.0 * a * k;
             // A slightly negative discriminant is a tangency lost to rounding.
             if disc < -1e-12 * (b * b).max((4.0 * a * k).abs()) {
-                return (out, 0);
+                return (out, 0, crit, nc);
             }
             if disc <= 0.0 {
                 let len = keep(&mut out, &[-b / (2.0 * a)]);
-                return (out, len);
+                return (out, len, crit, nc);
             }
             // The stable form: no cancellation between b and the root.
             let q = -0.5 * (b + M::sqrt(disc).copysign(b));
@@ -117,7 +134,7 @@ pub fn ik_real_roots_between<M: Math, const D: usize>(
             } else {
                 keep(&mut out, &[r1.min(r2), r1.max(r2)])
             };
-            (out, len)
+            (out, len, crit, nc)
         }
         _ => {
             // The derivative's roots split the line into monotone pieces.
@@ -125,7 +142,7 @@ pub fn ik_real_roots_between<M: Math, const D: usize>(
             for i in 1..=n {
                 d[i - 1] = c[i] * i as f64;
             }
-            let (crit, nc) = ik_real_roots_between::<M, D>(&d, n - 1, lo, hi);
+            let (crit, nc, infl, ni) = ik_isolate::<M, D>(&d, n - 1, lo, hi);
             let mut dd = [0.0; D];
             for i in 1..n {
                 dd[i - 1] = d[i] * i as f64;
@@ -150,49 +167,58 @@ pub fn ik_real_roots_between<M: Math, const D: usize>(
                     // A double root at the critical point.
                     Some(lo)
                 } else if (flo < 0.0) != (fhi < 0.0) {
-                    let rising = fhi > flo;
-                    // Newton starts from the quadratic model at the end
-                    // nearer the root when that end is a critical point of
-                    // p (p' = 0 there, p + p'' h^2 / 2 = 0), else from the
-                    // middle.
-                    let near_lo = flo.abs() <= fhi.abs();
-                    let (end, fend, inner) = if near_lo {
-                        (lo, flo, k > 0)
-                    } else {
-                        (hi, fhi, k + 2 < ne)
-                    };
-                    let mut x = 0.5 * (lo + hi);
-                    if inner {
-                        let curv = ik_horner(&dd, n.saturating_sub(2), end);
-                        let h2 = -2.0 * fend / curv;
+                    // Narrowed to the piece between inflection points (the
+                    // derivative's critical points) holding the sign change,
+                    // p is monotone and convex or concave: Newton's method
+                    // from the end where p p'' > 0 (Fourier's condition)
+                    // converges monotonically, never leaving the piece.
+                    let (mut a, mut b, mut fa, mut fb) = (lo, hi, flo, fhi);
+                    for &z in &infl[..ni] {
+                        if z > a && z < b {
+                            let fz = ik_horner(c, n, z);
+                            if (fz < 0.0) == (fa < 0.0) {
+                                (a, fa) = (z, fz);
+                            } else {
+                                (b, fb) = (z, fz);
+                            }
+                        }
+                    }
+                    let curv = ik_horner(&dd, n - 2, 0.5 * (a + b));
+                    let from_a = (fa > 0.0) == (curv > 0.0);
+                    let mut x = if from_a { a } else { b };
+                    // From a global bound the first steps are slow (p grows
+                    // as x^n): the quadratic model at a critical point at the
+                    // other end starts closer, when it lies on the same side.
+                    let other = if from_a { b } else { a };
+                    let bound = (from_a && k == 0) || (!from_a && k + 2 == ne);
+                    if bound {
+                        let fo = if from_a { fb } else { fa };
+                        let h2 = -2.0 * fo / ik_horner(&dd, n - 2, other);
                         if h2 > 0.0 {
                             let h = M::sqrt(h2);
-                            let guess = if near_lo { end + h } else { end - h };
-                            if guess > lo && guess < hi {
+                            let guess = if from_a { other - h } else { other + h };
+                            if guess > a
+                                && guess < b
+                                && (ik_horner(c, n, guess) > 0.0) == (curv > 0.0)
+                            {
                                 x = guess;
                             }
                         }
                     }
-                    let (mut lo, mut hi) = (lo, hi);
                     for _ in 0..100 {
                         let f = ik_horner(c, n, x);
                         if f == 0.0 {
                             break;
                         }
-                        if (f > 0.0) == rising {
-                            hi = x;
-                        } else {
-                            lo = x;
-                        }
-                        let df = ik_horner(&d, n - 1, x);
-                        let step = x - f / df;
-                        let next = if step > lo && step < hi {
-                            step
-                        } else {
-                            0.5 * (lo + hi)
-                        };
-                        if (next - x).abs() <= 4.0 * f64::EPSILON * x.abs().max(1e-300) {
-                            x = next;
+                        let step = f / ik_horner(&d, n - 1, x);
+                        let next = x - step;
+                        // Rounding may push an iterate past the root.
+                        if next.is_nan()
+                            || next < a
+                            || next > b
+                            || (next - x).abs() <= 1e-14 * x.abs().max(1e-300)
+                        {
+                            x = next.clamp(a, b);
                             break;
                         }
                         x = next;
@@ -219,7 +245,7 @@ pub fn ik_real_roots_between<M: Math, const D: usize>(
                     }
                 }
             }
-            (out, len)
+            (out, len, crit, nc)
         }
     }
 }

@@ -148,7 +148,7 @@ const fn half_angle_basis() -> ([[f64; 17]; 9], [[f64; 17]; 9]) {
 const WINDOW_TAN: f64 = 0.18693239710797716;
 
 /// A sample below this fraction of the largest marks a valley.
-const VALLEY: f64 = 1e-3;
+const VALLEY: f64 = 1e-5;
 
 /// Most windows re-fitted per target.
 const MAX_VALLEYS: usize = 6;
