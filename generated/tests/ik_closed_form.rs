@@ -384,8 +384,13 @@ fn ur10e_calibrated_round_trip() {
 /// Each module says which structure its closed form was derived from.
 #[test]
 fn modules_state_their_method() {
-    use dhgen_generated::{iiwa14, shoulder6, stanford_rtb, ur10e_calibrated};
+    use dhgen_generated::{crx_type, iiwa14, jaco2, shoulder6, stanford_rtb, ur10e_calibrated};
     assert!(ur5::IK_METHOD.starts_with("UR type"), "{}", ur5::IK_METHOD);
+    for m in [jaco2::IK_METHOD, crx_type::IK_METHOD] {
+        assert!(m.contains("Raghavan-Roth"), "{m}");
+    }
+    assert_eq!(jaco2::MAX_IK_SOLUTIONS, 16);
+    assert_eq!(ur5::MAX_IK_SOLUTIONS, 8);
     assert!(stanford_rtb::IK_METHOD.contains("joint 3 prismatic"));
     assert!(shoulder6::IK_METHOD.contains("spherical shoulder"));
     assert!(iiwa14::IK_METHOD.contains("joint 3 held"));
@@ -469,4 +474,62 @@ fn subproblem_solvers_on_bad_and_singular_targets() {
         assert!(iiwa14::ik_free(&bad, q[2]).is_empty());
     }
     assert!(iiwa14::ik_free(&t, f64::NAN).is_empty());
+}
+
+/// Bad and degenerate targets on the general 6R solver: out of reach,
+/// absurdly far (1e200 m), NaN or not a rigid transform gives no solution;
+/// the CRX-type wrist singularity (q5 = 0: axes 4 and 6 parallel, the
+/// self-motion of q4 + q6) gives a finite set on the target without
+/// near-duplicates.
+#[test]
+fn general_solver_on_bad_and_singular_targets() {
+    use dhgen_generated::{crx_type, general6r, jaco2};
+    type Fk = fn(&[f64; 6]) -> [[f64; 4]; 4];
+    type Ik = fn(&[[f64; 4]; 4]) -> Vec<[f64; 6]>;
+    let arms: [(&str, Fk, Ik); 3] = [
+        ("general6r", general6r::fk, |t| {
+            general6r::ik(t).as_slice().to_vec()
+        }),
+        ("jaco2", jaco2::fk, |t| jaco2::ik(t).as_slice().to_vec()),
+        ("crx_type", crx_type::fk, |t| {
+            crx_type::ik(t).as_slice().to_vec()
+        }),
+    ];
+    let q = [0.3, -0.7, 1.1, 0.4, 0.9, -0.5];
+    for (name, fk, ik) in arms {
+        let t = fk(&q);
+        let mut far = t;
+        far[0][3] += 10.0;
+        let mut absurd = t;
+        absurd[1][3] = 1e200;
+        let mut nan = t;
+        nan[2][1] = f64::NAN;
+        let mut sheared = t;
+        sheared[0][1] += 0.1;
+        for (what, bad) in [
+            ("far", far),
+            ("absurd", absurd),
+            ("nan", nan),
+            ("sheared", sheared),
+        ] {
+            assert!(
+                ik(&bad).is_empty(),
+                "{name}: {what} target gave {:?}",
+                ik(&bad)
+            );
+        }
+    }
+    let q = [0.3, -0.7, 1.1, 0.4, 0.0, -0.5];
+    let t = crx_type::fk(&q);
+    let sols = crx_type::ik(&t).as_slice().to_vec();
+    assert!(!sols.is_empty(), "the singular configuration has solutions");
+    for (i, s) in sols.iter().enumerate() {
+        assert!(s.iter().all(|x| x.is_finite()), "{s:?}");
+        let err = max_diff(&crx_type::fk(s), &t, 0..4);
+        assert!(err < 1e-9, "{s:?} off target by {err:e}");
+        for u in &sols[..i] {
+            let apart = s.iter().zip(u).any(|(a, b)| angle_diff(*a, *b) > 1e-6);
+            assert!(apart, "near-duplicates {s:?} and {u:?}");
+        }
+    }
 }
