@@ -177,6 +177,106 @@ pub fn ik_null_space<const N: usize>(mut a: [[f64; N]; N]) -> Option<([[f64; N];
     Some(([solve(N - 1)?, solve(N - 2)?], gap))
 }
 
+/// The null vector of a matrix of rank `N - 1` by two steps of inverse
+/// iteration on its LU factors with partial pivoting (a zero pivot taken as
+/// `1e-300`), and an estimate of the second-smallest singular value
+/// relative to the largest entry: `|A y|` for `y`, the part of a second
+/// inverse-iteration vector normal to the first, normalised. Where that
+/// estimate is small the matrix may be of rank `N - 2`: `ik_null_space`
+/// decides. About a fifth of `ik_null_space`'s cost; `None` when `a` is zero
+/// or not finite.
+#[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
+#[inline(always)]
+pub fn ik_null_vector<const N: usize>(a: &[[f64; N]; N]) -> Option<([f64; N], f64)> {
+    let scale = a.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
+    if !(scale > 0.0 && scale.is_finite()) || N < 2 {
+        return None;
+    }
+    let mut lu = *a;
+    let mut perm: [usize; N] = core::array::from_fn(|i| i);
+    for k in 0..N {
+        let mut p = k;
+        for i in k + 1..N {
+            if lu[i][k].abs() > lu[p][k].abs() {
+                p = i;
+            }
+        }
+        lu.swap(k, p);
+        perm.swap(k, p);
+        if lu[k][k] == 0.0 {
+            lu[k][k] = 1e-300;
+        }
+        let inv = 1.0 / lu[k][k];
+        for i in k + 1..N {
+            let f = lu[i][k] * inv;
+            lu[i][k] = f;
+            for j in k + 1..N {
+                lu[i][j] -= f * lu[k][j];
+            }
+        }
+    }
+    let solve = |b: &[f64; N]| -> [f64; N] {
+        let mut x = [0.0; N];
+        for i in 0..N {
+            let mut s = b[perm[i]];
+            for j in 0..i {
+                s -= lu[i][j] * x[j];
+            }
+            x[i] = s;
+        }
+        for i in (0..N).rev() {
+            let mut s = x[i];
+            for j in i + 1..N {
+                s -= lu[i][j] * x[j];
+            }
+            x[i] = s / lu[i][i];
+        }
+        x
+    };
+    // Two fixed right-hand sides with no special relation to the problem.
+    let b1: [f64; N] = core::array::from_fn(|i| 1.0 + 0.37 * (i as f64) - 0.05 * ((i * i) as f64));
+    let b2: [f64; N] =
+        core::array::from_fn(|i| if i % 2 == 0 { 0.9 } else { -0.6 } + 0.11 * (i as f64));
+    // Two steps for the null vector (the first leaves the other singular
+    // directions at about sigma_min / sigma_(N-1) of it; the second squares
+    // that), one for the estimate.
+    let x1 = solve(&b1);
+    let n1 = x1.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    if !(n1.is_finite() && n1 > 0.0) {
+        return None;
+    }
+    let x1 = solve(&x1.map(|x| x / n1));
+    let mut x2 = solve(&b2);
+    let n1 = x1.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    if !(n1.is_finite() && n1 > 0.0) {
+        return None;
+    }
+    let x1 = x1.map(|x| x / n1);
+    let (mut d12, mut d11) = (0.0, 0.0);
+    for i in 0..N {
+        d12 += x1[i] * x2[i];
+        d11 += x1[i] * x1[i];
+    }
+    for i in 0..N {
+        x2[i] -= d12 / d11 * x1[i];
+    }
+    let n2 = x2.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    let gap = if n2 > 0.0 && n2.is_finite() {
+        let mut worst = 0.0f64;
+        for i in 0..N {
+            let mut s = 0.0;
+            for j in 0..N {
+                s += a[i][j] * x2[j];
+            }
+            worst = worst.max(s.abs());
+        }
+        worst / n2 / scale
+    } else {
+        0.0
+    };
+    Some((x1, gap))
+}
+
 /// The Householder QR factorisation of an `R x C` matrix (`R >= C`):
 /// `A = H_0 H_1 ... H_{C-1} [U; 0]`, each `H_k = I - beta_k v_k v_k^T`.
 #[derive(Clone, Copy, Debug, PartialEq)]

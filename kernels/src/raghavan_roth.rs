@@ -34,7 +34,7 @@
 //! to about 1e-10; the generated module's `ik` ends with Newton steps on the
 //! exact arm (`polish::ik_polish`).
 
-use super::dense::{IkQr, ik_det, ik_null_space, ik_qr};
+use super::dense::{IkQr, ik_det, ik_null_space, ik_null_vector, ik_qr};
 use super::math::Math;
 use super::numeric_ik::ik_is_rigid;
 use super::polynomial::ik_real_roots_between;
@@ -321,12 +321,18 @@ struct IkRrSystem {
 
 impl IkRrSystem {
     /// `S(t)` from `(cos t, sin t)`.
+    #[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
     #[inline(always)]
     fn sigma(&self, (ct, st): IkTrig) -> [[f64; 12]; 12] {
         let s = &self.s;
-        core::array::from_fn(|i| {
-            core::array::from_fn(|j| s[0][i][j] + ct * s[1][i][j] + st * s[2][i][j])
-        })
+        // Plain loops: nested `array::from_fn` does not vectorise here.
+        let mut out = [[0.0; 12]; 12];
+        for i in 0..12 {
+            for j in 0..12 {
+                out[i][j] = s[0][i][j] + ct * s[1][i][j] + st * s[2][i][j];
+            }
+        }
+        out
     }
 }
 
@@ -645,8 +651,16 @@ fn ik_rr_refine(sys: &IkRrSystem, at: &impl Fn(f64) -> IkTrig, poly: &[f64; 17],
 /// `v`.
 #[inline(always)]
 fn ik_rr_monomials<M: Math>(s: &[[f64; 12]; 12]) -> ([[f64; 12]; 3], usize) {
-    let Some((basis, gap)) = ik_null_space(*s) else {
+    // The quick null vector first; complete pivoting only where a second
+    // singular value may be small.
+    let Some((quick, estimate)) = ik_null_vector(s) else {
         return ([[0.0; 12]; 3], 0);
+    };
+    if estimate > 1e-4 {
+        return ([quick; 3], 1);
+    }
+    let Some((basis, gap)) = ik_null_space(*s) else {
+        return ([quick; 3], 1);
     };
     if gap > 1e-5 {
         return ([basis[0]; 3], 1);

@@ -493,3 +493,94 @@ fn general_six_joint_chains_round_trip() {
     assert!(worst < 1e-11, "a solution off by {worst:e}");
     assert!(hits * 1000 >= total * 995, "{hits} of {total}");
 }
+
+/// The dense helpers on matrices built to a known answer: the determinant
+/// of L U (L unit lower, U upper triangular) is the product of U's
+/// diagonal; a product of 12 x r and r x 12 factors has rank r, and the null
+/// vectors found are null to rounding (rank 11: one, with a second
+/// singular value well away from 0; rank 10: two, and a small gap); a QR
+/// least-squares solution of a consistent system is its solution.
+#[test]
+fn dense_helpers_on_constructed_matrices() {
+    use crate::dense::{ik_det, ik_null_space, ik_null_vector, ik_qr};
+    let mut rng = SplitMix64::new(0xde);
+    let mul = |a: &[[f64; 12]; 12], x: &[f64; 12]| -> [f64; 12] {
+        core::array::from_fn(|i| (0..12).map(|j| a[i][j] * x[j]).sum())
+    };
+    for _ in 0..200 {
+        let mut l = [[0.0; 12]; 12];
+        let mut u = [[0.0; 12]; 12];
+        for i in 0..12 {
+            l[i][i] = 1.0;
+            for j in 0..12 {
+                if j < i {
+                    l[i][j] = rng.uniform(-1.0, 1.0);
+                } else {
+                    u[i][j] =
+                        rng.uniform(0.5, 1.5) * if j == i { 1.0 } else { rng.uniform(-1.0, 1.0) };
+                }
+            }
+        }
+        let a: [[f64; 12]; 12] = core::array::from_fn(|i| {
+            core::array::from_fn(|j| (0..12).map(|k| l[i][k] * u[k][j]).sum())
+        });
+        let want: f64 = (0..12).map(|i| u[i][i]).product();
+        assert!(
+            (ik_det(a) - want).abs() < 1e-10 * want.abs(),
+            "{} vs {want}",
+            ik_det(a)
+        );
+        for rank in [11usize, 10] {
+            let b: Vec<Vec<f64>> = (0..12)
+                .map(|_| (0..rank).map(|_| rng.uniform(-1.0, 1.0)).collect())
+                .collect();
+            let c: Vec<Vec<f64>> = (0..rank)
+                .map(|_| (0..12).map(|_| rng.uniform(-1.0, 1.0)).collect())
+                .collect();
+            let m: [[f64; 12]; 12] = core::array::from_fn(|i| {
+                core::array::from_fn(|j| (0..rank).map(|k| b[i][k] * c[k][j]).sum())
+            });
+            let size = m.iter().flatten().fold(0.0f64, |s, x| s.max(x.abs()));
+            let null = |x: &[f64; 12]| {
+                mul(&m, x).iter().fold(0.0f64, |s, v| s.max(v.abs())) < 1e-10 * size
+            };
+            let (basis, gap) = ik_null_space(m).unwrap();
+            assert!(null(&basis[0]), "rank {rank}: the first vector");
+            let (quick, estimate) = ik_null_vector(&m).unwrap();
+            if rank == 11 {
+                let r = mul(&m, &quick).iter().fold(0.0f64, |s, v| s.max(v.abs())) / size;
+                assert!(
+                    null(&quick),
+                    "the quick vector: residual {r:e}, estimate {estimate:e}"
+                );
+                assert!(
+                    gap > 1e-8 && estimate > 1e-8,
+                    "rank 11: gap {gap:e}, estimate {estimate:e}"
+                );
+            } else {
+                assert!(null(&basis[1]), "rank 10: the second vector");
+                assert!(
+                    gap < 1e-12 && estimate < 1e-10,
+                    "rank 10: gap {gap:e}, estimate {estimate:e}"
+                );
+            }
+        }
+        // A consistent 14 x 8 system: Q y = Q y0.
+        let q: [[f64; 8]; 14] =
+            core::array::from_fn(|_| core::array::from_fn(|_| rng.uniform(-1.0, 1.0)));
+        let y0: [f64; 8] = core::array::from_fn(|_| rng.uniform(-1.0, 1.0));
+        let mut rhs: [f64; 14] = core::array::from_fn(|i| (0..8).map(|j| q[i][j] * y0[j]).sum());
+        let qr = ik_qr::<Libm, 14, 8>(q);
+        qr.apply_t(&mut rhs);
+        for &r in &rhs[8..] {
+            assert!(
+                r.abs() < 1e-12,
+                "the residual part of a consistent system: {r:e}"
+            );
+        }
+        let y = qr.solve_upper(&rhs[..8].try_into().unwrap()).unwrap();
+        for (a, b) in y.iter().zip(&y0) {
+            assert!((a - b).abs() < 1e-10, "{a} vs {b}");
+        }
+    }
+}
