@@ -1,5 +1,6 @@
-//! `dhgen ik`: the planar 2R arm's two closed-form solutions are found, bad
-//! and unreachable targets exit cleanly with a message.
+//! `dhgen ik`: the planar 2R arm's two closed-form solutions are found, the
+//! general six-joint arms' solutions reach their target, bad and
+//! unreachable targets exit cleanly with a message.
 
 use std::process::Command;
 
@@ -81,4 +82,79 @@ fn bad_and_unreachable_targets_exit_with_a_message() {
         "{}",
         String::from_utf8_lossy(&nan.stderr)
     );
+}
+
+/// `dhgen ik` on general six-joint arms (no subproblem structure: the
+/// Raghavan-Roth elimination, polished on the reference model): it names the
+/// method, lists solutions, and each listed configuration reaches the
+/// target on an independent model of the file (the reference DH chain), to
+/// the printed precision.
+#[test]
+fn general_arms_list_solutions_that_reach_the_target() {
+    use dhgen_codegen::description::{Convention, JointKind, load};
+    use dhgen_runtime::DhChain;
+    use dhgen_runtime::nalgebra::{Rotation3, SVector};
+    for file in ["robots/general6r.yaml", "robots/jaco2.yaml"] {
+        let pose: [f64; 6] = [0.3, 0.2, 0.4, 10.0, 20.0, 30.0];
+        let text: Vec<String> = pose.iter().map(|v| v.to_string()).collect();
+        let mut args = vec!["ik", file, "--pose"];
+        args.extend(text.iter().map(String::as_str));
+        let o = dhgen(&args);
+        let stdout = String::from_utf8_lossy(&o.stdout);
+        assert!(
+            o.status.success(),
+            "{file}: {stdout}{}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        assert!(stdout.contains("Raghavan-Roth"), "{stdout}");
+        let r = load(env!("CARGO_MANIFEST_DIR").to_string() + "/" + file)
+            .unwrap()
+            .robot;
+        let rows = std::array::from_fn(|i| {
+            let j = r.joints[i].dh;
+            [j.alpha, j.a, j.d, j.theta]
+        });
+        let prismatic = std::array::from_fn(|i| r.joints[i].kind == JointKind::Prismatic);
+        let tool = r.tool.map_or([0.0; 4], |t| [t.alpha, t.a, t.d, t.theta]);
+        let chain = DhChain::<6>::new(r.convention == Convention::Modified, rows, prismatic, tool);
+        let rot = Rotation3::from_euler_angles(
+            pose[3].to_radians(),
+            pose[4].to_radians(),
+            pose[5].to_radians(),
+        );
+        let mut count = 0;
+        for line in stdout.lines().filter(|l| {
+            l.trim_start()
+                .split(':')
+                .next()
+                .is_some_and(|k| k.parse::<usize>().is_ok())
+        }) {
+            let q: Vec<f64> = line
+                .split(':')
+                .nth(1)
+                .unwrap()
+                .split_whitespace()
+                .take(6)
+                .map(|v| v.parse::<f64>().unwrap().to_radians())
+                .collect();
+            let m = chain.fk(&SVector::<f64, 6>::from_column_slice(&q));
+            for i in 0..3 {
+                assert!(
+                    (m[(i, 3)] - pose[i]).abs() < 1e-5,
+                    "{file}: {line}: position {i}"
+                );
+                for j in 0..3 {
+                    assert!(
+                        (m[(i, j)] - rot[(i, j)]).abs() < 1e-5,
+                        "{file}: {line}: rotation"
+                    );
+                }
+            }
+            count += 1;
+        }
+        assert!(
+            count > 0 && stdout.contains(&format!("{count} solution(s)")),
+            "{stdout}"
+        );
+    }
 }
