@@ -192,17 +192,25 @@ fn ik_isolate<M: Math, const D: usize>(
                     let other = if from_a { b } else { a };
                     let bound = (from_a && k == 0) || (!from_a && k + 2 == ne);
                     if bound {
+                        // The step from the other end: the quadratic model's
+                        // where it applies, doubled until past the root.
                         let fo = if from_a { fb } else { fa };
                         let h2 = -2.0 * fo / ik_horner(&dd, n - 2, other);
-                        if h2 > 0.0 {
-                            let h = M::sqrt(h2);
+                        let mut h = if h2 > 0.0 {
+                            M::sqrt(h2)
+                        } else {
+                            1e-3 * (b - a)
+                        };
+                        for _ in 0..60 {
                             let guess = if from_a { other - h } else { other + h };
-                            if guess > a
-                                && guess < b
-                                && (ik_horner(c, n, guess) > 0.0) == (curv > 0.0)
-                            {
-                                x = guess;
+                            if guess.is_nan() || guess <= a || guess >= b {
+                                break;
                             }
+                            if (ik_horner(c, n, guess) > 0.0) == (curv > 0.0) {
+                                x = guess;
+                                break;
+                            }
+                            h *= 2.0;
                         }
                     }
                     for _ in 0..100 {
