@@ -19,8 +19,8 @@ use std::hint::black_box;
 use criterion::{Criterion, criterion_group, criterion_main};
 use dhgen_benches::IterKept;
 use dhgen_generated::{
-    crx_type, excavator5, general6r, iiwa14, irb2400, jaco2, panda, puma560, rx90, shoulder6,
-    stanford_rtb, ur5, ur10e_calibrated,
+    crx_type, excavator5, general6r, iiwa14, irb2400, jaco2, panda, parallel_offset6, puma560,
+    rx90, shoulder6, stanford_rtb, ur5, ur10e_calibrated, wrist_general6,
 };
 use k::nalgebra as kna;
 use rs_opw_kinematics::kinematic_traits::Kinematics;
@@ -158,6 +158,18 @@ fn closed_form(c: &mut Criterion) {
     assert_eq!(shoulder6::ik(&target_h).len(), 8);
     g.bench_function("dhgen_shoulder6", |b| {
         b.iter_kept(|| shoulder6::ik(black_box(&target_h)))
+    });
+    // The quartic splits: a spherical wrist on an oblique arm (axes 1-3 in
+    // general position) and three parallel axes with an offset wrist.
+    let target_w = wrist_general6::fk(&qp);
+    assert!(!wrist_general6::ik(&target_w).is_empty());
+    g.bench_function("dhgen_wrist_general6", |b| {
+        b.iter_kept(|| wrist_general6::ik(black_box(&target_w)))
+    });
+    let target_o = parallel_offset6::fk(&q);
+    assert!(!parallel_offset6::ik(&target_o).is_empty());
+    g.bench_function("dhgen_parallel_offset6", |b| {
+        b.iter_kept(|| parallel_offset6::ik(black_box(&target_o)))
     });
     // A calibrated UR10e: the nominal UR closed form, every branch polished
     // by Newton's method on the real table.

@@ -287,6 +287,20 @@ fn shoulder6_round_trip() {
     six_joint_round_trip(arm!(shoulder6), 0x5d6);
 }
 
+/// A spherical wrist on an arm whose first three axes are in general
+/// position: the meeting-axes decomposition's quartic split.
+#[test]
+fn wrist_general6_round_trip() {
+    six_joint_round_trip(arm!(wrist_general6), 0x3e6);
+}
+
+/// Three parallel axes with an oblique offset wrist: the three-parallel
+/// decomposition's quartic.
+#[test]
+fn parallel_offset6_round_trip() {
+    six_joint_round_trip(arm!(parallel_offset6), 0x3a6);
+}
+
 /// Kinova's Jaco 2 (a curved wrist): the general 6R solver.
 #[test]
 fn jaco2_round_trip() {
