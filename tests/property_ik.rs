@@ -700,16 +700,45 @@ proptest! {
 /// at least 15 of every 20 configurations (branches may be lost near the
 /// nominal structure's singularities, never returned wrong).
 fn calibrated_round_trip(r: &Robot, qs: &[Vec<f64>]) -> Result<(), String> {
+    polished_round_trip(r, qs, 15, |solver, fk, jacobian, target| {
+        let Solver::Calibrated(nominal) = solver else {
+            return None;
+        };
+        let rough = match nominal.as_ref() {
+            Solver::Pieper(t) => ik_pieper(t, &FREE, target),
+            Solver::Parallel(t) => ik_three_parallel(t, &FREE, target),
+            _ => return None,
+        };
+        Some(
+            ik_polish(fk, jacobian, &FREE, &[false; 6], &rough, target)
+                .as_slice()
+                .to_vec(),
+        )
+    })
+}
+
+/// The closed form `solve` picks from `r`'s recognised solver (`None`: not
+/// the solver expected), given the reference model's fk and Jacobian, on
+/// each configuration of `qs`: every solution exact, q found in at least
+/// `per_20` of every 20 (or the configuration near singular).
+fn polished_round_trip(
+    r: &Robot,
+    qs: &[Vec<f64>],
+    per_20: usize,
+    solve: impl Fn(
+        &Solver,
+        &dyn Fn(&[f64; 6]) -> [[f64; 4]; 4],
+        &dyn Fn(&[f64; 6]) -> [[f64; 6]; 6],
+        &[[f64; 4]; 4],
+    ) -> Option<Vec<[f64; 6]>>,
+) -> Result<(), String> {
     let (family, solver) = recognise(r).map_err(|e| format!("not recognised: {e}"))?;
-    let Solver::Calibrated(nominal) = solver else {
-        return Err(format!("{family:?}"));
-    };
     let chain = chain_of::<6>(r);
-    let fk = |q: &[f64; 6]| {
+    let fk = |q: &[f64; 6]| -> [[f64; 4]; 4] {
         let m = chain.fk(&SVector::from(*q));
         std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)]))
     };
-    let jacobian = |q: &[f64; 6]| {
+    let jacobian = |q: &[f64; 6]| -> [[f64; 6]; 6] {
         let j = chain.jacobian(&SVector::from(*q));
         std::array::from_fn(|i| std::array::from_fn(|c| j[(i, c)]))
     };
@@ -717,13 +746,8 @@ fn calibrated_round_trip(r: &Robot, qs: &[Vec<f64>]) -> Result<(), String> {
     for q in qs {
         let qa: [f64; 6] = std::array::from_fn(|i| q[i]);
         let target = fk(&qa);
-        let rough = match nominal.as_ref() {
-            Solver::Pieper(t) => ik_pieper(t, &FREE, &target),
-            Solver::Parallel(t) => ik_three_parallel(t, &FREE, &target),
-            other => return Err(format!("nominal {other:?}")),
-        };
-        let sols = ik_polish(fk, jacobian, &FREE, &[false; 6], &rough, &target);
-        for s in sols.as_slice() {
+        let sols = solve(&solver, &fk, &jacobian, &target).ok_or_else(|| format!("{family:?}"))?;
+        for s in &sols {
             let err = (0..3)
                 .flat_map(|i| (0..4).map(move |j| (i, j)))
                 .map(|(i, j)| (fk(s)[i][j] - target[i][j]).abs())
@@ -732,11 +756,11 @@ fn calibrated_round_trip(r: &Robot, qs: &[Vec<f64>]) -> Result<(), String> {
                 return Err(format!("{family:?}: {s:?} off by {err:e}"));
             }
         }
-        if contains(r, sols.as_slice(), &qa) || near_singular(&chain, &qa) {
+        if contains(r, &sols, &qa) || near_singular(&chain, &qa) {
             hits += 1;
         }
     }
-    if hits * 4 < qs.len() * 3 {
+    if hits * 20 < qs.len() * per_20 {
         return Err(format!("{family:?}: {hits} of {} found", qs.len()));
     }
     Ok(())
@@ -774,43 +798,15 @@ proptest! {
 /// exact, and q is found in at least 19 of every 20 configurations (a root
 /// pair that meets near a singularity may be lost, never returned wrong).
 fn general_round_trip(r: &Robot, qs: &[Vec<f64>]) -> Result<(), String> {
-    let (family, solver) = recognise(r).map_err(|e| format!("not recognised: {e}"))?;
-    let Solver::General(table) = solver else {
-        return Err(format!("{family:?}"));
-    };
-    let chain = chain_of::<6>(r);
-    let fk = |q: &[f64; 6]| {
-        let m = chain.fk(&SVector::from(*q));
-        std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)]))
-    };
-    let jacobian = |q: &[f64; 6]| {
-        let j = chain.jacobian(&SVector::from(*q));
-        std::array::from_fn(|i| std::array::from_fn(|c| j[(i, c)]))
-    };
-    let mut hits = 0;
-    for q in qs {
-        let qa: [f64; 6] = std::array::from_fn(|i| q[i]);
-        let target = fk(&qa);
-        let raw = ik_general(&table, &FREE, &target);
+    polished_round_trip(r, qs, 19, |solver, fk, jacobian, target| {
+        let Solver::General(table) = solver else {
+            return None;
+        };
+        let raw = ik_general(table, &FREE, target);
         let sols: IkSolutionSet<6, IK_GENERAL_SOLUTIONS> =
-            ik_polish_to(fk, jacobian, &FREE, &[false; 6], &raw, &target);
-        for s in sols.as_slice() {
-            let err = (0..3)
-                .flat_map(|i| (0..4).map(move |j| (i, j)))
-                .map(|(i, j)| (fk(s)[i][j] - target[i][j]).abs())
-                .fold(0.0, f64::max);
-            if err > 1e-9 {
-                return Err(format!("{family:?}: {s:?} off by {err:e}"));
-            }
-        }
-        if contains(r, sols.as_slice(), &qa) || near_singular(&chain, &qa) {
-            hits += 1;
-        }
-    }
-    if hits * 20 < qs.len() * 19 {
-        return Err(format!("{family:?}: {hits} of {} found", qs.len()));
-    }
-    Ok(())
+            ik_polish_to(fk, jacobian, &FREE, &[false; 6], &raw, target);
+        Some(sols.as_slice().to_vec())
+    })
 }
 
 proptest! {

@@ -80,6 +80,11 @@ fn pieper_points(poe: &Poe) -> Result<(IkPosition, Vec<V3>), String> {
     Ok((position, o))
 }
 
+/// `|a - b|` up to whole turns.
+fn angle_gap(a: f64, b: f64) -> f64 {
+    dhgen_kernels::solutions::ik_wrap(a - b, f64::NEG_INFINITY, f64::INFINITY).abs()
+}
+
 fn arr(x: V3) -> [f64; 3] {
     [x[0], x[1], x[2]]
 }
@@ -271,13 +276,10 @@ fn self_check(poe: &Poe, table: &IkFreeTable) -> Result<(), String> {
                 return Err("a solution misses the target at another angle of it".into());
             }
         }
-        let wrap = |d: f64| {
-            (d + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI) - std::f64::consts::PI
-        };
         if sols
             .as_slice()
             .iter()
-            .any(|s| s.iter().zip(&q).all(|(a, b)| wrap(a - b).abs() < 1e-6))
+            .any(|s| s.iter().zip(&q).all(|(a, b)| angle_gap(*a, *b) < 1e-6))
         {
             hits += 1;
         }
@@ -424,9 +426,6 @@ const SPREAD_TRIES: usize = 8;
 /// sample is 0: a pencil singular at every angle).
 fn general_score(poe: &Poe, table: &dhgen_kernels::tables::IkGeneralTable) -> (usize, usize, f64) {
     let mut rng = dhgen_kernels::SplitMix64::new(0x6e6e);
-    let wrap = |d: f64| {
-        (d + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI) - std::f64::consts::PI
-    };
     let (mut missed, mut double, mut spread) = (0, 0, Vec::new());
     // The hidden joint in the robot's order.
     let joint = if table.chain.reversed {
@@ -449,7 +448,7 @@ fn general_score(poe: &Poe, table: &dhgen_kernels::tables::IkGeneralTable) -> (u
             .map(|s| {
                 s.iter()
                     .zip(&q)
-                    .fold(0.0f64, |m, (a, b)| m.max(wrap(a - b).abs()))
+                    .fold(0.0f64, |m, (a, b)| m.max(angle_gap(*a, *b)))
             })
             .fold(f64::INFINITY, f64::min);
         if best.is_nan() || best >= 1e-5 {

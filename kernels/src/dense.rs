@@ -18,14 +18,24 @@ pub struct IkLu<const N: usize> {
 /// The LU factorisation of `a`, or `None` when a pivot falls below `1e-14`
 /// of the largest entry (singular to working precision) or `a` is not
 /// finite.
-#[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
 #[inline(always)]
-pub fn ik_lu<const N: usize>(mut a: [[f64; N]; N]) -> Option<IkLu<N>> {
-    let mut perm: [usize; N] = core::array::from_fn(|i| i);
+pub fn ik_lu<const N: usize>(a: [[f64; N]; N]) -> Option<IkLu<N>> {
     let scale = a.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
     if !(scale > 0.0 && scale.is_finite()) {
         return None;
     }
+    let f = ik_factor(a);
+    (0..N)
+        .all(|k| f.lu[k][k].abs() > 1e-14 * scale)
+        .then_some(f)
+}
+
+/// The LU factors of `a` with partial pivoting, whatever its rank: an exactly
+/// zero pivot is taken as `1e-300` (as inverse iteration wants).
+#[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
+#[inline(always)]
+fn ik_factor<const N: usize>(mut a: [[f64; N]; N]) -> IkLu<N> {
+    let mut perm: [usize; N] = core::array::from_fn(|i| i);
     for k in 0..N {
         let mut p = k;
         for i in k + 1..N {
@@ -33,11 +43,11 @@ pub fn ik_lu<const N: usize>(mut a: [[f64; N]; N]) -> Option<IkLu<N>> {
                 p = i;
             }
         }
-        if a[p][k].abs() <= 1e-14 * scale {
-            return None;
-        }
         a.swap(k, p);
         perm.swap(k, p);
+        if a[k][k] == 0.0 {
+            a[k][k] = 1e-300;
+        }
         let inv = 1.0 / a[k][k];
         for i in k + 1..N {
             let f = a[i][k] * inv;
@@ -47,7 +57,7 @@ pub fn ik_lu<const N: usize>(mut a: [[f64; N]; N]) -> Option<IkLu<N>> {
             }
         }
     }
-    Some(IkLu { lu: a, perm })
+    IkLu { lu: a, perm }
 }
 
 impl<const N: usize> IkLu<N> {
@@ -192,47 +202,8 @@ pub fn ik_null_vector<const N: usize>(a: &[[f64; N]; N]) -> Option<([f64; N], f6
     if !(scale > 0.0 && scale.is_finite()) || N < 2 {
         return None;
     }
-    let mut lu = *a;
-    let mut perm: [usize; N] = core::array::from_fn(|i| i);
-    for k in 0..N {
-        let mut p = k;
-        for i in k + 1..N {
-            if lu[i][k].abs() > lu[p][k].abs() {
-                p = i;
-            }
-        }
-        lu.swap(k, p);
-        perm.swap(k, p);
-        if lu[k][k] == 0.0 {
-            lu[k][k] = 1e-300;
-        }
-        let inv = 1.0 / lu[k][k];
-        for i in k + 1..N {
-            let f = lu[i][k] * inv;
-            lu[i][k] = f;
-            for j in k + 1..N {
-                lu[i][j] -= f * lu[k][j];
-            }
-        }
-    }
-    let solve = |b: &[f64; N]| -> [f64; N] {
-        let mut x = [0.0; N];
-        for i in 0..N {
-            let mut s = b[perm[i]];
-            for j in 0..i {
-                s -= lu[i][j] * x[j];
-            }
-            x[i] = s;
-        }
-        for i in (0..N).rev() {
-            let mut s = x[i];
-            for j in i + 1..N {
-                s -= lu[i][j] * x[j];
-            }
-            x[i] = s / lu[i][i];
-        }
-        x
-    };
+    let lu = ik_factor(*a);
+    let solve = |b: &[f64; N]| lu.solve(b);
     // Two fixed right-hand sides with no special relation to the problem.
     let b1: [f64; N] = core::array::from_fn(|i| 1.0 + 0.37 * (i as f64) - 0.05 * ((i * i) as f64));
     let b2: [f64; N] =

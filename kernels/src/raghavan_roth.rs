@@ -100,6 +100,26 @@ fn fit3(f: [f64; 3]) -> [f64; 3] {
     ]
 }
 
+/// Samples on a grid of `GRID` per angle (`W = 3^k` values, the last angle
+/// fastest) replaced by the coefficients of the products of `(1, cos, sin)`:
+/// `fit3` along each angle in turn (the transform is separable).
+#[inline(always)]
+fn fit_grid<const W: usize>(row: &mut [f64; W]) {
+    let mut stride = W / 3;
+    while stride > 0 {
+        for base in 0..W {
+            if !(base / stride).is_multiple_of(3) {
+                continue;
+            }
+            let f = fit3([row[base], row[base + stride], row[base + 2 * stride]]);
+            for (i, x) in f.into_iter().enumerate() {
+                row[base + i * stride] = x;
+            }
+        }
+        stride /= 3;
+    }
+}
+
 /// The polynomials `(1 + i x)^(2k) (1 + x^2)^(8 - k)`, `k = 0 .. 8`, real and
 /// imaginary parts, coefficients ascending: `e^(i k phi) (1 + x^2)^8` with
 /// `x = tan(phi / 2)`. Integers, exact in f64.
@@ -238,19 +258,8 @@ pub fn ik_rr_left_table(chain: &IkChain, hidden: usize) -> [[f64; 27]; 14] {
             }
         }
     }
-    // Fit along each angle in turn (the 3-d transform is separable).
     for row in samples.iter_mut() {
-        for stride in [9, 3, 1] {
-            for base in 0..27 {
-                if (base / stride) % 3 != 0 {
-                    continue;
-                }
-                let f = fit3([row[base], row[base + stride], row[base + 2 * stride]]);
-                for (i, x) in f.into_iter().enumerate() {
-                    row[base + i * stride] = x;
-                }
-            }
-        }
+        fit_grid(row);
     }
     samples
 }
@@ -285,17 +294,7 @@ fn right_side(t: &IkGeneralTable, r06: &[[f64; 3]; 3], o6: IkV3) -> [[f64; 9]; 1
         }
     }
     for row in samples.iter_mut() {
-        for stride in [3, 1] {
-            for base in 0..9 {
-                if (base / stride) % 3 != 0 {
-                    continue;
-                }
-                let f = fit3([row[base], row[base + stride], row[base + 2 * stride]]);
-                for (i, x) in f.into_iter().enumerate() {
-                    row[base + i * stride] = x;
-                }
-            }
-        }
+        fit_grid(row);
     }
     samples
 }
