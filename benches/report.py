@@ -12,7 +12,8 @@ Every measurement is stored in benches/results/ (JSON or the command's own
 output) with the machine, the date and the exact command, so that `render`
 rebuilds BENCHMARKS.md without measuring again. The Pinocchio comparison is
 measured by benches/peers/pinocchio/run.sh, which leaves its table in
-benches/results/pinocchio.md.
+benches/results/pinocchio.md; the IK peers (ik-geo, EAIK) by
+benches/peers/ik/run.sh, which leaves benches/results/ik_peers.md.
 
 Criterion medians only; each bench runs twice (round 1, then round 2, the
 benches interleaved) and both medians are shown, because this 2-core machine
@@ -331,6 +332,9 @@ def render():
     pin = RESULTS / "pinocchio.md"
     if pin.exists():
         out += ["", "## Pinocchio", "", pin.read_text().strip()]
+    ik_peers = RESULTS / "ik_peers.md"
+    if ik_peers.exists():
+        out += ["", "## Inverse kinematics: ik-geo and EAIK", "", ik_peers.read_text().strip()]
     fresh = RESULTS / "fresh_clone.json"
     if fresh.exists():
         fc = json.loads(fresh.read_text())
@@ -402,6 +406,9 @@ def readme_speed(rd, ids):
         lines.append(f"From a fresh clone ({fc['date']}): {steps}.")
     if (RESULTS / "pinocchio.md").exists():
         lines.append("Against Pinocchio 4.1, function by function: BENCHMARKS.md, \"Pinocchio\".")
+    if (RESULTS / "ik_peers.md").exists():
+        lines.append("Against ik-geo and EAIK, arm by arm: BENCHMARKS.md, "
+                     "\"Inverse kinematics: ik-geo and EAIK\".")
     readme = REPO / "README.md"
     text = readme.read_text()
     begin, end = "<!-- speed:begin -->", "<!-- speed:end -->"

@@ -1,4 +1,4 @@
-// Pinocchio side of dhgen's peer benchmark (issue 6).
+// Pinocchio side of dhgen's peer benchmark.
 //
 //   bench --data DIR --out RESULTS.json [--check ROBOT,...] [--time ROBOT,...]
 //         [--batches N] [--rounds R] [--batch-us U] [--check-only]
