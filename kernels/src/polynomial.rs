@@ -13,18 +13,31 @@ use super::math::Math;
 /// Most real roots of a quartic.
 pub const IK_MAX_ROOTS: usize = 4;
 
-/// `c[0] + c[1] x + ... + c[n] x^n` at `x` (Horner).
+/// `c[0] + c[1] x + ... + c[D-1] x^(D-1)` at `x` by Estrin's scheme: the
+/// terms paired, `c[2i] + c[2i+1] x`, then the pairs paired with `x^2`, and
+/// so on. Its rounding error is bounded, like Horner's rule's, by a few
+/// ulps of the terms' size (`ik_horner_abs`), but the chain of dependent operations is `log2 D`
+/// long instead of `D`, which is what a degree-16 evaluation waits on.
+/// Coefficients above the degree must be zero.
 #[inline(always)]
-fn ik_horner<const D: usize>(c: &[f64; D], n: usize, x: f64) -> f64 {
-    let mut v = c[n];
-    for i in (0..n).rev() {
-        v = v * x + c[i];
+fn ik_estrin<const D: usize>(c: &[f64; D], x: f64) -> f64 {
+    let mut b = *c;
+    let mut len = D;
+    let mut p = x;
+    while len > 1 {
+        let half = len.div_ceil(2);
+        for i in 0..half {
+            let hi = if 2 * i + 1 < len { b[2 * i + 1] } else { 0.0 };
+            b[i] = b[2 * i] + hi * p;
+        }
+        len = half;
+        p *= p;
     }
-    v
+    if D == 0 { 0.0 } else { b[0] }
 }
 
 /// `|c[0]| + |c[1] x| + ... + |c[n] x^n|`: the size of the terms, which
-/// bounds the rounding error of `ik_horner` (a few ulps of it). Where the
+/// bounds the rounding error of `ik_estrin` (a few ulps of it). Where the
 /// polynomial is below 1e-13 of it, it vanishes to rounding.
 #[inline(always)]
 fn ik_horner_abs<const D: usize>(c: &[f64; D], n: usize, x: f64) -> f64 {
@@ -137,6 +150,9 @@ fn ik_isolate<M: Math, const D: usize>(
             (out, len, crit, nc)
         }
         _ => {
+            // `c` without the terms above its degree, for `ik_estrin`.
+            let mut cz = [0.0; D];
+            cz[..=n].copy_from_slice(&c[..=n]);
             // The derivative's roots split the line into monotone pieces.
             let mut d = [0.0; D];
             for i in 1..=n {
@@ -159,14 +175,32 @@ fn ik_isolate<M: Math, const D: usize>(
             }
             ends[ne] = hi;
             ne += 1;
+            // p at the ends of the pieces, each shared by two pieces, and
+            // whether it vanishes to rounding at a critical point (a double
+            // root there: no sign change on either side counts, the piece
+            // after it reports the root).
+            let mut fends = [0.0; D];
+            let mut vanishes = [false; D];
+            let big = cz.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+            for k in 0..ne {
+                fends[k] = ik_estrin(&cz, ends[k]);
+                // The terms' size is at most (n + 1) big max(1, |x|)^n: only
+                // a value below that bound's share needs the exact sum.
+                let x = ends[k].abs().max(1.0);
+                let cap = (0..n).fold((n + 1) as f64 * big, |v, _| v * x);
+                vanishes[k] = k > 0
+                    && k + 1 < ne
+                    && fends[k].abs() <= 1e-13 * cap
+                    && fends[k].abs() <= 1e-13 * ik_horner_abs(c, n, ends[k]);
+            }
             let mut len = 0;
             for k in 0..ne - 1 {
                 let (lo, hi) = (ends[k], ends[k + 1]);
-                let (flo, fhi) = (ik_horner(c, n, lo), ik_horner(c, n, hi));
-                let root = if k > 0 && flo.abs() <= 1e-13 * ik_horner_abs(c, n, lo) {
+                let (flo, fhi) = (fends[k], fends[k + 1]);
+                let root = if vanishes[k] {
                     // A double root at the critical point.
                     Some(lo)
-                } else if (flo < 0.0) != (fhi < 0.0) {
+                } else if !vanishes[k + 1] && (flo < 0.0) != (fhi < 0.0) {
                     // Narrowed to the piece between inflection points (the
                     // derivative's critical points) holding the sign change,
                     // p is monotone and convex or concave: Newton's method
@@ -175,7 +209,7 @@ fn ik_isolate<M: Math, const D: usize>(
                     let (mut a, mut b, mut fa, mut fb) = (lo, hi, flo, fhi);
                     for &z in &infl[..ni] {
                         if z > a && z < b {
-                            let fz = ik_horner(c, n, z);
+                            let fz = ik_estrin(&cz, z);
                             if (fz < 0.0) == (fa < 0.0) {
                                 (a, fa) = (z, fz);
                             } else {
@@ -183,7 +217,7 @@ fn ik_isolate<M: Math, const D: usize>(
                             }
                         }
                     }
-                    let curv = ik_horner(&dd, n - 2, 0.5 * (a + b));
+                    let curv = ik_estrin(&dd, 0.5 * (a + b));
                     let from_a = (fa > 0.0) == (curv > 0.0);
                     let mut x = if from_a { a } else { b };
                     // From a global bound the first steps are slow (p grows
@@ -195,7 +229,7 @@ fn ik_isolate<M: Math, const D: usize>(
                         // The step from the other end: the quadratic model's
                         // where it applies, doubled until past the root.
                         let fo = if from_a { fb } else { fa };
-                        let h2 = -2.0 * fo / ik_horner(&dd, n - 2, other);
+                        let h2 = -2.0 * fo / ik_estrin(&dd, other);
                         let mut h = if h2 > 0.0 {
                             M::sqrt(h2)
                         } else {
@@ -206,7 +240,7 @@ fn ik_isolate<M: Math, const D: usize>(
                             if guess.is_nan() || guess <= a || guess >= b {
                                 break;
                             }
-                            if (ik_horner(c, n, guess) > 0.0) == (curv > 0.0) {
+                            if (ik_estrin(&cz, guess) > 0.0) == (curv > 0.0) {
                                 x = guess;
                                 break;
                             }
@@ -214,11 +248,11 @@ fn ik_isolate<M: Math, const D: usize>(
                         }
                     }
                     for _ in 0..100 {
-                        let f = ik_horner(c, n, x);
+                        let f = ik_estrin(&cz, x);
                         if f == 0.0 {
                             break;
                         }
-                        let step = f / ik_horner(&d, n - 1, x);
+                        let step = f / ik_estrin(&d, x);
                         let next = x - step;
                         // Rounding may push an iterate past the root.
                         if next.is_nan()
@@ -245,7 +279,7 @@ fn ik_isolate<M: Math, const D: usize>(
                         let mid = 0.5 * (r + last);
                         gap <= 1e-6 * (1.0 + r.abs())
                             || (gap <= 1e-4 * (1.0 + r.abs())
-                                && ik_horner(c, n, mid).abs() <= 1e-13 * ik_horner_abs(c, n, mid))
+                                && ik_estrin(&cz, mid).abs() <= 1e-13 * ik_horner_abs(c, n, mid))
                     };
                     if !split {
                         out[len] = r;
