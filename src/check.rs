@@ -45,7 +45,7 @@ pub fn run(path: &Path) -> Result<(), CliError> {
             let _ = writeln!(out, "  {b}");
         }
     }
-    print!("{out}");
+    crate::stdout::write(&out);
     Ok(())
 }
 

@@ -77,15 +77,15 @@ pub fn run(
         free,
     };
     let (source, result) = crate::robots::with_kinematics(&loaded, task);
-    println!("{}", source.describe(&loaded.robot.name));
+    crate::stdout::line(&source.describe(&loaded.robot.name));
     match &family {
-        Ok((f, _)) => println!("closed form: {}", f.describe()),
-        Err(why) => println!(
+        Ok((f, _)) => crate::stdout::line(&format!("closed form: {}", f.describe())),
+        Err(why) => crate::stdout::line(&format!(
             "numeric only ({why}): damped least squares from {} seeds",
             EXTRA_SEEDS + 1
-        ),
+        )),
     }
-    print!("{}", result?);
+    crate::stdout::write(&result?);
     Ok(())
 }
 
@@ -330,7 +330,7 @@ fn branch_words(b: IkBranch) -> String {
 
 fn not_rigid() -> CliError {
     CliError::Argument(
-        "the target is not a rigid transform (orthonormal rotation, last row 0 0 0 1)".into(),
+        "the target is not a rigid transform within reach of any arm (orthonormal rotation, last row 0 0 0 1, translation within 1e6 m)".into(),
     )
 }
 

@@ -14,6 +14,7 @@ mod report;
 mod robots;
 mod simulate;
 mod stats;
+mod stdout;
 
 /// dhgen turns a robot's DH table (YAML) into specialised Rust.
 #[derive(Parser)]
@@ -37,13 +38,18 @@ enum Command {
         #[arg(default_value = "robots/excavator5.yaml")]
         robot: PathBuf,
         /// Payloads, percent of the rated mass.
-        #[arg(long, value_delimiter = ',', default_value = "0,2,4,6,8,10")]
+        #[arg(
+            long,
+            value_delimiter = ',',
+            default_value = "0,2,4,6,8,10",
+            allow_hyphen_values = true
+        )]
         payload: Vec<f64>,
         /// Controllers to compare (`all`, or a comma-separated list).
         #[arg(long, value_delimiter = ',', default_value = "all")]
         controller: Vec<String>,
         /// Length of each run, s.
-        #[arg(long, default_value_t = 20.0)]
+        #[arg(long, default_value_t = 20.0, allow_hyphen_values = true)]
         duration: f64,
         /// Output directory (CSV, PNG, SVG, summary.md).
         #[arg(long, default_value = "target/simulate")]
@@ -57,14 +63,14 @@ enum Command {
         /// The robot description (YAML).
         robot: PathBuf,
         /// Target as x y z (m) roll pitch yaw (deg), R = Rz(yaw) Ry(pitch) Rx(roll).
-        #[arg(long, num_args = 6, allow_negative_numbers = true)]
+        #[arg(long, num_args = 6, allow_hyphen_values = true)]
         pose: Option<Vec<f64>>,
         /// Target as a row-major 4x4 homogeneous matrix (16 numbers).
-        #[arg(long, num_args = 16, allow_negative_numbers = true)]
+        #[arg(long, num_args = 16, allow_hyphen_values = true)]
         matrix: Option<Vec<f64>>,
         /// Seven joints: the angle (deg) the closed form holds its free joint
         /// at (default: the joint's home).
-        #[arg(long, allow_negative_numbers = true)]
+        #[arg(long, allow_hyphen_values = true)]
         free: Option<f64>,
     },
     /// How generation scales with the number of joints (random general chains).
@@ -205,7 +211,7 @@ fn emit(
     match output {
         Some(path) => std::fs::write(&path, &module.source).map_err(CliError::write(&path)),
         None => {
-            print!("{}", module.source);
+            stdout::write(&module.source);
             Ok(())
         }
     }

@@ -142,7 +142,7 @@ pub fn run_command(o: &Options) -> Result<(), CliError> {
             setup: &setup,
         },
     );
-    println!("{}", source.describe(&robot.name));
+    crate::stdout::line(&source.describe(&robot.name));
     write_outputs(&runs?, &o.out)
 }
 
@@ -367,7 +367,7 @@ fn write_outputs(runs: &[Run], out: &Path) -> Result<(), CliError> {
     let table = report::table::summary_table(runs);
     std::fs::write(out.join("summary.md"), &table)
         .map_err(CliError::write(out.join("summary.md")))?;
-    println!("{table}");
-    println!("{} files in {}", files + 1, out.display());
+    crate::stdout::line(&table);
+    crate::stdout::line(&format!("{} files in {}", files + 1, out.display()));
     Ok(())
 }

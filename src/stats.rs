@@ -61,42 +61,6 @@ fn chain(n: usize) -> Robot {
     }
 }
 
-/// Seconds `rustc -O` takes to compile `source` as a library on its own.
-fn build_seconds(source: &str, n: usize) -> Result<f64, String> {
-    let dir = std::env::temp_dir().join(format!("dhgen-stats-{}-{n}", std::process::id()));
-    std::fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
-    std::fs::write(dir.join("m.rs"), source).map_err(|e| e.to_string())?;
-    std::fs::write(
-        dir.join("lib.rs"),
-        "#![allow(dead_code)]\npub mod m {\n    include!(\"m.rs\");\n}\n",
-    )
-    .map_err(|e| e.to_string())?;
-    let start = Instant::now();
-    let out = std::process::Command::new("rustc")
-        .args([
-            "--edition",
-            "2024",
-            "--crate-type",
-            "lib",
-            "-C",
-            "opt-level=3",
-            "-o",
-        ])
-        .arg(dir.join("libm.rlib"))
-        .arg(dir.join("lib.rs"))
-        .output()
-        .map_err(|e| format!("cannot run rustc: {e}"))?;
-    let secs = start.elapsed().as_secs_f64();
-    let _ = std::fs::remove_dir_all(&dir);
-    if !out.status.success() {
-        return Err(format!(
-            "rustc failed: {}",
-            String::from_utf8_lossy(&out.stderr)
-        ));
-    }
-    Ok(secs)
-}
-
 /// The slope of log y against log x (the growth exponent).
 fn exponent(xs: &[f64], ys: &[f64]) -> f64 {
     let pts: Vec<(f64, f64)> = xs
@@ -174,7 +138,12 @@ pub fn run(max: usize, build: bool) -> Result<(), CliError> {
             series[3 + k].push(ops as f64);
         }
         if build {
-            let s = build_seconds(&module.source, n).map_err(CliError::Failed)?;
+            let s = dhgen_codegen::rustc::compile_standalone(
+                &module.source,
+                &["-C", "opt-level=3"],
+                &format!("stats-{n}"),
+            )
+            .map_err(CliError::Failed)?;
             let _ = write!(out, " {s:.1} |");
             series[2].push(s);
         }
@@ -194,6 +163,6 @@ pub fn run(max: usize, build: bool) -> Result<(), CliError> {
         let _ = write!(out, " {:.2} |", exponent(&ns, &series[2]));
     }
     out.push('\n');
-    print!("{out}");
+    crate::stdout::write(&out);
     Ok(())
 }

@@ -57,3 +57,30 @@ fn emit_options_reach_the_printed_module() {
         );
     }
 }
+
+/// A reader that closes the pipe early (`dhgen emit ... | head -1`) ends the
+/// program quietly: exit status 0 and nothing on stderr. `emit` writes about
+/// a megabyte, far more than a pipe buffers.
+#[test]
+fn a_closed_pipe_ends_the_program_quietly() {
+    use std::io::Read;
+    let robot = concat!(env!("CARGO_MANIFEST_DIR"), "/robots/ur5.yaml");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_dhgen"))
+        .args(["emit", robot])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("dhgen runs");
+    let mut first = [0u8; 16];
+    child
+        .stdout
+        .take()
+        .expect("a pipe")
+        .read_exact(&mut first)
+        .expect("some output");
+    // The read end is dropped here, before the program has written all.
+    let out = child.wait_with_output().expect("dhgen ends");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{:?} {stderr}", out.status);
+    assert!(stderr.is_empty(), "{stderr}");
+}

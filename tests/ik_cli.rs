@@ -158,3 +158,77 @@ fn general_arms_list_solutions_that_reach_the_target() {
         );
     }
 }
+
+/// Negative numbers in every notation a user pastes (`-1.5e-3`, `-.5`, and a
+/// matrix printed with `{:e}`) are values, and a target 1e200 m away has no solution rather than bogus ones.
+#[test]
+fn negative_numbers_and_absurd_targets() {
+    let pose = dhgen(&[
+        "ik",
+        "robots/ur5.yaml",
+        "--pose",
+        "0.3",
+        "-1.5e-3",
+        "0.4",
+        "-.5",
+        "-0",
+        "1e1",
+    ]);
+    let stdout = String::from_utf8_lossy(&pose.stdout);
+    assert!(
+        pose.status.success(),
+        "{}",
+        String::from_utf8_lossy(&pose.stderr)
+    );
+    assert!(stdout.contains("solution(s)"), "{stdout}");
+    // A pose of the arm printed with {:e}, pasted back as --matrix.
+    let q = [0.4, -1.1, 1.3, 0.5, 0.7, 0.9];
+    let robot = dhgen_codegen::load("robots/ur5.yaml")
+        .expect("ur5 loads")
+        .robot;
+    let chain = dhgen_runtime::DhChain::<6>::new(
+        false,
+        std::array::from_fn(|i| robot.joints[i].dh.to_array()),
+        [false; 6],
+        [0.0; 4],
+    );
+    let t = chain.fk(&dhgen_runtime::nalgebra::SVector::from(q));
+    let printed: Vec<String> = (0..16)
+        .map(|k| format!("{:e}", t[(k / 4, k % 4)]))
+        .collect();
+    assert!(printed.iter().any(|s| s.starts_with('-')), "{printed:?}");
+    let mut args = vec!["ik", "robots/ur5.yaml", "--matrix"];
+    args.extend(printed.iter().map(String::as_str));
+    let m = dhgen(&args);
+    let stdout = String::from_utf8_lossy(&m.stdout);
+    assert!(m.status.success(), "{}", String::from_utf8_lossy(&m.stderr));
+    let first = q.map(|x| format!("{:.4}", x.to_degrees()));
+    assert!(
+        stdout
+            .lines()
+            .any(|l| first.iter().all(|a| l.contains(a.as_str()))),
+        "the configuration {first:?} is not among\n{stdout}"
+    );
+    let far = dhgen(&[
+        "ik",
+        "robots/ur5.yaml",
+        "--pose",
+        "1e200",
+        "0",
+        "0",
+        "0",
+        "0",
+        "0",
+    ]);
+    let stderr = String::from_utf8_lossy(&far.stderr);
+    assert_eq!(
+        far.status.code(),
+        Some(1),
+        "{}",
+        String::from_utf8_lossy(&far.stdout)
+    );
+    assert!(
+        stderr.contains("within 1e6 m") && !stderr.contains("panicked"),
+        "{stderr}"
+    );
+}

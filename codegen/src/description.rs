@@ -179,7 +179,7 @@ impl Loaded {
 /// Reads and checks a robot file.
 pub fn load(path: impl AsRef<Path>) -> Result<Loaded, LoadError> {
     let path = path.as_ref();
-    let text = std::fs::read_to_string(path).map_err(|e| LoadError {
+    let bytes = std::fs::read(path).map_err(|e| LoadError {
         path: path.to_path_buf(),
         source_text: String::new(),
         diagnostics: vec![Diagnostic::error(
@@ -188,11 +188,49 @@ pub fn load(path: impl AsRef<Path>) -> Result<Loaded, LoadError> {
             format!("cannot read the file: {e}"),
         )],
     })?;
-    parse(path, &text)
+    parse_bytes(path, &bytes)
+}
+
+/// Checks a robot description given as bytes (`path` only labels
+/// messages): text that is not UTF-8 is rejected at its first bad byte.
+pub fn parse_bytes(path: impl AsRef<Path>, bytes: &[u8]) -> Result<Loaded, LoadError> {
+    match std::str::from_utf8(bytes) {
+        Ok(text) => parse(path, text),
+        Err(e) => {
+            // The position of the first bad byte; the text before it is
+            // valid and shown as the snippet.
+            let good = &bytes[..e.valid_up_to()];
+            let text = String::from_utf8_lossy(good).into_owned();
+            let line = text.matches('\n').count() as u64 + 1;
+            let column = text.rsplit('\n').next().map_or(0, |l| l.chars().count()) as u64 + 1;
+            Err(LoadError {
+                path: path.as_ref().to_path_buf(),
+                source_text: String::from_utf8_lossy(bytes).into_owned(),
+                diagnostics: vec![Diagnostic::error(
+                    line,
+                    column,
+                    format!(
+                        "the file is not UTF-8 text: byte 0x{:02x} at offset {} does not belong here",
+                        bytes[e.valid_up_to()],
+                        e.valid_up_to()
+                    ),
+                )],
+            })
+        }
+    }
 }
 
 /// Checks a robot description given as text; `path` only labels messages.
 pub fn parse(path: impl AsRef<Path>, text: &str) -> Result<Loaded, LoadError> {
+    // CR-LF and lone CR line breaks (YAML allows both) read as LF, so that
+    // positions and snippets count lines as the YAML parser does.
+    let normalised;
+    let text = if text.contains('\r') {
+        normalised = text.replace("\r\n", "\n").replace('\r', "\n");
+        normalised.as_str()
+    } else {
+        text
+    };
     let path = path.as_ref().to_path_buf();
     let fail = |diagnostics| LoadError {
         path: path.clone(),
@@ -201,7 +239,7 @@ pub fn parse(path: impl AsRef<Path>, text: &str) -> Result<Loaded, LoadError> {
     };
     let options = serde_saphyr::options! { with_snippet: false };
     let raw: RawRobot = serde_saphyr::from_str_with_options(text, options)
-        .map_err(|e| fail(vec![saphyr_diagnostic(&e)]))?;
+        .map_err(|e| fail(vec![saphyr_diagnostic(&e, text)]))?;
     let mut checker = Checker {
         diagnostics: Vec::new(),
         text,
@@ -223,7 +261,7 @@ pub fn parse(path: impl AsRef<Path>, text: &str) -> Result<Loaded, LoadError> {
     })
 }
 
-fn saphyr_diagnostic(e: &serde_saphyr::Error) -> Diagnostic {
+fn saphyr_diagnostic(e: &serde_saphyr::Error, text: &str) -> Diagnostic {
     let (line, column) = e
         .location()
         .map(|l| (l.line(), l.column()))
@@ -235,9 +273,48 @@ fn saphyr_diagnostic(e: &serde_saphyr::Error) -> Diagnostic {
         .format_message(e)
         .into_owned();
     if message == "invalid floating point" {
-        message = "expected a number here (a string or a boolean is not one)".to_string();
+        message = match number_token(text, line, column) {
+            // A decimal number f64 cannot hold (1e309, or hundreds of digits).
+            Some(token) if token.parse::<f64>().is_ok_and(f64::is_infinite) => format!(
+                "the number `{}` is too large for a 64-bit float (the largest is about 1.8e308)",
+                shorten(token)
+            ),
+            _ => "expected a number here (a string or a boolean is not one)".to_string(),
+        };
     }
     Diagnostic::error(line, column, message)
+}
+
+/// The token at `line:column` (1-based, the column in characters) if it is
+/// a decimal number: digits with an optional sign, point and exponent.
+fn number_token(text: &str, line: u64, column: u64) -> Option<&str> {
+    let l = text
+        .lines()
+        .nth(usize::try_from(line).ok()?.checked_sub(1)?)?;
+    let start = l
+        .char_indices()
+        .nth(usize::try_from(column).ok()?.checked_sub(1)?)?
+        .0;
+    let rest = &l[start..];
+    let end = rest
+        .find(|c: char| !(c.is_ascii_digit() || "+-.eE_".contains(c)))
+        .unwrap_or(rest.len());
+    let token = &rest[..end];
+    token.bytes().any(|b| b.is_ascii_digit()).then_some(token)
+}
+
+/// A long token cut to its first and last 12 characters.
+fn shorten(token: &str) -> String {
+    if token.len() <= 32 {
+        token.to_string()
+    } else {
+        format!(
+            "{}...{} ({} characters)",
+            &token[..12],
+            &token[token.len() - 12..],
+            token.len()
+        )
+    }
 }
 
 // ---- raw, position-carrying serde types -------------------------------------
@@ -356,14 +433,91 @@ struct Units {
 }
 
 impl Units {
-    /// The factor that turns a joint variable into SI.
-    fn variable(self, kind: JointKind) -> f64 {
+    /// A length in the file's unit.
+    fn length(self) -> Quantity {
+        Quantity {
+            scale: self.length,
+            ..LENGTH
+        }
+    }
+
+    /// An angle in the file's unit.
+    fn angle(self) -> Quantity {
+        Quantity {
+            scale: self.angle,
+            ..ANGLE
+        }
+    }
+
+    /// A joint variable (angle or length) in the file's unit.
+    fn variable(self, kind: JointKind) -> Quantity {
         match kind {
+            JointKind::Revolute => self.angle(),
+            JointKind::Prismatic => self.length(),
+        }
+    }
+
+    /// A joint speed in the file's unit per second.
+    fn velocity(self, kind: JointKind) -> Quantity {
+        let scale = match kind {
             JointKind::Revolute => self.angle,
             JointKind::Prismatic => self.length,
+        };
+        Quantity {
+            scale,
+            max: MAX_VELOCITY,
+            unit: "SI units (rad/s or m/s)",
         }
     }
 }
+
+/// How a number of the file becomes SI, and the largest magnitude that makes
+/// physical sense (in SI; the format's table of bounds). Within these
+/// bounds every product the code generator forms stays finite.
+#[derive(Clone, Copy)]
+struct Quantity {
+    /// The factor to SI.
+    scale: f64,
+    /// The largest magnitude, SI.
+    max: f64,
+    /// The SI unit of `max`, for messages.
+    unit: &'static str,
+}
+
+/// The largest length, m: a kilometre.
+pub const MAX_LENGTH: f64 = 1e3;
+/// The largest angle, rad (DH angles, revolute limits and `home`).
+pub const MAX_ANGLE: f64 = 1e3;
+/// The largest joint speed, rad/s or m/s.
+pub const MAX_VELOCITY: f64 = 1e4;
+/// The largest effort, N·m or N.
+pub const MAX_EFFORT: f64 = 1e8;
+/// The largest mass, kg (of a link and of the payload).
+pub const MAX_MASS: f64 = 1e6;
+/// The largest tensor entry, kg·m².
+pub const MAX_TENSOR: f64 = 1e8;
+/// The largest gravity component, m/s².
+pub const MAX_GRAVITY: f64 = 1e3;
+/// The largest actuator coefficient (rotor inertia, viscous and Coulomb
+/// friction), SI.
+pub const MAX_ACTUATOR: f64 = 1e8;
+
+/// A quantity the file gives in SI.
+const fn si(max: f64, unit: &'static str) -> Quantity {
+    Quantity {
+        scale: 1.0,
+        max,
+        unit,
+    }
+}
+
+const LENGTH: Quantity = si(MAX_LENGTH, "m");
+const ANGLE: Quantity = si(MAX_ANGLE, "rad");
+const SI_EFFORT: Quantity = si(MAX_EFFORT, "N·m or N");
+const SI_MASS: Quantity = si(MAX_MASS, "kg");
+const SI_TENSOR: Quantity = si(MAX_TENSOR, "kg·m²");
+const SI_GRAVITY: Quantity = si(MAX_GRAVITY, "m/s²");
+const SI_ACTUATOR: Quantity = si(MAX_ACTUATOR, "SI units");
 
 struct Checker<'t> {
     diagnostics: Vec<Diagnostic>,
@@ -411,17 +565,28 @@ impl Checker<'_> {
             .push(Diagnostic::warning(pos.0, pos.1, message));
     }
 
-    /// A finite number, scaled; `None` (and an error) otherwise.
-    fn number(&mut self, n: &Num, what: &str, scale: f64) -> Option<f64> {
-        if n.value.is_finite() {
-            Some(n.value * scale)
-        } else {
+    /// A finite number within its quantity's bound, scaled to SI; `None`
+    /// (and an error) otherwise.
+    fn number(&mut self, n: &Num, what: &str, q: Quantity) -> Option<f64> {
+        if !n.value.is_finite() {
             self.error(
                 at(n),
                 format!("`{what}` must be a finite number, found {}", n.value),
             );
-            None
+            return None;
         }
+        let v = n.value * q.scale;
+        if v.abs() > q.max {
+            self.error(
+                at(n),
+                format!(
+                    "`{what}` is out of range: {:e} {}, beyond the largest magnitude the format accepts ({:e} {}, docs/robot-format.md)",
+                    v, q.unit, q.max, q.unit
+                ),
+            );
+            return None;
+        }
+        Some(v)
     }
 
     /// A required number: reports a missing key at `parent`.
@@ -429,12 +594,12 @@ impl Checker<'_> {
         &mut self,
         n: &Option<Num>,
         what: &str,
-        scale: f64,
+        q: Quantity,
         parent: (u64, u64),
         context: &str,
     ) -> Option<f64> {
         match n {
-            Some(n) => self.number(n, what, scale),
+            Some(n) => self.number(n, what, q),
             None => {
                 self.error(
                     parent,
@@ -450,11 +615,11 @@ impl Checker<'_> {
         &mut self,
         n: &Option<Num>,
         what: &str,
-        scale: f64,
+        q: Quantity,
         strict: bool,
     ) -> Option<f64> {
         let n = n.as_ref()?;
-        let v = self.number(n, what, scale)?;
+        let v = self.number(n, what, q)?;
         if v < 0.0 || (strict && v == 0.0) {
             let bound = if strict { "positive" } else { ">= 0" };
             self.error(
@@ -466,7 +631,7 @@ impl Checker<'_> {
         Some(v)
     }
 
-    fn vector3(&mut self, v: &Spanned<Vec<Num>>, what: &str, scale: f64) -> Option<[f64; 3]> {
+    fn vector3(&mut self, v: &Spanned<Vec<Num>>, what: &str, q: Quantity) -> Option<[f64; 3]> {
         if v.value.len() != 3 {
             self.error(
                 at(v),
@@ -474,9 +639,9 @@ impl Checker<'_> {
             );
             return None;
         }
-        let x = self.number(&v.value[0], what, scale);
-        let y = self.number(&v.value[1], what, scale);
-        let z = self.number(&v.value[2], what, scale);
+        let x = self.number(&v.value[0], what, q);
+        let y = self.number(&v.value[1], what, q);
+        let z = self.number(&v.value[2], what, q);
         Some([x?, y?, z?])
     }
 
@@ -520,7 +685,7 @@ impl Checker<'_> {
             },
         };
         let gravity = match &raw.gravity {
-            Some(g) => self.vector3(g, "gravity", 1.0),
+            Some(g) => self.vector3(g, "gravity", SI_GRAVITY),
             None => Some([0.0, 0.0, -9.81]),
         };
         let joints = match &raw.joints {
@@ -590,10 +755,10 @@ impl Checker<'_> {
     }
 
     fn dh(&mut self, raw: &RawDh, pos: (u64, u64), ctx: &str, units: Units) -> Option<DhRow> {
-        let alpha = self.required(&raw.alpha, "alpha", units.angle, pos, ctx);
-        let a = self.required(&raw.a, "a", units.length, pos, ctx);
-        let d = self.required(&raw.d, "d", units.length, pos, ctx);
-        let theta = self.required(&raw.theta, "theta", units.angle, pos, ctx);
+        let alpha = self.required(&raw.alpha, "alpha", units.angle(), pos, ctx);
+        let a = self.required(&raw.a, "a", units.length(), pos, ctx);
+        let d = self.required(&raw.d, "d", units.length(), pos, ctx);
+        let theta = self.required(&raw.theta, "theta", units.angle(), pos, ctx);
         Some(DhRow {
             alpha: alpha?,
             a: a?,
@@ -652,13 +817,13 @@ impl Checker<'_> {
         let actuator = match &rj.actuator {
             Some(a) => Some(Actuator {
                 inertia: self
-                    .non_negative(&a.inertia, "inertia", 1.0, false)
+                    .non_negative(&a.inertia, "inertia", SI_ACTUATOR, false)
                     .unwrap_or(0.0),
                 viscous: self
-                    .non_negative(&a.viscous, "viscous", 1.0, false)
+                    .non_negative(&a.viscous, "viscous", SI_ACTUATOR, false)
                     .unwrap_or(0.0),
                 coulomb: self
-                    .non_negative(&a.coulomb, "coulomb", 1.0, false)
+                    .non_negative(&a.coulomb, "coulomb", SI_ACTUATOR, false)
                     .unwrap_or(0.0),
             }),
             None => Some(Actuator::default()),
@@ -677,7 +842,7 @@ impl Checker<'_> {
     fn limits(
         &mut self,
         l: &Spanned<RawLimits>,
-        var: f64,
+        var: Quantity,
         units: Units,
         kind: JointKind,
         ctx: &str,
@@ -697,12 +862,8 @@ impl Checker<'_> {
             pos,
             &format!("the limits of {ctx}"),
         );
-        let velocity_scale = match kind {
-            JointKind::Revolute => units.angle,
-            JointKind::Prismatic => units.length,
-        };
-        let velocity = self.non_negative(&l.value.velocity, "velocity", velocity_scale, true);
-        let effort = self.non_negative(&l.value.effort, "effort", 1.0, true);
+        let velocity = self.non_negative(&l.value.velocity, "velocity", units.velocity(kind), true);
+        let effort = self.non_negative(&l.value.effort, "effort", SI_EFFORT, true);
         let (min, max) = (min?, max?);
         if min >= max {
             let at_min = at(l.value.min.as_ref().expect("min was read"));
@@ -731,7 +892,7 @@ impl Checker<'_> {
         let ictx = format!("the inertia of {ctx}");
         let mass = match &i.value.mass {
             Some(m) => {
-                let v = self.number(m, "mass", 1.0);
+                let v = self.number(m, "mass", SI_MASS);
                 if v.is_some_and(|v| v < 0.0) {
                     self.error(at(m), format!("`mass` must be >= 0, found {}", m.value));
                     None
@@ -745,7 +906,7 @@ impl Checker<'_> {
             }
         };
         let com = match &i.value.com {
-            Some(c) => self.vector3(c, "com", units.length),
+            Some(c) => self.vector3(c, "com", units.length()),
             None => {
                 self.error(pos, format!("{ictx} is missing the required key `com`"));
                 None
@@ -768,19 +929,23 @@ impl Checker<'_> {
     fn tensor(&mut self, t: &Spanned<RawTensor>, ctx: &str) -> Option<[[f64; 3]; 3]> {
         let pos = at(t);
         let tctx = format!("the tensor of {ctx}");
-        let xx = self.required(&t.value.xx, "xx", 1.0, pos, &tctx);
-        let yy = self.required(&t.value.yy, "yy", 1.0, pos, &tctx);
-        let zz = self.required(&t.value.zz, "zz", 1.0, pos, &tctx);
+        let xx = self.required(&t.value.xx, "xx", SI_TENSOR, pos, &tctx);
+        let yy = self.required(&t.value.yy, "yy", SI_TENSOR, pos, &tctx);
+        let zz = self.required(&t.value.zz, "zz", SI_TENSOR, pos, &tctx);
         // Products of inertia default to 0 (as in URDF's common use).
         let mut off = |n: &Option<Num>, w: &str| match n {
-            Some(n) => self.number(n, w, 1.0),
+            Some(n) => self.number(n, w, SI_TENSOR),
             None => Some(0.0),
         };
         let xy = off(&t.value.xy, "xy");
         let xz = off(&t.value.xz, "xz");
         let yz = off(&t.value.yz, "yz");
         let m = [[xx?, xy?, xz?], [xy?, yy?, yz?], [xz?, yz?, zz?]];
-        let eig = symmetric_eigenvalues(&m);
+        // On the tensor scaled to entries of at most 1 (no square overflows
+        // or underflows in the eigenvalue computation), then scaled back.
+        let size = m.iter().flatten().fold(0.0f64, |a, &x| a.max(x.abs()));
+        let unit = if size > 0.0 { size } else { 1.0 };
+        let eig = symmetric_eigenvalues(&m.map(|r| r.map(|x| x / unit))).map(|e| e * unit);
         let scale = eig
             .iter()
             .fold(0.0f64, |a, &e| a.max(e.abs()))
@@ -811,14 +976,14 @@ impl Checker<'_> {
     fn payload(&mut self, p: &Spanned<RawPayload>, units: Units) -> Option<Payload> {
         let pos = at(p);
         let rated_mass = match &p.value.rated_mass {
-            Some(m) => self.non_negative(&Some(m.clone()), "rated_mass", 1.0, false),
+            Some(m) => self.non_negative(&Some(m.clone()), "rated_mass", SI_MASS, false),
             None => {
                 self.error(pos, "the payload is missing the required key `rated_mass`");
                 None
             }
         };
         let com = match &p.value.com {
-            Some(c) => self.vector3(c, "com", units.length),
+            Some(c) => self.vector3(c, "com", units.length()),
             None => Some([0.0; 3]),
         };
         Some(Payload {
@@ -898,6 +1063,79 @@ joints:
         let e = parse("t.yaml", &bad).unwrap_err();
         let lines: Vec<u64> = e.errors().map(|d| d.line).collect();
         assert_eq!(lines, vec![10, 12], "{e}");
+    }
+
+    #[test]
+    fn text_that_is_not_utf8_is_rejected_at_its_first_bad_byte() {
+        let mut bytes = VALID.as_bytes().to_vec();
+        // Line 5 is `  - name: j1`; a bad byte after `j`.
+        let at = VALID.find("j1").expect("j1") + 1;
+        bytes.insert(at, 0xff);
+        let e = parse_bytes("t.yaml", &bytes).unwrap_err();
+        let d = &e.diagnostics[0];
+        assert_eq!((d.line, d.column), (5, 12), "{e}");
+        assert!(d.message.contains("0xff"), "{e}");
+        assert!(e.to_string().contains("t.yaml:5:12"), "{e}");
+    }
+
+    #[test]
+    fn cr_and_crlf_line_breaks_keep_positions_and_snippets() {
+        let bad = VALID.replace("mass: 1", "mass: -1");
+        for ending in ["\r", "\r\n"] {
+            let text = bad.replace('\n', ending);
+            let e = parse("t.yaml", &text).unwrap_err();
+            let rendered = e.to_string();
+            let line = 1 + bad[..bad.find("mass: -1").expect("mass")]
+                .matches('\n')
+                .count();
+            assert!(
+                rendered.contains(&format!("t.yaml:{line}:13")),
+                "{ending:?}: {rendered}"
+            );
+            assert!(
+                rendered.contains("mass: -1"),
+                "{ending:?}: no snippet in {rendered}"
+            );
+        }
+    }
+
+    #[test]
+    fn numbers_beyond_the_bounds_are_rejected_where_they_stand() {
+        for (from, to) in [
+            ("d: 100", "d: 1e200"),
+            ("a: 1\n", "a: 2e6\n"),
+            ("xy: 0,", "xy: 1e155,"),
+            ("mass: 1", "mass: 1e7"),
+            ("com: [0.5, 0, 0]", "com: [0.5, 1e200, 0]"),
+        ] {
+            let text = VALID.replace(from, to);
+            assert_ne!(text, VALID, "{from}");
+            let line = 1 + text[..text.find(to).expect("replaced")]
+                .matches('\n')
+                .count() as u64;
+            let e = parse("t.yaml", &text).unwrap_err();
+            let d = e.errors().next().expect("an error");
+            assert_eq!(d.line, line, "{to}: {e}");
+            assert!(d.message.contains("out of range"), "{to}: {e}");
+        }
+        // Within the bounds: a 1 km link and a 1e6 kg body are accepted.
+        let text = VALID
+            .replace("a: 1\n", "a: 1000\n")
+            .replace("mass: 1", "mass: 1e6");
+        parse("t.yaml", &text).expect("within the bounds");
+    }
+
+    #[test]
+    fn a_number_too_large_for_f64_says_so() {
+        let text = VALID.replace("d: 100", "d: 1e309");
+        let e = parse("t.yaml", &text).unwrap_err();
+        assert!(
+            e.to_string().contains("too large for a 64-bit float"),
+            "{e}"
+        );
+        let long = format!("d: {}", "9".repeat(10_000));
+        let e = parse("t.yaml", &VALID.replace("d: 100", &long)).unwrap_err();
+        assert!(e.to_string().contains("10000 characters"), "{e}");
     }
 
     #[test]

@@ -38,6 +38,7 @@ pub mod poe;
 pub mod regressor;
 pub mod render;
 pub mod rnea;
+pub mod rustc;
 pub mod sym;
 
 pub use builder::{Builder, Error, Generated, emit_loaded};

@@ -517,9 +517,15 @@ fn free_joint_items(t: &crate::ik::IkFreeTable) -> TokenStream {
     }
 }
 
+/// Row-major outputs as rows of `n` entries. With `n = 0` there are no
+/// outputs but still `DOF` rows (a robot with no base parameter: a
+/// `[[f64; 0]; DOF]`).
 fn matrix_shape(n: usize) -> impl Fn(&[TokenStream]) -> TokenStream {
     move |o: &[TokenStream]| {
-        let rows = o.chunks(n.max(1)).map(|r| quote!([#(#r),*]));
+        if n == 0 {
+            return quote!([[]; DOF]);
+        }
+        let rows = o.chunks(n).map(|r| quote!([#(#r),*]));
         quote!([#(#rows),*])
     }
 }

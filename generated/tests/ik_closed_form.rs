@@ -78,6 +78,80 @@ fn out_of_reach_nan_and_non_rigid_targets_give_no_solution() {
     assert!(excavator5::ik(&far5).is_empty());
 }
 
+/// Targets whose translation is huge but finite (where `sqrt(a a + b b)`
+/// overflows to infinity, from |x| = 1.4e154, and far below that) give no
+/// solution from any closed form, never a wrong one; NaN and infinite
+/// entries likewise.
+#[test]
+fn huge_and_non_finite_targets_give_no_solution() {
+    type Ik = fn(&[[f64; 4]; 4]) -> usize;
+    let arms: Vec<(&str, [[f64; 4]; 4], Ik)> = vec![
+        ("ur5", ur5::fk(&ur5::HOME), |t| ur5::ik(t).len()),
+        ("excavator5", excavator5::fk(&excavator5::HOME), |t| {
+            excavator5::ik(t).len()
+        }),
+        ("puma560", dhgen_generated::puma560::fk(&[0.1; 6]), |t| {
+            dhgen_generated::puma560::ik(t).len()
+        }),
+        (
+            "stanford_rtb",
+            dhgen_generated::stanford_rtb::fk(&[0.1, 0.2, 0.5, 0.1, 0.2, 0.3]),
+            |t| dhgen_generated::stanford_rtb::ik(t).len(),
+        ),
+        (
+            "shoulder6",
+            dhgen_generated::shoulder6::fk(&[0.1; 6]),
+            |t| dhgen_generated::shoulder6::ik(t).len(),
+        ),
+        (
+            "wrist_general6",
+            dhgen_generated::wrist_general6::fk(&[0.1; 6]),
+            |t| dhgen_generated::wrist_general6::ik(t).len(),
+        ),
+        (
+            "parallel_offset6",
+            dhgen_generated::parallel_offset6::fk(&[0.1; 6]),
+            |t| dhgen_generated::parallel_offset6::ik(t).len(),
+        ),
+        (
+            "ur10e_calibrated",
+            dhgen_generated::ur10e_calibrated::fk(&[0.1; 6]),
+            |t| dhgen_generated::ur10e_calibrated::ik(t).len(),
+        ),
+        (
+            "general6r",
+            dhgen_generated::general6r::fk(&[0.1; 6]),
+            |t| dhgen_generated::general6r::ik(t).len(),
+        ),
+        ("planar2", dhgen_generated::planar2::fk(&[0.1, 0.2]), |t| {
+            dhgen_generated::planar2::ik(t).len()
+        }),
+        ("iiwa14", dhgen_generated::iiwa14::fk(&[0.1; 7]), |t| {
+            dhgen_generated::iiwa14::ik_free(t, 0.1).len()
+        }),
+    ];
+    for (name, home, ik) in arms {
+        assert!(ik(&home) > 0, "{name}: its own pose is solvable");
+        for x in [
+            1e7,
+            1e100,
+            1.4e154,
+            1e200,
+            f64::MAX,
+            f64::INFINITY,
+            f64::NAN,
+        ] {
+            for axis in 0..3 {
+                let mut t = home;
+                t[axis][3] = x;
+                assert_eq!(ik(&t), 0, "{name}: translation {x:e} on axis {axis}");
+                t[axis][3] = -x;
+                assert_eq!(ik(&t), 0, "{name}: translation {:e} on axis {axis}", -x);
+            }
+        }
+    }
+}
+
 #[test]
 fn wrist_singularity_gives_a_valid_configuration() {
     // q5 = 0: the wrist axes 4 and 6 align; the answer keeps joint 6 at 0.

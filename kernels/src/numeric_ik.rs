@@ -49,11 +49,21 @@ pub const IK_RESTARTS: usize = 64;
 /// 6-vector) has a norm below this.
 pub const IK_TOLERANCE: f64 = 1e-10;
 
-/// True for a finite rigid transform.
+/// The largest translation (m, each coordinate) of an IK target. No arm the
+/// description format admits reaches it (lengths and strokes are bounded by
+/// 1e3 m, at most 12 joints), and below it no square or product the solvers
+/// form overflows. Beyond it every solver returns no solution.
+pub const IK_MAX_TRANSLATION: f64 = 1e6;
+
+/// True for a finite rigid transform whose translation lies within
+/// `IK_MAX_TRANSLATION`: the targets the IK solvers accept.
 #[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
 #[inline]
 pub fn ik_is_rigid(t: &[[f64; 4]; 4]) -> bool {
     if !t.iter().flatten().all(|x| x.is_finite()) {
+        return false;
+    }
+    if !(0..3).all(|i| t[i][3].abs() <= IK_MAX_TRANSLATION) {
         return false;
     }
     if t[3] != [0.0, 0.0, 0.0, 1.0] {
