@@ -133,12 +133,13 @@ impl Builder {
                 .map(PathBuf::from)
                 .ok_or(Error::NoOutDir)?,
         };
-        let mut done = Vec::with_capacity(self.robots.len());
+        let mut done: Vec<Generated> = Vec::with_capacity(self.robots.len());
         for path in &self.robots {
             if !self.quiet {
                 println!("cargo:rerun-if-changed={}", path.display());
             }
             let loaded = description::load(path)?;
+            clash(&loaded, &done)?;
             if !self.quiet {
                 // One line each, with the location cargo shows beside it.
                 for w in &loaded.warnings {
@@ -165,6 +166,40 @@ impl Builder {
         }
         Ok(done)
     }
+}
+
+/// A located error when `loaded` would overwrite an earlier robot's module
+/// (the same `name`: one `OUT_DIR/<name>.rs`) or share its type name
+/// (`a_b` and `ab_` are both `AB`; the name rule keeps most such pairs out).
+fn clash(loaded: &Loaded, earlier: &[Generated]) -> Result<(), LoadError> {
+    let (name, ty) = (&loaded.robot.name, loaded.robot.type_name());
+    let Some(other) = earlier
+        .iter()
+        .find(|g| g.loaded.robot.name == *name || g.loaded.robot.type_name() == ty)
+    else {
+        return Ok(());
+    };
+    let message = if other.loaded.robot.name == *name {
+        format!(
+            "robot name `{name}` is already used by {} (both would be written to {name}.rs)",
+            other.loaded.path.display()
+        )
+    } else {
+        format!(
+            "robot `{name}` has the type name `{ty}` of robot `{}` in {}",
+            other.loaded.robot.name,
+            other.loaded.path.display()
+        )
+    };
+    Err(LoadError {
+        path: loaded.path.clone(),
+        source_text: loaded.source_text.clone(),
+        diagnostics: vec![crate::diagnostic::Diagnostic::error(
+            loaded.name_at.0,
+            loaded.name_at.1,
+            message,
+        )],
+    })
 }
 
 /// Every `*.yaml` file directly in `dir`, sorted (what a build script that

@@ -163,6 +163,9 @@ pub struct Loaded {
     pub path: PathBuf,
     /// Its text (for rendering warnings and hashing).
     pub source_text: String,
+    /// Line and column (1-based) of the robot's `name` value, for messages
+    /// about the name itself (a clash with another robot's).
+    pub name_at: (u64, u64),
 }
 
 impl Loaded {
@@ -244,6 +247,7 @@ pub fn parse(path: impl AsRef<Path>, text: &str) -> Result<Loaded, LoadError> {
         diagnostics: Vec::new(),
         text,
     };
+    let name_at = raw.name.as_ref().map_or((1, 1), at);
     let robot = checker.robot(raw);
     if checker
         .diagnostics
@@ -258,6 +262,7 @@ pub fn parse(path: impl AsRef<Path>, text: &str) -> Result<Loaded, LoadError> {
         warnings: checker.diagnostics,
         path,
         source_text: text.to_string(),
+        name_at,
     })
 }
 
@@ -653,7 +658,7 @@ impl Checker<'_> {
                 self.error(
                     at(n),
                     format!(
-                        "`name` must match [a-z][a-z0-9_]* and not be a Rust keyword, found `{}`",
+                        "`name` must match [a-z][a-z0-9_]* without `__` or a trailing `_`, and not be a Rust keyword or std, core, alloc or main, found `{}`",
                         n.value
                     ),
                 );
@@ -1001,10 +1006,16 @@ fn valid_name(name: &str) -> bool {
         "true", "type", "unsafe", "use", "where", "while", "abstract", "become", "box", "do",
         "final", "macro", "override", "priv", "try", "typeof", "unsized", "virtual", "yield",
     ];
+    // Crate names a module of this name would shadow where it is declared.
+    const RESERVED: &[&str] = &["std", "core", "alloc", "main"];
     let mut chars = name.chars();
     matches!(chars.next(), Some('a'..='z'))
         && chars.all(|c| matches!(c, 'a'..='z' | '0'..='9' | '_'))
         && !KEYWORDS.contains(&name)
+        && !RESERVED.contains(&name)
+        // `a__b` and `a_b_` would share `a_b`'s type name `AB`.
+        && !name.contains("__")
+        && !name.ends_with('_')
 }
 
 /// Eigenvalues of a symmetric 3x3 matrix, ascending (nalgebra's symmetric
@@ -1159,6 +1170,10 @@ joints:
         assert!(!valid_name("2bad"));
         assert!(!valid_name("Bad"));
         assert!(!valid_name("fn"));
+        for reserved in ["std", "core", "alloc", "main", "a__b", "arm_"] {
+            assert!(!valid_name(reserved), "{reserved}");
+        }
+        assert!(valid_name("a_b") && valid_name("std_arm"));
         assert_eq!(type_name("my_arm_2"), "MyArm2");
     }
 }

@@ -98,8 +98,10 @@ impl Diagnostic {
 }
 
 /// A robot file that could not be read or was rejected: every error found,
-/// with the file's text so that each one can be shown in place.
-#[derive(Clone, Debug)]
+/// with the file's text so that each one can be shown in place. `Display`
+/// renders them in place; `Debug` is short (the path and each error's
+/// position and message, not the text).
+#[derive(Clone)]
 pub struct LoadError {
     /// The file as given by the caller.
     pub path: PathBuf,
@@ -130,6 +132,19 @@ impl fmt::Display for LoadError {
             "{file}: {n} error{} found",
             if n == 1 { "" } else { "s" }
         )
+    }
+}
+
+impl fmt::Debug for LoadError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let errors: Vec<String> = self
+            .errors()
+            .map(|d| format!("{}:{}: {}", d.line, d.column, d.message))
+            .collect();
+        f.debug_struct("LoadError")
+            .field("path", &self.path)
+            .field("errors", &errors)
+            .finish()
     }
 }
 
