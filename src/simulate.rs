@@ -84,19 +84,81 @@ struct Setup {
     payload_com: [f64; 3],
 }
 
-/// Runs the sweep; prints the table and where the files went.
-pub fn run_command(o: &Options) -> Result<(), CliError> {
-    if !o.duration.is_finite() || o.duration <= 0.0 {
+/// The longest run, s.
+const MAX_DURATION: f64 = 3600.0;
+/// The largest payload, percent of the rated mass.
+const MAX_PAYLOAD_PERCENT: f64 = 1000.0;
+/// The most samples a run keeps (for its CSV, figures and statistics): one
+/// every 10 ms, sparser for runs longer than 100 s, so that memory stays
+/// bounded whatever the duration.
+const MAX_SAMPLES: usize = 10_000;
+/// The list of files the last sweep wrote into the output directory.
+const MANIFEST: &str = ".dhgen-simulate";
+
+/// Every argument checked before anything runs.
+fn validate(o: &Options) -> Result<(), CliError> {
+    if !o.duration.is_finite() || o.duration <= 0.0 || o.duration > MAX_DURATION {
         return Err(CliError::Argument(format!(
-            "--duration must be a positive number of seconds, got {}",
+            "--duration must be a positive number of seconds, at most {MAX_DURATION}, got {}",
             o.duration
         )));
     }
-    if let Some(p) = o.payloads.iter().find(|p| !p.is_finite() || **p < 0.0) {
+    if let Some(p) = o
+        .payloads
+        .iter()
+        .find(|p| !p.is_finite() || **p < 0.0 || **p > MAX_PAYLOAD_PERCENT)
+    {
         return Err(CliError::Argument(format!(
-            "payloads are percentages >= 0, got {p}"
+            "payloads are percentages of the rated mass from 0 to {MAX_PAYLOAD_PERCENT}, got {p}"
         )));
     }
+    for (i, p) in o.payloads.iter().enumerate() {
+        if o.payloads[..i].contains(p) {
+            return Err(CliError::Argument(format!(
+                "payload {p} % is listed twice (each run writes one file per payload)"
+            )));
+        }
+    }
+    let mut seen = Vec::new();
+    for c in &o.controllers {
+        if seen.contains(c) {
+            return Err(CliError::Argument(format!(
+                "controller {c:?} is listed twice"
+            )));
+        }
+        seen.push(*c);
+    }
+    // The output directory, before hours of simulation: it exists (or is
+    // made) and takes a file.
+    std::fs::create_dir_all(&o.out).map_err(CliError::write(&o.out))?;
+    let probe = o.out.join(".dhgen-write-test");
+    std::fs::write(&probe, b"").map_err(CliError::write(&probe))?;
+    let _ = std::fs::remove_file(&probe);
+    Ok(())
+}
+
+/// Removes the files an earlier sweep wrote into `out` (its manifest says
+/// which; nothing else is touched), and says so.
+fn clear_earlier(out: &Path) {
+    let Ok(list) = std::fs::read_to_string(out.join(MANIFEST)) else {
+        return;
+    };
+    let removed = list
+        .lines()
+        .filter(|name| !name.is_empty() && !name.contains('/') && !name.contains('\\'))
+        .filter(|name| std::fs::remove_file(out.join(name)).is_ok())
+        .count();
+    if removed > 0 {
+        eprintln!(
+            "note: replacing the {removed} files an earlier sweep wrote in {}",
+            out.display()
+        );
+    }
+}
+
+/// Runs the sweep; prints the table and where the files went.
+pub fn run_command(o: &Options) -> Result<(), CliError> {
+    validate(o)?;
     let loaded = crate::load(&o.robot)?;
     let robot = &loaded.robot;
     if o.adapt == AdaptForm::Base && crate::robots::with_dynamics(&loaded, BaseKnown).1.is_none() {
@@ -143,7 +205,26 @@ pub fn run_command(o: &Options) -> Result<(), CliError> {
         },
     );
     crate::stdout::line(&source.describe(&robot.name));
-    write_outputs(&runs?, &o.out)
+    let runs = runs?;
+    write_outputs(&runs, &o.out)?;
+    let stopped: Vec<String> = runs
+        .iter()
+        .filter_map(|r| {
+            r.stopped
+                .as_ref()
+                .map(|why| format!("{} at {} %: {why}", r.controller, r.payload_percent))
+        })
+        .collect();
+    if stopped.is_empty() {
+        Ok(())
+    } else {
+        Err(CliError::Failed(format!(
+            "{} of {} runs stopped early (marked in summary.md): {}",
+            stopped.len(),
+            runs.len(),
+            stopped.join("; ")
+        )))
+    }
 }
 
 /// Whether the running code knows the base parameters.
@@ -277,9 +358,12 @@ fn sweep<const N: usize, R: Dynamics<N> + Copy>(
     let nominal = robot.params();
     let home: [f64; N] = robot.home().into();
     let traj = trajectory(home, robot.limits());
+    let defaults = SimConfig::<N>::default();
+    let steps = (o.duration / defaults.dt).round() as usize;
     let config = SimConfig::<N> {
         duration: o.duration,
-        ..Default::default()
+        record_every: defaults.record_every.max(steps.div_ceil(MAX_SAMPLES)),
+        ..defaults
     };
     let total = (o.payloads.len() * o.controllers.len()) as u64;
     let bar = indicatif::ProgressBar::new(total).with_style(
@@ -309,6 +393,7 @@ fn sweep<const N: usize, R: Dynamics<N> + Copy>(
                 tau: Vec::new(),
                 saturated: Vec::new(),
                 payload_estimate: c.payload_estimate().map(|_| Vec::new()),
+                stopped: None,
             };
             let result = run(&plant, &mut Boxed(c.as_mut()), &traj, &config, |s| {
                 r.t.push(s.t);
@@ -327,6 +412,7 @@ fn sweep<const N: usize, R: Dynamics<N> + Copy>(
                     "{} at {percent} %: stopped early: {e}",
                     r.controller
                 ));
+                r.stopped = Some(e.to_string());
             }
             runs.push(r);
             bar.inc(1);
@@ -338,7 +424,30 @@ fn sweep<const N: usize, R: Dynamics<N> + Copy>(
 
 fn write_outputs(runs: &[Run], out: &Path) -> Result<(), CliError> {
     std::fs::create_dir_all(out).map_err(CliError::write(out))?;
-    let mut files = 0;
+    clear_earlier(out);
+    let mut written: Vec<std::path::PathBuf> = Vec::new();
+    let result = write_files(runs, out, &mut written);
+    // The manifest lists what was written, even when a figure failed.
+    let names: Vec<String> = written
+        .iter()
+        .filter_map(|p| p.file_name().map(|n| n.to_string_lossy().into_owned()))
+        .collect();
+    let manifest = out.join(MANIFEST);
+    std::fs::write(&manifest, names.join("\n") + "\n").map_err(CliError::write(&manifest))?;
+    result?;
+    let table = report::table::summary_table(runs);
+    crate::stdout::line(&table);
+    crate::stdout::line(&format!("{} files in {}", written.len(), out.display()));
+    Ok(())
+}
+
+/// Every output file of the sweep; each path is added to `written` as soon
+/// as it exists.
+fn write_files(
+    runs: &[Run],
+    out: &Path,
+    written: &mut Vec<std::path::PathBuf>,
+) -> Result<(), CliError> {
     for r in runs {
         let name = format!(
             "{}_{}_payload{}.csv",
@@ -346,28 +455,23 @@ fn write_outputs(runs: &[Run], out: &Path) -> Result<(), CliError> {
         );
         let path = out.join(name);
         report::csv::write_run(r, &path).map_err(CliError::write(&path))?;
-        files += 1;
-        files += report::plot::run_figure(r, out)
-            .map_err(CliError::Failed)?
-            .len();
+        written.push(path);
+        written.extend(report::plot::run_figure(r, out).map_err(CliError::Failed)?);
     }
-    let mut payloads: Vec<f64> = runs.iter().map(|r| r.payload_percent).collect();
-    payloads.dedup();
+    let mut payloads: Vec<f64> = Vec::new();
+    for r in runs {
+        if !payloads.contains(&r.payload_percent) {
+            payloads.push(r.payload_percent);
+        }
+    }
     for p in payloads {
-        files += report::plot::payload_figure(runs, out, p)
-            .map_err(CliError::Failed)?
-            .len();
+        written.extend(report::plot::payload_figure(runs, out, p).map_err(CliError::Failed)?);
     }
-    files += report::plot::estimate_figure(runs, out)
-        .map_err(CliError::Failed)?
-        .len();
-    files += report::plot::summary_figure(runs, out)
-        .map_err(CliError::Failed)?
-        .len();
-    let table = report::table::summary_table(runs);
-    std::fs::write(out.join("summary.md"), &table)
-        .map_err(CliError::write(out.join("summary.md")))?;
-    crate::stdout::line(&table);
-    crate::stdout::line(&format!("{} files in {}", files + 1, out.display()));
+    written.extend(report::plot::estimate_figure(runs, out).map_err(CliError::Failed)?);
+    written.extend(report::plot::summary_figure(runs, out).map_err(CliError::Failed)?);
+    let summary = out.join("summary.md");
+    std::fs::write(&summary, report::table::summary_table(runs))
+        .map_err(CliError::write(&summary))?;
+    written.push(summary);
     Ok(())
 }

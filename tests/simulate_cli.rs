@@ -113,6 +113,12 @@ fn bad_arguments_are_refused_without_a_panic() {
         vec!["simulate", "--controller", "magic"],
         vec!["simulate", "--duration=-1"],
         vec!["simulate", "--payload=-5"],
+        vec!["simulate", "--payload", "0,0"],
+        vec!["simulate", "--payload", "1e20"],
+        vec!["simulate", "--duration", "1e6"],
+        vec!["simulate", "--duration", "-1"],
+        vec!["simulate", "--controller", "pd,pd"],
+        vec!["simulate", "--out", "/proc/no/such/dir"],
         vec!["simulate", "tests/malformed/nan.yaml"],
     ] {
         let o = dhgen(&args);
@@ -123,4 +129,85 @@ fn bad_arguments_are_refused_without_a_panic() {
             "{args:?}: {stderr}"
         );
     }
+}
+
+/// A run that cannot go on (here the mass matrix of a massless arm is
+/// singular at once) fails the command with a non-zero exit and a line
+/// naming it, and the summary marks it, beside its payload.
+#[test]
+fn a_run_that_stops_early_fails_the_sweep_and_is_marked() {
+    let out = temp("stopped");
+    std::fs::create_dir_all(&out).unwrap();
+    let robot = out.join("massless.yaml");
+    let link = |name: &str| {
+        format!(
+            "  - {{name: {name}, alpha: 0, a: 0.5, d: 0, theta: 0, inertia: {{mass: 0, com: [0, 0, 0], tensor: {{xx: 0, yy: 0, zz: 0}}}}}}\n"
+        )
+    };
+    std::fs::write(
+        &robot,
+        format!(
+            "name: massless\nconvention: standard\njoints:\n{}{}",
+            link("a"),
+            link("b")
+        ),
+    )
+    .unwrap();
+    let o = dhgen(&[
+        "simulate",
+        robot.to_str().unwrap(),
+        "--payload",
+        "0",
+        "--controller",
+        "pd",
+        "--duration",
+        "0.2",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{stderr}");
+    assert!(stderr.contains("1 of 1 runs stopped early"), "{stderr}");
+    let summary = std::fs::read_to_string(out.join("summary.md")).expect("a summary");
+    let row = summary
+        .lines()
+        .find(|l| l.starts_with("| pd"))
+        .expect("the pd row");
+    let cells: Vec<&str> = row.split('|').map(str::trim).collect();
+    assert!(cells[3].starts_with("STOPPED"), "{summary}");
+    std::fs::remove_dir_all(&out).ok();
+}
+
+/// A second sweep into the same directory removes the files the first one
+/// wrote (and says so) but nothing else there.
+#[test]
+fn a_second_sweep_replaces_only_what_the_first_wrote() {
+    let out = temp("again");
+    let sweep = |payloads: &str| {
+        dhgen(&[
+            "simulate",
+            "--duration",
+            "0.05",
+            "--controller",
+            "pd",
+            "--payload",
+            payloads,
+            "--out",
+            out.to_str().unwrap(),
+        ])
+    };
+    assert!(sweep("0,10").status.success());
+    let mine = out.join("notes.txt");
+    std::fs::write(&mine, "kept").unwrap();
+    let second = sweep("4");
+    let stderr = String::from_utf8_lossy(&second.stderr);
+    assert!(second.status.success(), "{stderr}");
+    assert!(stderr.contains("replacing the"), "{stderr}");
+    assert!(
+        !out.join("excavator5_pd_payload10.csv").exists(),
+        "a stale file stayed"
+    );
+    assert!(out.join("excavator5_pd_payload4.csv").exists());
+    assert_eq!(std::fs::read_to_string(&mine).unwrap(), "kept");
+    std::fs::remove_dir_all(&out).ok();
 }

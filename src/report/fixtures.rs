@@ -39,6 +39,7 @@ pub(crate) fn sinusoid_run(controller: &str, payload_percent: f64, n: usize) -> 
         tau: Vec::new(),
         saturated: Vec::new(),
         payload_estimate: None,
+        stopped: None,
     };
     let mut estimate = Vec::new();
     for i in 0..n {

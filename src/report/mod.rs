@@ -51,4 +51,7 @@ pub struct Run {
     pub saturated: Vec<bool>,
     /// Estimated payload mass per sample, kg (adaptive controllers only).
     pub payload_estimate: Option<Vec<f64>>,
+    /// Why the run ended before its duration (the state diverged, the mass
+    /// matrix became singular), with the time; `None` for a complete run.
+    pub stopped: Option<String>,
 }

@@ -19,7 +19,9 @@ pub fn rms(e: &[f64]) -> f64 {
 /// for prismatic), max |error| of joints 1 and 2, peak |tau| over joints and
 /// time (N·m, or N for prismatic joints), time saturated (saturated samples
 /// times the mean sample interval, s) and the final payload estimate (kg,
-/// `-` for runs without one). Missing joints read `-`; a NaN in a run's data
+/// `-` for runs without one); when any run stopped early, a `run` column
+/// after the payload says which (`STOPPED: why, at t = ... s`) and which
+/// ran complete. Missing joints read `-`; a NaN in a run's data
 /// shows as `NaN` in the statistics it enters. An empty `runs` gives the
 /// header alone.
 pub fn summary_table(runs: &[Run]) -> String {
@@ -38,6 +40,12 @@ pub fn summary_table(runs: &[Run]) -> String {
     }
     header.push("controller".into());
     header.push("payload %".into());
+    // Beside the payload, where a stopped run's statistics cannot be
+    // mistaken for a complete run's.
+    let any_stopped = runs.iter().any(|r| r.stopped.is_some());
+    if any_stopped {
+        header.push("run".into());
+    }
     for j in 0..joints {
         header.push(format!("RMS e{} ({})", j + 1, unit_of(j)));
     }
@@ -65,6 +73,13 @@ pub fn summary_table(runs: &[Run]) -> String {
         }
         row.push(run.controller.clone());
         row.push(format!("{}", run.payload_percent));
+        if any_stopped {
+            row.push(
+                run.stopped
+                    .as_ref()
+                    .map_or("complete".into(), |why| format!("STOPPED: {why}")),
+            );
+        }
         let n = joint_count(run);
         let errors: Vec<Vec<f64>> = (0..n).map(|j| error(run, j)).collect();
         for j in 0..joints {
