@@ -383,7 +383,9 @@ fn expression(
         Node::Atan2(y, x) => call("atan2", &[op(y), op(x)]),
         Node::Sign(x) => {
             let x = op(x);
-            quote!(if #x > 0.0 { 1.0 } else if #x < 0.0 { -1.0 } else { 0.0 })
+            // sign(0) = 0; a NaN stays NaN (0 times it), so a NaN velocity
+            // gives a NaN Coulomb term, not none.
+            quote!(if #x > 0.0 { 1.0 } else if #x < 0.0 { -1.0 } else { #x * 0.0 })
         }
         Node::Const(_) | Node::Var(_) => unreachable!("leaves are never temporaries"),
     }

@@ -246,11 +246,13 @@ fn standalone_kernels() -> String {
 /// generated fk and jacobian.
 fn ik_numeric_items() -> TokenStream {
     quote! {
-        pub use kernels::numeric_ik::{IkError, IK_MAX_ITERATIONS, IK_MAX_WINDOWS, IK_RESTARTS, IK_TOLERANCE};
+        pub use kernels::numeric_ik::{IkError, IK_MAX_ITERATIONS, IK_MAX_TRANSLATION, IK_MAX_WINDOWS, IK_RESTARTS, IK_TOLERANCE};
         /// Numeric inverse kinematics on this robot's generated `fk` and
         /// `jacobian` from `seed` (Levenberg-Marquardt with restarts; see
         /// `dhgen_kernels::numeric_ik::ik_solve` for the method, the
         /// iteration cap and the tolerance); the solution lies within `LIMITS`.
+        #[doc = ""]
+        #[doc = #IK_NON_FINITE]
         pub fn ik_numeric(target: &[[f64; 4]; 4], seed: &[f64; DOF]) -> Result<[f64; DOF], IkError> {
             kernels::numeric_ik::ik_solve::<PlatformMath, DOF>(fk, jacobian, &LIMITS, target, seed)
         }
@@ -271,6 +273,8 @@ fn ik_closed_form_items(family: &Family, solver: &crate::ik::Solver) -> TokenStr
             quote! {
                 #table
                 #[doc = #doc]
+                #[doc = ""]
+                #[doc = #IK_NON_FINITE]
                 #[must_use]
                 pub fn ik_nominal(target: &[[f64; 4]; 4]) -> IkSolutions {
                     #call
@@ -279,6 +283,8 @@ fn ik_closed_form_items(family: &Family, solver: &crate::ik::Solver) -> TokenStr
                 /// `ik_nominal` polished by Newton's method on `fk` and `jacobian` (see
                 /// `dhgen_kernels::polish::ik_polish`); a branch that does not converge
                 /// is dropped.
+                #[doc = ""]
+                #[doc = #IK_NON_FINITE]
                 #[must_use]
                 pub fn ik(target: &[[f64; 4]; 4]) -> IkSolutions {
                     kernels::polish::ik_polish(fk, jacobian, &LIMITS, &PRISMATIC, &ik_nominal(target), target)
@@ -291,6 +297,8 @@ fn ik_closed_form_items(family: &Family, solver: &crate::ik::Solver) -> TokenStr
             quote! {
                 #table
                 #[doc = #doc]
+                #[doc = ""]
+                #[doc = #IK_NON_FINITE]
                 #[must_use]
                 pub fn ik(target: &[[f64; 4]; 4]) -> IkSolutions {
                     #call
@@ -471,6 +479,8 @@ fn general_items(t: &crate::ik::IkGeneralTable) -> TokenStream {
         /// Every real solution of the elimination, to about 1e-10 (see
         /// `dhgen_kernels::raghavan_roth::ik_general`), before the polish: up
         /// to `IK_GENERAL_CANDIDATES`, near-repeats of one solution included.
+        #[doc = ""]
+        #[doc = #IK_NON_FINITE]
         #[must_use]
         pub fn ik_unpolished(
             target: &[[f64; 4]; 4],
@@ -481,6 +491,8 @@ fn general_items(t: &crate::ik::IkGeneralTable) -> TokenStream {
         /// solution (up to 16) of `ik_unpolished`, polished by Newton's method
         /// on `fk` and `jacobian` (see `dhgen_kernels::polish::ik_polish`); a
         /// root that does not converge is dropped.
+        #[doc = ""]
+        #[doc = #IK_NON_FINITE]
         #[must_use]
         pub fn ik(target: &[[f64; 4]; 4]) -> IkSolutions {
             kernels::polish::ik_polish_to(fk, jacobian, &LIMITS, &PRISMATIC, &ik_unpolished(target), target)
@@ -509,7 +521,9 @@ fn free_joint_items(t: &crate::ik::IkFreeTable) -> TokenStream {
         /// Closed-form inverse kinematics with joint `IK_FREE_JOINT` held at
         /// `free` (rad): every branch of the other six (see
         /// `dhgen_kernels::free_joint::ik_free`). Sweeping `free` traces the
-        /// arm's self-motion.
+        /// arm's self-motion. A non-finite `free` gives no solution.
+        #[doc = ""]
+        #[doc = #IK_NON_FINITE]
         #[must_use]
         pub fn ik_free(target: &[[f64; 4]; 4], free: f64) -> IkSolutions {
             kernels::free_joint::ik_free::<PlatformMath>(&IK_FREE_TABLE, &LIMITS, target, free)
@@ -735,6 +749,12 @@ struct Function<'a> {
     heavy: bool,
 }
 
+/// What every expression function does with non-finite input.
+const NON_FINITE: &str = " Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.";
+
+/// What every IK entry point does with a target it cannot take.
+const IK_NON_FINITE: &str = " A target that is not a finite rigid transform, or whose translation exceeds `IK_MAX_TRANSLATION` (1e6 m), gives no solution (the numeric solver: an error); nothing panics.";
+
 fn function(
     g: &Graph,
     stats: &mut Vec<FunctionStats>,
@@ -756,6 +776,8 @@ fn function(
     let allow = emit::allow_attrs();
     quote! {
         #[doc = #doc]
+        #[doc = ""]
+        #[doc = #NON_FINITE]
         #[doc = ""]
         #[doc = #counts]
         #allow

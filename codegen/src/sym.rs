@@ -559,7 +559,8 @@ impl Graph {
                     } else if x < 0.0 {
                         -1.0
                     } else {
-                        0.0
+                        // 0 for a zero, NaN for a NaN (as the emitted code).
+                        x * 0.0
                     }
                 }
             };

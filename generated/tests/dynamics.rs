@@ -2,7 +2,7 @@
 //! of `dhgen_runtime::dynamics`) on 1,000 random states per robot, and the
 //! regressor identities.
 
-use dhgen_generated::dhgen_runtime::dhgen_kernels::params::{M, MX, MZ, flat_index};
+use dhgen_generated::dhgen_runtime::dhgen_kernels::params::{FC, FV, M, MX, MZ, flat_index};
 use dhgen_generated::dhgen_runtime::dynamics as reference;
 use dhgen_generated::dhgen_runtime::nalgebra::{SMatrix, SVector, Vector3};
 use dhgen_generated::dhgen_runtime::{Dynamics, SplitMix64};
@@ -291,3 +291,94 @@ macro_rules! dynamics_tests {
 }
 
 dhgen_generated::for_each_robot_with_dynamics!(dynamics_tests);
+
+/// `f` at `x` with entry `j` set to `v`.
+fn at(f: &dyn Fn(&[f64]) -> Vec<f64>, x: &[f64], j: usize, v: f64) -> Vec<f64> {
+    let mut y = x.to_vec();
+    y[j] = v;
+    f(&y)
+}
+
+/// NaN in, NaN out where the output depends on the input: output i depends
+/// on argument j when moving argument j moves output i (at either of two
+/// random points), and then a NaN there must give a NaN in output i, never a
+/// finite number. An output that does not move keeps its value or turns NaN
+/// (a dependence that cancels in exact arithmetic, as in sin^2 + cos^2, still
+/// carries the NaN through the generated expression).
+fn nan_follows_dependence(name: &str, dim: usize, f: &dyn Fn(&[f64]) -> Vec<f64>) {
+    let mut rng = SplitMix64::new(0x4e614e);
+    let points: Vec<Vec<f64>> = (0..2)
+        .map(|_| (0..dim).map(|_| rng.uniform(-1.0, 1.0)).collect())
+        .collect();
+    for j in 0..dim {
+        let depends: Vec<bool> = {
+            let mut d = vec![false; f(&points[0]).len()];
+            for x in &points {
+                let (a, b) = (f(x), at(f, x, j, x[j] + 0.1));
+                for (k, flag) in d.iter_mut().enumerate() {
+                    *flag |= (a[k] - b[k]).abs() > 1e-12 * (1.0 + a[k].abs());
+                }
+            }
+            d
+        };
+        let base = f(&points[0]);
+        let with_nan = at(f, &points[0], j, f64::NAN);
+        for (k, &dep) in depends.iter().enumerate() {
+            if dep {
+                assert!(
+                    with_nan[k].is_nan(),
+                    "{name}: output {k} depends on input {j} but is {}",
+                    with_nan[k]
+                );
+            } else {
+                assert!(
+                    with_nan[k].is_nan() || with_nan[k].to_bits() == base[k].to_bits(),
+                    "{name}: output {k} does not depend on input {j} yet changed to {}",
+                    with_nan[k]
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn nan_input_gives_nan_wherever_the_output_depends_on_it() {
+    use dhgen_generated::{excavator5, ur5};
+    macro_rules! check {
+        ($m:ident) => {{
+            const N: usize = $m::DOF;
+            let arr = |x: &[f64], k: usize| -> [f64; N] { std::array::from_fn(|i| x[k * N + i]) };
+            // Coulomb friction alone: the viscous term would hide a sign(NaN) of 0.
+            let mut p = $m::PARAMS;
+            for i in 0..N {
+                p[flat_index(i, FV)] = 0.0;
+                p[flat_index(i, FC)] = 3.0;
+            }
+            let name = stringify!($m);
+            nan_follows_dependence(&format!("{name} fk"), N, &|x| flat2(&$m::fk(&arr(x, 0))));
+            nan_follows_dependence(&format!("{name} jacobian"), N, &|x| {
+                flat2(&$m::jacobian(&arr(x, 0)))
+            });
+            nan_follows_dependence(&format!("{name} mass_matrix"), N, &|x| {
+                flat2(&$m::mass_matrix(&arr(x, 0), &$m::PARAMS))
+            });
+            nan_follows_dependence(&format!("{name} gravity_torques"), N, &|x| {
+                $m::gravity_torques(&arr(x, 0), &$m::PARAMS).to_vec()
+            });
+            nan_follows_dependence(&format!("{name} friction_torques"), N, &|x| {
+                $m::friction_torques(&arr(x, 0), &p).to_vec()
+            });
+            nan_follows_dependence(&format!("{name} inverse_dynamics"), 3 * N, &|x| {
+                $m::inverse_dynamics(&arr(x, 0), &arr(x, 1), &arr(x, 2), &p).to_vec()
+            });
+            nan_follows_dependence(&format!("{name} forward_dynamics"), 3 * N, &|x| {
+                $m::forward_dynamics(&arr(x, 0), &arr(x, 1), &arr(x, 2), &p).to_vec()
+            });
+            nan_follows_dependence(&format!("{name} regressor"), 3 * N, &|x| {
+                flat2(&$m::regressor(&arr(x, 0), &arr(x, 1), &arr(x, 2)))
+            });
+        }};
+    }
+    check!(excavator5);
+    check!(ur5);
+}

@@ -130,6 +130,14 @@ fn huge_and_non_finite_targets_give_no_solution() {
             dhgen_generated::iiwa14::ik_free(t, 0.1).len()
         }),
     ];
+    let qi = [0.1; 7];
+    let ti = dhgen_generated::iiwa14::fk(&qi);
+    for free in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+        assert!(
+            dhgen_generated::iiwa14::ik_free(&ti, free).is_empty(),
+            "free = {free}"
+        );
+    }
     for (name, home, ik) in arms {
         assert!(ik(&home) > 0, "{name}: its own pose is solvable");
         for x in [

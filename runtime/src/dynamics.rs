@@ -40,14 +40,14 @@ fn body_parts(p: &[f64; PARAMS_PER_JOINT]) -> (Matrix3<f64>, Vector3<f64>, f64) 
     (i, Vector3::new(p[MX], p[MY], p[MZ]), p[M])
 }
 
-/// The sign with `sign(0) = 0` (and `sign(NaN) = 0`).
+/// The sign with `sign(0) = 0` and `sign(NaN) = NaN` (as the generated code).
 fn sign(x: f64) -> f64 {
     if x > 0.0 {
         1.0
     } else if x < 0.0 {
         -1.0
     } else {
-        0.0
+        x * 0.0
     }
 }
 

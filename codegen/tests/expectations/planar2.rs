@@ -69,6 +69,8 @@ impl kernels::math::Math for PlatformMath {
 }
 /// Forward kinematics: the base-to-tool pose, row-major 4x4 homogeneous matrix.
 ///
+/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it (sign(NaN) is NaN); nothing panics.
+///
 /// Cost: 6 add, 10 mul, 1 neg, 2 sin, 2 cos (18 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
@@ -99,6 +101,8 @@ pub fn fk(q: &[f64; DOF]) -> [[f64; 4]; 4] {
     ]
 }
 /// Every link frame: element i is the base-to-frame-i pose (row-major 4x4).
+///
+/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it (sign(NaN) is NaN); nothing panics.
 ///
 /// Cost: 6 add, 10 mul, 2 neg, 2 sin, 2 cos (19 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
@@ -140,6 +144,8 @@ pub fn link_frames(q: &[f64; DOF]) -> [[[f64; 4]; 4]; DOF] {
 }
 /// Geometric Jacobian (6 x DOF) of the tool origin in the base frame; rows vx vy vz wx wy wz.
 ///
+/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it (sign(NaN) is NaN); nothing panics.
+///
 /// Cost: 6 add, 6 mul, 2 neg, 2 sin, 2 cos (15 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
@@ -162,12 +168,15 @@ pub fn jacobian(q: &[f64; DOF]) -> [[f64; DOF]; 6] {
     [[t14, t17], [t9, t15], [0.0, 0.0], [0.0, 0.0], [0.0, 0.0], [1.0, 1.0]]
 }
 pub use kernels::numeric_ik::{
-    IkError, IK_MAX_ITERATIONS, IK_MAX_WINDOWS, IK_RESTARTS, IK_TOLERANCE,
+    IkError, IK_MAX_ITERATIONS, IK_MAX_TRANSLATION, IK_MAX_WINDOWS, IK_RESTARTS,
+    IK_TOLERANCE,
 };
 /// Numeric inverse kinematics on this robot's generated `fk` and
 /// `jacobian` from `seed` (Levenberg-Marquardt with restarts; see
 /// `dhgen_kernels::numeric_ik::ik_solve` for the method, the
 /// iteration cap and the tolerance); the solution lies within `LIMITS`.
+///
+/// A target that is not a finite rigid transform, or whose translation exceeds `IK_MAX_TRANSLATION` (1e6 m), gives no solution (the numeric solver: an error); nothing panics.
 pub fn ik_numeric(
     target: &[[f64; 4]; 4],
     seed: &[f64; DOF],
@@ -194,6 +203,8 @@ pub const IK_PLANAR_TABLE: IkPlanarTable = IkPlanarTable {
     tool: [0.0, 0.0, 0.0, 0.0],
 };
 /// Closed-form inverse kinematics: every branch (see `dhgen_kernels::planar::ik_planar`).
+///
+/// A target that is not a finite rigid transform, or whose translation exceeds `IK_MAX_TRANSLATION` (1e6 m), gives no solution (the numeric solver: an error); nothing panics.
 #[must_use]
 pub fn ik(target: &[[f64; 4]; 4]) -> IkSolutions {
     kernels::planar::ik_planar::<
@@ -261,6 +272,8 @@ pub const BASE_PARAM_INDICES: [usize; NUM_BASE_PARAMS] = [
     5, 6, 7, 11, 12, 18, 19, 20, 23, 24, 25,
 ];
 /// The joint-space inertia matrix D(q), actuator inertia on the diagonal.
+///
+/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it (sign(NaN) is NaN); nothing panics.
 ///
 /// Cost: 30 add, 34 mul, 2 sin, 2 cos (65 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
@@ -335,6 +348,8 @@ pub fn mass_matrix(q: &[f64; DOF], p: &[f64; NUM_PARAMS]) -> [[f64; DOF]; DOF] {
 }
 /// The Christoffel-symbol Coriolis matrix C(q, qd): dD/dt - 2C is skew-symmetric.
 ///
+/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it (sign(NaN) is NaN); nothing panics.
+///
 /// Cost: 11 add, 23 mul, 2 neg, 2 sin, 2 cos (37 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
@@ -383,6 +398,8 @@ pub fn coriolis_matrix(
     [[t32, t38], [t39, 0.0]]
 }
 /// The gravity torques G(q).
+///
+/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it (sign(NaN) is NaN); nothing panics.
 ///
 /// Cost: 16 add, 30 mul, 2 sin, 2 cos (47 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
@@ -439,21 +456,25 @@ pub fn gravity_torques(q: &[f64; DOF], p: &[f64; NUM_PARAMS]) -> [f64; DOF] {
 }
 /// Friction `FV qd + FC sign(qd)`, sign(0) = 0.
 ///
+/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it (sign(NaN) is NaN); nothing panics.
+///
 /// Cost: 2 add, 4 mul, 2 sign (8 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn friction_torques(qd: &[f64; DOF], p: &[f64; NUM_PARAMS]) -> [f64; DOF] {
     let t0 = qd[0] * p[11];
-    let t1 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { 0.0 };
+    let t1 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
     let t2 = p[12] * t1;
     let t3 = t0 + t2;
     let t4 = qd[1] * p[24];
-    let t5 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { 0.0 };
+    let t5 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
     let t6 = p[25] * t5;
     let t7 = t4 + t6;
     [t3, t7]
 }
 /// Inverse dynamics tau = D qdd + C qd + G + F (recursive Newton-Euler).
+///
+/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it (sign(NaN) is NaN); nothing panics.
 ///
 /// Cost: 38 add, 56 mul, 2 sin, 2 cos, 2 sign (97 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
@@ -550,20 +571,22 @@ pub fn inverse_dynamics(
     let t86 = qdd[0] * p[10];
     let t87 = t85 + t86;
     let t88 = qd[0] * p[11];
-    let t89 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { 0.0 };
+    let t89 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
     let t90 = p[12] * t89;
     let t91 = t88 + t90;
     let t92 = t87 + t91;
     let t93 = qdd[1] * p[23];
     let t94 = t71 + t93;
     let t95 = qd[1] * p[24];
-    let t96 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { 0.0 };
+    let t96 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
     let t97 = p[25] * t96;
     let t98 = t95 + t97;
     let t99 = t94 + t98;
     [t92, t99]
 }
 /// The regressor Y(q, qd, qdd): `Y p = inverse_dynamics(q, qd, qdd, p)`.
+///
+/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it (sign(NaN) is NaN); nothing panics.
 ///
 /// Cost: 33 add, 48 mul, 2 neg, 2 sin, 2 cos, 2 sign (86 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
@@ -610,8 +633,8 @@ pub fn regressor(
     let t37 = t27 + t31;
     let t38 = t36 - t34;
     let t39 = t37 - t35;
-    let t40 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { 0.0 };
-    let t41 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { 0.0 };
+    let t40 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
+    let t41 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
     let t42 = qd[0] * qd[0];
     let t43 = t17 + t20;
     let t44 = t8 * t42;
@@ -720,6 +743,8 @@ pub fn regressor(
 }
 /// The Slotine-Li regressor: `Y p = D(q) a + C(q, qd) v + G(q) + F(qd)`; the friction columns use the measured velocity qd.
 ///
+/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it (sign(NaN) is NaN); nothing panics.
+///
 /// Cost: 97 add, 136 mul, 1 neg, 2 sin, 2 cos, 2 sign (237 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
@@ -750,8 +775,8 @@ pub fn regressor_slotine_li(
     let t21 = t11 * t19;
     let t22 = t19 * t21;
     let t23 = t19 * t20;
-    let t24 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { 0.0 };
-    let t25 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { 0.0 };
+    let t24 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
+    let t25 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
     let t26 = t3 * t15;
     let t27 = t1 * t16;
     let t28 = t26 + t27;
@@ -1027,6 +1052,8 @@ pub fn regressor_slotine_li(
 }
 /// The base parameters of a standard parameter vector (see `BASE_PARAM_NAMES`).
 ///
+/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it (sign(NaN) is NaN); nothing panics.
+///
 /// Cost: 7 add, 6 mul (13 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
@@ -1047,6 +1074,8 @@ pub fn base_params(p: &[f64; NUM_PARAMS]) -> [f64; NUM_BASE_PARAMS] {
     [t4, t8, p[7], p[11], p[12], t10, t12, p[20], p[23], p[24], p[25]]
 }
 /// The base regressor: `base_regressor(q, qd, qdd) · base_params(p) = inverse_dynamics(q, qd, qdd, p)`.
+///
+/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it (sign(NaN) is NaN); nothing panics.
 ///
 /// Cost: 28 add, 38 mul, 2 neg, 2 sin, 2 cos, 2 sign (71 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
@@ -1093,8 +1122,8 @@ pub fn base_regressor(
     let t37 = t27 + t31;
     let t38 = t36 - t34;
     let t39 = t37 - t35;
-    let t40 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { 0.0 };
-    let t41 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { 0.0 };
+    let t40 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
+    let t41 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
     let t42 = qd[0] * qd[0];
     let t43 = t17 + t20;
     let t44 = t8 * t42;
@@ -1133,6 +1162,8 @@ pub fn base_regressor(
     ]
 }
 /// `mass_matrix(q, &PARAMS)` with the description's parameters folded into the code.
+///
+/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it (sign(NaN) is NaN); nothing panics.
 ///
 /// Cost: 25 add, 27 mul, 2 sin, 2 cos (53 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
@@ -1195,6 +1226,8 @@ pub fn mass_matrix_nominal(q: &[f64; DOF]) -> [[f64; DOF]; DOF] {
 }
 /// `gravity_torques(q, &PARAMS)` with the description's parameters folded into the code.
 ///
+/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it (sign(NaN) is NaN); nothing panics.
+///
 /// Cost: 14 add, 25 mul, 2 sin, 2 cos (40 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
@@ -1243,6 +1276,8 @@ pub fn gravity_torques_nominal(q: &[f64; DOF]) -> [f64; DOF] {
 }
 /// `inverse_dynamics(q, qd, qdd, &PARAMS)` with the description's parameters folded into the code.
 ///
+/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it (sign(NaN) is NaN); nothing panics.
+///
 /// Cost: 33 add, 45 mul, 2 sin, 2 cos, 2 sign (81 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
@@ -1288,8 +1323,8 @@ pub fn inverse_dynamics_nominal(
     let t37 = t27 + t31;
     let t38 = t36 - t34;
     let t39 = t37 - t35;
-    let t40 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { 0.0 };
-    let t41 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { 0.0 };
+    let t40 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
+    let t41 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
     let t42 = t20 * 2.0;
     let t43 = t42 - qdd[0];
     let t44 = qdd[0] * 0.52;
@@ -1336,6 +1371,8 @@ pub fn inverse_dynamics_nominal(
 }
 /// Forward dynamics qdd = D^-1 (tau - C qd - G - F), by LDL^T of D in generated code; all NaN when D is not positive definite (non-physical p).
 ///
+/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it (sign(NaN) is NaN); nothing panics.
+///
 /// Cost: 59 add, 79 mul, 2 div, 2 sin, 2 cos, 2 sign (143 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
@@ -1377,11 +1414,11 @@ pub fn forward_dynamics(
     let t32 = t25 * t31;
     let t33 = t25 * t30;
     let t34 = qd[0] * p[11];
-    let t35 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { 0.0 };
+    let t35 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
     let t36 = p[12] * t35;
     let t37 = t34 + t36;
     let t38 = qd[1] * p[24];
-    let t39 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { 0.0 };
+    let t39 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
     let t40 = p[25] * t39;
     let t41 = t38 + t40;
     let t42 = p[9] * t16;
