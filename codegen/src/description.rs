@@ -287,12 +287,40 @@ fn saphyr_diagnostic(e: &serde_saphyr::Error, text: &str) -> Diagnostic {
             _ => "expected a number here (a string or a boolean is not one)".to_string(),
         };
     }
+    // The parser's own limits (its budget of nodes, aliases and depth), said
+    // without its internal names.
+    if message.starts_with("YAML document too large or too complex") {
+        message = "the file holds too many values, aliases or levels of nesting to be a robot description".to_string();
+    }
+    // The parser's words for a value of the wrong kind, in the format's.
+    for (parser, ours) in [
+        ("expected sequence start", "expected a list here"),
+        (
+            "expected mapping start",
+            "expected a mapping (`key: value` lines) here",
+        ),
+        (
+            "expected string scalar",
+            "expected a single value here, not a list or a mapping",
+        ),
+    ] {
+        if message == parser {
+            message = ours.to_string();
+        }
+    }
+    // At an alias, say what it stands for.
+    if let Some(alias) = token_at(text, line, column).filter(|t| t.starts_with('*')) {
+        message = format!(
+            "{message} (the alias `{alias}` stands for the value anchored as `&{}`)",
+            &alias[1..]
+        );
+    }
     Diagnostic::error(line, column, message)
 }
 
-/// The token at `line:column` (1-based, the column in characters) if it is
-/// a decimal number: digits with an optional sign, point and exponent.
-fn number_token(text: &str, line: u64, column: u64) -> Option<&str> {
+/// The token at `line:column` (1-based, the column in characters): up to the
+/// next blank or YAML delimiter.
+fn token_at(text: &str, line: u64, column: u64) -> Option<&str> {
     let l = text
         .lines()
         .nth(usize::try_from(line).ok()?.checked_sub(1)?)?;
@@ -302,9 +330,19 @@ fn number_token(text: &str, line: u64, column: u64) -> Option<&str> {
         .0;
     let rest = &l[start..];
     let end = rest
-        .find(|c: char| !(c.is_ascii_digit() || "+-.eE_".contains(c)))
+        .find(|c: char| c.is_whitespace() || ",[]{}#".contains(c))
         .unwrap_or(rest.len());
-    let token = &rest[..end];
+    (end > 0).then_some(&rest[..end])
+}
+
+/// The token at `line:column` (1-based, the column in characters) if it is
+/// a decimal number: digits with an optional sign, point and exponent.
+fn number_token(text: &str, line: u64, column: u64) -> Option<&str> {
+    let token = token_at(text, line, column)?;
+    let end = token
+        .find(|c: char| !(c.is_ascii_digit() || "+-.eE_".contains(c)))
+        .unwrap_or(token.len());
+    let token = &token[..end];
     token.bytes().any(|b| b.is_ascii_digit()).then_some(token)
 }
 
@@ -1134,6 +1172,20 @@ joints:
             .replace("a: 1\n", "a: 1000\n")
             .replace("mass: 1", "mass: 1e6");
         parse("t.yaml", &text).expect("within the bounds");
+    }
+
+    #[test]
+    fn a_value_of_the_wrong_kind_is_named_in_the_format_s_words() {
+        let text = VALID
+            .replace(
+                "units: {length: m, angle: deg}",
+                "units: &u {length: m, angle: deg}",
+            )
+            .replace("joints:\n", "joints: *u\nold:\n");
+        let e = parse("t.yaml", &text).unwrap_err();
+        let m = &e.errors().next().expect("an error").message;
+        assert!(m.starts_with("expected a list here"), "{e}");
+        assert!(m.contains("the alias `*u`"), "{e}");
     }
 
     #[test]

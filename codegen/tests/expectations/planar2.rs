@@ -69,7 +69,7 @@ impl kernels::math::Math for PlatformMath {
 }
 /// Forward kinematics: the base-to-tool pose, row-major 4x4 homogeneous matrix.
 ///
-/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it (sign(NaN) is NaN); nothing panics.
+/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
 /// Cost: 6 add, 10 mul, 1 neg, 2 sin, 2 cos (18 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
@@ -102,7 +102,7 @@ pub fn fk(q: &[f64; DOF]) -> [[f64; 4]; 4] {
 }
 /// Every link frame: element i is the base-to-frame-i pose (row-major 4x4).
 ///
-/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it (sign(NaN) is NaN); nothing panics.
+/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
 /// Cost: 6 add, 10 mul, 2 neg, 2 sin, 2 cos (19 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
@@ -144,7 +144,7 @@ pub fn link_frames(q: &[f64; DOF]) -> [[[f64; 4]; 4]; DOF] {
 }
 /// Geometric Jacobian (6 x DOF) of the tool origin in the base frame; rows vx vy vz wx wy wz.
 ///
-/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it (sign(NaN) is NaN); nothing panics.
+/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
 /// Cost: 6 add, 6 mul, 2 neg, 2 sin, 2 cos (15 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
@@ -273,7 +273,7 @@ pub const BASE_PARAM_INDICES: [usize; NUM_BASE_PARAMS] = [
 ];
 /// The joint-space inertia matrix D(q), actuator inertia on the diagonal.
 ///
-/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it (sign(NaN) is NaN); nothing panics.
+/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
 /// Cost: 30 add, 34 mul, 2 sin, 2 cos (65 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
@@ -348,7 +348,7 @@ pub fn mass_matrix(q: &[f64; DOF], p: &[f64; NUM_PARAMS]) -> [[f64; DOF]; DOF] {
 }
 /// The Christoffel-symbol Coriolis matrix C(q, qd): dD/dt - 2C is skew-symmetric.
 ///
-/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it (sign(NaN) is NaN); nothing panics.
+/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
 /// Cost: 11 add, 23 mul, 2 neg, 2 sin, 2 cos (37 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
@@ -399,7 +399,7 @@ pub fn coriolis_matrix(
 }
 /// The gravity torques G(q).
 ///
-/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it (sign(NaN) is NaN); nothing panics.
+/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
 /// Cost: 16 add, 30 mul, 2 sin, 2 cos (47 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
@@ -456,7 +456,7 @@ pub fn gravity_torques(q: &[f64; DOF], p: &[f64; NUM_PARAMS]) -> [f64; DOF] {
 }
 /// Friction `FV qd + FC sign(qd)`, sign(0) = 0.
 ///
-/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it (sign(NaN) is NaN); nothing panics.
+/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
 /// Cost: 2 add, 4 mul, 2 sign (8 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
@@ -474,7 +474,7 @@ pub fn friction_torques(qd: &[f64; DOF], p: &[f64; NUM_PARAMS]) -> [f64; DOF] {
 }
 /// Inverse dynamics tau = D qdd + C qd + G + F (recursive Newton-Euler).
 ///
-/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it (sign(NaN) is NaN); nothing panics.
+/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
 /// Cost: 38 add, 56 mul, 2 sin, 2 cos, 2 sign (97 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
@@ -586,7 +586,7 @@ pub fn inverse_dynamics(
 }
 /// The regressor Y(q, qd, qdd): `Y p = inverse_dynamics(q, qd, qdd, p)`.
 ///
-/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it (sign(NaN) is NaN); nothing panics.
+/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
 /// Cost: 33 add, 48 mul, 2 neg, 2 sin, 2 cos, 2 sign (86 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
@@ -743,7 +743,7 @@ pub fn regressor(
 }
 /// The Slotine-Li regressor: `Y p = D(q) a + C(q, qd) v + G(q) + F(qd)`; the friction columns use the measured velocity qd.
 ///
-/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it (sign(NaN) is NaN); nothing panics.
+/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
 /// Cost: 97 add, 136 mul, 1 neg, 2 sin, 2 cos, 2 sign (237 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
@@ -1052,7 +1052,7 @@ pub fn regressor_slotine_li(
 }
 /// The base parameters of a standard parameter vector (see `BASE_PARAM_NAMES`).
 ///
-/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it (sign(NaN) is NaN); nothing panics.
+/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
 /// Cost: 7 add, 6 mul (13 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
@@ -1075,7 +1075,7 @@ pub fn base_params(p: &[f64; NUM_PARAMS]) -> [f64; NUM_BASE_PARAMS] {
 }
 /// The base regressor: `base_regressor(q, qd, qdd) · base_params(p) = inverse_dynamics(q, qd, qdd, p)`.
 ///
-/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it (sign(NaN) is NaN); nothing panics.
+/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
 /// Cost: 28 add, 38 mul, 2 neg, 2 sin, 2 cos, 2 sign (71 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
@@ -1163,7 +1163,7 @@ pub fn base_regressor(
 }
 /// `mass_matrix(q, &PARAMS)` with the description's parameters folded into the code.
 ///
-/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it (sign(NaN) is NaN); nothing panics.
+/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
 /// Cost: 25 add, 27 mul, 2 sin, 2 cos (53 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
@@ -1226,7 +1226,7 @@ pub fn mass_matrix_nominal(q: &[f64; DOF]) -> [[f64; DOF]; DOF] {
 }
 /// `gravity_torques(q, &PARAMS)` with the description's parameters folded into the code.
 ///
-/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it (sign(NaN) is NaN); nothing panics.
+/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
 /// Cost: 14 add, 25 mul, 2 sin, 2 cos (40 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
@@ -1276,7 +1276,7 @@ pub fn gravity_torques_nominal(q: &[f64; DOF]) -> [f64; DOF] {
 }
 /// `inverse_dynamics(q, qd, qdd, &PARAMS)` with the description's parameters folded into the code.
 ///
-/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it (sign(NaN) is NaN); nothing panics.
+/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
 /// Cost: 33 add, 45 mul, 2 sin, 2 cos, 2 sign (81 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
@@ -1371,7 +1371,7 @@ pub fn inverse_dynamics_nominal(
 }
 /// Forward dynamics qdd = D^-1 (tau - C qd - G - F), by LDL^T of D in generated code; all NaN when D is not positive definite (non-physical p).
 ///
-/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it (sign(NaN) is NaN); nothing panics.
+/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
 /// Cost: 59 add, 79 mul, 2 div, 2 sin, 2 cos, 2 sign (143 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
