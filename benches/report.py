@@ -266,7 +266,9 @@ def render():
         out += ["", "All branches of one target, each robot, against rs-opw's IRB 2400 in the same group",
                 "(ur5, excavator5, puma560, rx90: the DH-aligned kernels; stanford_rtb, shoulder6: the",
                 "general subproblem decomposition; wrist_general6, parallel_offset6: its quartic splits",
-                "(three meeting axes, three parallel axes); ur10e_calibrated: the UR kernel on the nominal table,",
+                "(three meeting axes, three parallel axes); elbow3, oblique3: three-joint positioning arms",
+                "(the tool origin placed, axes 2-3 parallel and oblique axes: the position split's quartic);",
+                "ur10e_calibrated: the UR kernel on the nominal table,",
                 "every branch polished by Newton's method on the real one):", "",
                 pair_table(rd, ["robot", "dhgen", "rs-opw (irb2400)", "rs-opw / dhgen"], rows)]
     fj = [i for i in ids if i.startswith("ik/free_joint_all_branches/dhgen_")]

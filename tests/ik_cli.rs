@@ -232,3 +232,72 @@ fn negative_numbers_and_absurd_targets() {
         "{stderr}"
     );
 }
+
+/// A three-joint positioning arm: `dhgen check` names the position split,
+/// and every configuration `dhgen ik` lists puts the tool origin at the
+/// target's position on the reference DH chain (its rotation is not used:
+/// an identity rotation is given, which the arm does not reach).
+#[test]
+fn positioning_arms_place_the_tool_origin() {
+    let check = dhgen(&["check", "robots/oblique3.yaml"]);
+    let stdout = String::from_utf8_lossy(&check.stdout);
+    assert!(stdout.contains("positioning arm"), "{stdout}");
+    let robot = dhgen_codegen::load("robots/oblique3.yaml")
+        .expect("loads")
+        .robot;
+    let chain = dhgen_runtime::DhChain::<3>::new(
+        true,
+        std::array::from_fn(|i| robot.joints[i].dh.to_array()),
+        [false; 3],
+        robot.tool.expect("a tool row").to_array(),
+    );
+    let q = [0.3, -0.8, 1.2];
+    let t = chain.fk(&dhgen_runtime::nalgebra::SVector::from(q));
+    let (x, y, z) = (t[(0, 3)], t[(1, 3)], t[(2, 3)]);
+    let pose = [x, y, z, 0.0, 0.0, 0.0].map(|v| format!("{v:e}"));
+    let mut args = vec!["ik", "robots/oblique3.yaml", "--pose"];
+    args.extend(pose.iter().map(String::as_str));
+    let out = dhgen(&args);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let rows: Vec<[f64; 3]> = stdout
+        .lines()
+        .filter(|l| {
+            l.trim_start()
+                .chars()
+                .next()
+                .is_some_and(|c| c.is_ascii_digit())
+                && l.contains(':')
+        })
+        .filter_map(|l| {
+            let v: Vec<f64> = l
+                .split(':')
+                .nth(1)?
+                .split_whitespace()
+                .take(3)
+                .filter_map(|w| w.parse().ok())
+                .collect();
+            (v.len() == 3).then(|| [v[0], v[1], v[2]].map(f64::to_radians))
+        })
+        .collect();
+    assert!(!rows.is_empty(), "{stdout}");
+    for s in &rows {
+        let f = chain.fk(&dhgen_runtime::nalgebra::SVector::from(*s));
+        let err = [(0, x), (1, y), (2, z)]
+            .iter()
+            .fold(0.0f64, |e, &(i, v)| e.max((f[(i, 3)] - v).abs()));
+        // The listing rounds angles to 1e-4 deg: about 1e-6 m of position.
+        assert!(err < 1e-5, "{s:?} misses the position by {err:e}\n{stdout}");
+    }
+    let want = q.map(|v| format!("{:.4}", v.to_degrees()));
+    assert!(
+        stdout
+            .lines()
+            .any(|l| want.iter().all(|w| l.contains(w.as_str()))),
+        "{want:?} not among\n{stdout}"
+    );
+}

@@ -12,8 +12,8 @@ use dhgen_codegen::description::{Actuator, Convention, DhRow, Joint, JointKind, 
 use dhgen_codegen::ik::{Family, Solver, recognise};
 use dhgen_runtime::DhChain;
 use dhgen_runtime::ik::{
-    IK_GENERAL_SOLUTIONS, IkSolutionSet, ik_free, ik_general, ik_pieper, ik_planar, ik_polish,
-    ik_polish_to, ik_three_parallel, ik_ur, ik_wrist,
+    IK_GENERAL_SOLUTIONS, IkSolutionSet, ik_free, ik_general, ik_pieper, ik_pieper_position,
+    ik_planar, ik_polish, ik_polish_to, ik_three_parallel, ik_ur, ik_wrist,
 };
 use dhgen_runtime::nalgebra::SVector;
 use proptest::prelude::*;
@@ -829,6 +829,107 @@ proptest! {
         for r in [&standard, &modified] {
             let res = general_round_trip(r, &qs);
             prop_assert!(res.is_ok(), "{:?}: {}", r.convention, res.unwrap_err());
+        }
+    }
+}
+
+/// A three-joint chain of one of the position splits: `kind` 0 axes 2 and 3
+/// parallel, 1 axes 1 and 2 parallel, 2 axes 1 and 2 meeting, 3 axes 2 and 3
+/// meeting, 4 none of these (the quartic), 5 axes 1 and 2 meeting with joint
+/// 3 prismatic; other dimensions random, a tool offset.
+fn positioning_robot(kind: u8, twists: &[f64], lengths: &[f64], offsets: &[f64]) -> Robot {
+    let mut alpha = [twists[0], twists[1], twists[2]];
+    let mut a = [lengths[0], lengths[1], lengths[2]];
+    let mut d = [lengths[3], lengths[4], lengths[5]];
+    match kind {
+        0 => alpha[1] = 0.0,
+        1 => alpha[0] = 0.0,
+        // Axes 1 and 2 meet: no common normal length, no offset along axis 2.
+        2 | 5 => {
+            a[0] = 0.0;
+            d[1] = 0.0;
+        }
+        3 => {
+            a[1] = 0.0;
+            d[2] = 0.0;
+        }
+        _ => {}
+    }
+    let mut r = dh_robot(
+        &alpha,
+        &a,
+        &d,
+        &[offsets[0], offsets[1], offsets[2], 0.0, 0.0, offsets[3]],
+        lengths[6],
+    );
+    if kind == 5 {
+        r.joints[2].kind = JointKind::Prismatic;
+    }
+    // A tool row off every axis: the point to place is not on axis 3.
+    r.tool = Some(DhRow {
+        alpha: 0.0,
+        a: 0.0,
+        d: lengths[6],
+        theta: offsets[3],
+    });
+    r.joints.iter_mut().for_each(|j| j.limits = None);
+    r
+}
+
+fn positioning_round_trip(r: &Robot, q: &[f64]) -> Result<(), String> {
+    let (family, solver) = recognise(r).map_err(|e| format!("not recognised: {e}"))?;
+    let Solver::Positioning(table) = &solver else {
+        return Err(format!("{family:?}"));
+    };
+    let chain = chain_of::<3>(r);
+    let qa: [f64; 3] = std::array::from_fn(|i| q[i]);
+    let m = chain.fk(&SVector::from(qa));
+    let target: [[f64; 4]; 4] = std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)]));
+    let sols = ik_pieper_position(table, &[[f64::NEG_INFINITY, f64::INFINITY]; 3], &target);
+    for s in sols.as_slice() {
+        let f = chain.fk(&SVector::from(*s));
+        let err = (0..3).fold(0.0f64, |e, i| e.max((f[(i, 3)] - m[(i, 3)]).abs()));
+        if err > 1e-9 {
+            return Err(format!(
+                "{family:?}: solution {s:?} off the position by {err:e}"
+            ));
+        }
+    }
+    // The position Jacobian (the linear rows) near singular: two solutions
+    // merge on a workspace boundary, and q is pinned down only to ~sqrt(eps).
+    let j = chain.jacobian(&SVector::from(qa));
+    let jv = j.fixed_view::<3, 3>(0, 0).into_owned();
+    let scale = (0..3).map(|c| jv.column(c).norm()).product::<f64>();
+    if jv.determinant().abs() > 1e-3 * scale && !contains(r, sols.as_slice(), &qa) {
+        return Err(format!(
+            "{family:?}: q = {q:?} not among {:?}",
+            sols.as_slice()
+        ));
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+    /// Random three-joint positioning arms of every split, in both
+    /// conventions: every solution places the tool origin, and the
+    /// configuration is among them.
+    #[test]
+    fn random_positioning_arms_round_trip(
+        kind in 0u8..6,
+        twists in prop::collection::vec(prop_oneof![0.3f64..2.8, -2.8f64..-0.3], 3),
+        lengths in prop::collection::vec(prop_oneof![0.05f64..0.6, -0.6f64..-0.05], 7),
+        offsets in prop::collection::vec(-3.0f64..3.0, 4),
+        qs in prop::collection::vec(prop::collection::vec(-3.1f64..3.1, 3), 20),
+        base in (-3.0f64..3.0, -0.5f64..0.5),
+    ) {
+        let standard = positioning_robot(kind, &twists, &lengths, &offsets);
+        let modified = to_modified(&standard, base.0, base.1);
+        for r in [&standard, &modified] {
+            for q in &qs {
+                let res = positioning_round_trip(r, q);
+                prop_assert!(res.is_ok(), "kind {kind}, {:?}: {}", r.convention, res.unwrap_err());
+            }
         }
     }
 }

@@ -1,6 +1,7 @@
 //! Inverse kinematics: dhgen's closed form (all branches) for ur5, the
 //! five-joint excavator, puma560 and rx90 (spherical wrist; rx90 in modified
 //! DH), the general subproblem decomposition (stanford_rtb, shoulder6), the
+//! three-joint positioning arms (elbow3, oblique3), the
 //! seven-joint arms with a free joint (iiwa14, panda), the general 6R
 //! solver (general6r, jaco2, crx_type) against k's numeric solver on the
 //! same general arm, rs-opw-kinematics'
@@ -19,8 +20,9 @@ use std::hint::black_box;
 use criterion::{Criterion, criterion_group, criterion_main};
 use dhgen_benches::IterKept;
 use dhgen_generated::{
-    crx_type, excavator5, general6r, iiwa14, irb2400, jaco2, panda, parallel_offset6, puma560,
-    rx90, shoulder6, stanford_rtb, ur5, ur10e_calibrated, wrist_general6,
+    crx_type, elbow3, excavator5, general6r, iiwa14, irb2400, jaco2, oblique3, panda,
+    parallel_offset6, puma560, rx90, shoulder6, stanford_rtb, ur5, ur10e_calibrated,
+    wrist_general6,
 };
 use k::nalgebra as kna;
 use rs_opw_kinematics::kinematic_traits::Kinematics;
@@ -170,6 +172,20 @@ fn closed_form(c: &mut Criterion) {
     assert!(!parallel_offset6::ik(&target_o).is_empty());
     g.bench_function("dhgen_parallel_offset6", |b| {
         b.iter_kept(|| parallel_offset6::ik(black_box(&target_o)))
+    });
+    // Three-joint positioning arms (the tool origin placed; the position
+    // split of the spherical-wrist solver): parallel axes 2-3, and oblique
+    // axes (the quartic).
+    let q3 = [0.3, -0.8, 1.2];
+    let target_e = elbow3::fk(&q3);
+    assert!(!elbow3::ik(&target_e).is_empty());
+    g.bench_function("dhgen_elbow3", |b| {
+        b.iter_kept(|| elbow3::ik(black_box(&target_e)))
+    });
+    let target_b = oblique3::fk(&q3);
+    assert!(!oblique3::ik(&target_b).is_empty());
+    g.bench_function("dhgen_oblique3", |b| {
+        b.iter_kept(|| oblique3::ik(black_box(&target_b)))
     });
     // A calibrated UR10e: the nominal UR closed form, every branch polished
     // by Newton's method on the real table.

@@ -140,6 +140,32 @@ pub fn six_joint(poe: &Poe) -> Result<IkPieperTable, String> {
     })
 }
 
+/// The table of a three-joint positioning chain for
+/// `dhgen_kernels::pieper::ik_pieper_position`: the chain padded to six
+/// joints with three virtual axes (x, y, z of the base) meeting at the tool
+/// origin, a spherical wrist whose centre is the point to place, so the
+/// position split of the six-joint solver applies as it is. Or why there is
+/// none (all three axes parallel: the tool stays in a plane; a general
+/// triple whose quartic is singular).
+pub fn positioning(poe: &Poe) -> Result<IkPieperTable, String> {
+    if poe.h.len() != 3 {
+        return Err(format!("{} joints (positioning takes 3)", poe.h.len()));
+    }
+    let tip = poe.tool.fixed_view::<3, 1>(0, 3).into_owned();
+    let mut padded = poe.clone();
+    for axis in [V3::x(), V3::y(), V3::z()] {
+        padded.h.push(axis);
+        padded.o.push(tip);
+        padded.prismatic.push(false);
+    }
+    let (position, o) =
+        pieper_points(&padded).map_err(|e| e.replace("axes 4, 5, 6", "the virtual wrist"))?;
+    Ok(IkPieperTable {
+        chain: chain_table(&padded, &o, false),
+        position,
+    })
+}
+
 /// The order in which joints are tried as the free joint of a seven-joint
 /// arm (0-based): joint 3, the elbow rotation of KUKA's arms, then joint 7,
 /// the convention for Franka's, then the others.

@@ -31,7 +31,9 @@
 //! These DH-aligned families run on specialised kernels. Any other chain is
 //! put in product-of-exponentials form (`poe`) and tried on the subproblem
 //! decomposition (`decomposition`): six joints with three consecutive axes
-//! meeting in a point or parallel, and seven joints with one joint held. A
+//! meeting in a point or parallel, seven joints with one joint held, and
+//! three-joint chains off a plane (positioning arms: the tool origin placed,
+//! up to 4 solutions, by the position split of the six-joint solver). A
 //! six-joint table within calibration distance of one of these structures
 //! gets the nominal structure's solver, polished by Newton's method.
 //! Everything else gets the numeric solver only, and `dhgen check` says why.
@@ -116,6 +118,13 @@ pub enum Family {
         /// The elimination runs on the reversed chain.
         reversed: bool,
     },
+    /// Three joints, not planar: the tool origin placed at the target's
+    /// position (the rotation is not used), by the position split of the
+    /// `Pieper` solver (`ik_pieper_position`).
+    Positioning {
+        /// How the position problem splits.
+        position: IkPosition,
+    },
     /// Seven revolute joints, one held at a given angle (`ik_free`), the
     /// other six of the `Pieper` kind.
     FreeJoint {
@@ -147,6 +156,8 @@ pub enum Solver {
     Calibrated(Box<Solver>),
     /// The general six-joint solver (its table is large: boxed).
     General(Box<IkGeneralTable>),
+    /// The three-joint position solver (a padded six-joint table).
+    Positioning(IkPieperTable),
 }
 
 impl Family {
@@ -223,31 +234,43 @@ impl Family {
                     "axes 4, 5, 6 meet (spherical wrist)"
                 };
                 // The table's axes 1, 2, 3 are the robot's 6, 5, 4 when reversed.
-                let axis = |i: usize| if *reversed { 7 - i } else { i };
-                let (i, j, relation) = match position {
-                    IkPosition::Parallel23 => (2, 3, "parallel"),
-                    IkPosition::Parallel12 => (1, 2, "parallel"),
-                    IkPosition::Meet12 => (1, 2, "meet"),
-                    IkPosition::Meet23 => (2, 3, "meet"),
-                    IkPosition::Meet12Prismatic3 => (1, 2, "meet"),
-                    IkPosition::General => (1, 3, "in general position"),
-                };
-                let (i, j) = (axis(i).min(axis(j)), axis(i).max(axis(j)));
-                let mut arm = if *position == IkPosition::General {
-                    format!("axes {i} to {j} {relation} (a quartic)")
-                } else {
-                    format!("axes {i} and {j} {relation}")
-                };
-                if *position == IkPosition::Meet12Prismatic3 {
-                    arm += &format!(", joint {} prismatic", axis(3));
-                }
+                let arm = position_words(*position, |i| if *reversed { 7 - i } else { i });
                 return format!(
                     "{place}, {arm}: closed form by subproblems (product of exponentials), up to 8 branches"
+                );
+            }
+            Family::Positioning { position } => {
+                return format!(
+                    "positioning arm (3 joints, not planar), {}: the tool origin at the target's position by subproblems, up to 4 solutions (the target's rotation is not used)",
+                    position_words(*position, |i| i)
                 );
             }
         };
         text.to_string()
     }
+}
+
+/// How the first three axes of a position problem relate, in the robot's
+/// numbering (`axis` maps the table's 1, 2, 3 to it).
+fn position_words(position: IkPosition, axis: impl Fn(usize) -> usize) -> String {
+    let (i, j, relation) = match position {
+        IkPosition::Parallel23 => (2, 3, "parallel"),
+        IkPosition::Parallel12 => (1, 2, "parallel"),
+        IkPosition::Meet12 => (1, 2, "meet"),
+        IkPosition::Meet23 => (2, 3, "meet"),
+        IkPosition::Meet12Prismatic3 => (1, 2, "meet"),
+        IkPosition::General => (1, 3, "in general position"),
+    };
+    let (i, j) = (axis(i).min(axis(j)), axis(i).max(axis(j)));
+    let mut arm = if position == IkPosition::General {
+        format!("axes {i} to {j} {relation} (a quartic)")
+    } else {
+        format!("axes {i} and {j} {relation}")
+    };
+    if position == IkPosition::Meet12Prismatic3 {
+        arm += &format!(", joint {} prismatic", axis(3));
+    }
+    arm
 }
 
 type M4 = nalgebra::Matrix4<f64>;
@@ -407,16 +430,33 @@ pub fn recognise_with(
         });
     }
     if n == 2 || n == 3 {
-        if chain.kinds.iter().any(|k| *k != JointKind::Revolute) {
-            return Err(
-                "a 2- or 3-joint chain with a prismatic joint (the planar family is revolute)"
-                    .into(),
-            );
+        let revolute = chain.kinds.iter().all(|k| *k == JointKind::Revolute);
+        let planar = if !revolute {
+            Err("a prismatic joint (the planar family is revolute)".to_string())
+        } else if !is_identity(&chain.base) {
+            Err("a base transform (alpha0 or a0 != 0)".to_string())
+        } else {
+            planar(&chain)
+        };
+        if n == 2 || planar.is_ok() {
+            return planar;
         }
-        if !is_identity(&chain.base) {
-            return Err("a planar chain with a base transform (alpha0 or a0 != 0)".into());
-        }
-        return planar(&chain);
+        // Three joints off a plane: a positioning arm.
+        return decomposition::positioning(&chain.poe())
+            .map(|t| {
+                (
+                    Family::Positioning {
+                        position: t.position,
+                    },
+                    Solver::Positioning(t),
+                )
+            })
+            .map_err(|why| {
+                format!(
+                    "not planar ({}), and no position split ({why})",
+                    planar.unwrap_err()
+                )
+            });
     }
     if !(n == 5 || n == 6) {
         return Err(format!(

@@ -293,7 +293,13 @@ fn ik_closed_form_items(family: &Family, solver: &crate::ik::Solver) -> TokenStr
         }
         other => {
             let (table, call, kernel) = solver_table(other);
-            let doc = format!(" Closed-form inverse kinematics: every branch (see `{kernel}`).");
+            let doc = if matches!(other, crate::ik::Solver::Positioning(_)) {
+                format!(
+                    " Closed-form position inverse kinematics: every configuration that puts the tool origin at the target's translation (see `{kernel}`); the target's rotation is not used."
+                )
+            } else {
+                format!(" Closed-form inverse kinematics: every branch (see `{kernel}`).")
+            };
             quote! {
                 #table
                 #[doc = #doc]
@@ -403,28 +409,13 @@ fn solver_table(solver: &crate::ik::Solver) -> (TokenStream, TokenStream, &'stat
                 "dhgen_kernels::planar::ik_planar",
             )
         }
-        crate::ik::Solver::Pieper(t) => {
-            let chain = chain_literal(&t.chain);
-            let position =
-                syn::Ident::new(&format!("{:?}", t.position), proc_macro2::Span::call_site());
-            (
-                quote! {
-                    pub use kernels::tables::{IkChain, IkPieperTable, IkPosition};
-                    /// This robot's constants for the closed-form solver: its chain in
-                    /// product-of-exponentials form at q = 0.
-                    #allow
-                    pub const IK_PIEPER_TABLE: IkPieperTable = IkPieperTable {
-                        chain: #chain, position: IkPosition::#position,
-                    };
-                },
-                quote!(kernels::pieper::ik_pieper::<PlatformMath>(
-                    &IK_PIEPER_TABLE,
-                    &LIMITS,
-                    target
-                )),
-                "dhgen_kernels::pieper::ik_pieper",
-            )
-        }
+        crate::ik::Solver::Pieper(t) => pieper_table(
+            t,
+            quote!(IK_PIEPER_TABLE),
+            " This robot's constants for the closed-form solver: its chain in product-of-exponentials form at q = 0.",
+            quote!(kernels::pieper::ik_pieper),
+            "dhgen_kernels::pieper::ik_pieper",
+        ),
         crate::ik::Solver::Parallel(t) => {
             let (chain, decoupled) = (chain_literal(&t.chain), t.decoupled);
             (
@@ -445,11 +436,43 @@ fn solver_table(solver: &crate::ik::Solver) -> (TokenStream, TokenStream, &'stat
                 "dhgen_kernels::three_parallel::ik_three_parallel",
             )
         }
+        crate::ik::Solver::Positioning(t) => pieper_table(
+            t,
+            quote!(IK_POSITION_TABLE),
+            " This robot's constants for the position solver: its chain in product-of-exponentials form at q = 0, padded with three virtual axes meeting at the tool origin.",
+            quote!(kernels::pieper::ik_pieper_position),
+            "dhgen_kernels::pieper::ik_pieper_position",
+        ),
         // Not nested: `derive` wraps only the structured six-joint solvers.
         crate::ik::Solver::Free(_)
         | crate::ik::Solver::Calibrated(_)
         | crate::ik::Solver::General(_) => (quote!(), quote!(IkSolutionSet::empty()), ""),
     }
+}
+
+/// A Pieper table constant named `name` and the call of `kernel` on it.
+fn pieper_table(
+    t: &crate::ik::IkPieperTable,
+    name: TokenStream,
+    doc: &str,
+    kernel: TokenStream,
+    kernel_name: &'static str,
+) -> (TokenStream, TokenStream, &'static str) {
+    let allow = emit::allow_attrs();
+    let chain = chain_literal(&t.chain);
+    let position = syn::Ident::new(&format!("{:?}", t.position), proc_macro2::Span::call_site());
+    (
+        quote! {
+            pub use kernels::tables::{IkChain, IkPieperTable, IkPosition};
+            #[doc = #doc]
+            #allow
+            pub const #name: IkPieperTable = IkPieperTable {
+                chain: #chain, position: IkPosition::#position,
+            };
+        },
+        quote!(#kernel::<PlatformMath>(&#name, &LIMITS, target)),
+        kernel_name,
+    )
 }
 
 /// An `IkChain` literal.

@@ -129,6 +129,9 @@ fn huge_and_non_finite_targets_give_no_solution() {
         ("iiwa14", dhgen_generated::iiwa14::fk(&[0.1; 7]), |t| {
             dhgen_generated::iiwa14::ik_free(t, 0.1).len()
         }),
+        ("oblique3", dhgen_generated::oblique3::fk(&[0.1; 3]), |t| {
+            dhgen_generated::oblique3::ik(t).len()
+        }),
     ];
     let qi = [0.1; 7];
     let ti = dhgen_generated::iiwa14::fk(&qi);
@@ -628,4 +631,82 @@ fn general_solver_on_bad_and_singular_targets() {
             assert!(apart, "near-duplicates {s:?} and {u:?}");
         }
     }
+}
+
+/// A three-joint positioning arm: 20,000 random configurations within the
+/// limits; every solution puts the tool origin at the target's position (to
+/// 1e-9 m, the rotation not being part of the target), and the
+/// configuration is among them (1e-7 rad) except where the position
+/// Jacobian is near singular (the target on a boundary of the workspace,
+/// where two solutions merge).
+fn positioning_round_trip(
+    name: &str,
+    limits: &[[f64; 2]; 3],
+    fk: fn(&[f64; 3]) -> [[f64; 4]; 4],
+    jacobian: fn(&[f64; 3]) -> [[f64; 3]; 6],
+    ik: fn(&[[f64; 4]; 4]) -> Vec<[f64; 3]>,
+    seed: u64,
+) {
+    let mut rng = SplitMix64::new(seed);
+    let (mut misses, mut count) = (0, 0);
+    for _ in 0..CONFIGS {
+        let q = rng.within(limits, 2.0 * std::f64::consts::PI);
+        let target = fk(&q);
+        let sols = ik(&target);
+        count += sols.len();
+        for s in &sols {
+            assert!(s.iter().all(|x| x.is_finite()), "{s:?}");
+            let err = max_diff(&fk(s), &target, 3..4);
+            assert!(err < 1e-9, "{name}: {s:?} for {q:?} off by {err:e}");
+        }
+        if !sols
+            .iter()
+            .any(|s| (0..3).all(|j| angle_diff(s[j], q[j]) < 1e-7))
+        {
+            // |det| of the linear rows against the product of their norms.
+            let j = jacobian(&q);
+            let col = |c: usize| [j[0][c], j[1][c], j[2][c]];
+            let (a, b, c) = (col(0), col(1), col(2));
+            let det = a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
+                + a[2] * (b[0] * c[1] - b[1] * c[0]);
+            let norm = |v: [f64; 3]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+            let scale = norm(a) * norm(b) * norm(c);
+            assert!(det.abs() < 1e-3 * scale, "{name}: misses {q:?}: {sols:?}");
+            misses += 1;
+        }
+    }
+    eprintln!(
+        "{name}: {misses} misses in {CONFIGS}; {:.2} solutions per target",
+        count as f64 / CONFIGS as f64
+    );
+    assert!(
+        misses as f64 <= 1e-4 * CONFIGS as f64,
+        "{name}: {misses} misses"
+    );
+}
+
+#[test]
+fn oblique3_round_trip() {
+    use dhgen_generated::oblique3 as m;
+    positioning_round_trip(
+        "oblique3",
+        &m::LIMITS,
+        m::fk,
+        m::jacobian,
+        |t| m::ik(t).as_slice().to_vec(),
+        31,
+    );
+}
+
+#[test]
+fn elbow3_round_trip() {
+    use dhgen_generated::elbow3 as m;
+    positioning_round_trip(
+        "elbow3",
+        &m::LIMITS,
+        m::fk,
+        m::jacobian,
+        |t| m::ik(t).as_slice().to_vec(),
+        32,
+    );
 }

@@ -18,7 +18,7 @@
 use super::math::Math;
 use super::numeric_ik::ik_is_rigid;
 use super::rotations::{IkAngles, ik_apply, ik_chain_target};
-use super::solutions::{IkBranch, IkSolutionSet};
+use super::solutions::{IkBranch, IkSolutionSet, ik_wrap};
 use super::subproblems::{
     IkTrig, IkV3, ik_axpy, ik_cross, ik_dot, ik_ellipses, ik_neg, ik_norm, ik_rot, ik_rot_t,
     ik_sp1, ik_sp1_scaled, ik_sp2, ik_sp3, ik_sp4, ik_sub,
@@ -275,6 +275,57 @@ pub fn ik_pieper<M: Math>(
             elbow: arm.elbow,
         };
         out.push_chain(q, c.reversed, prismatic3.then_some(2), limits, branch);
+    }
+    out
+}
+
+/// Closed-form position inverse kinematics of a three-joint chain (a
+/// positioning arm): every configuration that puts the tool origin at the
+/// target's translation, up to 4. The target's rotation is not used; the
+/// target must still be a finite rigid transform within
+/// `IK_MAX_TRANSLATION`, else there is no solution.
+///
+/// `t` is the chain padded to six joints with three virtual axes meeting at
+/// the tool origin (a spherical wrist that would absorb any orientation), so
+/// the problem is the position problem `ik_pieper` solves first, with the
+/// wrist centre at the tool origin: every split of `IkPosition` applies.
+/// Where a subproblem leaves an angle free (the target on axis 1), it is
+/// held at 0.
+#[inline(always)]
+pub fn ik_pieper_position<M: Math>(
+    t: &IkPieperTable,
+    limits: &[[f64; 2]; 3],
+    target: &[[f64; 4]; 4],
+) -> IkSolutionSet<3> {
+    let mut out = IkSolutionSet::empty();
+    if !ik_is_rigid(target) {
+        return out;
+    }
+    let c = &t.chain;
+    let (r06, p) = ik_chain_target(c, target);
+    // p_6T is 0 (the virtual wrist centre is the tool origin); kept for a
+    // table whose tool lies off it.
+    let w = ik_sub(ik_sub(p, c.p[0]), ik_apply(&r06, c.p[6]));
+    let (arms, na) = ik_position::<M>(t, w);
+    let prismatic3 = matches!(t.position, IkPosition::Meet12Prismatic3);
+    for arm in &arms[..na] {
+        let mut within = true;
+        let q = core::array::from_fn(|j| {
+            let [lo, hi] = limits[j];
+            let v = if j == 2 && prismatic3 {
+                arm.d3
+            } else {
+                ik_wrap(M::atan2(arm.t[j].1, arm.t[j].0), lo, hi)
+            };
+            within &= v >= lo && v <= hi;
+            v
+        });
+        let branch = IkBranch {
+            shoulder: arm.shoulder,
+            wrist: false,
+            elbow: arm.elbow,
+        };
+        out.push(q, branch, 0.0, within);
     }
     out
 }

@@ -71,6 +71,17 @@ pub fn ik_pieper(
     dhgen_kernels::pieper::ik_pieper::<Libm>(t, limits, target)
 }
 
+/// Every configuration of a three-joint positioning chain that puts its
+/// tool origin at the target's position, with the padded table `t` (see
+/// [`dhgen_kernels::pieper::ik_pieper_position`]).
+pub fn ik_pieper_position(
+    t: &IkPieperTable,
+    limits: &[[f64; 2]; 3],
+    target: &[[f64; 4]; 4],
+) -> IkSolutionSet<3> {
+    dhgen_kernels::pieper::ik_pieper_position::<Libm>(t, limits, target)
+}
+
 /// Every closed-form solution of a six-joint chain with three consecutive
 /// parallel axes, with table `t` (see
 /// [`dhgen_kernels::three_parallel::ik_three_parallel`]).
