@@ -13,7 +13,8 @@ use dhgen_codegen::ik::{Family, Solver, recognise};
 use dhgen_runtime::DhChain;
 use dhgen_runtime::ik::{
     IK_GENERAL_SOLUTIONS, IkSolutionSet, ik_free, ik_general, ik_pieper, ik_pieper_position,
-    ik_planar, ik_polish, ik_polish_to, ik_three_parallel, ik_ur, ik_wrist,
+    ik_pieper_position_roll, ik_planar, ik_polish, ik_polish_to, ik_three_parallel, ik_ur,
+    ik_wrist,
 };
 use dhgen_runtime::nalgebra::SVector;
 use proptest::prelude::*;
@@ -836,7 +837,8 @@ proptest! {
 /// A three-joint chain of one of the position splits: `kind` 0 axes 2 and 3
 /// parallel, 1 axes 1 and 2 parallel, 2 axes 1 and 2 meeting, 3 axes 2 and 3
 /// meeting, 4 none of these (the quartic), 5 axes 1 and 2 meeting with joint
-/// 3 prismatic; other dimensions random, a tool offset.
+/// 3 prismatic, 6 axes 1 and 2 parallel with joint 3 prismatic along them (a
+/// SCARA); other dimensions random, a tool offset.
 fn positioning_robot(kind: u8, twists: &[f64], lengths: &[f64], offsets: &[f64]) -> Robot {
     let mut alpha = [twists[0], twists[1], twists[2]];
     let mut a = [lengths[0], lengths[1], lengths[2]];
@@ -853,6 +855,11 @@ fn positioning_robot(kind: u8, twists: &[f64], lengths: &[f64], offsets: &[f64])
             a[1] = 0.0;
             d[2] = 0.0;
         }
+        // A SCARA: axes 1 and 2 parallel, joint 3 sliding along them.
+        6 => {
+            alpha[0] = 0.0;
+            alpha[1] = 0.0;
+        }
         _ => {}
     }
     let mut r = dh_robot(
@@ -862,7 +869,7 @@ fn positioning_robot(kind: u8, twists: &[f64], lengths: &[f64], offsets: &[f64])
         &[offsets[0], offsets[1], offsets[2], 0.0, 0.0, offsets[3]],
         lengths[6],
     );
-    if kind == 5 {
+    if kind == 5 || kind == 6 {
         r.joints[2].kind = JointKind::Prismatic;
     }
     // A tool row off every axis: the point to place is not on axis 3.
@@ -909,27 +916,93 @@ fn positioning_round_trip(r: &Robot, q: &[f64]) -> Result<(), String> {
     Ok(())
 }
 
+/// `round_trip` on `standard` and on its modified-DH form (base twist and
+/// offset `base`) at every configuration of `qs`.
+fn both_conventions(
+    standard: &Robot,
+    base: (f64, f64),
+    qs: &[Vec<f64>],
+    round_trip: fn(&Robot, &[f64]) -> Result<(), String>,
+) -> Result<(), String> {
+    let modified = to_modified(standard, base.0, base.1);
+    for r in [standard, &modified] {
+        for q in qs {
+            round_trip(r, q).map_err(|e| format!("{:?}: {e}", r.convention))?;
+        }
+    }
+    Ok(())
+}
+
+/// A four-joint arm whose tool origin lies on axis 4: the first three
+/// joints of `positioning_robot`'s split `kind`, then a revolute joint with
+/// `a4 = 0`, any twist and offset, and no tool offset.
+fn roll_robot(kind: u8, twists: &[f64], lengths: &[f64], offsets: &[f64]) -> Robot {
+    let three = positioning_robot(kind, twists, lengths, offsets);
+    let rows: Vec<DhRow> = three.joints.iter().map(|j| j.dh).collect();
+    let alpha = [rows[0].alpha, rows[1].alpha, rows[2].alpha, twists[3]];
+    let a = [rows[0].a, rows[1].a, rows[2].a, 0.0];
+    let d = [rows[0].d, rows[1].d, rows[2].d, lengths[7]];
+    let theta = [
+        rows[0].theta,
+        rows[1].theta,
+        rows[2].theta,
+        offsets[4],
+        0.0,
+        offsets[3],
+    ];
+    let mut r = dh_robot(&alpha, &a, &d, &theta, 0.0);
+    r.joints[2].kind = three.joints[2].kind;
+    r.joints.iter_mut().for_each(|j| j.limits = None);
+    r
+}
+
+fn roll_round_trip(r: &Robot, q: &[f64]) -> Result<(), String> {
+    let (family, solver) = recognise(r).map_err(|e| format!("not recognised: {e}"))?;
+    let Solver::PositionRoll(table) = &solver else {
+        return Err(format!("{family:?}"));
+    };
+    let chain = chain_of::<4>(r);
+    let qa: [f64; 4] = std::array::from_fn(|i| q[i]);
+    let m = chain.fk(&SVector::from(qa));
+    let target: [[f64; 4]; 4] = std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)]));
+    let sols = ik_pieper_position_roll(table, &[[f64::NEG_INFINITY, f64::INFINITY]; 4], &target);
+    for s in sols.as_slice() {
+        let f = chain.fk(&SVector::from(*s));
+        if (f - m).amax() > 1e-9 {
+            return Err(format!(
+                "{family:?}: solution {s:?} off by {:e}",
+                (f - m).amax()
+            ));
+        }
+    }
+    if !near_singular(&chain, &qa) && !contains(r, sols.as_slice(), &qa) {
+        return Err(format!(
+            "{family:?}: q = {q:?} not among {:?}",
+            sols.as_slice()
+        ));
+    }
+    Ok(())
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(64))]
-    /// Random three-joint positioning arms of every split, in both
-    /// conventions: every solution places the tool origin, and the
-    /// configuration is among them.
+    /// Random three-joint positioning arms of every split of the position
+    /// problem, and the same arms with a fourth joint whose axis passes
+    /// through the tool origin (SCARAs among them), in both conventions:
+    /// every solution places the tool origin (three joints) or reaches the
+    /// target pose (four), and the configuration is among them.
     #[test]
-    fn random_positioning_arms_round_trip(
-        kind in 0u8..6,
-        twists in prop::collection::vec(prop_oneof![0.3f64..2.8, -2.8f64..-0.3], 3),
-        lengths in prop::collection::vec(prop_oneof![0.05f64..0.6, -0.6f64..-0.05], 7),
-        offsets in prop::collection::vec(-3.0f64..3.0, 4),
-        qs in prop::collection::vec(prop::collection::vec(-3.1f64..3.1, 3), 20),
+    fn random_positioning_and_roll_arms_round_trip(
+        kind in 0u8..7,
+        twists in prop::collection::vec(prop_oneof![0.3f64..2.8, -2.8f64..-0.3], 4),
+        lengths in prop::collection::vec(prop_oneof![0.05f64..0.6, -0.6f64..-0.05], 8),
+        offsets in prop::collection::vec(-3.0f64..3.0, 5),
+        qs in prop::collection::vec(prop::collection::vec(-3.1f64..3.1, 4), 20),
         base in (-3.0f64..3.0, -0.5f64..0.5),
     ) {
-        let standard = positioning_robot(kind, &twists, &lengths, &offsets);
-        let modified = to_modified(&standard, base.0, base.1);
-        for r in [&standard, &modified] {
-            for q in &qs {
-                let res = positioning_round_trip(r, q);
-                prop_assert!(res.is_ok(), "kind {kind}, {:?}: {}", r.convention, res.unwrap_err());
-            }
-        }
+        let three = both_conventions(&positioning_robot(kind, &twists, &lengths, &offsets), base, &qs, positioning_round_trip);
+        prop_assert!(three.is_ok(), "three joints, kind {kind}: {}", three.unwrap_err());
+        let four = both_conventions(&roll_robot(kind, &twists, &lengths, &offsets), base, &qs, roll_round_trip);
+        prop_assert!(four.is_ok(), "four joints, kind {kind}: {}", four.unwrap_err());
     }
 }

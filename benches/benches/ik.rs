@@ -1,7 +1,7 @@
 //! Inverse kinematics: dhgen's closed form (all branches) for ur5, the
 //! five-joint excavator, puma560 and rx90 (spherical wrist; rx90 in modified
 //! DH), the general subproblem decomposition (stanford_rtb, shoulder6), the
-//! three-joint positioning arms (elbow3, oblique3), the
+//! three-joint positioning arms (elbow3, oblique3), a SCARA, the
 //! seven-joint arms with a free joint (iiwa14, panda), the general 6R
 //! solver (general6r, jaco2, crx_type) against k's numeric solver on the
 //! same general arm, rs-opw-kinematics'
@@ -21,7 +21,7 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use dhgen_benches::IterKept;
 use dhgen_generated::{
     crx_type, elbow3, excavator5, general6r, iiwa14, irb2400, jaco2, oblique3, panda,
-    parallel_offset6, puma560, rx90, shoulder6, stanford_rtb, ur5, ur10e_calibrated,
+    parallel_offset6, puma560, rx90, scara, shoulder6, stanford_rtb, ur5, ur10e_calibrated,
     wrist_general6,
 };
 use k::nalgebra as kna;
@@ -186,6 +186,13 @@ fn closed_form(c: &mut Criterion) {
     assert!(!oblique3::ik(&target_b).is_empty());
     g.bench_function("dhgen_oblique3", |b| {
         b.iter_kept(|| oblique3::ik(black_box(&target_b)))
+    });
+    // A SCARA (four joints, the tool origin on axis 4): the position split
+    // for joints 1-3, joint 4 by SP1.
+    let target_s4 = scara::fk(&[0.3, 0.5, 0.1, 0.2]);
+    assert!(!scara::ik(&target_s4).is_empty());
+    g.bench_function("dhgen_scara", |b| {
+        b.iter_kept(|| scara::ik(black_box(&target_s4)))
     });
     // A calibrated UR10e: the nominal UR closed form, every branch polished
     // by Newton's method on the real table.

@@ -31,12 +31,17 @@ fn pieper_points(poe: &Poe) -> Result<(IkPosition, Vec<V3>), String> {
     o[5] = c;
     let revolute = !poe.prismatic[a1] && !poe.prismatic[a2];
     let position = if revolute && poe.prismatic[a3] {
-        let m = poe.meet(a1, a2).ok_or(
-            "joint 3 prismatic with axes 1 and 2 not meeting (only the meeting case is solved)",
-        )?;
-        o[a1] = m;
-        o[a2] = m;
-        IkPosition::Meet12Prismatic3
+        if poe.parallel(a1, a2) && poe.parallel(a2, a3) {
+            // A SCARA: the stroke along the parallel axes.
+            IkPosition::Parallel12Prismatic3
+        } else {
+            let m = poe
+                .meet(a1, a2)
+                .ok_or("joint 3 prismatic with axes 1 and 2 neither meeting nor parallel to it")?;
+            o[a1] = m;
+            o[a2] = m;
+            IkPosition::Meet12Prismatic3
+        }
     } else if !revolute {
         return Err("a prismatic joint among joints 1 and 2".into());
     } else if poe.parallel(a2, a3) {
@@ -160,6 +165,53 @@ pub fn positioning(poe: &Poe) -> Result<IkPieperTable, String> {
     }
     let (position, o) =
         pieper_points(&padded).map_err(|e| e.replace("axes 4, 5, 6", "the virtual wrist"))?;
+    Ok(IkPieperTable {
+        chain: chain_table(&padded, &o, false),
+        position,
+    })
+}
+
+/// The table of a four-joint arm whose tool origin lies on axis 4 for
+/// `dhgen_kernels::pieper::ik_pieper_position_roll`: the chain padded with
+/// two virtual axes through the tool origin, square to axis 4 and to each
+/// other, so that axes 4, 5, 6 form a spherical wrist there and joints 1-3
+/// place its centre. Or why there is none.
+pub fn position_roll(poe: &Poe) -> Result<IkPieperTable, String> {
+    if poe.h.len() != 4 {
+        return Err(format!(
+            "{} joints (a roll at the tool takes 4)",
+            poe.h.len()
+        ));
+    }
+    if poe.prismatic[3] {
+        return Err("joint 4 prismatic".into());
+    }
+    let tip = poe.tool.fixed_view::<3, 1>(0, 3).into_owned();
+    let (h4, o4) = (poe.h[3], poe.o[3]);
+    let off = (tip - o4) - h4 * h4.dot(&(tip - o4));
+    if off.norm() > crate::poe::TOLERANCE {
+        return Err(format!(
+            "the tool origin is {:.3e} m off axis 4 (the position would depend on joint 4)",
+            off.norm()
+        ));
+    }
+    // Two unit vectors square to h4 and to each other.
+    let seed = if h4.x.abs() < 0.9 { V3::x() } else { V3::y() };
+    let h5 = (seed - h4 * h4.dot(&seed)).normalize();
+    let h6 = h4.cross(&h5);
+    let mut padded = poe.clone();
+    padded.o[3] = tip;
+    for axis in [h5, h6] {
+        padded.h.push(axis);
+        padded.o.push(tip);
+        padded.prismatic.push(false);
+    }
+    let (position, o) = pieper_points(&padded).map_err(|e| {
+        e.replace(
+            "axes 4, 5, 6 do not meet in one point",
+            "axis 4 misses the tool origin",
+        )
+    })?;
     Ok(IkPieperTable {
         chain: chain_table(&padded, &o, false),
         position,

@@ -33,7 +33,9 @@
 //! decomposition (`decomposition`): six joints with three consecutive axes
 //! meeting in a point or parallel, seven joints with one joint held, and
 //! three-joint chains off a plane (positioning arms: the tool origin placed,
-//! up to 4 solutions, by the position split of the six-joint solver). A
+//! up to 4 solutions, by the position split of the six-joint solver), and
+//! four-joint chains whose tool origin lies on axis 4 (a SCARA: that split,
+//! then joint 4 by SP1). A
 //! six-joint table within calibration distance of one of these structures
 //! gets the nominal structure's solver, polished by Newton's method.
 //! Everything else gets the numeric solver only, and `dhgen check` says why.
@@ -125,6 +127,13 @@ pub enum Family {
         /// How the position problem splits.
         position: IkPosition,
     },
+    /// Four joints whose tool origin lies on axis 4: the tool origin placed
+    /// by joints 1-3 as for `Positioning`, joint 4 turning the tool about
+    /// its axis (`ik_pieper_position_roll`).
+    PositionRoll {
+        /// How the position problem splits.
+        position: IkPosition,
+    },
     /// Seven revolute joints, one held at a given angle (`ik_free`), the
     /// other six of the `Pieper` kind.
     FreeJoint {
@@ -158,6 +167,8 @@ pub enum Solver {
     General(Box<IkGeneralTable>),
     /// The three-joint position solver (a padded six-joint table).
     Positioning(IkPieperTable),
+    /// The four-joint position-and-roll solver (a padded six-joint table).
+    PositionRoll(IkPieperTable),
 }
 
 impl Family {
@@ -239,6 +250,12 @@ impl Family {
                     "{place}, {arm}: closed form by subproblems (product of exponentials), up to 8 branches"
                 );
             }
+            Family::PositionRoll { position } => {
+                return format!(
+                    "four joints, the tool origin on axis 4, {}: the tool origin by subproblems, joint 4 by SP1, up to 4 solutions (targets whose rotation the arm cannot reach have none)",
+                    position_words(*position, |i| i)
+                );
+            }
             Family::Positioning { position } => {
                 return format!(
                     "positioning arm (3 joints, not planar), {}: the tool origin at the target's position by subproblems, up to 4 solutions (the target's rotation is not used)",
@@ -259,6 +276,7 @@ fn position_words(position: IkPosition, axis: impl Fn(usize) -> usize) -> String
         IkPosition::Meet12 => (1, 2, "meet"),
         IkPosition::Meet23 => (2, 3, "meet"),
         IkPosition::Meet12Prismatic3 => (1, 2, "meet"),
+        IkPosition::Parallel12Prismatic3 => (1, 2, "parallel"),
         IkPosition::General => (1, 3, "in general position"),
     };
     let (i, j) = (axis(i).min(axis(j)), axis(i).max(axis(j)));
@@ -267,7 +285,7 @@ fn position_words(position: IkPosition, axis: impl Fn(usize) -> usize) -> String
     } else {
         format!("axes {i} and {j} {relation}")
     };
-    if position == IkPosition::Meet12Prismatic3 {
+    if position.prismatic3() {
         arm += &format!(", joint {} prismatic", axis(3));
     }
     arm
@@ -458,10 +476,18 @@ pub fn recognise_with(
                 )
             });
     }
+    if n == 4 {
+        return decomposition::position_roll(&chain.poe()).map(|t| {
+            (
+                Family::PositionRoll {
+                    position: t.position,
+                },
+                Solver::PositionRoll(t),
+            )
+        });
+    }
     if !(n == 5 || n == 6) {
-        return Err(format!(
-            "{n} joints: the closed forms take 2, 3, 5, 6 or 7 joints"
-        ));
+        return Err(format!("{n} joints: the closed forms take 2 to 7 joints"));
     }
     let ur = ur(&chain);
     if n == 5 {

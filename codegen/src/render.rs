@@ -293,7 +293,11 @@ fn ik_closed_form_items(family: &Family, solver: &crate::ik::Solver) -> TokenStr
         }
         other => {
             let (table, call, kernel) = solver_table(other);
-            let doc = if matches!(other, crate::ik::Solver::Positioning(_)) {
+            let doc = if matches!(other, crate::ik::Solver::PositionRoll(_)) {
+                format!(
+                    " Closed-form inverse kinematics of a four-joint arm with its tool origin on axis 4: every configuration reaching the target (see `{kernel}`); a target whose rotation the arm cannot reach has no solution."
+                )
+            } else if matches!(other, crate::ik::Solver::Positioning(_)) {
                 format!(
                     " Closed-form position inverse kinematics: every configuration that puts the tool origin at the target's translation (see `{kernel}`); the target's rotation is not used."
                 )
@@ -442,6 +446,13 @@ fn solver_table(solver: &crate::ik::Solver) -> (TokenStream, TokenStream, &'stat
             " This robot's constants for the position solver: its chain in product-of-exponentials form at q = 0, padded with three virtual axes meeting at the tool origin.",
             quote!(kernels::pieper::ik_pieper_position),
             "dhgen_kernels::pieper::ik_pieper_position",
+        ),
+        crate::ik::Solver::PositionRoll(t) => pieper_table(
+            t,
+            quote!(IK_POSITION_TABLE),
+            " This robot's constants for the position-and-roll solver: its chain in product-of-exponentials form at q = 0, padded with two virtual axes meeting axis 4 at the tool origin.",
+            quote!(kernels::pieper::ik_pieper_position_roll),
+            "dhgen_kernels::pieper::ik_pieper_position_roll",
         ),
         // Not nested: `derive` wraps only the structured six-joint solvers.
         crate::ik::Solver::Free(_)

@@ -129,6 +129,9 @@ fn huge_and_non_finite_targets_give_no_solution() {
         ("iiwa14", dhgen_generated::iiwa14::fk(&[0.1; 7]), |t| {
             dhgen_generated::iiwa14::ik_free(t, 0.1).len()
         }),
+        ("scara", dhgen_generated::scara::fk(&[0.1; 4]), |t| {
+            dhgen_generated::scara::ik(t).len()
+        }),
         ("oblique3", dhgen_generated::oblique3::fk(&[0.1; 3]), |t| {
             dhgen_generated::oblique3::ik(t).len()
         }),
@@ -709,4 +712,57 @@ fn elbow3_round_trip() {
         |t| m::ik(t).as_slice().to_vec(),
         32,
     );
+}
+
+/// A four-joint arm with its tool origin on axis 4 (the SCARA): 20,000
+/// random configurations within the limits; every solution reaches the
+/// whole target pose (1e-9), and the configuration is among them (1e-7)
+/// except near a singular one.
+#[test]
+fn scara_round_trip() {
+    use dhgen_generated::scara as m;
+    let mut rng = SplitMix64::new(33);
+    let (mut misses, mut count) = (0, 0);
+    for _ in 0..CONFIGS {
+        let q = rng.within(&m::LIMITS, 2.0 * std::f64::consts::PI);
+        let target = m::fk(&q);
+        let sols = m::ik(&target);
+        count += sols.len();
+        for s in sols.as_slice() {
+            let err = max_diff(&m::fk(s), &target, 0..4);
+            assert!(err < 1e-9, "{s:?} for {q:?} off by {err:e}");
+        }
+        let hit = sols.as_slice().iter().any(|s| {
+            (0..4).all(|j| {
+                if m::PRISMATIC[j] {
+                    (s[j] - q[j]).abs() < 1e-7
+                } else {
+                    angle_diff(s[j], q[j]) < 1e-7
+                }
+            })
+        });
+        if !hit {
+            // The elbow (joint 2) straight: the two arms merge.
+            assert!(
+                angle_diff(q[1], 0.0) < 1e-3 || angle_diff(q[1], std::f64::consts::PI) < 1e-3,
+                "misses {q:?}: {:?}",
+                sols.as_slice()
+            );
+            misses += 1;
+        }
+    }
+    eprintln!(
+        "scara: {misses} misses in {CONFIGS}; {:.2} solutions per target",
+        count as f64 / CONFIGS as f64
+    );
+    assert!(misses as f64 <= 1e-4 * CONFIGS as f64, "{misses} misses");
+    // A rotation the arm cannot reach (a tilt of the tool axis): none.
+    let mut tilted = m::fk(&[0.3, 0.5, 0.1, 0.2]);
+    let (c, s) = (0.1f64.cos(), 0.1f64.sin());
+    let r: [[f64; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| tilted[i][j]));
+    for i in 0..3 {
+        tilted[i][1] = c * r[i][1] - s * r[i][2];
+        tilted[i][2] = s * r[i][1] + c * r[i][2];
+    }
+    assert!(m::ik(&tilted).is_empty(), "{:?}", m::ik(&tilted).as_slice());
 }

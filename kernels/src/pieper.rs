@@ -169,6 +169,20 @@ fn ik_position<M: Math>(t: &IkPieperTable, w: IkV3) -> ([IkArm; 4], usize) {
                 }
             }
         }
+        IkPosition::Parallel12Prismatic3 => {
+            // R1 and R2 keep components along h1 = +-h2, R3 = I, h3 along h1:
+            // h1 . w = h1 . (p12 + p23 + p34) + q3 (h1 . h3).
+            let c = ik_axpy(ik_axpy(p12, 1.0, p23), 1.0, p34);
+            let d3 = (ik_dot(h1, w) - ik_dot(h1, c)) / ik_dot(h1, h3);
+            // Then |R1^T w - p12| = |v| with v = p23 + q3 h3 + p34 (SP3 on
+            // q1), and R2 v = R1^T w - p12 (SP1 on q2).
+            let v = ik_axpy(ik_axpy(p23, 1.0, p34), d3, h3);
+            let (t1, n1) = ik_sp3::<M>(ik_neg(h1), w, p12, ik_norm::<M>(v), slack);
+            for (i, &q1) in t1[..n1].iter().enumerate() {
+                let u = ik_sub(ik_rot_t(h1, q1, w), p12);
+                push([q1, ik_sp1::<M>(h2, v, u), zero], d3, i, 0);
+            }
+        }
     }
     (arms, n)
 }
@@ -198,7 +212,7 @@ pub fn ik_pieper<M: Math>(
     let [h1, h2, h3, h4, h5, h6] = c.h;
     let w = ik_sub(ik_sub(p, c.p[0]), ik_apply(&r06, c.p[6]));
     let (arms, na) = ik_position::<M>(t, w);
-    let prismatic3 = matches!(t.position, IkPosition::Meet12Prismatic3);
+    let prismatic3 = t.position.prismatic3();
     // A vector normal to h6 (h5's normal part: h5 is not along h6 on a wrist
     // with three distinct axes) for SP1 on q6.
     let u = ik_axpy(h5, -ik_dot(h5, h6), h6);
@@ -209,7 +223,7 @@ pub fn ik_pieper<M: Math>(
     let shared = match t.position {
         IkPosition::Parallel23 | IkPosition::Meet23 => 0,
         IkPosition::Parallel12 | IkPosition::Meet12 => 2,
-        IkPosition::Meet12Prismatic3 | IkPosition::General => 3,
+        IkPosition::Meet12Prismatic3 | IkPosition::Parallel12Prismatic3 | IkPosition::General => 3,
     };
     let mut shared_lanes = [usize::MAX; 2];
     // Per wrist solution: the arm it belongs to, its root, the six lanes.
@@ -279,6 +293,60 @@ pub fn ik_pieper<M: Math>(
     out
 }
 
+/// The arms (joints 1-3) that put the tool origin of a padded positioning
+/// table at the target's position, with the target's `R_06`; `None` for a
+/// target the solvers do not take.
+#[inline(always)]
+fn position_arms<M: Math>(
+    t: &IkPieperTable,
+    target: &[[f64; 4]; 4],
+) -> Option<([[f64; 3]; 3], [IkArm; 4], usize)> {
+    if !ik_is_rigid(target) {
+        return None;
+    }
+    let c = &t.chain;
+    let (r06, p) = ik_chain_target(c, target);
+    // p_6T is 0 (the virtual wrist centre is the tool origin); kept for a
+    // table whose tool lies off it.
+    let w = ik_sub(ik_sub(p, c.p[0]), ik_apply(&r06, c.p[6]));
+    let (arms, na) = ik_position::<M>(t, w);
+    Some((r06, arms, na))
+}
+
+/// An arm's joint values (with `q4` as joint 4 where given) wrapped into
+/// `limits`, pushed with its branch flags.
+#[inline(always)]
+fn push_arm<M: Math, const N: usize>(
+    out: &mut IkSolutionSet<N>,
+    arm: &IkArm,
+    q4: Option<IkTrig>,
+    prismatic3: bool,
+    limits: &[[f64; 2]; N],
+) {
+    let mut within = true;
+    let q = core::array::from_fn(|j| {
+        let [lo, hi] = limits[j];
+        let v = if j == 2 && prismatic3 {
+            arm.d3
+        } else {
+            let (cq, sq) = if j == 3 {
+                q4.unwrap_or((1.0, 0.0))
+            } else {
+                arm.t[j]
+            };
+            ik_wrap(M::atan2(sq, cq), lo, hi)
+        };
+        within &= v >= lo && v <= hi;
+        v
+    });
+    let branch = IkBranch {
+        shoulder: arm.shoulder,
+        wrist: false,
+        elbow: arm.elbow,
+    };
+    out.push(q, branch, 0.0, within);
+}
+
 /// Closed-form position inverse kinematics of a three-joint chain (a
 /// positioning arm): every configuration that puts the tool origin at the
 /// target's translation, up to 4. The target's rotation is not used; the
@@ -298,34 +366,53 @@ pub fn ik_pieper_position<M: Math>(
     target: &[[f64; 4]; 4],
 ) -> IkSolutionSet<3> {
     let mut out = IkSolutionSet::empty();
-    if !ik_is_rigid(target) {
-        return out;
+    if let Some((_, arms, na)) = position_arms::<M>(t, target) {
+        for arm in &arms[..na] {
+            push_arm::<M, 3>(&mut out, arm, None, t.position.prismatic3(), limits);
+        }
     }
-    let c = &t.chain;
-    let (r06, p) = ik_chain_target(c, target);
-    // p_6T is 0 (the virtual wrist centre is the tool origin); kept for a
-    // table whose tool lies off it.
-    let w = ik_sub(ik_sub(p, c.p[0]), ik_apply(&r06, c.p[6]));
-    let (arms, na) = ik_position::<M>(t, w);
-    let prismatic3 = matches!(t.position, IkPosition::Meet12Prismatic3);
+    out
+}
+
+/// Closed-form inverse kinematics of a four-joint arm whose tool origin lies
+/// on axis 4 (a SCARA, or a positioning arm with a roll joint at the tool):
+/// joints 1-3 put the tool origin at the target's position as in
+/// `ik_pieper_position`, and joint 4 turns the tool about its axis by SP1.
+/// Up to 4 solutions, each reaching the target pose; a target whose rotation
+/// the arm cannot reach (its axis-4 direction off the arm's by more than
+/// 1e-9) has no solution, nor has a non-rigid or too distant one.
+///
+/// `t` is the chain padded to six joints: axis 4 and two virtual axes
+/// through the tool origin, square to it and to each other (a spherical
+/// wrist there, of which only the real joint turns).
+#[inline(always)]
+pub fn ik_pieper_position_roll<M: Math>(
+    t: &IkPieperTable,
+    limits: &[[f64; 2]; 4],
+    target: &[[f64; 4]; 4],
+) -> IkSolutionSet<4> {
+    let mut out = IkSolutionSet::empty();
+    let Some((r06, arms, na)) = position_arms::<M>(t, target) else {
+        return out;
+    };
+    let prismatic3 = t.position.prismatic3();
+    let [h1, h2, h3, h4, h5, _] = t.chain.h;
+    // `R_06` is `R1 R2 R3 R4` on the arm's reachable rotations (the virtual
+    // joints at 0): `(R1 R2 R3)^T R_06` must turn about h4 only.
+    let (a4, u4) = (ik_apply(&r06, h4), ik_apply(&r06, h5));
     for arm in &arms[..na] {
-        let mut within = true;
-        let q = core::array::from_fn(|j| {
-            let [lo, hi] = limits[j];
-            let v = if j == 2 && prismatic3 {
-                arm.d3
-            } else {
-                ik_wrap(M::atan2(arm.t[j].1, arm.t[j].0), lo, hi)
-            };
-            within &= v >= lo && v <= hi;
-            v
-        });
-        let branch = IkBranch {
-            shoulder: arm.shoulder,
-            wrist: false,
-            elbow: arm.elbow,
-        };
-        out.push(q, branch, 0.0, within);
+        let (mut a, mut b) = (ik_rot_t(h1, arm.t[0], a4), ik_rot_t(h1, arm.t[0], u4));
+        (a, b) = (ik_rot_t(h2, arm.t[1], a), ik_rot_t(h2, arm.t[1], b));
+        if !prismatic3 {
+            (a, b) = (ik_rot_t(h3, arm.t[2], a), ik_rot_t(h3, arm.t[2], b));
+        }
+        // NaN fails the test too.
+        let off = ik_norm::<M>(ik_sub(a, h4));
+        if off.partial_cmp(&1e-9) != Some(core::cmp::Ordering::Less) {
+            continue;
+        }
+        let q4 = ik_sp1::<M>(h4, h5, b);
+        push_arm::<M, 4>(&mut out, arm, Some(q4), prismatic3, limits);
     }
     out
 }

@@ -88,9 +88,22 @@ pub enum IkPosition {
     /// Axes 1 and 2 meet, joint 3 prismatic: q3 from a quadratic, then q1
     /// and q2 by SP2.
     Meet12Prismatic3,
+    /// Axes 1 and 2 parallel, joint 3 prismatic along them (a SCARA): q3
+    /// from the component along the axes, q1 by SP3, q2 by SP1.
+    Parallel12Prismatic3,
     /// No pair of the three parallel or meeting: q1 from a quartic (the
     /// intersection of two ellipses, IK-Geo's SP5), then q3 and q2.
     General,
+}
+
+impl IkPosition {
+    /// Joint 3 is prismatic in this split.
+    pub const fn prismatic3(self) -> bool {
+        matches!(
+            self,
+            IkPosition::Meet12Prismatic3 | IkPosition::Parallel12Prismatic3
+        )
+    }
 }
 
 /// A six-joint chain in product-of-exponentials form, the part the

@@ -82,6 +82,17 @@ pub fn ik_pieper_position(
     dhgen_kernels::pieper::ik_pieper_position::<Libm>(t, limits, target)
 }
 
+/// Every configuration of a four-joint arm with its tool origin on axis 4
+/// that reaches the target, with the padded table `t` (see
+/// [`dhgen_kernels::pieper::ik_pieper_position_roll`]).
+pub fn ik_pieper_position_roll(
+    t: &IkPieperTable,
+    limits: &[[f64; 2]; 4],
+    target: &[[f64; 4]; 4],
+) -> IkSolutionSet<4> {
+    dhgen_kernels::pieper::ik_pieper_position_roll::<Libm>(t, limits, target)
+}
+
 /// Every closed-form solution of a six-joint chain with three consecutive
 /// parallel axes, with table `t` (see
 /// [`dhgen_kernels::three_parallel::ik_three_parallel`]).
