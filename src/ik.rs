@@ -8,8 +8,8 @@ use std::fmt::Write as _;
 use dhgen_codegen::ik::Solver;
 use dhgen_runtime::ik::{
     IK_GENERAL_SOLUTIONS, IkBranch, IkSolutionSet, MAX_IK_SOLUTIONS, ik_free, ik_general,
-    ik_is_rigid, ik_pieper, ik_pieper_position, ik_pieper_position_roll, ik_planar, ik_polish_to,
-    ik_three_parallel, ik_ur, ik_wrist,
+    ik_is_rigid, ik_pieper, ik_pieper_five, ik_pieper_position, ik_pieper_position_roll, ik_planar,
+    ik_polish_to, ik_three_parallel, ik_ur, ik_wrist,
 };
 use dhgen_runtime::nalgebra::{Matrix4, Rotation3, SVector};
 use dhgen_runtime::{Robot, SplitMix64};
@@ -257,6 +257,10 @@ fn closed_form<const N: usize, R: Robot<N>>(
                 }
             );
             report(&ik_free(table, &limits7, &t, value), revolute).map(|r| head + &r)
+        }
+        Solver::FiveJoint(table) => {
+            let limits5: [[f64; 2]; 5] = std::array::from_fn(|i| robot.limits()[i.min(N - 1)]);
+            report(&ik_pieper_five(table, &limits5, &t), revolute)
         }
         Solver::PositionRoll(table) => {
             let limits4: [[f64; 2]; 4] = std::array::from_fn(|i| robot.limits()[i.min(N - 1)]);

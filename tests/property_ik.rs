@@ -12,9 +12,9 @@ use dhgen_codegen::description::{Actuator, Convention, DhRow, Joint, JointKind, 
 use dhgen_codegen::ik::{Family, Solver, recognise};
 use dhgen_runtime::DhChain;
 use dhgen_runtime::ik::{
-    IK_GENERAL_SOLUTIONS, IkSolutionSet, ik_free, ik_general, ik_pieper, ik_pieper_position,
-    ik_pieper_position_roll, ik_planar, ik_polish, ik_polish_to, ik_three_parallel, ik_ur,
-    ik_wrist,
+    IK_GENERAL_SOLUTIONS, IkSolutionSet, ik_free, ik_general, ik_pieper, ik_pieper_five,
+    ik_pieper_position, ik_pieper_position_roll, ik_planar, ik_polish, ik_polish_to,
+    ik_three_parallel, ik_ur, ik_wrist,
 };
 use dhgen_runtime::nalgebra::SVector;
 use proptest::prelude::*;
@@ -489,14 +489,14 @@ fn pieper_robot(
 
 /// Round trip of a six-joint robot through the subproblem solver `solve`
 /// picks from its recognised solver (`None`: not the solver expected).
-fn subproblem_round_trip(
+fn subproblem_round_trip<const N: usize>(
     r: &Robot,
     q: &[f64],
-    solve: impl Fn(&Solver, &[[f64; 4]; 4]) -> Option<Vec<[f64; 6]>>,
+    solve: impl Fn(&Solver, &[[f64; 4]; 4]) -> Option<Vec<[f64; N]>>,
 ) -> Result<(), String> {
     let (family, solver) = recognise(r).map_err(|e| format!("not recognised: {e}"))?;
-    let chain = chain_of::<6>(r);
-    let qa: [f64; 6] = std::array::from_fn(|i| q[i]);
+    let chain = chain_of::<N>(r);
+    let qa: [f64; N] = std::array::from_fn(|i| q[i]);
     let m = chain.fk(&SVector::from(qa));
     let target: [[f64; 4]; 4] = std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)]));
     let sols = solve(&solver, &target).ok_or_else(|| format!("{family:?}"))?;
@@ -957,40 +957,24 @@ fn roll_robot(kind: u8, twists: &[f64], lengths: &[f64], offsets: &[f64]) -> Rob
 }
 
 fn roll_round_trip(r: &Robot, q: &[f64]) -> Result<(), String> {
-    let (family, solver) = recognise(r).map_err(|e| format!("not recognised: {e}"))?;
-    let Solver::PositionRoll(table) = &solver else {
-        return Err(format!("{family:?}"));
-    };
-    let chain = chain_of::<4>(r);
-    let qa: [f64; 4] = std::array::from_fn(|i| q[i]);
-    let m = chain.fk(&SVector::from(qa));
-    let target: [[f64; 4]; 4] = std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)]));
-    let sols = ik_pieper_position_roll(table, &[[f64::NEG_INFINITY, f64::INFINITY]; 4], &target);
-    for s in sols.as_slice() {
-        let f = chain.fk(&SVector::from(*s));
-        if (f - m).amax() > 1e-9 {
-            return Err(format!(
-                "{family:?}: solution {s:?} off by {:e}",
-                (f - m).amax()
-            ));
-        }
-    }
-    if !near_singular(&chain, &qa) && !contains(r, sols.as_slice(), &qa) {
-        return Err(format!(
-            "{family:?}: q = {q:?} not among {:?}",
-            sols.as_slice()
-        ));
-    }
-    Ok(())
+    subproblem_round_trip::<4>(r, q, |s, t| match s {
+        Solver::PositionRoll(p) => Some(
+            ik_pieper_position_roll(p, &[[f64::NEG_INFINITY, f64::INFINITY]; 4], t)
+                .as_slice()
+                .to_vec(),
+        ),
+        _ => None,
+    })
 }
 
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(64))]
     /// Random three-joint positioning arms of every split of the position
-    /// problem, and the same arms with a fourth joint whose axis passes
-    /// through the tool origin (SCARAs among them), in both conventions:
-    /// every solution places the tool origin (three joints) or reaches the
-    /// target pose (four), and the configuration is among them.
+    /// problem, the same arms with a fourth joint whose axis passes through
+    /// the tool origin (SCARAs among them), and with a fourth and fifth whose
+    /// axes meet, in both conventions: every solution places the tool origin
+    /// (three joints) or reaches the target pose (four, five), and the
+    /// configuration is among them.
     #[test]
     fn random_positioning_and_roll_arms_round_trip(
         kind in 0u8..7,
@@ -998,11 +982,55 @@ proptest! {
         lengths in prop::collection::vec(prop_oneof![0.05f64..0.6, -0.6f64..-0.05], 8),
         offsets in prop::collection::vec(-3.0f64..3.0, 5),
         qs in prop::collection::vec(prop::collection::vec(-3.1f64..3.1, 4), 20),
+        qs5 in prop::collection::vec(prop::collection::vec(-3.1f64..3.1, 5), 20),
         base in (-3.0f64..3.0, -0.5f64..0.5),
     ) {
         let three = both_conventions(&positioning_robot(kind, &twists, &lengths, &offsets), base, &qs, positioning_round_trip);
         prop_assert!(three.is_ok(), "three joints, kind {kind}: {}", three.unwrap_err());
         let four = both_conventions(&roll_robot(kind, &twists, &lengths, &offsets), base, &qs, roll_round_trip);
         prop_assert!(four.is_ok(), "four joints, kind {kind}: {}", four.unwrap_err());
+        let five = both_conventions(&five_robot(kind, &twists, &lengths, &offsets), base, &qs5, five_round_trip);
+        prop_assert!(five.is_ok(), "five joints, kind {kind}: {}", five.unwrap_err());
     }
+}
+
+/// A five-joint arm whose axes 4 and 5 meet: the first three joints of
+/// `positioning_robot`'s split `kind`, then joint 4 with `a4 = 0` (so that
+/// axis 5 passes through axis 4), any twist and offset, and joint 5 with a
+/// tool offset.
+fn five_robot(kind: u8, twists: &[f64], lengths: &[f64], offsets: &[f64]) -> Robot {
+    let three = positioning_robot(kind, twists, lengths, offsets);
+    let rows: Vec<DhRow> = three.joints.iter().map(|j| j.dh).collect();
+    let alpha = [
+        rows[0].alpha,
+        rows[1].alpha,
+        rows[2].alpha,
+        twists[3],
+        twists[0],
+    ];
+    let a = [rows[0].a, rows[1].a, rows[2].a, 0.0, lengths[1]];
+    let d = [rows[0].d, rows[1].d, rows[2].d, lengths[7], 0.0];
+    let theta = [
+        rows[0].theta,
+        rows[1].theta,
+        rows[2].theta,
+        offsets[4],
+        offsets[2],
+        offsets[3],
+    ];
+    let mut r = dh_robot(&alpha, &a, &d, &theta, lengths[6]);
+    r.joints[2].kind = three.joints[2].kind;
+    r.joints.iter_mut().for_each(|j| j.limits = None);
+    r
+}
+
+fn five_round_trip(r: &Robot, q: &[f64]) -> Result<(), String> {
+    subproblem_round_trip::<5>(r, q, |s, t| match s {
+        Solver::FiveJoint(p) => Some(
+            ik_pieper_five(p, &[[f64::NEG_INFINITY, f64::INFINITY]; 5], t)
+                .as_slice()
+                .to_vec(),
+        ),
+        _ => None,
+    })
 }

@@ -1,7 +1,8 @@
 //! Inverse kinematics: dhgen's closed form (all branches) for ur5, the
 //! five-joint excavator, puma560 and rx90 (spherical wrist; rx90 in modified
 //! DH), the general subproblem decomposition (stanford_rtb, shoulder6), the
-//! three-joint positioning arms (elbow3, oblique3), a SCARA, the
+//! three-joint positioning arms (elbow3, oblique3), a SCARA, a five-joint
+//! arm with a pitch-roll wrist (wrist5), the
 //! seven-joint arms with a free joint (iiwa14, panda), the general 6R
 //! solver (general6r, jaco2, crx_type) against k's numeric solver on the
 //! same general arm, rs-opw-kinematics'
@@ -22,7 +23,7 @@ use dhgen_benches::IterKept;
 use dhgen_generated::{
     crx_type, elbow3, excavator5, general6r, iiwa14, irb2400, jaco2, oblique3, panda,
     parallel_offset6, puma560, rx90, scara, shoulder6, stanford_rtb, ur5, ur10e_calibrated,
-    wrist_general6,
+    wrist_general6, wrist5,
 };
 use k::nalgebra as kna;
 use rs_opw_kinematics::kinematic_traits::Kinematics;
@@ -193,6 +194,13 @@ fn closed_form(c: &mut Criterion) {
     assert!(!scara::ik(&target_s4).is_empty());
     g.bench_function("dhgen_scara", |b| {
         b.iter_kept(|| scara::ik(black_box(&target_s4)))
+    });
+    // Five joints with a pitch-roll wrist: the six-joint solver with a
+    // virtual sixth axis held at 0.
+    let target_w5 = wrist5::fk(&[0.3, 0.5, -0.4, 0.6, 0.2]);
+    assert!(!wrist5::ik(&target_w5).is_empty());
+    g.bench_function("dhgen_wrist5", |b| {
+        b.iter_kept(|| wrist5::ik(black_box(&target_w5)))
     });
     // A calibrated UR10e: the nominal UR closed form, every branch polished
     // by Newton's method on the real table.

@@ -218,6 +218,40 @@ pub fn position_roll(poe: &Poe) -> Result<IkPieperTable, String> {
     })
 }
 
+/// The table of a five-joint arm whose axes 4 and 5 meet, for
+/// `dhgen_kernels::pieper::ik_pieper_five`: the chain padded with a virtual
+/// sixth axis through the meeting point, so that axes 4, 5, 6 form a
+/// spherical wrist. Or why there is none.
+pub fn five_joint(poe: &Poe) -> Result<IkPieperTable, String> {
+    if poe.h.len() != 5 {
+        return Err(format!("{} joints (this split takes 5)", poe.h.len()));
+    }
+    if poe.prismatic[3] || poe.prismatic[4] {
+        return Err("a prismatic joint among joints 4 and 5".into());
+    }
+    let centre = poe.meet(3, 4).ok_or("axes 4 and 5 do not meet")?;
+    let (h4, h5) = (poe.h[3], poe.h[4]);
+    let normal = h4.cross(&h5);
+    if normal.norm() < crate::poe::TOLERANCE {
+        return Err("axes 4 and 5 coincide".into());
+    }
+    // The six-joint wrist is singular where R5 h6 lies along h4, which
+    // needs |h6 . h5| = |h4 . h5| (R5 keeps the component along h5): the
+    // virtual axis keeps 0.3 away from that, so no solution of the arm
+    // (virtual joint at 0) sits at the six-joint singularity.
+    let along = if h4.dot(&h5).abs() < 0.5 { 0.8 } else { 0.0 };
+    let h6 = h5 * along + normal.normalize() * (1.0 - along * along).sqrt();
+    let mut padded = poe.clone();
+    padded.h.push(h6);
+    padded.o.push(centre);
+    padded.prismatic.push(false);
+    let (position, o) = pieper_points(&padded)?;
+    Ok(IkPieperTable {
+        chain: chain_table(&padded, &o, false),
+        position,
+    })
+}
+
 /// The order in which joints are tried as the free joint of a seven-joint
 /// arm (0-based): joint 3, the elbow rotation of KUKA's arms, then joint 7,
 /// the convention for Franka's, then the others.

@@ -35,7 +35,8 @@
 //! three-joint chains off a plane (positioning arms: the tool origin placed,
 //! up to 4 solutions, by the position split of the six-joint solver), and
 //! four-joint chains whose tool origin lies on axis 4 (a SCARA: that split,
-//! then joint 4 by SP1). A
+//! then joint 4 by SP1), and five-joint chains whose axes 4 and 5 meet (the
+//! six-joint solver with a virtual sixth axis held at 0). A
 //! six-joint table within calibration distance of one of these structures
 //! gets the nominal structure's solver, polished by Newton's method.
 //! Everything else gets the numeric solver only, and `dhgen check` says why.
@@ -134,6 +135,13 @@ pub enum Family {
         /// How the position problem splits.
         position: IkPosition,
     },
+    /// Five joints whose axes 4 and 5 meet: joints 1-3 by the position
+    /// split, the wrist of the six-joint solver with a virtual sixth axis
+    /// held at 0 (`ik_pieper_five`).
+    FiveJoint {
+        /// How the position problem splits.
+        position: IkPosition,
+    },
     /// Seven revolute joints, one held at a given angle (`ik_free`), the
     /// other six of the `Pieper` kind.
     FreeJoint {
@@ -169,6 +177,8 @@ pub enum Solver {
     Positioning(IkPieperTable),
     /// The four-joint position-and-roll solver (a padded six-joint table).
     PositionRoll(IkPieperTable),
+    /// The five-joint solver (a padded six-joint table).
+    FiveJoint(IkPieperTable),
 }
 
 impl Family {
@@ -248,6 +258,12 @@ impl Family {
                 let arm = position_words(*position, |i| if *reversed { 7 - i } else { i });
                 return format!(
                     "{place}, {arm}: closed form by subproblems (product of exponentials), up to 8 branches"
+                );
+            }
+            Family::FiveJoint { position } => {
+                return format!(
+                    "five joints, axes 4 and 5 meet, {}: closed form by subproblems with a virtual sixth axis held at 0, up to 8 solutions (targets the arm cannot reach have none)",
+                    position_words(*position, |i| i)
                 );
             }
             Family::PositionRoll { position } => {
@@ -491,7 +507,18 @@ pub fn recognise_with(
     }
     let ur = ur(&chain);
     if n == 5 {
-        return ur.map_err(|why| format!("not the paper's geometry: {why}"));
+        return ur.or_else(|paper| {
+            decomposition::five_joint(&chain.poe())
+                .map(|t| {
+                    (
+                        Family::FiveJoint {
+                            position: t.position,
+                        },
+                        Solver::FiveJoint(t),
+                    )
+                })
+                .map_err(|why| format!("not the paper's geometry ({paper}), and {why}"))
+        });
     }
     six_joint(&chain, ur)
         .or_else(|why| match snapped(robot) {

@@ -293,7 +293,11 @@ fn ik_closed_form_items(family: &Family, solver: &crate::ik::Solver) -> TokenStr
         }
         other => {
             let (table, call, kernel) = solver_table(other);
-            let doc = if matches!(other, crate::ik::Solver::PositionRoll(_)) {
+            let doc = if matches!(other, crate::ik::Solver::FiveJoint(_)) {
+                format!(
+                    " Closed-form inverse kinematics of a five-joint arm whose axes 4 and 5 meet: every configuration reaching the target (see `{kernel}`); a target the arm cannot reach has no solution."
+                )
+            } else if matches!(other, crate::ik::Solver::PositionRoll(_)) {
                 format!(
                     " Closed-form inverse kinematics of a four-joint arm with its tool origin on axis 4: every configuration reaching the target (see `{kernel}`); a target whose rotation the arm cannot reach has no solution."
                 )
@@ -453,6 +457,13 @@ fn solver_table(solver: &crate::ik::Solver) -> (TokenStream, TokenStream, &'stat
             " This robot's constants for the position-and-roll solver: its chain in product-of-exponentials form at q = 0, padded with two virtual axes meeting axis 4 at the tool origin.",
             quote!(kernels::pieper::ik_pieper_position_roll),
             "dhgen_kernels::pieper::ik_pieper_position_roll",
+        ),
+        crate::ik::Solver::FiveJoint(t) => pieper_table(
+            t,
+            quote!(IK_PIEPER_TABLE),
+            " This robot's constants for the closed-form solver: its chain in product-of-exponentials form at q = 0, padded with a virtual sixth axis where axes 4 and 5 meet.",
+            quote!(kernels::pieper::ik_pieper_five),
+            "dhgen_kernels::pieper::ik_pieper_five",
         ),
         // Not nested: `derive` wraps only the structured six-joint solvers.
         crate::ik::Solver::Free(_)

@@ -132,6 +132,9 @@ fn huge_and_non_finite_targets_give_no_solution() {
         ("scara", dhgen_generated::scara::fk(&[0.1; 4]), |t| {
             dhgen_generated::scara::ik(t).len()
         }),
+        ("wrist5", dhgen_generated::wrist5::fk(&[0.1; 5]), |t| {
+            dhgen_generated::wrist5::ik(t).len()
+        }),
         ("oblique3", dhgen_generated::oblique3::fk(&[0.1; 3]), |t| {
             dhgen_generated::oblique3::ik(t).len()
         }),
@@ -636,20 +639,50 @@ fn general_solver_on_bad_and_singular_targets() {
     }
 }
 
-/// A three-joint positioning arm: 20,000 random configurations within the
-/// limits; every solution puts the tool origin at the target's position (to
-/// 1e-9 m, the rotation not being part of the target), and the
-/// configuration is among them (1e-7 rad) except where the position
-/// Jacobian is near singular (the target on a boundary of the workspace,
-/// where two solutions merge).
-fn positioning_round_trip(
+/// `short_arm_round_trip` on a generated module.
+macro_rules! short_arm {
+    ($m:ident, $what:expr, $seed:expr) => {{
+        use dhgen_generated::$m as m;
+        let ik = |t: &[[f64; 4]; 4]| m::ik(t).as_slice().to_vec();
+        short_arm_round_trip(
+            stringify!($m),
+            &m::LIMITS,
+            &m::PRISMATIC,
+            m::fk,
+            m::jacobian,
+            ik,
+            $what,
+            $seed,
+        );
+    }};
+}
+
+/// What the closed form of a short arm reaches.
+#[derive(Clone, Copy, PartialEq)]
+enum Target {
+    /// The tool origin only (a three-joint positioning arm).
+    Position,
+    /// The whole pose (a SCARA, five joints with a two-axis wrist).
+    Pose,
+}
+
+/// An arm of fewer than six joints: 20,000 random configurations within the
+/// limits; every solution reaches the target (its position, or its whole
+/// pose) to 1e-9, and the configuration is among them (1e-7) except near a
+/// singular one (the smallest singular value of the Jacobian's rows that
+/// matter below 1e-5).
+#[allow(clippy::too_many_arguments)]
+fn short_arm_round_trip<const N: usize>(
     name: &str,
-    limits: &[[f64; 2]; 3],
-    fk: fn(&[f64; 3]) -> [[f64; 4]; 4],
-    jacobian: fn(&[f64; 3]) -> [[f64; 3]; 6],
-    ik: fn(&[[f64; 4]; 4]) -> Vec<[f64; 3]>,
+    limits: &[[f64; 2]; N],
+    prismatic: &[bool; N],
+    fk: fn(&[f64; N]) -> [[f64; 4]; 4],
+    jacobian: fn(&[f64; N]) -> [[f64; N]; 6],
+    ik: impl Fn(&[[f64; 4]; 4]) -> Vec<[f64; N]>,
+    what: Target,
     seed: u64,
 ) {
+    use dhgen_generated::dhgen_runtime::nalgebra::Matrix6;
     let mut rng = SplitMix64::new(seed);
     let (mut misses, mut count) = (0, 0);
     for _ in 0..CONFIGS {
@@ -658,23 +691,36 @@ fn positioning_round_trip(
         let sols = ik(&target);
         count += sols.len();
         for s in &sols {
-            assert!(s.iter().all(|x| x.is_finite()), "{s:?}");
-            let err = max_diff(&fk(s), &target, 3..4);
+            let cols = if what == Target::Position { 3..4 } else { 0..4 };
+            let err = max_diff(&fk(s), &target, cols);
             assert!(err < 1e-9, "{name}: {s:?} for {q:?} off by {err:e}");
         }
-        if !sols
-            .iter()
-            .any(|s| (0..3).all(|j| angle_diff(s[j], q[j]) < 1e-7))
-        {
-            // |det| of the linear rows against the product of their norms.
+        let hit = sols.iter().any(|s| {
+            (0..N).all(|j| {
+                if prismatic[j] {
+                    (s[j] - q[j]).abs() < 1e-7
+                } else {
+                    angle_diff(s[j], q[j]) < 1e-7
+                }
+            })
+        });
+        if !hit {
+            // J^T J padded to 6 x 6 with ones: its smallest eigenvalue is
+            // sigma_min^2 (below 1).
             let j = jacobian(&q);
-            let col = |c: usize| [j[0][c], j[1][c], j[2][c]];
-            let (a, b, c) = (col(0), col(1), col(2));
-            let det = a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
-                + a[2] * (b[0] * c[1] - b[1] * c[0]);
-            let norm = |v: [f64; 3]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-            let scale = norm(a) * norm(b) * norm(c);
-            assert!(det.abs() < 1e-3 * scale, "{name}: misses {q:?}: {sols:?}");
+            let rows = if what == Target::Position { 0..3 } else { 0..6 };
+            let jtj = Matrix6::<f64>::from_fn(|r, c| {
+                if r < N && c < N {
+                    rows.clone().map(|k| j[k][r] * j[k][c]).sum()
+                } else {
+                    f64::from(u8::from(r == c))
+                }
+            });
+            let sigma = jtj.symmetric_eigen().eigenvalues.min().max(0.0).sqrt();
+            assert!(
+                sigma < 1e-5,
+                "{name}: misses {q:?} (sigma_min {sigma:e}): {sols:?}"
+            );
             misses += 1;
         }
     }
@@ -688,75 +734,12 @@ fn positioning_round_trip(
     );
 }
 
-#[test]
-fn oblique3_round_trip() {
-    use dhgen_generated::oblique3 as m;
-    positioning_round_trip(
-        "oblique3",
-        &m::LIMITS,
-        m::fk,
-        m::jacobian,
-        |t| m::ik(t).as_slice().to_vec(),
-        31,
-    );
-}
-
-#[test]
-fn elbow3_round_trip() {
-    use dhgen_generated::elbow3 as m;
-    positioning_round_trip(
-        "elbow3",
-        &m::LIMITS,
-        m::fk,
-        m::jacobian,
-        |t| m::ik(t).as_slice().to_vec(),
-        32,
-    );
-}
-
-/// A four-joint arm with its tool origin on axis 4 (the SCARA): 20,000
-/// random configurations within the limits; every solution reaches the
-/// whole target pose (1e-9), and the configuration is among them (1e-7)
-/// except near a singular one.
+/// The SCARA (four joints, the tool origin on axis 4), and a rotation it
+/// cannot reach (a tilt of the tool axis) without solution.
 #[test]
 fn scara_round_trip() {
+    short_arm!(scara, Target::Pose, 33);
     use dhgen_generated::scara as m;
-    let mut rng = SplitMix64::new(33);
-    let (mut misses, mut count) = (0, 0);
-    for _ in 0..CONFIGS {
-        let q = rng.within(&m::LIMITS, 2.0 * std::f64::consts::PI);
-        let target = m::fk(&q);
-        let sols = m::ik(&target);
-        count += sols.len();
-        for s in sols.as_slice() {
-            let err = max_diff(&m::fk(s), &target, 0..4);
-            assert!(err < 1e-9, "{s:?} for {q:?} off by {err:e}");
-        }
-        let hit = sols.as_slice().iter().any(|s| {
-            (0..4).all(|j| {
-                if m::PRISMATIC[j] {
-                    (s[j] - q[j]).abs() < 1e-7
-                } else {
-                    angle_diff(s[j], q[j]) < 1e-7
-                }
-            })
-        });
-        if !hit {
-            // The elbow (joint 2) straight: the two arms merge.
-            assert!(
-                angle_diff(q[1], 0.0) < 1e-3 || angle_diff(q[1], std::f64::consts::PI) < 1e-3,
-                "misses {q:?}: {:?}",
-                sols.as_slice()
-            );
-            misses += 1;
-        }
-    }
-    eprintln!(
-        "scara: {misses} misses in {CONFIGS}; {:.2} solutions per target",
-        count as f64 / CONFIGS as f64
-    );
-    assert!(misses as f64 <= 1e-4 * CONFIGS as f64, "{misses} misses");
-    // A rotation the arm cannot reach (a tilt of the tool axis): none.
     let mut tilted = m::fk(&[0.3, 0.5, 0.1, 0.2]);
     let (c, s) = (0.1f64.cos(), 0.1f64.sin());
     let r: [[f64; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| tilted[i][j]));
@@ -765,4 +748,20 @@ fn scara_round_trip() {
         tilted[i][2] = s * r[i][1] + c * r[i][2];
     }
     assert!(m::ik(&tilted).is_empty(), "{:?}", m::ik(&tilted).as_slice());
+}
+
+/// Five joints with a pitch-roll wrist (axes 4 and 5 meeting).
+#[test]
+fn wrist5_round_trip() {
+    short_arm!(wrist5, Target::Pose, 34);
+}
+
+#[test]
+fn oblique3_round_trip() {
+    short_arm!(oblique3, Target::Position, 31);
+}
+
+#[test]
+fn elbow3_round_trip() {
+    short_arm!(elbow3, Target::Position, 32);
 }

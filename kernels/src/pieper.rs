@@ -416,3 +416,39 @@ pub fn ik_pieper_position_roll<M: Math>(
     }
     out
 }
+
+/// Closed-form inverse kinematics of a five-joint arm whose axes 4 and 5
+/// meet in a point: every configuration reaching the target pose (up to
+/// 8); a target the arm cannot reach (a tool direction it cannot point, a
+/// position beyond its reach, a non-rigid or too distant target) has none.
+///
+/// `t` is the chain padded with a virtual sixth joint through the meeting
+/// point: a spherical wrist there. Of the six-joint solutions
+/// (`ik_pieper`), those with the virtual joint at 0 (1e-9 rad) are the
+/// arm's. The code generator tilts the virtual axis so that the six-joint
+/// wrist is never singular where the virtual joint is at 0.
+#[inline(always)]
+pub fn ik_pieper_five<M: Math>(
+    t: &IkPieperTable,
+    limits: &[[f64; 2]; 5],
+    target: &[[f64; 4]; 4],
+) -> IkSolutionSet<5> {
+    let mut out = IkSolutionSet::empty();
+    let mut limits6 = [[f64::NEG_INFINITY, f64::INFINITY]; 6];
+    limits6[..5].copy_from_slice(limits);
+    let six = ik_pieper::<M>(t, &limits6, target);
+    for (k, q) in six.as_slice().iter().enumerate() {
+        // Wrapped into [-pi, pi] (no limits on the virtual joint).
+        if q[5].abs() >= 1e-9 {
+            continue;
+        }
+        let branch = six.branch(k).unwrap_or_default();
+        out.push(
+            core::array::from_fn(|j| q[j]),
+            branch,
+            0.0,
+            six.is_within_limits(k),
+        );
+    }
+    out
+}

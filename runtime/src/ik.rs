@@ -93,6 +93,17 @@ pub fn ik_pieper_position_roll(
     dhgen_kernels::pieper::ik_pieper_position_roll::<Libm>(t, limits, target)
 }
 
+/// Every configuration of a five-joint arm whose axes 4 and 5 meet that
+/// reaches the target, with the padded table `t` (see
+/// [`dhgen_kernels::pieper::ik_pieper_five`]).
+pub fn ik_pieper_five(
+    t: &IkPieperTable,
+    limits: &[[f64; 2]; 5],
+    target: &[[f64; 4]; 4],
+) -> IkSolutionSet<5> {
+    dhgen_kernels::pieper::ik_pieper_five::<Libm>(t, limits, target)
+}
+
 /// Every closed-form solution of a six-joint chain with three consecutive
 /// parallel axes, with table `t` (see
 /// [`dhgen_kernels::three_parallel::ik_three_parallel`]).
