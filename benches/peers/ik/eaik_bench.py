@@ -84,7 +84,9 @@ def run(arm):
         err = [np.abs(robot.fwdKin(q) - pose).max() for q in np.array(sol.Q)]
         off += sum(e > 1e-6 and not ls for e, ls in zip(err, sol.is_LS))
         theirs = [q for q, e in zip(np.array(sol.Q), err) if e <= 1e-6]
-        ours = t["dhgen"]
+        # The pose-reaching ones: a positioning arm's `ik` places the tool
+        # origin only, EAIK's solves the pose.
+        ours = t.get("dhgen_pose", t["dhgen"])
         hits += close(t["q"], ours)
         peer_hits += close(t["q"], theirs)
         equal += all(close(a, theirs) for a in ours) and all(close(a, ours) for a in theirs)

@@ -15,7 +15,8 @@ use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use dhgen_ik_peers::{
-    Agreement, Arm, Frame, Poe, agreement, seven_joint_arms, six_joint_arms, targets,
+    Agreement, Arm, Frame, Poe, agreement, five_joint_arms, seven_joint_arms, six_joint_arms,
+    targets, three_joint_arms,
 };
 use ik_geo::inverse_kinematics::{self as geo, auxiliary::Kinematics};
 use ik_geo::nalgebra::{Matrix3, Vector3};
@@ -203,6 +204,22 @@ fn compare<const N: usize>(
     g.finish();
 }
 
+/// dhgen alone on an arm ik-geo does not take (fewer than six joints),
+/// timed as in `compare`.
+fn dhgen_alone<const N: usize>(c: &mut Criterion, rows: &mut Vec<serde_json::Value>, arm: &Arm<N>) {
+    record(rows, arm.name, None, None);
+    let timed = targets(arm, 64, 11);
+    let mut g = c.benchmark_group(format!("ik_geo/{}", arm.name));
+    let mut i = 0;
+    g.bench_function("dhgen", |b| {
+        b.iter(|| {
+            i = (i + 1) % timed.len();
+            (arm.ik_count)(black_box(&timed[i].1), 0.0)
+        })
+    });
+    g.finish();
+}
+
 fn bench(c: &mut Criterion) {
     let mut rows = Vec::new();
     for arm in six_joint_arms() {
@@ -219,6 +236,14 @@ fn bench(c: &mut Criterion) {
         compare(c, &mut rows, &arm, &poe, |s, (r, p), free| {
             solve7(s, &kin, n, free, r, p)
         });
+    }
+    // The short arms: ik-geo has no solver for them; dhgen's figure for the
+    // EAIK table.
+    for arm in three_joint_arms() {
+        dhgen_alone(c, &mut rows, &arm);
+    }
+    for arm in five_joint_arms() {
+        dhgen_alone(c, &mut rows, &arm);
     }
     let out = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("build");
     std::fs::create_dir_all(&out).expect("create build/");

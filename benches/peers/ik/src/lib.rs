@@ -13,8 +13,8 @@
 //! The answers are compared before anything is timed ([`agreement`]).
 
 use dhgen_generated::{
-    crx_type, general6r, iiwa14, irb2400, jaco2, panda, parallel_offset6, puma560, rx90, shoulder6,
-    ur5, ur10e_calibrated, wrist_general6,
+    crx_type, elbow3, general6r, iiwa14, irb2400, jaco2, oblique3, panda, parallel_offset6,
+    puma560, rx90, shoulder6, ur5, ur10e_calibrated, wrist_general6, wrist5,
 };
 use dhgen_kernels::solutions::ik_wrap;
 use dhgen_kernels::subproblems::{ik_cross as cross, ik_dot as dot};
@@ -41,9 +41,9 @@ pub struct Arm<const N: usize> {
     pub ik_count: fn(&Frame, f64) -> usize,
 }
 
-macro_rules! six {
-    ($m:ident) => {
-        Arm::<6> {
+macro_rules! arm {
+    ($m:ident, $n:literal) => {
+        Arm::<$n> {
             name: stringify!($m),
             fk: $m::fk,
             jacobian: $m::jacobian,
@@ -73,18 +73,29 @@ macro_rules! seven {
 /// prismatic joint and no five-joint arm), closed-form structures first.
 pub fn six_joint_arms() -> Vec<Arm<6>> {
     vec![
-        six!(ur5),
-        six!(puma560),
-        six!(irb2400),
-        six!(rx90),
-        six!(shoulder6),
-        six!(wrist_general6),
-        six!(parallel_offset6),
-        six!(ur10e_calibrated),
-        six!(crx_type),
-        six!(jaco2),
-        six!(general6r),
+        arm!(ur5, 6),
+        arm!(puma560, 6),
+        arm!(irb2400, 6),
+        arm!(rx90, 6),
+        arm!(shoulder6, 6),
+        arm!(wrist_general6, 6),
+        arm!(parallel_offset6, 6),
+        arm!(ur10e_calibrated, 6),
+        arm!(crx_type, 6),
+        arm!(jaco2, 6),
+        arm!(general6r, 6),
     ]
+}
+
+/// The three-joint positioning arms: dhgen's `ik` gives every
+/// configuration that places the tool origin (the rotation not used).
+pub fn three_joint_arms() -> Vec<Arm<3>> {
+    vec![arm!(elbow3, 3), arm!(oblique3, 3)]
+}
+
+/// The five-joint arm with a two-axis wrist: dhgen's `ik` reaches the pose.
+pub fn five_joint_arms() -> Vec<Arm<5>> {
+    vec![arm!(wrist5, 5)]
 }
 
 /// The seven-joint arms, one joint held (dhgen's `IK_FREE_JOINT`).

@@ -1,12 +1,16 @@
 //! Writes the arms for `eaik_bench.py`: per arm its product of exponentials
 //! (as `Poe::of` reads it from the generated code), and 64 random targets
-//! with their configurations and dhgen's solutions. A seven-joint arm's held
+//! with their configurations, dhgen's solutions and those of them that
+//! reach the whole pose (all of them but on a positioning arm). A seven-joint arm's held
 //! joint takes one value for all its targets (EAIK fixes it when the robot
 //! is built).
 //!
 //! `export OUT.json`
 
-use dhgen_ik_peers::{Arm, Poe, seven_joint_arms, six_joint_arms, targets};
+use dhgen_ik_peers::{
+    Arm, Poe, five_joint_arms, frame_error, seven_joint_arms, six_joint_arms, targets,
+    three_joint_arms,
+};
 use serde_json::{Value, json};
 
 fn arm_json<const N: usize>(arm: &Arm<N>) -> Value {
@@ -23,8 +27,16 @@ fn arm_json<const N: usize>(arm: &Arm<N>) -> Value {
         .iter()
         .map(|(q, t)| {
             let free = arm.free.map_or(0.0, |f| q[f]);
-            let dhgen: Vec<Vec<f64>> = (arm.ik)(t, free).iter().map(|s| s.to_vec()).collect();
-            json!({ "q": q.to_vec(), "target": t, "dhgen": dhgen })
+            let all = (arm.ik)(t, free);
+            let dhgen: Vec<Vec<f64>> = all.iter().map(|s| s.to_vec()).collect();
+            // Those that reach the whole pose (a positioning arm's `ik`
+            // places the tool origin only).
+            let pose: Vec<Vec<f64>> = all
+                .iter()
+                .filter(|s| frame_error(&(arm.fk)(s), t) <= 1e-9)
+                .map(|s| s.to_vec())
+                .collect();
+            json!({ "q": q.to_vec(), "target": t, "dhgen": dhgen, "dhgen_pose": pose })
         })
         .collect();
     json!({
@@ -45,6 +57,8 @@ fn main() {
     };
     let mut arms: Vec<Value> = six_joint_arms().iter().map(arm_json).collect();
     arms.extend(seven_joint_arms().iter().map(arm_json));
+    arms.extend(three_joint_arms().iter().map(arm_json));
+    arms.extend(five_joint_arms().iter().map(arm_json));
     let text = serde_json::to_string(&arms).expect("arms as JSON");
     if let Err(e) = std::fs::write(&out, text) {
         eprintln!("export: cannot write {out}: {e}");
