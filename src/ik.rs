@@ -204,6 +204,12 @@ fn line<const N: usize>(
     format!("  {:>2}: {}  {status}{extra}\n", k + 1, values.join(" "))
 }
 
+/// The robot's limits as a `K`-joint table's (the last joint's repeated
+/// where `K` exceeds the robot's joints).
+fn limits_as<const K: usize, const N: usize, R: Robot<N>>(robot: &R) -> [[f64; 2]; K] {
+    std::array::from_fn(|i| robot.limits()[i.min(N - 1)])
+}
+
 /// Every closed-form branch, with its limit status (and roll error for 5 joints).
 fn closed_form<const N: usize, R: Robot<N>>(
     robot: &R,
@@ -216,7 +222,7 @@ fn closed_form<const N: usize, R: Robot<N>>(
     if !ik_is_rigid(&t) {
         return Err(not_rigid());
     }
-    let limits6 = || -> [[f64; 2]; 6] { std::array::from_fn(|i| robot.limits()[i.min(N - 1)]) };
+    let limits6 = || limits_as::<6, N, R>(robot);
     // The six-joint solvers, as a set of six-joint solutions.
     let six = |solver: &Solver| match solver {
         Solver::Ur(table) => Some(ik_ur::<6>(table, &limits6(), &t)),
@@ -244,7 +250,7 @@ fn closed_form<const N: usize, R: Robot<N>>(
             report(&sols, revolute)
         }
         Solver::Free(table) => {
-            let limits7: [[f64; 2]; 7] = std::array::from_fn(|i| robot.limits()[i.min(N - 1)]);
+            let limits7 = limits_as::<7, N, R>(robot);
             let value = free.unwrap_or(robot.home()[table.free.min(N - 1)]);
             let head = format!(
                 "joint {} held at {:.4} deg{}\n",
@@ -259,15 +265,15 @@ fn closed_form<const N: usize, R: Robot<N>>(
             report(&ik_free(table, &limits7, &t, value), revolute).map(|r| head + &r)
         }
         Solver::FiveJoint(table) => {
-            let limits5: [[f64; 2]; 5] = std::array::from_fn(|i| robot.limits()[i.min(N - 1)]);
+            let limits5 = limits_as::<5, N, R>(robot);
             report(&ik_pieper_five(table, &limits5, &t), revolute)
         }
         Solver::PositionRoll(table) => {
-            let limits4: [[f64; 2]; 4] = std::array::from_fn(|i| robot.limits()[i.min(N - 1)]);
+            let limits4 = limits_as::<4, N, R>(robot);
             report(&ik_pieper_position_roll(table, &limits4, &t), revolute)
         }
         Solver::Positioning(table) => {
-            let limits3: [[f64; 2]; 3] = std::array::from_fn(|i| robot.limits()[i.min(N - 1)]);
+            let limits3 = limits_as::<3, N, R>(robot);
             report(&ik_pieper_position(table, &limits3, &t), revolute)
         }
         Solver::Planar(table) => {
@@ -299,7 +305,7 @@ fn polish<const N: usize, const CI: usize, const C: usize, R: Robot<N>>(
         std::array::from_fn(|r| std::array::from_fn(|c| j[(r, c.min(N - 1))]))
     };
     let prismatic: [bool; 6] = std::array::from_fn(|i| !revolute[i.min(N - 1)]);
-    let limits: [[f64; 2]; 6] = std::array::from_fn(|i| robot.limits()[i.min(N - 1)]);
+    let limits = limits_as::<6, N, R>(robot);
     ik_polish_to(fk, jacobian, &limits, &prismatic, raw, t)
 }
 

@@ -162,46 +162,31 @@ fn closed_form(c: &mut Criterion) {
     g.bench_function("dhgen_shoulder6", |b| {
         b.iter_kept(|| shoulder6::ik(black_box(&target_h)))
     });
+    // Every branch of one target, checked non-empty before timing.
+    macro_rules! bench_ik {
+        ($m:ident, $q:expr) => {{
+            let target = $m::fk(&$q);
+            assert!(!$m::ik(&target).is_empty());
+            g.bench_function(concat!("dhgen_", stringify!($m)), |b| {
+                b.iter_kept(|| $m::ik(black_box(&target)))
+            });
+        }};
+    }
     // The quartic splits: a spherical wrist on an oblique arm (axes 1-3 in
     // general position) and three parallel axes with an offset wrist.
-    let target_w = wrist_general6::fk(&qp);
-    assert!(!wrist_general6::ik(&target_w).is_empty());
-    g.bench_function("dhgen_wrist_general6", |b| {
-        b.iter_kept(|| wrist_general6::ik(black_box(&target_w)))
-    });
-    let target_o = parallel_offset6::fk(&q);
-    assert!(!parallel_offset6::ik(&target_o).is_empty());
-    g.bench_function("dhgen_parallel_offset6", |b| {
-        b.iter_kept(|| parallel_offset6::ik(black_box(&target_o)))
-    });
+    bench_ik!(wrist_general6, qp);
+    bench_ik!(parallel_offset6, q);
     // Three-joint positioning arms (the tool origin placed; the position
     // split of the spherical-wrist solver): parallel axes 2-3, and oblique
     // axes (the quartic).
-    let q3 = [0.3, -0.8, 1.2];
-    let target_e = elbow3::fk(&q3);
-    assert!(!elbow3::ik(&target_e).is_empty());
-    g.bench_function("dhgen_elbow3", |b| {
-        b.iter_kept(|| elbow3::ik(black_box(&target_e)))
-    });
-    let target_b = oblique3::fk(&q3);
-    assert!(!oblique3::ik(&target_b).is_empty());
-    g.bench_function("dhgen_oblique3", |b| {
-        b.iter_kept(|| oblique3::ik(black_box(&target_b)))
-    });
+    bench_ik!(elbow3, [0.3, -0.8, 1.2]);
+    bench_ik!(oblique3, [0.3, -0.8, 1.2]);
     // A SCARA (four joints, the tool origin on axis 4): the position split
     // for joints 1-3, joint 4 by SP1.
-    let target_s4 = scara::fk(&[0.3, 0.5, 0.1, 0.2]);
-    assert!(!scara::ik(&target_s4).is_empty());
-    g.bench_function("dhgen_scara", |b| {
-        b.iter_kept(|| scara::ik(black_box(&target_s4)))
-    });
+    bench_ik!(scara, [0.3, 0.5, 0.1, 0.2]);
     // Five joints with a pitch-roll wrist: the six-joint solver with a
     // virtual sixth axis held at 0.
-    let target_w5 = wrist5::fk(&[0.3, 0.5, -0.4, 0.6, 0.2]);
-    assert!(!wrist5::ik(&target_w5).is_empty());
-    g.bench_function("dhgen_wrist5", |b| {
-        b.iter_kept(|| wrist5::ik(black_box(&target_w5)))
-    });
+    bench_ik!(wrist5, [0.3, 0.5, -0.4, 0.6, 0.2]);
     // A calibrated UR10e: the nominal UR closed form, every branch polished
     // by Newton's method on the real table.
     let target_c = ur10e_calibrated::fk(&q);

@@ -157,14 +157,31 @@ pub fn positioning(poe: &Poe) -> Result<IkPieperTable, String> {
         return Err(format!("{} joints (positioning takes 3)", poe.h.len()));
     }
     let tip = poe.tool.fixed_view::<3, 1>(0, 3).into_owned();
+    padded_table(
+        poe,
+        &[V3::x(), V3::y(), V3::z()],
+        tip,
+        Some(("axes 4, 5, 6", "the virtual wrist")),
+    )
+}
+
+/// The Pieper table of `poe` with the revolute `axes` appended, all through
+/// `point` (which makes axes 4, 5, 6 a spherical wrist there); `say` renames
+/// the wrist in the reason when there is none.
+fn padded_table(
+    poe: &Poe,
+    axes: &[V3],
+    point: V3,
+    say: Option<(&str, &str)>,
+) -> Result<IkPieperTable, String> {
     let mut padded = poe.clone();
-    for axis in [V3::x(), V3::y(), V3::z()] {
+    for &axis in axes {
         padded.h.push(axis);
-        padded.o.push(tip);
+        padded.o.push(point);
         padded.prismatic.push(false);
     }
-    let (position, o) =
-        pieper_points(&padded).map_err(|e| e.replace("axes 4, 5, 6", "the virtual wrist"))?;
+    let (position, o) = pieper_points(&padded)
+        .map_err(|e| say.map_or_else(|| e.clone(), |(from, to)| e.replace(from, to)))?;
     Ok(IkPieperTable {
         chain: chain_table(&padded, &o, false),
         position,
@@ -199,23 +216,15 @@ pub fn position_roll(poe: &Poe) -> Result<IkPieperTable, String> {
     let seed = if h4.x.abs() < 0.9 { V3::x() } else { V3::y() };
     let h5 = (seed - h4 * h4.dot(&seed)).normalize();
     let h6 = h4.cross(&h5);
-    let mut padded = poe.clone();
-    padded.o[3] = tip;
-    for axis in [h5, h6] {
-        padded.h.push(axis);
-        padded.o.push(tip);
-        padded.prismatic.push(false);
-    }
-    let (position, o) = pieper_points(&padded).map_err(|e| {
-        e.replace(
+    padded_table(
+        poe,
+        &[h5, h6],
+        tip,
+        Some((
             "axes 4, 5, 6 do not meet in one point",
             "axis 4 misses the tool origin",
-        )
-    })?;
-    Ok(IkPieperTable {
-        chain: chain_table(&padded, &o, false),
-        position,
-    })
+        )),
+    )
 }
 
 /// The table of a five-joint arm whose axes 4 and 5 meet, for
@@ -241,15 +250,7 @@ pub fn five_joint(poe: &Poe) -> Result<IkPieperTable, String> {
     // (virtual joint at 0) sits at the six-joint singularity.
     let along = if h4.dot(&h5).abs() < 0.5 { 0.8 } else { 0.0 };
     let h6 = h5 * along + normal.normalize() * (1.0 - along * along).sqrt();
-    let mut padded = poe.clone();
-    padded.h.push(h6);
-    padded.o.push(centre);
-    padded.prismatic.push(false);
-    let (position, o) = pieper_points(&padded)?;
-    Ok(IkPieperTable {
-        chain: chain_table(&padded, &o, false),
-        position,
-    })
+    padded_table(poe, &[h6], centre, None)
 }
 
 /// The order in which joints are tried as the free joint of a seven-joint

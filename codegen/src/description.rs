@@ -502,14 +502,10 @@ impl Units {
 
     /// A joint speed in the file's unit per second.
     fn velocity(self, kind: JointKind) -> Quantity {
-        let scale = match kind {
-            JointKind::Revolute => self.angle,
-            JointKind::Prismatic => self.length,
-        };
         Quantity {
-            scale,
             max: MAX_VELOCITY,
             unit: "SI units (rad/s or m/s)",
+            ..self.variable(kind)
         }
     }
 }

@@ -293,20 +293,17 @@ fn ik_closed_form_items(family: &Family, solver: &crate::ik::Solver) -> TokenStr
         }
         other => {
             let (table, call, kernel) = solver_table(other);
-            let doc = if matches!(other, crate::ik::Solver::FiveJoint(_)) {
-                format!(
+            let doc = match other {
+                crate::ik::Solver::FiveJoint(_) => format!(
                     " Closed-form inverse kinematics of a five-joint arm whose axes 4 and 5 meet: every configuration reaching the target (see `{kernel}`); a target the arm cannot reach has no solution."
-                )
-            } else if matches!(other, crate::ik::Solver::PositionRoll(_)) {
-                format!(
+                ),
+                crate::ik::Solver::PositionRoll(_) => format!(
                     " Closed-form inverse kinematics of a four-joint arm with its tool origin on axis 4: every configuration reaching the target (see `{kernel}`); a target whose rotation the arm cannot reach has no solution."
-                )
-            } else if matches!(other, crate::ik::Solver::Positioning(_)) {
-                format!(
+                ),
+                crate::ik::Solver::Positioning(_) => format!(
                     " Closed-form position inverse kinematics: every configuration that puts the tool origin at the target's translation (see `{kernel}`); the target's rotation is not used."
-                )
-            } else {
-                format!(" Closed-form inverse kinematics: every branch (see `{kernel}`).")
+                ),
+                _ => format!(" Closed-form inverse kinematics: every branch (see `{kernel}`)."),
             };
             quote! {
                 #table

@@ -185,13 +185,14 @@ fn ik_isolate<M: Math, const D: usize>(
             for k in 0..ne {
                 fends[k] = ik_estrin(&cz, ends[k]);
                 // The terms' size is at most (n + 1) big max(1, |x|)^n: only
-                // a value below that bound's share needs the exact sum.
-                let x = ends[k].abs().max(1.0);
-                let cap = (0..n).fold((n + 1) as f64 * big, |v, _| v * x);
-                vanishes[k] = k > 0
-                    && k + 1 < ne
-                    && fends[k].abs() <= 1e-13 * cap
-                    && fends[k].abs() <= 1e-13 * ik_horner_abs(c, n, ends[k]);
+                // a value below that bound's share needs the exact sum. The
+                // bounds of the search are no critical points.
+                vanishes[k] = k > 0 && k + 1 < ne && {
+                    let x = ends[k].abs().max(1.0);
+                    let cap = (0..n).fold((n + 1) as f64 * big, |v, _| v * x);
+                    fends[k].abs() <= 1e-13 * cap
+                        && fends[k].abs() <= 1e-13 * ik_horner_abs(c, n, ends[k])
+                };
             }
             let mut len = 0;
             for k in 0..ne - 1 {
