@@ -306,7 +306,7 @@ fn polish<const N: usize, const CI: usize, const C: usize, R: Robot<N>>(
     };
     let prismatic: [bool; 6] = std::array::from_fn(|i| !revolute[i.min(N - 1)]);
     let limits = limits_as::<6, N, R>(robot);
-    ik_polish_to(fk, jacobian, &limits, &prismatic, raw, t)
+    ik_polish_to(fk, |q| (fk(q), jacobian(q)), &limits, &prismatic, raw, t)
 }
 
 /// The solutions as text, one line each; five joints add the roll error.

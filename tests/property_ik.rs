@@ -711,9 +711,16 @@ fn calibrated_round_trip(r: &Robot, qs: &[Vec<f64>]) -> Result<(), String> {
             _ => return None,
         };
         Some(
-            ik_polish(fk, jacobian, &FREE, &[false; 6], &rough, target)
-                .as_slice()
-                .to_vec(),
+            ik_polish(
+                fk,
+                |q| (fk(q), jacobian(q)),
+                &FREE,
+                &[false; 6],
+                &rough,
+                target,
+            )
+            .as_slice()
+            .to_vec(),
         )
     })
 }
@@ -804,8 +811,14 @@ fn general_round_trip(r: &Robot, qs: &[Vec<f64>]) -> Result<(), String> {
             return None;
         };
         let raw = ik_general(table, &FREE, target);
-        let sols: IkSolutionSet<6, IK_GENERAL_SOLUTIONS> =
-            ik_polish_to(fk, jacobian, &FREE, &[false; 6], &raw, target);
+        let sols: IkSolutionSet<6, IK_GENERAL_SOLUTIONS> = ik_polish_to(
+            fk,
+            |q| (fk(q), jacobian(q)),
+            &FREE,
+            &[false; 6],
+            &raw,
+            target,
+        );
         Some(sols.as_slice().to_vec())
     })
 }

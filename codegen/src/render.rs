@@ -77,6 +77,8 @@ pub fn render(model: &Model, origin: Origin<'_>, opts: EmitOptions) -> Module {
     let tool = kin.tool.entries();
     let frames: Vec<Id> = kin.link_frames.iter().flat_map(|f| f.entries()).collect();
     let jac: Vec<Id> = kin.jacobian.iter().flatten().copied().collect();
+    let tool_and_jac: Vec<Id> = tool.iter().chain(&jac).copied().collect();
+    let jac_shape = matrix_shape(n);
     let q = quote!(q: &[f64; DOF]);
     let kinematic = [
         Function {
@@ -103,10 +105,22 @@ pub fn render(model: &Model, origin: Origin<'_>, opts: EmitOptions) -> Module {
         Function {
             name: "jacobian",
             doc: "Geometric Jacobian (6 x DOF) of the tool origin in the base frame; rows vx vy vz wx wy wz.",
-            args: q,
+            args: q.clone(),
             ret: quote!([[f64; DOF]; 6]),
             outputs: &jac,
-            shape: &matrix_shape(n),
+            shape: &jac_shape,
+            heavy: false,
+        },
+        Function {
+            name: "fk_jacobian",
+            doc: "`fk` and `jacobian` together, sharing their terms (cheaper than the two calls).",
+            args: q,
+            ret: quote!(([[f64; 4]; 4], [[f64; DOF]; 6])),
+            outputs: &tool_and_jac,
+            shape: &|o: &[TokenStream]| {
+                let (p, j) = (pose(&o[..12]), jac_shape(&o[12..]));
+                quote!((#p, #j))
+            },
             heavy: false,
         },
     ];
@@ -280,14 +294,14 @@ fn ik_closed_form_items(family: &Family, solver: &crate::ik::Solver) -> TokenStr
                     #call
                 }
                 /// Closed-form inverse kinematics of this calibrated arm: every branch of
-                /// `ik_nominal` polished by Newton's method on `fk` and `jacobian` (see
+                /// `ik_nominal` polished by Newton's method on `fk` and `fk_jacobian` (see
                 /// `dhgen_kernels::polish::ik_polish`); a branch that does not converge
                 /// is dropped.
                 #[doc = ""]
                 #[doc = #IK_NON_FINITE]
                 #[must_use]
                 pub fn ik(target: &[[f64; 4]; 4]) -> IkSolutions {
-                    kernels::polish::ik_polish(fk, jacobian, &LIMITS, &PRISMATIC, &ik_nominal(target), target)
+                    kernels::polish::ik_polish(fk, fk_jacobian, &LIMITS, &PRISMATIC, &ik_nominal(target), target)
                 }
             }
         }
@@ -531,13 +545,13 @@ fn general_items(t: &crate::ik::IkGeneralTable) -> TokenStream {
         }
         /// Inverse kinematics of this general six-joint arm: every real
         /// solution (up to 16) of `ik_unpolished`, polished by Newton's method
-        /// on `fk` and `jacobian` (see `dhgen_kernels::polish::ik_polish`); a
+        /// on `fk` and `fk_jacobian` (see `dhgen_kernels::polish::ik_polish`); a
         /// root that does not converge is dropped.
         #[doc = ""]
         #[doc = #IK_NON_FINITE]
         #[must_use]
         pub fn ik(target: &[[f64; 4]; 4]) -> IkSolutions {
-            kernels::polish::ik_polish_to(fk, jacobian, &LIMITS, &PRISMATIC, &ik_unpolished(target), target)
+            kernels::polish::ik_polish_to(fk, fk_jacobian, &LIMITS, &PRISMATIC, &ik_unpolished(target), target)
         }
     }
 }

@@ -57,7 +57,7 @@ macro_rules! kinematics_tests {
             fn fk_link_frames_and_jacobian_match_the_reference() {
                 let reference = $t::reference();
                 let mut rng = SplitMix64::new(0x5eed);
-                let mut worst = [0.0f64; 3];
+                let mut worst = [0.0f64; 4];
                 for _ in 0..STATES {
                     let q = rng.within(&$m::LIMITS, 2.0 * std::f64::consts::PI);
                     let qv = SVector::from(q);
@@ -70,10 +70,20 @@ macro_rules! kinematics_tests {
                     let j = $t.jacobian(&qv);
                     let jr = reference.jacobian(&qv);
                     worst[2] = worst[2].max(rel_err(j.as_slice(), jr.as_slice()));
+                    // The combined function, against the same reference.
+                    let (pose, jac) = $m::fk_jacobian(&q);
+                    let fkr = reference.fk(&qv);
+                    let pose_err = rel_err(&flat(&dhgen_generated::pose(pose)), &flat(&fkr));
+                    let jac_flat: Vec<f64> = (0..$m::DOF)
+                        .flat_map(|c| (0..6).map(move |r| jac[r][c]))
+                        .collect();
+                    worst[3] = worst[3]
+                        .max(pose_err)
+                        .max(rel_err(&jac_flat, jr.as_slice()));
                 }
                 assert!(
                     worst.iter().all(|&e| e < 1e-12),
-                    "fk, link_frames, jacobian errors {worst:?}"
+                    "fk, link_frames, jacobian, fk_jacobian errors {worst:?}"
                 );
             }
 

@@ -16,11 +16,18 @@ pub struct IkLu<const N: usize> {
 }
 
 /// The LU factorisation of `a`, or `None` when a pivot falls below `1e-14`
-/// of the largest entry (singular to working precision) or `a` is not
-/// finite.
+/// of the sum of the entries' magnitudes (singular to working precision) or
+/// `a` is not finite.
 #[inline(always)]
 pub fn ik_lu<const N: usize>(a: [[f64; N]; N]) -> Option<IkLu<N>> {
-    let scale = a.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
+    // A sum, not a maximum: `f64::max` handles NaN at several instructions
+    // an entry, and the sum is NaN or infinite whenever an entry is.
+    let mut scale = 0.0;
+    for row in &a {
+        for x in row {
+            scale += x.abs();
+        }
+    }
     if !(scale > 0.0 && scale.is_finite()) {
         return None;
     }
@@ -35,12 +42,15 @@ pub fn ik_lu<const N: usize>(a: [[f64; N]; N]) -> Option<IkLu<N>> {
 #[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
 #[inline(always)]
 fn ik_factor<const N: usize>(mut a: [[f64; N]; N]) -> IkLu<N> {
+    // The loops run over whole rows and columns with the triangle masked,
+    // so that their trip counts are constant and they unroll.
     let mut perm: [usize; N] = core::array::from_fn(|i| i);
     for k in 0..N {
-        let mut p = k;
-        for i in k + 1..N {
-            if a[i][k].abs() > a[p][k].abs() {
-                p = i;
+        let (mut p, mut best) = (k, a[k][k].abs());
+        for i in 0..N {
+            let v = a[i][k].abs();
+            if i > k && v > best {
+                (p, best) = (i, v);
             }
         }
         a.swap(k, p);
@@ -49,11 +59,16 @@ fn ik_factor<const N: usize>(mut a: [[f64; N]; N]) -> IkLu<N> {
             a[k][k] = 1e-300;
         }
         let inv = 1.0 / a[k][k];
-        for i in k + 1..N {
-            let f = a[i][k] * inv;
-            a[i][k] = f;
-            for j in k + 1..N {
-                a[i][j] -= f * a[k][j];
+        let pivot = a[k];
+        for i in 0..N {
+            if i > k {
+                let f = a[i][k] * inv;
+                a[i][k] = f;
+                for j in 0..N {
+                    if j > k {
+                        a[i][j] -= f * pivot[j];
+                    }
+                }
             }
         }
     }
@@ -69,15 +84,19 @@ impl<const N: usize> IkLu<N> {
         let mut x = [0.0; N];
         for i in 0..N {
             let mut s = b[self.perm[i]];
-            for j in 0..i {
-                s -= a[i][j] * x[j];
+            for j in 0..N {
+                if j < i {
+                    s -= a[i][j] * x[j];
+                }
             }
             x[i] = s;
         }
         for i in (0..N).rev() {
             let mut s = x[i];
-            for j in i + 1..N {
-                s -= a[i][j] * x[j];
+            for j in 0..N {
+                if j > i {
+                    s -= a[i][j] * x[j];
+                }
             }
             x[i] = s / a[i][i];
         }

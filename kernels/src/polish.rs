@@ -9,9 +9,7 @@
 use super::dense::ik_lu;
 use super::solutions::{IkSolutionSet, ik_wrap};
 
-/// Newton iterations per branch at most. The Jacobian and its factorisation
-/// are kept from one iteration to the next while the error falls at least a
-/// hundredfold per step (the chord method), and refreshed otherwise.
+/// Newton iterations per branch at most.
 pub const IK_POLISH_ITERATIONS: usize = 24;
 
 /// The pose error below which a branch has converged: the largest entry of
@@ -46,16 +44,25 @@ fn ik_error(c: &[[f64; 4]; 4], t: &[[f64; 4]; 4]) -> ([f64; 6], f64) {
 }
 
 /// Every solution in `nominal` (a closed form of the nearest solvable
-/// structure) refined by Newton's method on the arm's `fk` and `jacobian`
-/// until its pose is within `IK_POLISH_TOLERANCE` of `target`; the others
-/// are dropped, and those that converge to one already found (the output
-/// holds `MO`: the general solver's candidates are more than its
-/// solutions). Branch flags are kept; angles are wrapped into the limits.
+/// structure) refined by Newton's method on the arm's forward kinematics
+/// (`fk`) and its geometric Jacobian (`fk_jacobian` gives both at one
+/// configuration) until its pose is within `IK_POLISH_TOLERANCE` of
+/// `target`; the others are dropped, and those that converge to one already
+/// found (the output holds `MO`: the general solver's candidates are more
+/// than its solutions). Branch flags are kept; angles are wrapped into the
+/// limits.
+///
+/// Every step uses the Jacobian at the current configuration, so the error
+/// squares from one step to the next: a branch that starts within
+/// calibration distance (1e-4) converges in two steps. Once the error is
+/// below 1e-7 the next one is predicted below the tolerance, and that pose
+/// is evaluated without the Jacobian (which is computed only if it is still
+/// needed).
 #[allow(clippy::needless_range_loop)] // index loops over small fixed arrays
 #[inline(always)]
 pub fn ik_polish_to<const MI: usize, const MO: usize>(
     fk: impl Fn(&[f64; 6]) -> [[f64; 4]; 4],
-    jacobian: impl Fn(&[f64; 6]) -> [[f64; 6]; 6],
+    fk_jacobian: impl Fn(&[f64; 6]) -> ([[f64; 4]; 4], [[f64; 6]; 6]),
     limits: &[[f64; 2]; 6],
     prismatic: &[bool; 6],
     nominal: &IkSolutionSet<6, MI>,
@@ -64,24 +71,27 @@ pub fn ik_polish_to<const MI: usize, const MO: usize>(
     let mut out = IkSolutionSet::empty();
     for k in 0..nominal.len() {
         let mut q = nominal.as_slice()[k];
-        let mut lu = None;
         let mut converged = false;
         let mut last = f64::INFINITY;
         for _ in 0..IK_POLISH_ITERATIONS {
-            let (e, worst) = ik_error(&fk(&q), target);
+            let (pose, jacobian) = if last < 1e-7 {
+                (fk(&q), None)
+            } else {
+                let (pose, jacobian) = fk_jacobian(&q);
+                (pose, Some(jacobian))
+            };
+            let (e, worst) = ik_error(&pose, target);
             if worst < IK_POLISH_TOLERANCE {
                 converged = true;
                 break;
             }
-            if lu.is_none() || worst > 1e-2 * last {
-                lu = ik_lu(jacobian(&q));
-            }
-            last = worst;
-            let Some(f) = &lu else { break };
+            let jacobian = jacobian.unwrap_or_else(|| fk_jacobian(&q).1);
+            let Some(f) = ik_lu(jacobian) else { break };
             let dq = f.solve(&e);
             for j in 0..6 {
                 q[j] += dq[j];
             }
+            last = worst;
         }
         if !converged {
             continue;
@@ -103,11 +113,11 @@ pub fn ik_polish_to<const MI: usize, const MO: usize>(
 #[inline(always)]
 pub fn ik_polish<const M: usize>(
     fk: impl Fn(&[f64; 6]) -> [[f64; 4]; 4],
-    jacobian: impl Fn(&[f64; 6]) -> [[f64; 6]; 6],
+    fk_jacobian: impl Fn(&[f64; 6]) -> ([[f64; 4]; 4], [[f64; 6]; 6]),
     limits: &[[f64; 2]; 6],
     prismatic: &[bool; 6],
     nominal: &IkSolutionSet<6, M>,
     target: &[[f64; 4]; 4],
 ) -> IkSolutionSet<6, M> {
-    ik_polish_to(fk, jacobian, limits, prismatic, nominal, target)
+    ik_polish_to(fk, fk_jacobian, limits, prismatic, nominal, target)
 }

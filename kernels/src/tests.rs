@@ -464,7 +464,7 @@ fn general_six_joint_chains_round_trip() {
             let raw = ik_general::<Libm>(&table, &limits, &target);
             let sols: crate::solutions::IkSolutionSet<6, 16> = crate::polish::ik_polish_to(
                 |q| chain_fk(&chain, q),
-                |q| chain_jacobian(&chain, q),
+                |q| (chain_fk(&chain, q), chain_jacobian(&chain, q)),
                 &limits,
                 &[false; 6],
                 &raw,

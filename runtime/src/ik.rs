@@ -130,7 +130,7 @@ pub use dhgen_kernels::polish::{ik_polish, ik_polish_to};
 
 /// Every real solution of a general six-joint arm with table `t`, before the
 /// Newton polish (see [`dhgen_kernels::raghavan_roth::ik_general`]; end with
-/// [`ik_polish`] on the robot's own fk and Jacobian).
+/// [`ik_polish`] on the robot's own fk and Jacobian, evaluated together).
 pub fn ik_general(
     t: &IkGeneralTable,
     limits: &[[f64; 2]; 6],

@@ -167,6 +167,46 @@ pub fn jacobian(q: &[f64; DOF]) -> [[f64; DOF]; 6] {
     let t17 = -t16;
     [[t14, t17], [t9, t15], [0.0, 0.0], [0.0, 0.0], [0.0, 0.0], [1.0, 1.0]]
 }
+/// `fk` and `jacobian` together, sharing their terms (cheaper than the two calls).
+///
+/// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
+///
+/// Cost: 8 add, 10 mul, 3 neg, 2 sin, 2 cos (22 temporaries).
+#[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
+#[must_use]
+pub fn fk_jacobian(q: &[f64; DOF]) -> ([[f64; 4]; 4], [[f64; DOF]; 6]) {
+    let ([t0, t1], [t2, t3]) = sin_cos_joints([q[0], q[1]]);
+    let t4 = t3 * 0.8;
+    let t5 = t1 * 0.8;
+    let t6 = t2 * t3;
+    let t7 = t0 * t1;
+    let t8 = t6 - t7;
+    let t9 = t2 * t1;
+    let t10 = t0 * t3;
+    let t11 = t9 + t10;
+    let t12 = -t11;
+    let t13 = t2 * t4;
+    let t14 = t0 * t5;
+    let t15 = t13 - t14;
+    let t16 = t2 + t15;
+    let t17 = t0 * t4;
+    let t18 = t2 * t5;
+    let t19 = t17 + t18;
+    let t20 = t0 + t19;
+    let t21 = -t20;
+    let t22 = t16 - t2;
+    let t23 = t20 - t0;
+    let t24 = -t23;
+    (
+        [
+            [t8, t12, 0.0, t16],
+            [t11, t8, 0.0, t20],
+            [0.0, 0.0, 1.0, 0.0],
+            [0.0, 0.0, 0.0, 1.0],
+        ],
+        [[t21, t24], [t16, t22], [0.0, 0.0], [0.0, 0.0], [0.0, 0.0], [1.0, 1.0]],
+    )
+}
 pub use kernels::numeric_ik::{
     IkError, IK_MAX_ITERATIONS, IK_MAX_TRANSLATION, IK_MAX_WINDOWS, IK_RESTARTS,
     IK_TOLERANCE,
