@@ -4,8 +4,9 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use dhgen_codegen::analysis::{Relation, axis_relations};
+use dhgen_codegen::derivatives::{Costs, Mode, forward_mode_through_ldlt};
 use dhgen_codegen::description::{Convention, JointKind, Robot};
-use dhgen_codegen::{EmitOptions, emit_loaded};
+use dhgen_codegen::{EmitOptions, Module, emit_loaded};
 
 use crate::error::CliError;
 
@@ -15,8 +16,18 @@ pub fn run(path: &Path) -> Result<(), CliError> {
     let module = emit_loaded(&loaded, EmitOptions::default());
     let mut out = summary(&loaded.robot, &path.display().to_string());
     let _ = writeln!(out, "generated functions (operations per call):");
+    let width = module
+        .functions
+        .iter()
+        .map(|f| f.name.len())
+        .max()
+        .unwrap_or(0);
     for f in &module.functions {
-        let _ = writeln!(out, "  {:<21} {} ({} temporaries)", f.name, f.ops, f.lets);
+        let _ = writeln!(
+            out,
+            "  {:<width$} {} ({} temporaries)",
+            f.name, f.ops, f.lets
+        );
     }
     let _ = writeln!(
         out,
@@ -38,6 +49,9 @@ pub fn run(path: &Path) -> Result<(), CliError> {
     if let Some(why) = &module.dynamics_missing {
         let _ = writeln!(out, "{why}");
     }
+    if let Some(costs) = &module.derivative_costs {
+        derivative_report(&mut out, &loaded.robot, costs, &module);
+    }
     if let Some(base) = &module.base_params {
         let total = dhgen_codegen::params::PARAMS_PER_JOINT * loaded.robot.dof();
         let _ = writeln!(out, "base parameters: {} of {total}", base.len());
@@ -47,6 +61,38 @@ pub fn run(path: &Path) -> Result<(), CliError> {
     }
     crate::stdout::write(&out);
     Ok(())
+}
+
+/// The candidate methods for the derivatives and their operation counts
+/// (the parameters symbolic).
+fn derivative_report(out: &mut String, robot: &Robot, costs: &Costs, module: &Module) {
+    let mode = |m: Mode| match m {
+        Mode::Forward => "forward mode",
+        Mode::Reverse => "reverse mode",
+    };
+    let _ = writeln!(
+        out,
+        "derivatives (operations, parameters symbolic):\n  \
+         d tau/d(q, qd): forward mode {}, reverse mode {}: {} kept",
+        costs.forward,
+        costs.reverse,
+        mode(costs.chosen)
+    );
+    let kept = module
+        .functions
+        .iter()
+        .find(|f| f.name == "forward_dynamics_derivatives")
+        .map(|f| f.ops.total());
+    if let Some(kept) = kept {
+        let model = dhgen_codegen::derive(robot);
+        let dynamics = model.dynamics.as_ref().expect("the module has dynamics");
+        let through = forward_mode_through_ldlt(&model.graph, &dynamics.terms);
+        let _ = writeln!(
+            out,
+            "  d qdd/d(q, qd, tau): -D^-1 d tau at qdd = FD {kept} (kept); \
+             forward mode through the LDL^T solve {through}"
+        );
+    }
 }
 
 fn summary(robot: &Robot, file: &str) -> String {

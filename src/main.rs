@@ -96,8 +96,8 @@ enum Command {
         /// sin_cos_joints (which agrees with the library to 2.3e-16).
         #[arg(long)]
         library_trig: bool,
-        /// Leave out coriolis_matrix and regressor_slotine_li (the two largest
-        /// functions; most of the build time).
+        /// Leave out coriolis_matrix, regressor_slotine_li and the derivatives
+        /// (the largest functions; most of the build time).
         #[arg(long)]
         lean: bool,
         /// Fused multiply-adds (f64::mul_add, libm::fma with --no-std): only

@@ -3,15 +3,21 @@
 //! physical inertias, rotor inertia and friction), the symbolic Newton-Euler
 //! evaluated on the graph equals the runtime's numerical RNEA, and the paper's
 //! Lagrange-Euler D and G equal the reference CRBA and gravity (so the two
-//! symbolic derivations agree with each other too).
+//! symbolic derivations agree with each other too). The derivatives of the
+//! inverse and forward dynamics, and D^-1, equal differences of the
+//! reference model.
 
 mod common;
+#[path = "common/difference.rs"]
+mod difference;
+use difference::difference;
 
+use dhgen_codegen::derivatives;
 use dhgen_codegen::description::{Actuator, Convention, DhRow, Inertia, Joint, JointKind, Robot};
-use dhgen_codegen::lagrange_euler;
 use dhgen_codegen::params::{self, JointParams, PARAMS_PER_JOINT, flat_index};
 use dhgen_codegen::rnea::{self, NeInputs};
 use dhgen_codegen::sym::{Graph, Id};
+use dhgen_codegen::{dynamics, lagrange_euler};
 use dhgen_runtime::nalgebra::{Matrix3, SVector, Vector3};
 use dhgen_runtime::{DhChain, SplitMix64, dynamics as reference};
 use proptest::prelude::*;
@@ -93,6 +99,27 @@ fn max_rel(a: &[f64], b: &[f64]) -> f64 {
         / scale
 }
 
+/// The robot's standard parameters (flat and per joint), its reference
+/// chain and its gravity, for the reference model.
+fn reference_of<const N: usize>(
+    robot: &Robot,
+) -> (Vec<f64>, [JointParams; N], DhChain<N>, Vector3<f64>) {
+    let params = params::standard_params(robot).expect("inertia everywhere");
+    let blocks: [JointParams; N] =
+        std::array::from_fn(|j| std::array::from_fn(|k| params[flat_index(j, k)]));
+    let chain = DhChain::<N>::new(
+        robot.convention == Convention::Modified,
+        std::array::from_fn(|i| {
+            let r = robot.joints[i].dh;
+            [r.alpha, r.a, r.d, r.theta]
+        }),
+        std::array::from_fn(|i| robot.joints[i].kind == JointKind::Prismatic),
+        [0.0; 4],
+    );
+    let gv = Vector3::from(robot.gravity);
+    (params, blocks, chain, gv)
+}
+
 /// Worst relative errors of (tau, D, G) against the reference model.
 fn compare<const N: usize>(robot: &Robot, seed: u64) -> [f64; 3] {
     let mut g = Graph::new();
@@ -118,19 +145,7 @@ fn compare<const N: usize>(robot: &Robot, seed: u64) -> [f64; 3] {
     );
     let le = lagrange_euler::derive(&mut g, robot, &p);
 
-    let params = params::standard_params(robot).expect("inertia everywhere");
-    let blocks: [JointParams; N] =
-        std::array::from_fn(|j| std::array::from_fn(|k| params[flat_index(j, k)]));
-    let chain = DhChain::<N>::new(
-        robot.convention == Convention::Modified,
-        std::array::from_fn(|i| {
-            let r = robot.joints[i].dh;
-            [r.alpha, r.a, r.d, r.theta]
-        }),
-        std::array::from_fn(|i| robot.joints[i].kind == JointKind::Prismatic),
-        [0.0; 4],
-    );
-    let gv = Vector3::from(robot.gravity);
+    let (params, blocks, chain, gv) = reference_of::<N>(robot);
     let mut rng = SplitMix64::new(seed ^ 0xabc);
     let mut worst = [0.0f64; 3];
     for _ in 0..5 {
@@ -162,8 +177,76 @@ fn compare<const N: usize>(robot: &Robot, seed: u64) -> [f64; 3] {
     worst
 }
 
+/// Worst relative errors of (dID/dq, dID/dqd, dFD/dq, dFD/dqd, D^-1) on the
+/// graph against differences of the reference model (and D^-1 against the
+/// inverse of the reference D).
+fn compare_derivatives<const N: usize>(robot: &Robot, seed: u64) -> [f64; 5] {
+    let mut g = Graph::new();
+    let dy = dynamics::derive(&mut g, robot);
+    let der = derivatives::derive(&mut g, &dy);
+    let (params, blocks, chain, gv) = reference_of::<N>(robot);
+    let id = |q: &[f64; N], qd: &[f64; N], qdd: &[f64; N]| -> [f64; N] {
+        let (q, qd, qdd) = (SVector::from(*q), SVector::from(*qd), SVector::from(*qdd));
+        reference::inverse_dynamics(&chain, &q, &qd, &qdd, &blocks, &gv).into()
+    };
+    let fd = |q: &[f64; N], qd: &[f64; N], tau: &[f64; N]| -> [f64; N] {
+        let d = reference::mass_matrix(&chain, &SVector::from(*q), &blocks);
+        let rhs = SVector::from(*tau) - SVector::from(id(q, qd, &[0.0; N]));
+        d.cholesky().expect("positive definite").solve(&rhs).into()
+    };
+    let cols = |f: &dyn Fn(&[f64; N]) -> [f64; N], x: &[f64; N]| -> Vec<f64> {
+        let c: Vec<[f64; N]> = (0..N).map(|j| difference(f, x, j)).collect();
+        (0..N)
+            .flat_map(|i| c.iter().map(move |col| col[i]))
+            .collect()
+    };
+    let mut rng = SplitMix64::new(seed ^ 0xdef);
+    let mut worst = [0.0f64; 5];
+    for _ in 0..3 {
+        let q: [f64; N] = rng.array(-3.2, 3.2);
+        // Away from sign(qd)'s jump.
+        let qd: [f64; N] = rng
+            .array(-1.5, 1.5)
+            .map(|x: f64| if x.abs() < 0.05 { x + 0.1 } else { x });
+        let qdd: [f64; N] = rng.array(-2.0, 2.0);
+        let tau = id(&q, &qd, &qdd);
+        // Graph variables in creation order: q, qd, qdd, p, v, a, tau.
+        let vars: Vec<f64> = q
+            .iter()
+            .chain(&qd)
+            .chain(&qdd)
+            .chain(&params)
+            .chain(&[0.0; N])
+            .chain(&[0.0; N])
+            .chain(&tau)
+            .copied()
+            .collect();
+        let eval = |m: &[Vec<Id>]| g.eval(&m.concat(), &vars);
+        let pairs = [
+            (eval(&der.id_dq), cols(&|x| id(x, &qd, &qdd), &q)),
+            (eval(&der.id_dqd), cols(&|x| id(&q, x, &qdd), &qd)),
+            (eval(&der.fd_dq), cols(&|x| fd(x, &qd, &tau), &q)),
+            (eval(&der.fd_dqd), cols(&|x| fd(&q, x, &tau), &qd)),
+        ];
+        for (k, (got, want)) in pairs.iter().enumerate() {
+            worst[k] = worst[k].max(max_rel(got, want));
+        }
+        let d = reference::mass_matrix(&chain, &SVector::from(q), &blocks);
+        let inv = d.try_inverse().expect("invertible").transpose();
+        worst[4] = worst[4].max(max_rel(&eval(&der.mass_matrix_inverse), inv.as_slice()));
+    }
+    worst
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(96))]
+
+    #[test]
+    fn symbolic_derivatives_equal_differences_of_the_reference_model(seed in any::<u64>(), n in 1usize..=7, modified in any::<bool>()) {
+        let robot = random_robot(seed, n, modified);
+        let worst = by_dof!(n, compare_derivatives(&robot, seed));
+        prop_assert!(worst.iter().all(|&e| e < 1e-9), "dID/dq, dID/dqd, dFD/dq, dFD/dqd, D^-1 errors {:?}", worst);
+    }
 
     #[test]
     fn symbolic_dynamics_equal_the_reference_model(seed in any::<u64>(), n in 1usize..=8, modified in any::<bool>()) {

@@ -95,9 +95,10 @@ impl Builder {
         self
     }
 
-    /// Leaves out `coriolis_matrix` and `regressor_slotine_li`, the two
-    /// largest functions (most of the release build time of a module; the
-    /// adaptive controllers of the runtime need them, the rest does not).
+    /// Leaves out `coriolis_matrix`, `regressor_slotine_li` and the
+    /// derivatives with `mass_matrix_inverse`, the largest functions (most
+    /// of the release build time of a module; the adaptive controllers of
+    /// the runtime need the first two, the rest of the runtime none).
     pub fn lean(mut self, yes: bool) -> Self {
         self.options.lean = yes;
         self

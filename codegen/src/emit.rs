@@ -19,8 +19,9 @@ pub struct EmitOptions {
     /// One library `sin_cos` call per joint angle instead of the batched,
     /// vectorisable `sin_cos_joints` (within 2.3e-16 of the library).
     pub library_trig: bool,
-    /// Leave out the two largest dynamics functions, `coriolis_matrix` and
-    /// `regressor_slotine_li`, whose compilation dominates the build time
+    /// Leave out the largest dynamics functions, `coriolis_matrix`,
+    /// `regressor_slotine_li` and the derivatives (`*_derivatives*`,
+    /// `mass_matrix_inverse*`), whose compilation dominates the build time
     /// (inverse dynamics, D, G and the regressor do not need them).
     pub lean: bool,
     /// Fused multiply-adds: `a * b + c` written `f64::mul_add(a, b, c)`

@@ -23,6 +23,7 @@ pub mod builder;
 pub mod christoffel;
 pub mod crba;
 pub mod decomposition;
+pub mod derivatives;
 pub mod description;
 pub mod diagnostic;
 pub mod dynamics;

@@ -5,6 +5,7 @@
 //! Rendering only writes this [`Model`] as Rust.
 
 use crate::base_params::{self, BaseParams};
+use crate::derivatives::{self, Derivatives};
 use crate::description::Robot;
 use crate::dynamics::{self, Dynamics};
 use crate::ik::{self, Family, Solver};
@@ -47,6 +48,10 @@ pub struct DynamicsModel {
     pub gravity_nominal: Vec<Id>,
     /// The inverse dynamics at the nominal parameters.
     pub inverse_dynamics_nominal: Vec<Id>,
+    /// The derivatives of the inverse and forward dynamics, and D^-1.
+    pub derivatives: Derivatives,
+    /// `derivatives` at the nominal parameters.
+    pub derivatives_nominal: Derivatives,
 }
 
 impl Model {
@@ -145,6 +150,8 @@ fn derive_dynamics(g: &mut Graph, robot: &Robot) -> DynamicsModel {
     let mass_matrix_nominal = g.substitute(&mass, &nominal);
     let gravity_nominal = g.substitute(&terms.gravity, &nominal);
     let inverse_dynamics_nominal = g.substitute(&terms.inverse_dynamics, &nominal);
+    let derivatives = derivatives::derive(g, &terms);
+    let derivatives_nominal = derivatives.substitute(g, &nominal);
     DynamicsModel {
         terms,
         params,
@@ -154,5 +161,7 @@ fn derive_dynamics(g: &mut Graph, robot: &Robot) -> DynamicsModel {
         mass_matrix_nominal,
         gravity_nominal,
         inverse_dynamics_nominal,
+        derivatives,
+        derivatives_nominal,
     }
 }

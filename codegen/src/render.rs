@@ -5,6 +5,7 @@
 use proc_macro2::TokenStream;
 use quote::quote;
 
+use crate::derivatives::Derivatives;
 use crate::description::{Convention, JointKind, Robot};
 use crate::emit::{self, EmitOptions, FunctionStats};
 use crate::ik::Family;
@@ -26,6 +27,9 @@ pub struct Module {
     pub dynamics_missing: Option<String>,
     /// The base parameters, one readable line each (`None`: no dynamics).
     pub base_params: Option<Vec<String>>,
+    /// The operation counts of the inverse dynamics' derivatives by each
+    /// mode, and the mode kept (`None`: no dynamics).
+    pub derivative_costs: Option<crate::derivatives::Costs>,
 }
 
 impl Module {
@@ -174,6 +178,7 @@ pub fn render(model: &Model, origin: Origin<'_>, opts: EmitOptions) -> Module {
             .map_err(Clone::clone),
         dynamics_missing: model.dynamics.as_ref().err().cloned(),
         base_params,
+        derivative_costs: model.dynamics.as_ref().ok().map(|d| d.derivatives.costs),
     }
 }
 
@@ -643,6 +648,9 @@ fn dynamics_items(
         /// The standard parameter each base parameter is kept in (its first
         /// term): `base_regressor` is `regressor` restricted to these columns.
         pub const BASE_PARAM_INDICES: [usize; NUM_BASE_PARAMS] = [#(#indices),*];
+        /// A DOF x DOF matrix, row-major: the derivatives' element [i][j] is
+        /// the derivative of output i with respect to input j.
+        pub type JointMatrix = [[f64; DOF]; DOF];
     }];
     let q = quote!(q: &[f64; DOF]);
     let qd = quote!(qd: &[f64; DOF]);
@@ -664,6 +672,46 @@ fn dynamics_items(
             if #(#piv > 0.0)&&* { [#(#x),*] } else { [f64::NAN; DOF] }
         }
     };
+    // The derivatives: square matrices, then (where D^-1 is in them) the
+    // pivots of D's LDL^T, checked before returning.
+    let derivative_outputs = |d: &Derivatives| {
+        let id: Vec<Id> = [d.id_dq.concat(), d.id_dqd.concat()].concat();
+        let inv: Vec<Id> = [d.mass_matrix_inverse.concat(), d.pivots.clone()].concat();
+        let fd: Vec<Id> = [
+            d.fd_dq.concat(),
+            d.fd_dqd.concat(),
+            d.mass_matrix_inverse.concat(),
+            d.pivots.clone(),
+        ]
+        .concat();
+        [id, inv, fd]
+    };
+    let [id_d, inv, fd_d] = derivative_outputs(&model.derivatives);
+    let [id_d_nom, inv_nom, fd_d_nom] = derivative_outputs(&model.derivatives_nominal);
+    let squares = |o: &[TokenStream], k: usize| -> Vec<TokenStream> {
+        o.chunks(n * n).take(k).map(&square).collect()
+    };
+    let pair = |o: &[TokenStream]| {
+        let [a, b] = <[TokenStream; 2]>::try_from(squares(o, 2)).expect("two matrices");
+        quote!((#a, #b))
+    };
+    let nan = quote!([[f64::NAN; DOF]; DOF]);
+    let guarded_inverse = |o: &[TokenStream]| {
+        let (m, piv) = o.split_at(n * n);
+        let m = square(m);
+        quote! {
+            if #(#piv > 0.0)&&* { #m } else { #nan }
+        }
+    };
+    let guarded_triple = |o: &[TokenStream]| {
+        let piv = &o[3 * n * n..];
+        let [a, b, c] = <[TokenStream; 3]>::try_from(squares(o, 3)).expect("three matrices");
+        quote! {
+            if #(#piv > 0.0)&&* { (#a, #b, #c) } else { (#nan, #nan, #nan) }
+        }
+    };
+    let square_pair = quote!((JointMatrix, JointMatrix));
+    let square_triple = quote!((JointMatrix, JointMatrix, JointMatrix));
     let table = [
         Function {
             name: "mass_matrix",
@@ -781,6 +829,60 @@ fn dynamics_items(
             outputs: &fd,
             shape: &guarded,
             heavy: false,
+        },
+        Function {
+            name: "inverse_dynamics_derivatives",
+            doc: "The partial derivatives of the inverse dynamics, (d tau / d q, d tau / d qd): element [i][j] is d tau_i / d q_j. Friction included: d(FV qd + FC sign qd)/d qd = diag(FV), the sign's derivative taken as 0.",
+            args: quote!(#q, #qd, #qdd, #p),
+            ret: square_pair.clone(),
+            outputs: &id_d,
+            shape: &pair,
+            heavy: true,
+        },
+        Function {
+            name: "mass_matrix_inverse",
+            doc: "D(q)^-1, from the LDL^T factors of D in generated code; all NaN when D is not positive definite (non-physical p).",
+            args: quote!(#q, #p),
+            ret: quote!([[f64; DOF]; DOF]),
+            outputs: &inv,
+            shape: &guarded_inverse,
+            heavy: true,
+        },
+        Function {
+            name: "forward_dynamics_derivatives",
+            doc: "The partial derivatives of the forward dynamics at qdd = forward_dynamics(q, qd, tau, p): (d qdd / d q, d qdd / d qd, d qdd / d tau = D^-1), from d qdd = -D^-1 d(inverse dynamics) at fixed tau; all NaN when D is not positive definite.",
+            args: quote!(#q, #qd, tau: &[f64; DOF], #p),
+            ret: square_triple.clone(),
+            outputs: &fd_d,
+            shape: &guarded_triple,
+            heavy: true,
+        },
+        Function {
+            name: "inverse_dynamics_derivatives_nominal",
+            doc: "`inverse_dynamics_derivatives(q, qd, qdd, &PARAMS)` with the description's parameters folded into the code.",
+            args: quote!(#q, #qd, #qdd),
+            ret: square_pair,
+            outputs: &id_d_nom,
+            shape: &pair,
+            heavy: true,
+        },
+        Function {
+            name: "mass_matrix_inverse_nominal",
+            doc: "`mass_matrix_inverse(q, &PARAMS)` with the description's parameters folded into the code.",
+            args: quote!(#q),
+            ret: quote!([[f64; DOF]; DOF]),
+            outputs: &inv_nom,
+            shape: &guarded_inverse,
+            heavy: true,
+        },
+        Function {
+            name: "forward_dynamics_derivatives_nominal",
+            doc: "`forward_dynamics_derivatives(q, qd, tau, &PARAMS)` with the description's parameters folded into the code.",
+            args: quote!(#q, #qd, tau: &[f64; DOF]),
+            ret: square_triple,
+            outputs: &fd_d_nom,
+            shape: &guarded_triple,
+            heavy: true,
         },
     ];
     for f in table {

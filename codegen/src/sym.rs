@@ -582,6 +582,14 @@ impl Graph {
     /// rebuilt through the simplifying constructors: terms multiplied by a
     /// zero parameter vanish, products of constants fold.
     pub fn substitute(&mut self, outputs: &[Id], values: &[(Id, f64)]) -> Vec<Id> {
+        let nodes: Vec<(Id, Id)> = values.iter().map(|&(v, x)| (v, self.constant(x))).collect();
+        self.compose(outputs, &nodes)
+    }
+
+    /// `outputs` with the variables in `values` replaced by the given nodes
+    /// (which may themselves depend on variables), rebuilt through the
+    /// simplifying constructors.
+    pub fn compose(&mut self, outputs: &[Id], values: &[(Id, Id)]) -> Vec<Id> {
         let reach = self.reachable(outputs);
         let old = reach.len();
         let mut map: Vec<Id> = (0..old).map(|i| Id(i as u32)).collect();
@@ -590,7 +598,9 @@ impl Graph {
                 matches!(self.node(v), Node::Var(_)),
                 "only variables are substituted"
             );
-            map[v.index()] = self.constant(x);
+            if v.index() < old {
+                map[v.index()] = x;
+            }
         }
         // Children precede their parents in the arena.
         for i in 0..old {
@@ -612,6 +622,98 @@ impl Graph {
             };
         }
         outputs.iter().map(|o| map[o.index()]).collect()
+    }
+
+    /// The Jacobian `d outputs[i] / d vars[j]` (row i, column j) in forward
+    /// mode: one `jvp` per variable.
+    pub fn jacobian_forward(&mut self, outputs: &[Id], vars: &[Id]) -> Vec<Vec<Id>> {
+        let one = self.one();
+        let columns: Vec<Vec<Id>> = vars
+            .iter()
+            .map(|&v| self.jvp(outputs, &[(v, one)]))
+            .collect();
+        (0..outputs.len())
+            .map(|i| columns.iter().map(|c| c[i]).collect())
+            .collect()
+    }
+
+    /// The Jacobian `d outputs[i] / d vars[j]` (row i, column j) in reverse
+    /// mode: one adjoint sweep per output.
+    pub fn jacobian_reverse(&mut self, outputs: &[Id], vars: &[Id]) -> Vec<Vec<Id>> {
+        outputs.iter().map(|&o| self.gradient(o, vars)).collect()
+    }
+
+    /// `d f / d vars[j]` for every j by reverse mode (adjoints): one sweep
+    /// from `f` down to the variables, each node's adjoint the sum over its
+    /// uses of the use's adjoint times the local partial derivative.
+    pub fn gradient(&mut self, f: Id, vars: &[Id]) -> Vec<Id> {
+        let reach = self.reachable(&[f]);
+        let zero = self.zero();
+        let one = self.one();
+        let mut adj: Vec<Id> = vec![zero; f.index() + 1];
+        adj[f.index()] = one;
+        for i in (0..=f.index()).rev() {
+            let a = adj[i];
+            if !reach[i] || a == zero {
+                continue;
+            }
+            let id = Id(i as u32);
+            let mut give = |g: &mut Self, c: Id, partial: Id| {
+                let t = g.mul(a, partial);
+                adj[c.index()] = g.add(adj[c.index()], t);
+            };
+            match self.node(id) {
+                Node::Const(_) | Node::Var(_) | Node::Sign(_) => {}
+                Node::Neg(x) => {
+                    let m = self.constant(-1.0);
+                    give(self, x, m);
+                }
+                Node::Add(x, y) => {
+                    give(self, x, one);
+                    give(self, y, one);
+                }
+                Node::Mul(x, y) => {
+                    give(self, x, y);
+                    give(self, y, x);
+                }
+                Node::Div(x, y) => {
+                    // d(x/y) = dx / y - (x/y) dy / y
+                    let r = self.div(one, y);
+                    give(self, x, r);
+                    let t = self.mul(id, r);
+                    let t = self.neg(t);
+                    give(self, y, t);
+                }
+                Node::Sin(x) => {
+                    let c = self.cos(x);
+                    give(self, x, c);
+                }
+                Node::Cos(x) => {
+                    let s = self.sin(x);
+                    let s = self.neg(s);
+                    give(self, x, s);
+                }
+                Node::Sqrt(x) => {
+                    let two = self.constant(2.0);
+                    let den = self.mul(two, id);
+                    let r = self.div(one, den);
+                    give(self, x, r);
+                }
+                Node::Atan2(y, x) => {
+                    let xx = self.mul(x, x);
+                    let yy = self.mul(y, y);
+                    let den = self.add(xx, yy);
+                    let dy = self.div(x, den);
+                    give(self, y, dy);
+                    let dx = self.div(y, den);
+                    let dx = self.neg(dx);
+                    give(self, x, dx);
+                }
+            }
+        }
+        vars.iter()
+            .map(|v| adj.get(v.index()).copied().unwrap_or(zero))
+            .collect()
     }
 
     /// For each node, the reachable nodes that use it.

@@ -12,6 +12,9 @@ const TOL: f64 = 1e-10;
 
 mod common;
 use common::rel_err;
+#[path = "../../tests/common/difference.rs"]
+mod difference;
+use difference::difference;
 
 fn flat2<const R: usize, const C: usize>(m: &[[f64; C]; R]) -> Vec<f64> {
     m.iter().flatten().copied().collect()
@@ -277,6 +280,111 @@ macro_rules! dynamics_tests {
                 );
             }
 
+            /// The derivatives against a fourth-order central difference (error
+            /// O(h^4), h = 4e-4) of the reference model's inverse dynamics and of
+            /// its forward dynamics (Cholesky of the reference D), and the
+            /// nominal variants against the parametrised ones.
+            #[test]
+            fn derivatives_match_differences_of_the_reference_model() {
+                let chain = $t::reference();
+                let blocks = $t::param_blocks();
+                let g = Vector3::from($m::GRAVITY);
+                let p = &$m::PARAMS;
+                let id = |q: &[f64; N], qd: &[f64; N], qdd: &[f64; N]| -> [f64; N] {
+                    let (q, qd, qdd) = (SVector::from(*q), SVector::from(*qd), SVector::from(*qdd));
+                    reference::inverse_dynamics(&chain, &q, &qd, &qdd, &blocks, &g).into()
+                };
+                let fd = |q: &[f64; N], qd: &[f64; N], tau: &[f64; N]| -> [f64; N] {
+                    let d = reference::mass_matrix(&chain, &SVector::from(*q), &blocks);
+                    let bias = SVector::from(id(q, qd, &[0.0; N]));
+                    let rhs = SVector::from(*tau) - bias;
+                    d.cholesky()
+                        .expect("D is positive definite")
+                        .solve(&rhs)
+                        .into()
+                };
+                let mut rng = SplitMix64::new(0xde);
+                let mut worst = [0.0f64; 5];
+                for _ in 0..40 {
+                    let (q, mut qd, qdd) = state(&mut rng);
+                    // Away from sign(qd)'s jump.
+                    for x in &mut qd {
+                        if x.abs() < 0.05 {
+                            *x += 0.1;
+                        }
+                    }
+                    let tau = $m::inverse_dynamics(&q, &qd, &qdd, p);
+                    let (dq, dqd) = $m::inverse_dynamics_derivatives(&q, &qd, &qdd, p);
+                    let (fq, fqd, ftau) = $m::forward_dynamics_derivatives(&q, &qd, &tau, p);
+                    let cols = |f: &dyn Fn(&[f64; N]) -> [f64; N], x: &[f64; N]| -> [[f64; N]; N] {
+                        let c: [[f64; N]; N] = std::array::from_fn(|j| difference(f, x, j));
+                        std::array::from_fn(|i| std::array::from_fn(|j| c[j][i]))
+                    };
+                    let pairs = [
+                        (dq, cols(&|x| id(x, &qd, &qdd), &q)),
+                        (dqd, cols(&|x| id(&q, x, &qdd), &qd)),
+                        (fq, cols(&|x| fd(x, &qd, &tau), &q)),
+                        (fqd, cols(&|x| fd(&q, x, &tau), &qd)),
+                        (ftau, cols(&|x| fd(&q, &qd, x), &tau)),
+                    ];
+                    for (k, (got, want)) in pairs.iter().enumerate() {
+                        worst[k] = worst[k].max(rel_err(&flat2(got), &flat2(want)));
+                    }
+                    // The nominal variants fold the same parameters in.
+                    let nominal = [
+                        (
+                            flat2(&dq),
+                            flat2(&$m::inverse_dynamics_derivatives_nominal(&q, &qd, &qdd).0),
+                        ),
+                        (
+                            flat2(&dqd),
+                            flat2(&$m::inverse_dynamics_derivatives_nominal(&q, &qd, &qdd).1),
+                        ),
+                        (
+                            flat2(&fq),
+                            flat2(&$m::forward_dynamics_derivatives_nominal(&q, &qd, &tau).0),
+                        ),
+                        (flat2(&ftau), flat2(&$m::mass_matrix_inverse_nominal(&q))),
+                    ];
+                    for (a, b) in &nominal {
+                        assert!(rel_err(b, a) < 1e-12, "nominal variant: {b:?} vs {a:?}");
+                    }
+                }
+                assert!(
+                    worst.iter().all(|&e| e < 1e-9),
+                    "dID/dq, dID/dqd, dFD/dq, dFD/dqd, dFD/dtau against differences: {worst:?}"
+                );
+            }
+
+            /// D^-1 D = I, and a non-physical parameter vector gives NaN.
+            #[test]
+            fn mass_matrix_inverse_inverts_the_mass_matrix() {
+                let p = &$m::PARAMS;
+                let mut rng = SplitMix64::new(0xd7);
+                let mut worst = 0.0f64;
+                for _ in 0..STATES {
+                    let (q, _, _) = state(&mut rng);
+                    let (d, inv) = ($m::mass_matrix(&q, p), $m::mass_matrix_inverse(&q, p));
+                    for i in 0..N {
+                        for j in 0..N {
+                            let x: f64 = (0..N).map(|k| inv[i][k] * d[k][j]).sum();
+                            let want = if i == j { 1.0 } else { 0.0 };
+                            worst = worst.max((x - want).abs());
+                        }
+                    }
+                }
+                assert!(worst < 1e-12, "D^-1 D - I: {worst:e}");
+                let bad: [f64; $m::NUM_PARAMS] = std::array::from_fn(|k| -p[k].abs() - 1.0);
+                let inv = $m::mass_matrix_inverse(&$m::HOME, &bad);
+                assert!(inv.iter().flatten().all(|x| x.is_nan()), "{inv:?}");
+                let (a, b, c) =
+                    $m::forward_dynamics_derivatives(&$m::HOME, &[0.0; N], &[0.0; N], &bad);
+                assert!(
+                    [a, b, c].iter().flatten().flatten().all(|x| x.is_nan()),
+                    "{a:?} {b:?} {c:?}"
+                );
+            }
+
             #[test]
             fn trait_matches_module_functions() {
                 let r = $t;
@@ -373,6 +481,27 @@ fn nan_input_gives_nan_wherever_the_output_depends_on_it() {
             });
             nan_follows_dependence(&format!("{name} forward_dynamics"), 3 * N, &|x| {
                 $m::forward_dynamics(&arr(x, 0), &arr(x, 1), &arr(x, 2), &p).to_vec()
+            });
+            nan_follows_dependence(
+                &format!("{name} inverse_dynamics_derivatives"),
+                3 * N,
+                &|x| {
+                    let (a, b) =
+                        $m::inverse_dynamics_derivatives(&arr(x, 0), &arr(x, 1), &arr(x, 2), &p);
+                    [flat2(&a), flat2(&b)].concat()
+                },
+            );
+            nan_follows_dependence(
+                &format!("{name} forward_dynamics_derivatives"),
+                3 * N,
+                &|x| {
+                    let (a, b, c) =
+                        $m::forward_dynamics_derivatives(&arr(x, 0), &arr(x, 1), &arr(x, 2), &p);
+                    [flat2(&a), flat2(&b), flat2(&c)].concat()
+                },
+            );
+            nan_follows_dependence(&format!("{name} mass_matrix_inverse"), N, &|x| {
+                flat2(&$m::mass_matrix_inverse(&arr(x, 0), &p))
             });
             nan_follows_dependence(&format!("{name} regressor"), 3 * N, &|x| {
                 flat2(&$m::regressor(&arr(x, 0), &arr(x, 1), &arr(x, 2)))

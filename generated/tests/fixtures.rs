@@ -125,6 +125,78 @@ macro_rules! dynamics_fixture_tests {
                     }
                 }
             }
+
+            /// Against Pinocchio's computeRNEADerivatives, computeABADerivatives
+            /// and computeMinverse (analytical recursive algorithms): dhgen's
+            /// friction added to theirs, d(FV qd + FC sign qd)/dqd = diag(FV).
+            #[test]
+            fn derivatives_match_pinocchio() {
+                const N: usize = $m::DOF;
+                let fx = fixture(stringify!($m));
+                let p = &$m::PARAMS;
+                let fv: [f64; N] = std::array::from_fn(|i| {
+                    p[i * $m::PARAMS_PER_JOINT + dhgen_kernels::params::FV]
+                });
+                let flat =
+                    |m: &[[f64; N]; N]| -> Vec<f64> { m.iter().flatten().copied().collect() };
+                for s in fx["states"].as_array().expect("states") {
+                    let q: [f64; N] = numbers(&s["q"]).try_into().unwrap();
+                    let qd: [f64; N] = numbers(&s["qd"]).try_into().unwrap();
+                    let qdd: [f64; N] = numbers(&s["qdd"]).try_into().unwrap();
+                    let (dq, mut dqd) = $m::inverse_dynamics_derivatives(&q, &qd, &qdd, p);
+                    for i in 0..N {
+                        dqd[i][i] -= fv[i];
+                    }
+                    check("rnea dq", &flat(&dq), &numbers(&s["rnea_dq"]), 1e-9);
+                    check("rnea dqd", &flat(&dqd), &numbers(&s["rnea_dqd"]), 1e-9);
+                    let (dq_n, _) = $m::inverse_dynamics_derivatives_nominal(&q, &qd, &qdd);
+                    check(
+                        "rnea dq (nominal)",
+                        &flat(&dq_n),
+                        &numbers(&s["rnea_dq"]),
+                        1e-9,
+                    );
+                    let minv = $m::mass_matrix_inverse(&q, p);
+                    check(
+                        "minv",
+                        &flat(&minv),
+                        &numbers(&s["mass_matrix_inverse"]),
+                        1e-9,
+                    );
+                    check(
+                        "minv (nominal)",
+                        &flat(&$m::mass_matrix_inverse_nominal(&q)),
+                        &numbers(&s["mass_matrix_inverse"]),
+                        1e-9,
+                    );
+                    // aba was given tau_random without friction: ours gets it added,
+                    // and its velocity derivative loses -D^-1 diag(FV).
+                    let tau_rand: [f64; N] = numbers(&s["tau_random"]).try_into().unwrap();
+                    let f = $m::friction_torques(&qd, p);
+                    let tau: [f64; N] = std::array::from_fn(|i| tau_rand[i] + f[i]);
+                    let (fq, mut fqd, ftau) = $m::forward_dynamics_derivatives(&q, &qd, &tau, p);
+                    for i in 0..N {
+                        for j in 0..N {
+                            fqd[i][j] += ftau[i][j] * fv[j];
+                        }
+                    }
+                    check("aba dq", &flat(&fq), &numbers(&s["aba_dq"]), 1e-9);
+                    check("aba dqd", &flat(&fqd), &numbers(&s["aba_dqd"]), 1e-9);
+                    check(
+                        "aba dtau",
+                        &flat(&ftau),
+                        &numbers(&s["mass_matrix_inverse"]),
+                        1e-9,
+                    );
+                    let (fq_n, _, _) = $m::forward_dynamics_derivatives_nominal(&q, &qd, &tau);
+                    check(
+                        "aba dq (nominal)",
+                        &flat(&fq_n),
+                        &numbers(&s["aba_dq"]),
+                        1e-9,
+                    );
+                }
+            }
         }
     };
 }
