@@ -252,6 +252,20 @@ def render():
         out.append(f"| {m.group(1)} {m.group(2)} | {rd.cell(i)} | {other_cell} | "
                    f"{rd.cell(group + '/reference')} | {rd.ratios(group + '/reference', i)} |")
 
+    out += ["", "## Derivatives of the dynamics", "",
+            "(d tau/dq, d tau/dqd), D^-1 and (d qdd/dq, d qdd/dqd, d qdd/dtau), generated with the",
+            "parameters as an argument and with the description's parameters folded in (`nominal`).",
+            "Pinocchio's analytical derivatives on the same robots are in the Pinocchio section.", "",
+            "| robot, function | generated | nominal |", "|---|---|---|"]
+    for i in ids:
+        m = re.match(r"([a-z0-9_]+)/(inverse_dynamics_derivatives|mass_matrix_inverse|"
+                     r"forward_dynamics_derivatives)/generated$", i)
+        if not m:
+            continue
+        nominal = f"{m.group(1)}/{m.group(2)}/nominal"
+        out.append(f"| {m.group(1)} {m.group(2)} | {rd.cell(i)} | "
+                   f"{rd.cell(nominal) if nominal in ids else '-'} |")
+
     out += ["", "## Inverse kinematics", "",
             "Closed forms (every branch) and the numeric solver, against rs-opw-kinematics 3.0",
             "(analytic OPW solver) on the same ABB IRB 2400 (`robots/irb2400.yaml`) and",

@@ -1,5 +1,7 @@
 //! Generated dynamics against the reference model (RNEA, CRBA, Christoffel C
-//! from exact dD/dq) for excavator5, ur5 and puma560, in one run.
+//! from exact dD/dq) for excavator5, ur5, puma560 and iiwa14, in one run, and the
+//! generated derivatives and D^-1 (their peer is Pinocchio,
+//! `benches/peers/pinocchio`).
 //!
 //! `cargo bench -p dhgen-benches --bench dynamics`
 
@@ -10,7 +12,7 @@ use dhgen_benches::IterKept;
 use dhgen_generated::dhgen_runtime::SplitMix64;
 use dhgen_generated::dhgen_runtime::dynamics as reference;
 use dhgen_generated::dhgen_runtime::nalgebra::{SVector, Vector3};
-use dhgen_generated::{Excavator5, Puma560, Ur5, excavator5, puma560, ur5};
+use dhgen_generated::{Excavator5, Iiwa14, Puma560, Ur5, excavator5, iiwa14, puma560, ur5};
 
 macro_rules! bench_robot {
     ($c:expr, $m:ident, $t:ident) => {{
@@ -84,8 +86,58 @@ macro_rules! bench_robot {
             })
         });
         grp.finish();
-        let mut grp = $c.benchmark_group(concat!(stringify!($m), "/forward_dynamics"));
         let tau = $m::inverse_dynamics(&q, &qd, &qdd, &p);
+        let mut grp = $c.benchmark_group(concat!(stringify!($m), "/inverse_dynamics_derivatives"));
+        grp.bench_function("generated", |b| {
+            b.iter_kept(|| {
+                $m::inverse_dynamics_derivatives(
+                    black_box(&q),
+                    black_box(&qd),
+                    black_box(&qdd),
+                    black_box(&p),
+                )
+            })
+        });
+        grp.bench_function("nominal", |b| {
+            b.iter_kept(|| {
+                $m::inverse_dynamics_derivatives_nominal(
+                    black_box(&q),
+                    black_box(&qd),
+                    black_box(&qdd),
+                )
+            })
+        });
+        grp.finish();
+        let mut grp = $c.benchmark_group(concat!(stringify!($m), "/mass_matrix_inverse"));
+        grp.bench_function("generated", |b| {
+            b.iter_kept(|| $m::mass_matrix_inverse(black_box(&q), black_box(&p)))
+        });
+        grp.bench_function("nominal", |b| {
+            b.iter_kept(|| $m::mass_matrix_inverse_nominal(black_box(&q)))
+        });
+        grp.finish();
+        let mut grp = $c.benchmark_group(concat!(stringify!($m), "/forward_dynamics_derivatives"));
+        grp.bench_function("generated", |b| {
+            b.iter_kept(|| {
+                $m::forward_dynamics_derivatives(
+                    black_box(&q),
+                    black_box(&qd),
+                    black_box(&tau),
+                    black_box(&p),
+                )
+            })
+        });
+        grp.bench_function("nominal", |b| {
+            b.iter_kept(|| {
+                $m::forward_dynamics_derivatives_nominal(
+                    black_box(&q),
+                    black_box(&qd),
+                    black_box(&tau),
+                )
+            })
+        });
+        grp.finish();
+        let mut grp = $c.benchmark_group(concat!(stringify!($m), "/forward_dynamics"));
         let tauv = SVector::from(tau);
         grp.bench_function("generated", |b| {
             b.iter_kept(|| {
@@ -163,6 +215,7 @@ fn dynamics(c: &mut Criterion) {
     bench_robot!(c, excavator5, Excavator5);
     bench_robot!(c, ur5, Ur5);
     bench_robot!(c, puma560, Puma560);
+    bench_robot!(c, iiwa14, Iiwa14);
 }
 
 criterion_group!(benches, dynamics);
