@@ -94,6 +94,8 @@ pub fn run(max: usize, build: bool) -> Result<(), CliError> {
         "regressor",
         "regressor_slotine_li",
         "forward_dynamics",
+        "inverse_dynamics_derivatives",
+        "forward_dynamics_derivatives",
     ];
     let mut out = String::from("| joints | generation (ms) | lines |");
     for c in columns {

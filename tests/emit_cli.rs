@@ -40,7 +40,9 @@ fn emit_options_reach_the_printed_module() {
 
     let lean = emit(&["--lean"]);
     assert!(
-        !lean.contains("pub fn coriolis_matrix(") && !lean.contains("pub fn regressor_slotine_li(")
+        !lean.contains("pub fn coriolis_matrix(")
+            && !lean.contains("pub fn regressor_slotine_li(")
+            && !lean.contains("pub fn inverse_dynamics_derivatives(")
     );
     assert!(lean.contains("pub fn mass_matrix("));
 

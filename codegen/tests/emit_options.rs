@@ -1,5 +1,6 @@
 //! What the emit options change in a module: `lean` leaves out exactly the
-//! Coriolis matrix and the Slotine-Li regressor, `library_trig` the batched
+//! Coriolis matrix, the Slotine-Li regressor, the derivatives of the
+//! dynamics and D^-1 (and their nominal variants), `library_trig` the batched
 //! sine and cosine; the default batches the trigonometry of large functions
 //! only.
 
@@ -20,13 +21,22 @@ fn body<'a>(source: &'a str, name: &str) -> &'a str {
 }
 
 #[test]
-fn lean_leaves_out_the_coriolis_matrix_and_the_slotine_li_regressor_only() {
+fn lean_leaves_out_the_heaviest_functions_only() {
     let full = ur5(EmitOptions::default());
     let lean = ur5(EmitOptions {
         lean: true,
         ..EmitOptions::default()
     });
-    for f in ["coriolis_matrix", "regressor_slotine_li"] {
+    for f in [
+        "coriolis_matrix",
+        "regressor_slotine_li",
+        "inverse_dynamics_derivatives",
+        "mass_matrix_inverse",
+        "forward_dynamics_derivatives",
+        "inverse_dynamics_derivatives_nominal",
+        "mass_matrix_inverse_nominal",
+        "forward_dynamics_derivatives_nominal",
+    ] {
         assert!(full.contains(&format!("pub fn {f}(")), "{f}");
         assert!(!lean.contains(&format!("pub fn {f}(")), "{f}");
     }
@@ -44,9 +54,9 @@ fn lean_leaves_out_the_coriolis_matrix_and_the_slotine_li_regressor_only() {
     ] {
         assert_eq!(body(&full, f), body(&lean, f), "{f}");
     }
-    // The two functions are about 45 % of the ur5 module.
+    // Together they are about two thirds of the ur5 module.
     assert!(
-        lean.len() * 10 < full.len() * 6,
+        lean.len() * 10 < full.len() * 4,
         "{} vs {}",
         lean.len(),
         full.len()
