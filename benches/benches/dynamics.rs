@@ -149,6 +149,11 @@ macro_rules! bench_robot {
                 )
             })
         });
+        grp.bench_function("nominal", |b| {
+            b.iter_kept(|| {
+                $m::forward_dynamics_nominal(black_box(&q), black_box(&qd), black_box(&tau))
+            })
+        });
         grp.bench_function("reference", |b| {
             b.iter_kept(|| {
                 let bias = reference::inverse_dynamics(

@@ -48,6 +48,8 @@ pub struct DynamicsModel {
     pub gravity_nominal: Vec<Id>,
     /// The inverse dynamics at the nominal parameters.
     pub inverse_dynamics_nominal: Vec<Id>,
+    /// The forward dynamics, then the LDL^T pivots, at the nominal parameters.
+    pub forward_dynamics_nominal: Vec<Id>,
     /// The derivatives of the inverse and forward dynamics, and D^-1.
     pub derivatives: Derivatives,
     /// `derivatives` at the nominal parameters.
@@ -150,6 +152,13 @@ fn derive_dynamics(g: &mut Graph, robot: &Robot) -> DynamicsModel {
     let mass_matrix_nominal = g.substitute(&mass, &nominal);
     let gravity_nominal = g.substitute(&terms.gravity, &nominal);
     let inverse_dynamics_nominal = g.substitute(&terms.inverse_dynamics, &nominal);
+    let fd: Vec<Id> = terms
+        .forward_dynamics
+        .iter()
+        .chain(&terms.pivots)
+        .copied()
+        .collect();
+    let forward_dynamics_nominal = g.substitute(&fd, &nominal);
     let derivatives = derivatives::derive(g, &terms);
     let derivatives_nominal = derivatives.substitute(g, &nominal);
     DynamicsModel {
@@ -161,6 +170,7 @@ fn derive_dynamics(g: &mut Graph, robot: &Robot) -> DynamicsModel {
         mass_matrix_nominal,
         gravity_nominal,
         inverse_dynamics_nominal,
+        forward_dynamics_nominal,
         derivatives,
         derivatives_nominal,
     }

@@ -831,6 +831,15 @@ fn dynamics_items(
             heavy: false,
         },
         Function {
+            name: "forward_dynamics_nominal",
+            doc: "`forward_dynamics(q, qd, tau, &PARAMS)` with the description's parameters folded into the code.",
+            args: quote!(#q, #qd, tau: &[f64; DOF]),
+            ret: quote!([f64; DOF]),
+            outputs: &model.forward_dynamics_nominal,
+            shape: &guarded,
+            heavy: false,
+        },
+        Function {
             name: "inverse_dynamics_derivatives",
             doc: "The partial derivatives of the inverse dynamics, (d tau / d q, d tau / d qd): element [i][j] is d tau_i / d q_j. Friction included: d(FV qd + FC sign qd)/d qd = diag(FV), the sign's derivative taken as 0.",
             args: quote!(#q, #qd, #qdd, #p),

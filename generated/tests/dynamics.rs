@@ -89,7 +89,7 @@ macro_rules! dynamics_tests {
                 let blocks = $t::param_blocks();
                 let g = Vector3::from($m::GRAVITY);
                 let mut rng = SplitMix64::new(0x90);
-                let mut worst = [0.0f64; 3];
+                let mut worst = [0.0f64; 4];
                 for _ in 0..STATES {
                     let (q, qd, qdd) = state(&mut rng);
                     let (qv, qdv, qddv) = (SVector::from(q), SVector::from(qd), SVector::from(qdd));
@@ -106,8 +106,16 @@ macro_rules! dynamics_tests {
                         &$m::inverse_dynamics_nominal(&q, &qd, &qdd),
                         id.as_slice(),
                     ));
+                    // Forward dynamics: back to qdd through the reference's tau.
+                    let tau: [f64; N] = id.into();
+                    worst[3] =
+                        worst[3].max(rel_err(&$m::forward_dynamics_nominal(&q, &qd, &tau), &qdd));
                 }
-                assert!(worst.iter().all(|&e| e < TOL), "D, G, tau errors {worst:?}");
+                assert!(
+                    worst[..3].iter().all(|&e| e < TOL),
+                    "D, G, tau errors {worst:?}"
+                );
+                assert!(worst[3] < 1e-8, "forward dynamics error {worst:?}");
             }
 
             #[test]
