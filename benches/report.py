@@ -12,7 +12,7 @@ Every measurement is stored in benches/results/ (JSON or the command's own
 output) with the machine, the date and the exact command, so that `render`
 rebuilds BENCHMARKS.md without measuring again. The Pinocchio comparison is
 measured by benches/peers/pinocchio/run.sh, which leaves its table in
-benches/results/pinocchio.md; the IK peers (ik-geo, EAIK) by
+benches/results/pinocchio.md (and, with `run.sh --native`, pinocchio_native.md); the IK peers (ik-geo, EAIK) by
 benches/peers/ik/run.sh, which leaves benches/results/ik_peers.md.
 
 Criterion medians only; each bench runs twice (round 1, then round 2, the
@@ -350,6 +350,13 @@ def render():
     pin = RESULTS / "pinocchio.md"
     if pin.exists():
         out += ["", "## Pinocchio", "", pin.read_text().strip()]
+    pin_native = RESULTS / "pinocchio_native.md"
+    if pin_native.exists():
+        out += ["", "## Pinocchio, dhgen built for this CPU", "",
+                "The same comparison with dhgen compiled for the machine's own instruction set, as",
+                "`bench_header` and `bench_codegen` are (`-march=native`): the long straight-line",
+                "functions gain most from the larger register file.", "",
+                pin_native.read_text().strip()]
     ik_peers = RESULTS / "ik_peers.md"
     if ik_peers.exists():
         out += ["", "## Inverse kinematics: ik-geo and EAIK", "", ik_peers.read_text().strip()]
@@ -423,7 +430,8 @@ def readme_speed(rd, ids):
         steps = ", ".join(f"`{s['command']}` {s['seconds']} s" for s in fc["steps"])
         lines.append(f"From a fresh clone ({fc['date']}): {steps}.")
     if (RESULTS / "pinocchio.md").exists():
-        lines.append("Against Pinocchio 4.1, function by function: BENCHMARKS.md, \"Pinocchio\".")
+        lines.append("Against Pinocchio 4.1 and code-generated Pinocchio, function by function: "
+                     "BENCHMARKS.md, \"Pinocchio\".")
     if (RESULTS / "ik_peers.md").exists():
         lines.append("Against ik-geo and EAIK, arm by arm: BENCHMARKS.md, "
                      "\"Inverse kinematics: ik-geo and EAIK\".")

@@ -71,7 +71,14 @@ QUANTITIES = [
     "coriolis_times_qd",
     "regressor_times_params",
     "aba",
+    "rnea_dq",
+    "rnea_dqd",
+    "mass_matrix_inverse",
+    "aba_dq",
+    "aba_dqd",
 ]
+# dhgen's name of a quantity where it differs from the key.
+DHGEN_KEY = {"aba": "forward_dynamics"}
 
 
 def flat(x):
@@ -102,7 +109,15 @@ def pin_values(model, data, tool_fid, q, qd, qdd, tau):
     Y = pin.computeJointTorqueRegressor(model, data, q, qd, qdd).copy()
     pi = np.concatenate([model.inertias[i].toDynamicParameters() for i in range(1, model.njoints)])
     acc = pin.aba(model, data, q, qd, tau).copy()
+    dtau_dq, dtau_dqd, _ = mf.rnea_derivatives(model, data, q, qd, qdd)
+    ddq_dq, ddq_dqd, _ = mf.aba_derivatives(model, data, q, qd, tau)
+    minv = mf.symmetric_upper(pin.computeMinverse(model, data, q).copy())
     return {
+        "rnea_dq": dtau_dq,
+        "rnea_dqd": dtau_dqd,
+        "mass_matrix_inverse": minv,
+        "aba_dq": ddq_dq,
+        "aba_dqd": ddq_dqd,
         "fk": fk,
         "jacobian": J,
         "mass_matrix": M,
@@ -181,7 +196,7 @@ def main(argv=None):
                 if np.any(np.array(ds[k]) != v):
                     mismatched_inputs.add(k)
             pv = pin_values(model, data, tool_fid, q, qd, qdd, tau)
-            dv = {k: ds["forward_dynamics" if k == "aba" else k] for k in QUANTITIES}
+            dv = {k: ds[DHGEN_KEY.get(k, k)] for k in QUANTITIES}
             for k in QUANTITIES:
                 if k in fs:  # the fixture has no regressor
                     worst_fx[k] = max(worst_fx[k], rel_err(pv[k], fs[k]))

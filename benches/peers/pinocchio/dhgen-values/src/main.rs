@@ -3,7 +3,7 @@
 //! `dhgen-peer-values FIXTURE_DIR OUT.json`: for every robot compiled into
 //! dhgen-generated with inertial data, reads `FIXTURE_DIR/<robot>.json` (its
 //! states: q, qd, qdd, tau_random) and writes what the generated code gives
-//! there. The parameters are the YAML's (`PARAMS`) with the friction
+//! there (the derivatives and D^-1 included). The parameters are the YAML's (`PARAMS`) with the friction
 //! coefficients FV and FC set to zero, because Pinocchio models no friction;
 //! the actuator inertia IA stays (Pinocchio's armature).
 
@@ -55,6 +55,8 @@ fn main() {
                     .iter()
                     .map(|row| row.iter().zip(&p).map(|(a, b)| a * b).sum())
                     .collect();
+                let (dq, dqd) = $m::inverse_dynamics_derivatives(&q, &qd, &qdd, &p);
+                let (fq, fqd, ftau) = $m::forward_dynamics_derivatives(&q, &qd, &tau, &p);
                 states.push(json!({
                     "q": q, "qd": qd, "qdd": qdd, "tau": tau,
                     "fk": $m::fk(&q),
@@ -65,6 +67,9 @@ fn main() {
                     "coriolis_times_qd": cqd,
                     "regressor_times_params": yp,
                     "forward_dynamics": $m::forward_dynamics(&q, &qd, &tau, &p),
+                    "rnea_dq": dq, "rnea_dqd": dqd,
+                    "mass_matrix_inverse": $m::mass_matrix_inverse(&q, &p),
+                    "aba_dq": fq, "aba_dqd": fqd, "aba_dtau": ftau,
                 }));
             }
             out.insert(
