@@ -27,7 +27,8 @@ fn stats_reports_every_chain_and_the_growth() {
         .split('|')
         .filter_map(|c| c.trim().parse().ok())
         .collect();
-    assert_eq!(cells.len(), 10, "{growth}");
+    // Generation, lines and ten functions' operation counts.
+    assert_eq!(cells.len(), 12, "{growth}");
     let (id, coriolis) = (cells[4], cells[6]);
     assert!(id < 1.6 && coriolis > id, "{growth}");
     let bad = Command::new(env!("CARGO_BIN_EXE_dhgen"))
