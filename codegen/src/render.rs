@@ -668,9 +668,7 @@ fn dynamics_items(
     fd.extend(&dy.pivots);
     let guarded = |o: &[TokenStream]| {
         let (x, piv) = o.split_at(o.len() / 2);
-        quote! {
-            if #(#piv > 0.0)&&* { [#(#x),*] } else { [f64::NAN; DOF] }
-        }
+        pivot_guard(piv, quote!([#(#x),*]), quote!([f64::NAN; DOF]))
     };
     // The derivatives: square matrices, then (where D^-1 is in them) the
     // pivots of D's LDL^T, checked before returning.
@@ -698,17 +696,15 @@ fn dynamics_items(
     let nan = quote!([[f64::NAN; DOF]; DOF]);
     let guarded_inverse = |o: &[TokenStream]| {
         let (m, piv) = o.split_at(n * n);
-        let m = square(m);
-        quote! {
-            if #(#piv > 0.0)&&* { #m } else { #nan }
-        }
+        pivot_guard(piv, square(m), nan.clone())
     };
     let guarded_triple = |o: &[TokenStream]| {
-        let piv = &o[3 * n * n..];
         let [a, b, c] = <[TokenStream; 3]>::try_from(squares(o, 3)).expect("three matrices");
-        quote! {
-            if #(#piv > 0.0)&&* { (#a, #b, #c) } else { (#nan, #nan, #nan) }
-        }
+        pivot_guard(
+            &o[3 * n * n..],
+            quote!((#a, #b, #c)),
+            quote!((#nan, #nan, #nan)),
+        )
     };
     let square_pair = quote!((JointMatrix, JointMatrix));
     let square_triple = quote!((JointMatrix, JointMatrix, JointMatrix));
@@ -900,6 +896,14 @@ fn dynamics_items(
         }
     }
     items
+}
+
+/// `value` when every LDL^T pivot of D is positive (D positive definite),
+/// `otherwise` (NaN) when not.
+fn pivot_guard(pivots: &[TokenStream], value: TokenStream, otherwise: TokenStream) -> TokenStream {
+    quote! {
+        if #(#pivots > 0.0)&&* { #value } else { #otherwise }
+    }
 }
 
 /// One function to emit.
