@@ -17,6 +17,7 @@
 
 use super::math::Math;
 use super::numeric_ik::ik_is_rigid;
+use super::polish::ik_polish_padded;
 use super::rotations::{IkAngles, ik_apply, ik_chain_target};
 use super::solutions::{IkBranch, IkSolutionSet, ik_wrap};
 use super::subproblems::{
@@ -424,9 +425,13 @@ pub fn ik_pieper_position_roll<M: Math>(
 ///
 /// `t` is the chain padded with a virtual sixth joint through the meeting
 /// point: a spherical wrist there. Of the six-joint solutions
-/// (`ik_pieper`), those with the virtual joint at 0 (1e-9 rad) are the
-/// arm's. The code generator tilts the virtual axis so that the six-joint
-/// wrist is never singular where the virtual joint is at 0.
+/// (`ik_pieper`), those with the virtual joint at 0 are the arm's. The code
+/// generator tilts the virtual axis so that the six-joint wrist is never
+/// singular where the virtual joint is at 0. Near a double root of the
+/// position split the six-joint solution is accurate to about `sqrt(eps)`
+/// only, so a virtual joint within `IK_FIVE_CANDIDATE` of 0 (but not within
+/// 1e-12) marks a candidate, refined by Gauss-Newton on the five joints
+/// (`polish::ik_polish_padded`) and kept only if it then reaches the target.
 #[inline(always)]
 pub fn ik_pieper_five<M: Math>(
     t: &IkPieperTable,
@@ -437,18 +442,46 @@ pub fn ik_pieper_five<M: Math>(
     let mut limits6 = [[f64::NEG_INFINITY, f64::INFINITY]; 6];
     limits6[..5].copy_from_slice(limits);
     let six = ik_pieper::<M>(t, &limits6, target);
+    let prismatic3 = t.position.prismatic3();
     for (k, q) in six.as_slice().iter().enumerate() {
+        let branch = six.branch(k).unwrap_or_default();
         // Wrapped into [-pi, pi] (no limits on the virtual joint).
-        if q[5].abs() >= 1e-9 {
+        if q[5].abs() <= 1e-12 {
+            out.push(
+                core::array::from_fn(|j| q[j]),
+                branch,
+                0.0,
+                six.is_within_limits(k),
+            );
             continue;
         }
-        let branch = six.branch(k).unwrap_or_default();
-        out.push(
-            core::array::from_fn(|j| q[j]),
-            branch,
-            0.0,
-            six.is_within_limits(k),
-        );
+        if q[5].abs() >= IK_FIVE_CANDIDATE || t.chain.reversed {
+            continue;
+        }
+        let (r06, p) = ik_chain_target(&t.chain, target);
+        let prismatic = core::array::from_fn(|j| j == 2 && prismatic3);
+        let Some(q) = ik_polish_padded::<M, 5>(&t.chain, &prismatic, *q, &r06, p) else {
+            continue;
+        };
+        let mut within = true;
+        let q = core::array::from_fn(|j| {
+            let [lo, hi] = limits[j];
+            let v = if prismatic[j] {
+                q[j]
+            } else {
+                ik_wrap(q[j], lo, hi)
+            };
+            within &= v >= lo && v <= hi;
+            v
+        });
+        out.push(q, branch, 0.0, within);
     }
     out
 }
+
+/// The largest virtual-joint angle (rad) of a six-joint solution that
+/// `ik_pieper_five` refines as a candidate of the five-joint arm: its
+/// solutions come out of the padded closed form with the virtual joint at
+/// most about `1e-7` from 0 (a double root of the position split, where
+/// accuracy is `sqrt(eps)`), and others lie farther off.
+pub const IK_FIVE_CANDIDATE: f64 = 1e-5;

@@ -4,10 +4,15 @@
 //! of the calibration offsets, and Newton's method on the real forward
 //! kinematics (with its geometric Jacobian) takes each branch to the exact
 //! solution. A branch that does not converge is dropped, never returned.
-//! The general six-joint solver (`raghavan_roth`) ends the same way.
+//! The general six-joint solver (`raghavan_roth`) ends the same way, and the
+//! five-joint solver where the closed form of its padded chain is inexact.
 
-use super::dense::ik_lu;
+use super::dense::{ik_lu, ik_qr};
+use super::math::Math;
+use super::rotations::IkM3;
 use super::solutions::{IkSolutionSet, ik_wrap};
+use super::subproblems::{IkV3, ik_axpy, ik_cross, ik_rot, ik_sub};
+use super::tables::IkChain;
 
 /// Newton iterations per branch at most.
 pub const IK_POLISH_ITERATIONS: usize = 24;
@@ -120,4 +125,101 @@ pub fn ik_polish<const M: usize>(
     target: &[[f64; 4]; 4],
 ) -> IkSolutionSet<6, M> {
     ik_polish_to(fk, fk_jacobian, limits, prismatic, nominal, target)
+}
+
+/// The pose of a chain in product-of-exponentials form (`tables::IkChain`,
+/// read forwards) at `q`, as `R_06` and the tool position `p_0T`, with its
+/// geometric Jacobian (rows: velocity of the tool point, then angular
+/// velocity; joint `j`'s column 0 where `j >= n`). `p_0T = p_01 + R_1 p_12 +
+/// R_1 R_2 p_23 + ... + R_06 p_6T`, a prismatic joint adding `q_i h_i`
+/// after the rotations before it.
+#[allow(clippy::needless_range_loop)] // index loops over small fixed arrays
+#[inline(always)]
+pub(crate) fn ik_chain_pose<M: Math>(
+    c: &IkChain,
+    prismatic: &[bool; 6],
+    q: &[f64; 6],
+) -> (IkM3, IkV3, [[f64; 6]; 6]) {
+    // R as its three columns (the images of the unit vectors).
+    let mut cols = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    let apply = |cols: &[IkV3; 3], v: IkV3| -> IkV3 {
+        core::array::from_fn(|i| cols[0][i] * v[0] + cols[1][i] * v[1] + cols[2][i] * v[2])
+    };
+    let mut p = c.p[0];
+    let mut axes = [[0.0; 3]; 6];
+    let mut points = [[0.0; 3]; 6];
+    for i in 0..6 {
+        let axis = apply(&cols, c.h[i]);
+        axes[i] = axis;
+        points[i] = p;
+        if prismatic[i] {
+            p = ik_axpy(p, q[i], axis);
+        } else {
+            let t = M::sin_cos(q[i]);
+            let t = (t.1, t.0);
+            // R R_i: every column rotated about R h_i.
+            cols = core::array::from_fn(|j| ik_rot(axis, t, cols[j]));
+        }
+        p = ik_axpy(p, 1.0, apply(&cols, c.p[i + 1]));
+    }
+    let mut jacobian = [[0.0; 6]; 6];
+    for i in 0..6 {
+        let (v, w) = if prismatic[i] {
+            (axes[i], [0.0; 3])
+        } else {
+            (ik_cross(axes[i], ik_sub(p, points[i])), axes[i])
+        };
+        for r in 0..3 {
+            jacobian[r][i] = v[r];
+            jacobian[r + 3][i] = w[r];
+        }
+    }
+    let r = core::array::from_fn(|i| [cols[0][i], cols[1][i], cols[2][i]]);
+    (r, p, jacobian)
+}
+
+/// A solution of the first `N` joints of a chain whose last `6 - N` are
+/// virtual (held at 0), refined by Gauss-Newton steps (least squares by QR
+/// on the `6 x N` Jacobian) until its pose `(R_06, p_0T)` is within
+/// `IK_POLISH_TOLERANCE` of `(r06, p)`; `None` when it does not converge
+/// (the arm cannot reach the target exactly near `q`). The padded solvers
+/// (`pieper::ik_pieper_five`) use it where the six-joint closed form meets
+/// the virtual joint's 0 only to rounding: near a double root of its
+/// position split its joints are accurate to `sqrt(eps)`, while the arm's
+/// own Jacobian is well conditioned.
+#[allow(clippy::needless_range_loop)] // index loops over small fixed arrays
+#[inline(never)]
+pub(crate) fn ik_polish_padded<M: Math, const N: usize>(
+    c: &IkChain,
+    prismatic: &[bool; 6],
+    mut q: [f64; 6],
+    r06: &IkM3,
+    p: IkV3,
+) -> Option<[f64; 6]> {
+    let mut target = [[0.0, 0.0, 0.0, 1.0]; 4];
+    for i in 0..3 {
+        target[i] = [r06[i][0], r06[i][1], r06[i][2], p[i]];
+    }
+    for j in N..6 {
+        q[j] = 0.0;
+    }
+    for _ in 0..IK_POLISH_ITERATIONS {
+        let (r, pos, jacobian) = ik_chain_pose::<M>(c, prismatic, &q);
+        let mut pose = [[0.0, 0.0, 0.0, 1.0]; 4];
+        for i in 0..3 {
+            pose[i] = [r[i][0], r[i][1], r[i][2], pos[i]];
+        }
+        let (mut e, worst) = ik_error(&pose, &target);
+        if worst < IK_POLISH_TOLERANCE {
+            return Some(q);
+        }
+        let a: [[f64; N]; 6] = core::array::from_fn(|i| core::array::from_fn(|j| jacobian[i][j]));
+        let qr = ik_qr::<M, 6, N>(a);
+        qr.apply_t(&mut e);
+        let dq = qr.solve_upper(&core::array::from_fn(|j| e[j]))?;
+        for j in 0..N {
+            q[j] += dq[j];
+        }
+    }
+    None
 }

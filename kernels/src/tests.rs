@@ -401,34 +401,71 @@ fn chain_fk(c: &crate::tables::IkChain, q: &[f64; 6]) -> [[f64; 4]; 4] {
 }
 
 /// The geometric Jacobian of a product-of-exponentials chain at `q` (rows:
-/// the tool origin's velocity, then the angular velocity, world frame).
+/// the tool origin's velocity, then the angular velocity, world frame), from
+/// the kernel's own (checked against `chain_fk` by
+/// `chain_pose_matches_the_forward_kinematics_and_its_differences`).
 fn chain_jacobian(c: &crate::tables::IkChain, q: &[f64; 6]) -> [[f64; 6]; 6] {
-    use crate::subproblems::{ik_cross, ik_rot};
-    let mut axes = [[0.0; 3]; 6];
-    let mut points = [[0.0; 3]; 6];
-    let (mut o, mut frame) = (c.p[0], [(1.0, 0.0); 6]);
-    for i in 0..6 {
-        // R_(0,i-1) applied by rotating through the joints before i.
-        axes[i] = (0..i)
-            .rev()
-            .fold(c.h[i], |v, j| ik_rot(c.h[j], frame[j], v));
-        points[i] = o;
-        frame[i] = trig(q[i]);
-        let step = (0..=i)
-            .rev()
-            .fold(c.p[i + 1], |v, j| ik_rot(c.h[j], frame[j], v));
-        o = core::array::from_fn(|k| o[k] + step[k]);
+    crate::polish::ik_chain_pose::<Libm>(c, &[false; 6], q).2
+}
+
+/// A chain of random unit axes and offsets up to 0.5 m, the tool frame
+/// unrotated.
+fn random_chain(rng: &mut SplitMix64) -> crate::tables::IkChain {
+    crate::tables::IkChain {
+        h: core::array::from_fn(|_| unit(rng)),
+        p: core::array::from_fn(|_| core::array::from_fn(|_| rng.uniform(-0.5, 0.5))),
+        r6t: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+        reversed: false,
+        slack: 0.0,
     }
-    let tool = o;
-    let mut jac = [[0.0; 6]; 6];
-    for i in 0..6 {
-        let v = ik_cross(axes[i], core::array::from_fn(|k| tool[k] - points[i][k]));
-        for k in 0..3 {
-            jac[k][i] = v[k];
-            jac[3 + k][i] = axes[i][k];
+}
+
+/// The polish's pose of a chain (`R_06`, `p_0T`) is `chain_fk`'s (Rodrigues'
+/// matrices multiplied out) before the tool rotation, and its Jacobian is
+/// the central difference of `chain_fk` (velocity of the tool origin, and
+/// the angular velocity `dR R^T`), on random chains and configurations.
+#[test]
+fn chain_pose_matches_the_forward_kinematics_and_its_differences() {
+    let mut rng = SplitMix64::new(0x5e);
+    let h = 1e-6;
+    for _ in 0..50 {
+        let chain = random_chain(&mut rng);
+        let q: [f64; 6] = core::array::from_fn(|_| rng.uniform(-3.0, 3.0));
+        let (r, p, jac) = crate::polish::ik_chain_pose::<Libm>(&chain, &[false; 6], &q);
+        let f = chain_fk(&chain, &q);
+        for i in 0..3 {
+            assert!(
+                (p[i] - f[i][3]).abs() < 1e-12,
+                "position {p:?} against {f:?}"
+            );
+            for j in 0..3 {
+                assert!(
+                    (r[i][j] - f[i][j]).abs() < 1e-12,
+                    "rotation {r:?} against {f:?}"
+                );
+            }
+        }
+        for k in 0..6 {
+            let moved = |d: f64| {
+                let mut x = q;
+                x[k] += d;
+                chain_fk(&chain, &x)
+            };
+            let (fp, fm) = (moved(h), moved(-h));
+            let dr = |i: usize, j: usize| (fp[i][j] - fm[i][j]) / (2.0 * h);
+            // The angular velocity from dR R^T (skew): w_x = (dR R^T)[2][1] etc.
+            let w = |a: usize, b: usize| (0..3).map(|m| dr(a, m) * f[b][m]).sum::<f64>();
+            let want = [dr(0, 3), dr(1, 3), dr(2, 3), w(2, 1), w(0, 2), w(1, 0)];
+            for row in 0..6 {
+                assert!(
+                    (jac[row][k] - want[row]).abs() < 1e-8,
+                    "column {k}, row {row}: {} against {}",
+                    jac[row][k],
+                    want[row]
+                );
+            }
         }
     }
-    jac
 }
 
 /// The general solver on random chains (random axes, random offsets, both
@@ -439,18 +476,12 @@ fn chain_jacobian(c: &crate::tables::IkChain, q: &[f64; 6]) -> [[f64; 6]; 6] {
 #[test]
 fn general_six_joint_chains_round_trip() {
     use crate::raghavan_roth::{ik_general, ik_rr_left_table};
-    use crate::tables::{IkChain, IkGeneralTable};
+    use crate::tables::IkGeneralTable;
     let mut rng = SplitMix64::new(0x66);
     let limits = [[f64::NEG_INFINITY, f64::INFINITY]; 6];
     let (mut hits, mut total, mut worst, mut dropped) = (0, 0, 0.0f64, 0);
     for arm in 0..40 {
-        let chain = IkChain {
-            h: core::array::from_fn(|_| unit(&mut rng)),
-            p: core::array::from_fn(|_| core::array::from_fn(|_| rng.uniform(-0.5, 0.5))),
-            r6t: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
-            reversed: false,
-            slack: 0.0,
-        };
+        let chain = random_chain(&mut rng);
         let table = IkGeneralTable {
             chain,
             length: 1.0,
