@@ -43,6 +43,31 @@ pub struct BaseParams {
 }
 
 impl BaseParams {
+    /// The base parameters of the standard vector `p`: `beta_b = sum of
+    /// coefficient * p_k` over base parameter b's terms.
+    pub fn values(&self, p: &[f64]) -> Vec<f64> {
+        self.combinations
+            .iter()
+            .map(|terms| terms.iter().map(|&(k, c)| c * p[k]).sum())
+            .collect()
+    }
+
+    /// The name of each base parameter: its kept standard parameter's, with
+    /// `R` appended where others are grouped into it (`ZZ2R`).
+    pub fn names(&self) -> Vec<String> {
+        self.combinations
+            .iter()
+            .map(|terms| {
+                let name = param_name(terms[0].0);
+                if terms.len() > 1 {
+                    format!("{name}R")
+                } else {
+                    name
+                }
+            })
+            .collect()
+    }
+
     /// One readable line per base parameter, e.g. `ZZ2R = ZZ2 + ZZ3 + 0.25·M3`.
     pub fn describe(&self) -> Vec<String> {
         self.combinations

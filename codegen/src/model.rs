@@ -102,24 +102,46 @@ pub fn dynamics_missing(robot: &Robot) -> Option<String> {
     })
 }
 
-/// The dynamics, base parameters and nominal variants of a robot whose
-/// every link has inertial data.
-fn derive_dynamics(g: &mut Graph, robot: &Robot) -> DynamicsModel {
-    let terms = dynamics::derive(g, robot);
-    let params = params::standard_params(robot).expect("every link has inertia");
-    let limits: Vec<[f64; 2]> = robot
+/// The base parameters of a robot with inertial data for every link (the
+/// same set `derive` finds), without deriving the rest of the model; or why
+/// there are none.
+pub fn base_params(robot: &Robot) -> Result<BaseParams, String> {
+    if let Some(why) = dynamics_missing(robot) {
+        return Err(why);
+    }
+    let mut g = Graph::new();
+    let terms = dynamics::derive(&mut g, robot);
+    Ok(base_params::identify(
+        &g,
+        &terms.regressor,
+        [&terms.q, &terms.qd, &terms.qdd],
+        &joint_limits(robot),
+        base_params::SEED,
+    ))
+}
+
+/// Each joint's position limits, infinite where it has none.
+fn joint_limits(robot: &Robot) -> Vec<[f64; 2]> {
+    robot
         .joints
         .iter()
         .map(|j| {
             j.limits
                 .map_or([f64::NEG_INFINITY, f64::INFINITY], |l| [l.min, l.max])
         })
-        .collect();
+        .collect()
+}
+
+/// The dynamics, base parameters and nominal variants of a robot whose
+/// every link has inertial data.
+fn derive_dynamics(g: &mut Graph, robot: &Robot) -> DynamicsModel {
+    let terms = dynamics::derive(g, robot);
+    let params = params::standard_params(robot).expect("every link has inertia");
     let base = base_params::identify(
         g,
         &terms.regressor,
         [&terms.q, &terms.qd, &terms.qdd],
-        &limits,
+        &joint_limits(robot),
         base_params::SEED,
     );
     let base_values: Vec<Id> = base

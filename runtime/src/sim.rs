@@ -238,7 +238,8 @@ pub struct Sample<const N: usize> {
     pub payload_estimate: Option<f64>,
 }
 
-fn gaussian(rng: &mut SplitMix64) -> f64 {
+/// A standard normal sample (Box-Muller on two uniform draws of `rng`).
+pub fn gaussian(rng: &mut SplitMix64) -> f64 {
     let u1 = rng.unit().max(f64::MIN_POSITIVE);
     let u2 = rng.unit();
     libm::sqrt(-2.0 * libm::log(u1)) * libm::cos(2.0 * core::f64::consts::PI * u2)
