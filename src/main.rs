@@ -9,7 +9,9 @@ use crate::error::CliError;
 
 mod check;
 mod error;
+mod identify;
 mod ik;
+mod record;
 mod report;
 mod robots;
 mod simulate;
@@ -73,6 +75,69 @@ enum Command {
         #[arg(long, allow_hyphen_values = true)]
         free: Option<f64>,
     },
+    /// The simulator's recording mode: the plant (friction, payload) tracks a
+    /// random Fourier excitation; encoder-quantised q and noisy tau go to a CSV.
+    Record {
+        /// The robot description (YAML).
+        robot: PathBuf,
+        /// The CSV to write.
+        #[arg(short, long)]
+        output: PathBuf,
+        /// Length, s.
+        #[arg(long, default_value_t = 60.0, allow_hyphen_values = true)]
+        duration: f64,
+        /// Sampling (and control) period, s.
+        #[arg(long, default_value_t = 1e-3, allow_hyphen_values = true)]
+        dt: f64,
+        /// Payload at the tool origin, kg.
+        #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+        payload: f64,
+        /// Encoder resolution, bits per revolution (0: exact positions).
+        #[arg(long, default_value_t = 20)]
+        encoder_bits: u32,
+        /// Torque noise, standard deviation as a fraction of each joint's peak.
+        #[arg(long, default_value_t = 0.01, allow_hyphen_values = true)]
+        torque_noise: f64,
+        /// Also write the true qd and qdd.
+        #[arg(long)]
+        with_derivatives: bool,
+        /// Harmonics of the excitation.
+        #[arg(long, default_value_t = 5)]
+        harmonics: usize,
+        /// Base period of the excitation, s.
+        #[arg(long, default_value_t = 10.0, allow_hyphen_values = true)]
+        period: f64,
+        /// Largest excursion of each joint from home, rad (a tenth of it in m for prismatic joints).
+        #[arg(long, default_value_t = 0.4, allow_hyphen_values = true)]
+        amplitude: f64,
+        /// Seed of the excitation and of the noise.
+        #[arg(long, default_value_t = 7)]
+        seed: u64,
+    },
+    /// Base parameters and friction from a recording (t, q1..qN, tau1..tauN):
+    /// OLS and WLS with deviations, and the prediction error on another recording.
+    Identify {
+        /// The robot description (YAML): geometry and prior.
+        robot: PathBuf,
+        /// The recording (CSV).
+        data: PathBuf,
+        /// A second recording to validate the estimate on.
+        #[arg(long)]
+        validate: Option<PathBuf>,
+        /// Low-pass cutoff for q and tau, Hz.
+        #[arg(long, default_value_t = 10.0, allow_hyphen_values = true)]
+        cutoff: f64,
+        /// Keep one sample in this many after filtering.
+        #[arg(long, default_value_t = 10)]
+        decimate: usize,
+        /// The torques are sampled at each row's time (torque sensors), not
+        /// commands held until the next row.
+        #[arg(long)]
+        sampled_torque: bool,
+        /// Relative deviation, percent, above which a parameter is reported poorly excited.
+        #[arg(long, default_value_t = 10.0, allow_hyphen_values = true)]
+        warn_above: f64,
+    },
     /// How generation scales with the number of joints (random general chains).
     Stats {
         /// Largest chain, 2..=12.
@@ -117,6 +182,56 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Check { robot } => check::run(&robot),
         Command::Stats { max, build } => stats::run(max, build),
+        Command::Record {
+            robot,
+            output,
+            duration,
+            dt,
+            payload,
+            encoder_bits,
+            torque_noise,
+            with_derivatives,
+            harmonics,
+            period,
+            amplitude,
+            seed,
+        } => record::run(&record::Options {
+            robot,
+            output,
+            experiment: dhgen_identification::record::Experiment {
+                duration,
+                dt,
+                payload,
+                encoder_bits: (encoder_bits > 0).then_some(encoder_bits),
+                torque_noise,
+                with_derivatives,
+                seed,
+                ..Default::default()
+            },
+            harmonics,
+            period,
+            amplitude,
+            seed,
+        }),
+        Command::Identify {
+            robot,
+            data,
+            validate,
+            cutoff,
+            decimate,
+            sampled_torque,
+            warn_above,
+        } => identify::run(&identify::Options {
+            robot,
+            data,
+            validate,
+            preprocess: dhgen_identification::filter::Preprocess {
+                cutoff,
+                decimate,
+                zero_order_hold: !sampled_torque,
+            },
+            warn_above,
+        }),
         Command::Ik {
             robot,
             pose,

@@ -1,0 +1,220 @@
+//! `dhgen identify`: the base parameters and friction of a robot from a
+//! recording of its motion (`t, q1..qN, tau1..tauN`, optionally `qd`,
+//! `qdd`), by ordinary and weighted least squares on the base regressor,
+//! with standard deviations, the parameters the data leave poorly excited or
+//! undetermined, and (with `--validate`) the torque prediction error on
+//! another recording.
+
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+use dhgen_identification::estimate::{Estimate, Method, estimate, observation};
+use dhgen_identification::filter::{Preprocess, prepare};
+use dhgen_identification::{Recording, estimate::Observation};
+use dhgen_runtime::Dynamics;
+use dhgen_runtime::nalgebra::DVector;
+
+use crate::error::CliError;
+
+/// What `dhgen identify` was asked for.
+pub struct Options {
+    /// The robot description (geometry and prior).
+    pub robot: PathBuf,
+    /// The recording to identify from.
+    pub data: PathBuf,
+    /// A recording to validate the estimate on.
+    pub validate: Option<PathBuf>,
+    /// Filtering and decimation.
+    pub preprocess: Preprocess,
+    /// Relative standard deviation (percent) above which a parameter is
+    /// reported as poorly excited.
+    pub warn_above: f64,
+}
+
+/// Identifies and prints the report.
+pub fn run(o: &Options) -> Result<(), CliError> {
+    let loaded = crate::load(&o.robot)?;
+    let robot = &loaded.robot;
+    let base = dhgen_codegen::model::base_params(robot).map_err(|why| {
+        CliError::Argument(format!(
+            "{}: {why}; identification needs inertial data for every link (a prior)",
+            o.robot.display()
+        ))
+    })?;
+    let n = robot.dof();
+    let limits: Vec<[f64; 2]> = robot
+        .joints
+        .iter()
+        .map(|j| {
+            j.limits
+                .map_or([f64::NEG_INFINITY, f64::INFINITY], |l| [l.min, l.max])
+        })
+        .collect();
+    let read = |path: &PathBuf| -> Result<Recording, CliError> {
+        let rec =
+            Recording::read(path, n, &limits).map_err(|e| CliError::Argument(e.to_string()))?;
+        prepare(&rec, &o.preprocess)
+            .map_err(|e| CliError::Argument(format!("{}: {e}", path.display())))
+    };
+    let data = read(&o.data)?;
+    let check = o.validate.as_ref().map(read).transpose()?;
+    let prior_full = dhgen_codegen::params::standard_params(robot).unwrap_or_default();
+    let prior = base.values(&prior_full);
+    let (source, result) = crate::robots::with_dynamics(
+        &loaded,
+        Task {
+            independent: &base.independent,
+            data: &data,
+            check: check.as_ref(),
+            prior: &prior,
+        },
+    );
+    crate::stdout::line(&source.describe(&robot.name));
+    let (ols, wls, validation) = result?;
+    let names = base.names();
+    crate::stdout::write(&report(
+        &names,
+        &prior,
+        &ols,
+        &wls,
+        validation.as_deref(),
+        o,
+        data.len(),
+    ));
+    Ok(())
+}
+
+/// The two estimates and, with a validation recording, its per-joint
+/// prediction RMS and torque RMS.
+type Outcome = (Estimate, Estimate, Option<Vec<(f64, f64)>>);
+
+/// The estimates as a task over whichever code runs the robot.
+struct Task<'a> {
+    independent: &'a [usize],
+    data: &'a Recording,
+    check: Option<&'a Recording>,
+    prior: &'a [f64],
+}
+
+impl crate::robots::DynamicsTask for Task<'_> {
+    type Output = Result<Outcome, CliError>;
+    fn run<const N: usize, R: Dynamics<N> + Copy>(self, robot: R) -> Self::Output {
+        let obs = observation(&robot, self.independent, self.data);
+        let fail =
+            |e: dhgen_identification::estimate::EstimateError| CliError::Failed(e.to_string());
+        let ols = estimate(&obs, Method::Ols, self.prior).map_err(fail)?;
+        let wls = estimate(&obs, Method::Wls, self.prior).map_err(fail)?;
+        let validation = self.check.map(|c| {
+            let v = observation(&robot, self.independent, c);
+            prediction_error(&v, &wls.beta)
+        });
+        Ok((ols, wls, validation))
+    }
+}
+
+/// Per joint: the RMS of `y - W beta` and of `y`.
+fn prediction_error(obs: &Observation, beta: &[f64]) -> Vec<(f64, f64)> {
+    let r = &obs.y - &obs.w * DVector::from_column_slice(beta);
+    let n = obs.joints;
+    let rms = |v: &DVector<f64>, i: usize| {
+        let s: Vec<f64> = v.iter().skip(i).step_by(n).copied().collect();
+        (s.iter().map(|x| x * x).sum::<f64>() / s.len().max(1) as f64).sqrt()
+    };
+    (0..n).map(|i| (rms(&r, i), rms(&obs.y, i))).collect()
+}
+
+/// The report: the estimates with deviations, the residuals, the warnings.
+fn report(
+    names: &[String],
+    prior: &[f64],
+    ols: &Estimate,
+    wls: &Estimate,
+    validation: Option<&[(f64, f64)]>,
+    o: &Options,
+    samples: usize,
+) -> String {
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "{} samples after filtering ({} Hz) and decimation (1 in {}); condition number {:.1} (OLS), {:.1} (WLS)",
+        samples, o.preprocess.cutoff, o.preprocess.decimate, ols.condition, wls.condition
+    );
+    let width = names.iter().map(String::len).max().unwrap_or(4).max(9);
+    let _ = writeln!(
+        s,
+        "{:width$}  {:>13}  {:>13}  {:>11}  {:>13}  {:>11}  {:>8}",
+        "parameter", "prior", "OLS", "std", "WLS", "std", "std %"
+    );
+    let wls_rel = wls.relative_std();
+    for (j, name) in names.iter().enumerate() {
+        let _ = writeln!(
+            s,
+            "{name:width$}  {:>13.6e}  {:>13.6e}  {:>11.3e}  {:>13.6e}  {:>11.3e}  {:>8.2}{}",
+            prior[j],
+            ols.beta[j],
+            ols.std[j],
+            wls.beta[j],
+            wls.std[j],
+            wls_rel[j],
+            if wls.identified[j] {
+                ""
+            } else {
+                "  (not determined: prior kept)"
+            }
+        );
+    }
+    let _ = writeln!(s, "residual RMS per joint (WLS):");
+    for (i, r) in wls.residual_rms.iter().enumerate() {
+        let _ = writeln!(
+            s,
+            "  joint {}: {r:.4e} (noise estimate {:.4e})",
+            i + 1,
+            wls.sigma[i]
+        );
+    }
+    if let Some(v) = validation {
+        let _ = writeln!(
+            s,
+            "validation ({}), WLS estimate:",
+            o.validate
+                .as_ref()
+                .map_or(String::new(), |p| p.display().to_string())
+        );
+        for (i, (e, y)) in v.iter().enumerate() {
+            let _ = writeln!(
+                s,
+                "  joint {}: prediction error RMS {e:.4e} of torque RMS {y:.4e} ({:.2} %)",
+                i + 1,
+                100.0 * e / y
+            );
+        }
+    }
+    let poor: Vec<&str> = names
+        .iter()
+        .enumerate()
+        .filter(|&(j, _)| wls.identified[j] && (wls_rel[j] > o.warn_above || wls_rel[j].is_nan()))
+        .map(|(_, n)| n.as_str())
+        .collect();
+    if !poor.is_empty() {
+        let _ = writeln!(
+            s,
+            "warning: poorly excited (relative deviation above {} %): {}",
+            o.warn_above,
+            poor.join(", ")
+        );
+    }
+    let undetermined: Vec<&str> = names
+        .iter()
+        .enumerate()
+        .filter(|&(j, _)| !wls.identified[j])
+        .map(|(_, n)| n.as_str())
+        .collect();
+    if !undetermined.is_empty() {
+        let _ = writeln!(
+            s,
+            "warning: the data do not determine {} (kept at the prior)",
+            undetermined.join(", ")
+        );
+    }
+    s
+}
