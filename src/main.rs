@@ -125,8 +125,11 @@ enum Command {
         #[arg(long)]
         validate: Option<PathBuf>,
         /// Low-pass cutoff for q and tau, Hz.
-        #[arg(long, default_value_t = 10.0, allow_hyphen_values = true)]
+        #[arg(long, default_value_t = 20.0, allow_hyphen_values = true)]
         cutoff: f64,
+        /// Seconds left out around each velocity reversal of any joint.
+        #[arg(long, default_value_t = 0.1, allow_hyphen_values = true)]
+        reversal_window: f64,
         /// Keep one sample in this many after filtering.
         #[arg(long, default_value_t = 10)]
         decimate: usize,
@@ -220,6 +223,7 @@ fn main() -> ExitCode {
             cutoff,
             decimate,
             sampled_torque,
+            reversal_window,
             warn_above,
         } => identify::run(&identify::Options {
             robot,
@@ -229,6 +233,7 @@ fn main() -> ExitCode {
                 cutoff,
                 decimate,
                 zero_order_hold: !sampled_torque,
+                reversal_window,
             },
             warn_above,
         }),

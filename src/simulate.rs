@@ -10,7 +10,7 @@ use std::path::{Path, PathBuf};
 
 use dhgen_runtime::control::{
     AccelerationSource, Adaptation, AdaptiveComputedTorque, ComputedTorque, Controller, Gains,
-    PdGravity, SlotineLi,
+    ModelState, PdGravity, SlotineLi,
 };
 use dhgen_runtime::nalgebra::SVector;
 use dhgen_runtime::sim::{Plant, SimConfig, payload_direction, run};
@@ -312,6 +312,7 @@ fn controller<const N: usize, R: Dynamics<N>>(
         Kind::Ct => Box::new(ComputedTorque {
             gains,
             params: nominal,
+            state: ModelState::Measured,
         }),
         Kind::Adaptive => Box::new(AdaptiveComputedTorque::new(
             gains,

@@ -10,7 +10,7 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use dhgen_benches::IterKept;
 use dhgen_generated::dhgen_runtime::control::{
     AccelerationSource, Adaptation, AdaptiveComputedTorque, ComputedTorque, Controller, Gains,
-    Measurement, PdGravity, SlotineLi,
+    Measurement, ModelState, PdGravity, SlotineLi,
 };
 use dhgen_generated::dhgen_runtime::nalgebra::SVector;
 use dhgen_generated::dhgen_runtime::sim::{Plant, SimConfig, payload_direction, run};
@@ -59,6 +59,7 @@ fn controllers<R: Dynamics<N>>(robot: &R) -> Vec<(&'static str, Box<dyn Controll
             Box::new(ComputedTorque {
                 gains,
                 params: nominal,
+                state: ModelState::Measured,
             }),
         ),
         (

@@ -3,7 +3,7 @@
 
 use dhgen_generated::dhgen_runtime::control::{
     AccelerationSource, Adaptation, AdaptiveComputedTorque, ComputedTorque, Controller, Gains,
-    Measurement, ParameterSet, SlotineLi,
+    Measurement, ModelState, ParameterSet, SlotineLi,
 };
 use dhgen_generated::dhgen_runtime::dhgen_kernels::params::{FC, FV};
 use dhgen_generated::dhgen_runtime::nalgebra::SVector;
@@ -64,6 +64,7 @@ fn computed_torque_with_an_exact_model_tracks_to_the_integration_tolerance() {
         &mut ComputedTorque {
             gains,
             params: nominal,
+            state: ModelState::Measured,
         },
         1e-3,
     );
@@ -72,6 +73,7 @@ fn computed_torque_with_an_exact_model_tracks_to_the_integration_tolerance() {
         &mut ComputedTorque {
             gains,
             params: nominal,
+            state: ModelState::Measured,
         },
         5e-4,
     );
@@ -486,6 +488,7 @@ fn base_parameter_form_tracks_the_unknown_payload() {
     let ct = rms(&mut ComputedTorque {
         gains: Gains::critically_damped(10.0),
         params: nominal,
+        state: ModelState::Measured,
     });
     let mut sl = SlotineLi {
         lambda: SVector::repeat(10.0),

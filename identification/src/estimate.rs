@@ -11,9 +11,10 @@
 //!   |rho|^2 / (r - c)` (r rows, c parameters), the covariance `sigma^2 (W^T
 //!   W)^-1` and the standard deviations its diagonal's square roots.
 //! - Weighted least squares (Gautier & Poignet 2001): the rows of joint `j`
-//!   are divided by `sigma_j`, the deviation of joint j's OLS residual,
-//!   `sigma_j^2 = |rho_j|^2 / (r_j - c / N)`; the covariance is `(W^T
-//!   Sigma^-1 W)^-1`.
+//!   are divided by `sigma_j`, the deviation of joint j's residual,
+//!   `sigma_j^2 = |rho_j|^2 / (r_j - c / N)`, starting from the OLS residual
+//!   and iterated on the weighted fit's until the weights settle; the
+//!   covariance is `(W^T Sigma^-1 W)^-1`.
 //! - A column the data leave undetermined (a joint that never moves leaves
 //!   its friction columns zero) is found by QR with column pivoting: columns
 //!   past the numerical rank are held at the prior's value and reported.
@@ -36,6 +37,9 @@ pub enum Method {
 /// The relative size (to the largest) of a pivot of the column-pivoted QR
 /// below which the remaining columns count as undetermined by the data.
 pub const RANK_TOLERANCE: f64 = 1e-9;
+
+/// Reweightings of the weighted estimate at most.
+pub const WLS_ITERATIONS: usize = 20;
 
 /// The stacked base regressor and torques of a recording.
 #[derive(Clone, Debug, PartialEq)]
@@ -173,24 +177,44 @@ pub fn estimate(
             (ols.x.clone(), s2, ols)
         }
         Method::Wls => {
-            // A joint without residual (exact data) keeps unit weight.
-            let weight: Vec<f64> = sigma
-                .iter()
-                .map(|&s| {
-                    if s > 0.0 && s.is_finite() {
-                        1.0 / s
-                    } else {
-                        1.0
-                    }
-                })
-                .collect();
-            let mut ww = w.clone();
-            let mut yw = y.clone();
-            for r in 0..rows {
-                ww.row_mut(r).scale_mut(weight[r % n]);
-                yw[r] *= weight[r % n];
+            // Iterated: each joint's deviation from the residual of the
+            // previous weighted fit (the OLS residual of a joint with little
+            // torque is mostly other joints' noise, fitted through shared
+            // parameters), until the weights settle.
+            let mut sig = sigma.clone();
+            let mut s = least_squares(&w, &y);
+            for _ in 0..WLS_ITERATIONS {
+                // A joint without residual (exact data) keeps unit weight.
+                let weight: Vec<f64> = sig
+                    .iter()
+                    .map(|&s| {
+                        if s > 0.0 && s.is_finite() {
+                            1.0 / s
+                        } else {
+                            1.0
+                        }
+                    })
+                    .collect();
+                let mut ww = w.clone();
+                let mut yw = y.clone();
+                for r in 0..rows {
+                    ww.row_mut(r).scale_mut(weight[r % n]);
+                    yw[r] *= weight[r % n];
+                }
+                s = least_squares(&ww, &yw);
+                let next: Vec<f64> = per_joint(&(&y - &w * &s.x))
+                    .iter()
+                    .map(|r| (r / dof_per_joint).sqrt())
+                    .collect();
+                let settled = next
+                    .iter()
+                    .zip(&sig)
+                    .all(|(a, b)| (a - b).abs() <= 1e-3 * b.abs());
+                sig = next;
+                if settled {
+                    break;
+                }
             }
-            let s = least_squares(&ww, &yw);
             (s.x.clone(), 1.0, s)
         }
     };

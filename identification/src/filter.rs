@@ -177,16 +177,26 @@ pub struct Preprocess {
     /// (without it, the half-sample lag biases small parameters by several
     /// percent). `false` for torques sampled at `t_k` (joint torque sensors).
     pub zero_order_hold: bool,
+    /// Samples within this many seconds of a velocity reversal of any joint
+    /// are left out. Coulomb friction's jump puts a kink in the velocity
+    /// there; the low-pass filter rounds it off on both sides of `tau = W
+    /// beta` alike for the linear terms, but not inside `sign(q')`, and the
+    /// mismatch biases the friction estimates.
+    pub reversal_window: f64,
 }
 
 impl Default for Preprocess {
-    /// A 10 Hz cutoff (twenty times the highest harmonic of the default
-    /// excitation, 5 harmonics of a 10 s period) and no decimation.
+    /// A 20 Hz cutoff (forty times the highest harmonic of the default
+    /// excitation, 5 harmonics of a 10 s period; with a 2^20 encoder at 1 kHz
+    /// the differentiated noise stays near 1e-2 rad/s^2), no decimation, the
+    /// torque a held command, and 0.1 s left out around each velocity
+    /// reversal.
     fn default() -> Self {
         Self {
-            cutoff: 10.0,
+            cutoff: 20.0,
             decimate: 1,
             zero_order_hold: true,
+            reversal_window: 0.1,
         }
     }
 }
@@ -277,7 +287,19 @@ pub fn prepare(rec: &Recording, options: &Preprocess) -> Result<Recording, Prepr
         .collect();
     let tau: Vec<Vec<f64>> = held.iter().map(|x| filter.filtfilt(x)).collect();
     let m = rec.len();
-    let kept: Vec<usize> = (skip..m - skip).step_by(step).collect();
+    let window = (options.reversal_window.max(0.0) / h).round() as usize;
+    let mut keep = vec![true; m];
+    for v in &qd {
+        for k in 1..m {
+            if (v[k] > 0.0) != (v[k - 1] > 0.0) {
+                keep[k.saturating_sub(window)..(k + window).min(m)].fill(false);
+            }
+        }
+    }
+    let kept: Vec<usize> = (skip..m - skip)
+        .filter(|&k| keep[k])
+        .step_by(step)
+        .collect();
     let select = |s: &[Vec<f64>]| -> Vec<Vec<f64>> {
         s.iter()
             .map(|x| kept.iter().map(|&k| x[k]).collect())

@@ -1,12 +1,13 @@
 //! The simulator's recording mode: an identification experiment on the
 //! simulated plant. The plant (the description's robot with its friction,
 //! carrying a payload) tracks an excitation trajectory under computed torque
-//! with the description's model; every control period the joint positions
+//! with the description's model evaluated on the reference
+//! (`ModelState::Reference`); every control period the joint positions
 //! are read through an encoder (quantised) and the applied torques with
 //! Gaussian noise. The result is a [`Recording`], written as the CSV that
 //! `dhgen identify` reads.
 
-use dhgen_runtime::control::{ComputedTorque, Gains};
+use dhgen_runtime::control::{ComputedTorque, Gains, ModelState};
 use dhgen_runtime::nalgebra::SVector;
 use dhgen_runtime::sim::{self, Plant, SimConfig, SimError};
 use dhgen_runtime::{Dynamics, JointParams, SplitMix64};
@@ -74,6 +75,7 @@ pub fn record<const N: usize, R: Dynamics<N> + Copy>(
     let mut controller = ComputedTorque {
         gains: Gains::critically_damped(experiment.bandwidth),
         params: robot.params(),
+        state: ModelState::Reference,
     };
     let config = SimConfig::<N> {
         dt: experiment.dt,

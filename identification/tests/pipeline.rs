@@ -64,6 +64,105 @@ macro_rules! pipeline_tests {
                 }
                 assert!(e.identified.iter().all(|&x| x), "{:?}", e.identified);
             }
+
+            /// Realistic noise (encoder 2^-20 rev, torque noise 1 % of the
+            /// peak, 60 s at 1 kHz, q and tau only): the parameters the
+            /// deviations call well excited (under 1 %) within 5 %, and the
+            /// torques of another experiment predicted within 1.2 times the
+            /// noise.
+            #[test]
+            fn noisy_data_give_the_well_excited_parameters_and_predict_torques() {
+                let robot = dhgen_generated::$t;
+                let prismatic = $m::PRISMATIC;
+                let experiment = Experiment {
+                    payload: 0.5,
+                    ..Experiment::default()
+                };
+                let run = record(
+                    robot,
+                    &prismatic,
+                    &excitation(&robot, &prismatic, 7),
+                    &experiment,
+                )
+                .expect("the experiment runs");
+                let truth = $m::base_params(&flatten(&run.params).try_into().unwrap());
+                let prior = $m::base_params(&$m::PARAMS);
+                let options = Preprocess {
+                    decimate: 10,
+                    ..Preprocess::default()
+                };
+                let data = prepare(&run.recording, &options).unwrap();
+                let obs = observation(&robot, &$m::BASE_PARAM_INDICES, &data);
+                for method in [Method::Ols, Method::Wls] {
+                    let e = estimate(&obs, method, &prior).unwrap();
+                    let rel = e.relative_std();
+                    let mut checked = 0;
+                    for j in 0..truth.len() {
+                        if rel[j] < 1.0 {
+                            checked += 1;
+                            assert!(
+                                (e.beta[j] - truth[j]).abs() <= 0.05 * truth[j].abs(),
+                                "{method:?} {}: {} against {} (deviation {} %)",
+                                $m::BASE_PARAM_NAMES[j],
+                                e.beta[j],
+                                truth[j],
+                                rel[j]
+                            );
+                        }
+                    }
+                    eprintln!(
+                        "{}: {method:?} {checked} of {} well excited, condition {:.1}",
+                        stringify!($m),
+                        truth.len(),
+                        e.condition
+                    );
+                }
+                // Validation on another experiment: the prediction error of
+                // the estimate against the noise floor, the prediction error
+                // of the plant's true parameters through the same processing.
+                let e = estimate(&obs, Method::Wls, &prior).unwrap();
+                let other = Experiment {
+                    seed: 99,
+                    ..experiment
+                };
+                let check = record(
+                    robot,
+                    &prismatic,
+                    &excitation(&robot, &prismatic, 8),
+                    &other,
+                )
+                .unwrap();
+                let vdata = prepare(&check.recording, &options).unwrap();
+                let vobs = observation(&robot, &$m::BASE_PARAM_INDICES, &vdata);
+                let n = prismatic.len();
+                let at = |t: f64| (t / experiment.dt).round() as usize;
+                let rms = |beta: &[f64], i: usize| {
+                    let predicted =
+                        &vobs.w * dhgen_runtime::nalgebra::DVector::from_column_slice(beta);
+                    let m = vdata.len();
+                    // Against the measured (unfiltered) torques at the kept samples.
+                    ((0..m)
+                        .map(|k| {
+                            (check.recording.tau[i][at(vdata.t[k])] - predicted[n * k + i]).powi(2)
+                        })
+                        .sum::<f64>()
+                        / m as f64)
+                        .sqrt()
+                };
+                for i in 0..n {
+                    let (error, floor) = (rms(&e.beta, i), rms(&truth, i));
+                    eprintln!(
+                        "{}: joint {}: validation rms {error:.4e}, noise floor {floor:.4e}",
+                        stringify!($m),
+                        i + 1
+                    );
+                    assert!(
+                        error <= 1.2 * floor,
+                        "joint {}: {error:e} against the floor {floor:e}",
+                        i + 1
+                    );
+                }
+            }
         }
     };
 }

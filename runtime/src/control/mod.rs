@@ -2,7 +2,8 @@
 //! control period, no allocation, `no_std`.
 //!
 //! - [`PdGravity`]: PD with gravity compensation (baseline);
-//! - [`ComputedTorque`]: computed torque with a fixed (nominal) model;
+//! - [`ComputedTorque`]: computed torque with a fixed (nominal) model,
+//!   evaluated on the measured state or on the reference;
 //! - [`AdaptiveComputedTorque`]: Craig, Hsu & Sastry's adaptive computed
 //!   torque, the seed paper's law (3-3, 3-17 with the sign corrected);
 //! - [`SlotineLi`]: Slotine & Li's adaptive law (no q'' needed).
@@ -18,7 +19,7 @@ mod slotine_li;
 
 pub use adaptation::{Adaptation, ParameterSet};
 pub use adaptive::{AccelerationSource, AdaptiveComputedTorque};
-pub use computed_torque::ComputedTorque;
+pub use computed_torque::{ComputedTorque, ModelState};
 pub use lyapunov::{LyapunovBlock, lyapunov_2x2};
 pub use pd::PdGravity;
 pub use slotine_li::SlotineLi;
