@@ -9,6 +9,7 @@ use crate::error::CliError;
 
 mod check;
 mod error;
+mod excite;
 mod identify;
 mod ik;
 mod record;
@@ -75,6 +76,36 @@ enum Command {
         #[arg(long, allow_hyphen_values = true)]
         free: Option<f64>,
     },
+    /// An excitation trajectory for identification: a Fourier series per joint
+    /// optimised for the base regressor's condition number within the limits.
+    Excite {
+        /// The robot description (YAML).
+        robot: PathBuf,
+        /// Output directory (excitation.json, excitation.csv).
+        #[arg(long, default_value = "target/excite")]
+        out: PathBuf,
+        /// Harmonics per joint.
+        #[arg(long, default_value_t = 5)]
+        harmonics: usize,
+        /// Base period, s.
+        #[arg(long, default_value_t = 10.0, allow_hyphen_values = true)]
+        period: f64,
+        /// Largest |qdd| per joint, rad/s^2 (m/s^2 for prismatic joints).
+        #[arg(long, default_value_t = f64::INFINITY, allow_hyphen_values = true)]
+        max_acceleration: f64,
+        /// Criterion evaluations.
+        #[arg(long, default_value_t = 1000)]
+        evaluations: usize,
+        /// Optimise D-optimality (log det) instead of the condition number.
+        #[arg(long)]
+        d_optimal: bool,
+        /// Sampling period of the written CSV, s.
+        #[arg(long, default_value_t = 1e-3, allow_hyphen_values = true)]
+        dt: f64,
+        /// Seed of the random start and of the search.
+        #[arg(long, default_value_t = 7)]
+        seed: u64,
+    },
     /// The simulator's recording mode: the plant (friction, payload) tracks a
     /// random Fourier excitation; encoder-quantised q and noisy tau go to a CSV.
     Record {
@@ -113,6 +144,9 @@ enum Command {
         /// Seed of the excitation and of the noise.
         #[arg(long, default_value_t = 7)]
         seed: u64,
+        /// Track this excitation (JSON from `dhgen excite`) instead of a random one.
+        #[arg(long)]
+        excitation: Option<PathBuf>,
     },
     /// Base parameters and friction from a recording (t, q1..qN, tau1..tauN):
     /// OLS and WLS with deviations, and the prediction error on another recording.
@@ -185,6 +219,34 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Check { robot } => check::run(&robot),
         Command::Stats { max, build } => stats::run(max, build),
+        Command::Excite {
+            robot,
+            out,
+            harmonics,
+            period,
+            max_acceleration,
+            evaluations,
+            d_optimal,
+            dt,
+            seed,
+        } => excite::run(&excite::Options {
+            robot,
+            out,
+            harmonics,
+            period,
+            acceleration: max_acceleration,
+            search: dhgen_identification::excite::Options {
+                evaluations,
+                criterion: if d_optimal {
+                    dhgen_identification::excite::Criterion::DOptimal
+                } else {
+                    dhgen_identification::excite::Criterion::Condition
+                },
+                seed,
+                ..Default::default()
+            },
+            dt,
+        }),
         Command::Record {
             robot,
             output,
@@ -198,6 +260,7 @@ fn main() -> ExitCode {
             period,
             amplitude,
             seed,
+            excitation,
         } => record::run(&record::Options {
             robot,
             output,
@@ -215,6 +278,7 @@ fn main() -> ExitCode {
             period,
             amplitude,
             seed,
+            excitation,
         }),
         Command::Identify {
             robot,

@@ -1,6 +1,6 @@
 //! `dhgen record`: the simulator's recording mode. The plant (the
 //! description's robot, friction included, carrying a payload) tracks a
-//! random Fourier excitation under computed torque; the encoder-quantised
+//! Fourier excitation (random, or from `dhgen excite`) under computed torque; the encoder-quantised
 //! positions and the noisy torques are written as the CSV `dhgen identify`
 //! reads.
 
@@ -28,6 +28,8 @@ pub struct Options {
     pub amplitude: f64,
     /// The excitation's seed.
     pub seed: u64,
+    /// An excitation to track (JSON from `dhgen excite`) instead of a random one.
+    pub excitation: Option<PathBuf>,
 }
 
 /// Runs the experiment and writes the recording.
@@ -83,7 +85,15 @@ pub fn run(o: &Options) -> Result<(), CliError> {
         })
         .collect();
     let home: Vec<f64> = robot.joints.iter().map(|j| j.home).collect();
-    let trajectory = Fourier::random(home, &amplitude, o.harmonics.max(1), o.period, o.seed);
+    let trajectory = match &o.excitation {
+        Some(path) => {
+            let text = std::fs::read_to_string(path)
+                .map_err(|e| CliError::Argument(format!("{}: {e}", path.display())))?;
+            Fourier::from_json(&text, robot.dof())
+                .map_err(|e| CliError::Argument(format!("{}: {e}", path.display())))?
+        }
+        None => Fourier::random(home, &amplitude, o.harmonics.max(1), o.period, o.seed),
+    };
     let (source, recording) = crate::robots::with_dynamics(
         &loaded,
         Task {

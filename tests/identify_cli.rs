@@ -99,3 +99,69 @@ fn bad_recordings_are_refused_with_their_line() {
         String::from_utf8_lossy(&out.stderr)
     );
 }
+
+/// `dhgen excite` writes a series that `dhgen record --excitation` replays,
+/// better conditioned than its random start, and refuses nonsense options.
+#[test]
+fn an_excitation_is_written_and_replayed() {
+    let dir = scratch("excite");
+    let out = dhgen(&[
+        "excite",
+        &robot("planar2"),
+        "--out",
+        dir.to_str().unwrap(),
+        "--evaluations",
+        "200",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8(out.stdout).unwrap();
+    // "... : C optimised (...), S for the random start ..."
+    let numbers: Vec<f64> = text
+        .split(|c: char| c.is_whitespace() || c == ',' || c == '(')
+        .filter_map(|w| w.parse().ok())
+        .collect();
+    assert!(numbers[0] < numbers[2], "{text}");
+    let csv = scratch("replayed.csv");
+    let json = dir.join("excitation.json");
+    let out = dhgen(&[
+        "record",
+        &robot("planar2"),
+        "--excitation",
+        json.to_str().unwrap(),
+        "--duration",
+        "2",
+        "-o",
+        csv.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let period = std::fs::read_to_string(dir.join("excitation.csv")).unwrap();
+    assert_eq!(
+        period.lines().count(),
+        10_001,
+        "a 10 s period at 1 ms, and the header"
+    );
+    let out = dhgen(&["excite", &robot("planar2"), "--period", "-1"]);
+    assert!(!out.status.success());
+    let out = dhgen(&[
+        "record",
+        &robot("ur5"),
+        "--excitation",
+        json.to_str().unwrap(),
+        "-o",
+        csv.to_str().unwrap(),
+    ]);
+    assert!(!out.status.success());
+    assert!(
+        String::from_utf8_lossy(&out.stderr).contains("for a 6-joint robot"),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}

@@ -12,8 +12,9 @@
 use dhgen_runtime::nalgebra::SVector;
 use dhgen_runtime::trajectory::{Reference, Trajectory};
 
-/// A finite Fourier series per joint.
-#[derive(Clone, Debug, PartialEq)]
+/// A finite Fourier series per joint (written and read as JSON by `dhgen
+/// excite` and `dhgen record`).
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Fourier {
     /// Base period `T`, s.
     pub period: f64,
@@ -76,6 +77,42 @@ impl Fourier {
                 .for_each(|x| *x *= s);
         }
         f
+    }
+
+    /// Reads a series from JSON, checked: positive finite period, finite
+    /// coefficients, one offset and the same number of harmonics per joint,
+    /// `joints` joints.
+    pub fn from_json(text: &str, joints: usize) -> Result<Self, String> {
+        let f: Self = serde_json::from_str(text).map_err(|e| e.to_string())?;
+        if !(f.period > 0.0 && f.period.is_finite()) {
+            return Err(format!("period {}: must be positive and finite", f.period));
+        }
+        if f.offset.len() != joints || f.a.len() != joints || f.b.len() != joints {
+            return Err(format!(
+                "{} offsets, {} and {} coefficient rows for a {joints}-joint robot",
+                f.offset.len(),
+                f.a.len(),
+                f.b.len()
+            ));
+        }
+        let l = f.harmonics();
+        if f.a.iter().chain(&f.b).any(|r| r.len() != l) {
+            return Err("every joint needs the same number of harmonics in `a` and `b`".into());
+        }
+        if f.offset
+            .iter()
+            .chain(f.a.iter().flatten())
+            .chain(f.b.iter().flatten())
+            .any(|x| !x.is_finite())
+        {
+            return Err("coefficients and offsets must be finite".into());
+        }
+        Ok(f)
+    }
+
+    /// The series as JSON.
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(self).expect("plain numbers serialise")
     }
 
     /// The number of joints.

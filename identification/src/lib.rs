@@ -6,7 +6,8 @@
 //! Robots*, ch. 12-14):
 //!
 //! - [`fourier`]: the excitation trajectory, a finite Fourier series per
-//!   joint;
+//!   joint, and [`excite`]: its coefficients optimised for the conditioning
+//!   of the base regressor within the joint limits;
 //! - [`record`]: the simulator's recording mode (the plant with friction and
 //!   payload tracks the excitation; q quantised like an encoder, tau with
 //!   noise), writing the CSV format [`data`] reads;
@@ -27,6 +28,7 @@
 
 pub mod data;
 pub mod estimate;
+pub mod excite;
 pub mod filter;
 pub mod fourier;
 pub mod record;

@@ -1,0 +1,166 @@
+//! `dhgen excite`: an excitation trajectory for identification, a Fourier
+//! series per joint optimised for the conditioning of the base regressor
+//! within the joint limits. Writes its coefficients (JSON, which `dhgen
+//! record --excitation` and any controller can replay), one period sampled
+//! at the control rate (CSV) and prints the condition number against the
+//! random series it started from.
+
+use std::path::PathBuf;
+
+use dhgen_identification::excite::{
+    Criterion, Excitation, Limits, Options as SearchOptions, optimise,
+};
+use dhgen_identification::fourier::Fourier;
+use dhgen_runtime::Dynamics;
+
+use crate::error::CliError;
+
+/// What `dhgen excite` was asked for.
+pub struct Options {
+    /// The robot description.
+    pub robot: PathBuf,
+    /// Output directory.
+    pub out: PathBuf,
+    /// Harmonics per joint.
+    pub harmonics: usize,
+    /// Base period, s.
+    pub period: f64,
+    /// Largest |q''| per joint (rad/s^2 or m/s^2; infinite: none).
+    pub acceleration: f64,
+    /// The search.
+    pub search: SearchOptions,
+    /// The control rate the CSV is sampled at, s.
+    pub dt: f64,
+}
+
+/// Optimises and writes the excitation.
+pub fn run(o: &Options) -> Result<(), CliError> {
+    let loaded = crate::load(&o.robot)?;
+    let robot = &loaded.robot;
+    let base = dhgen_codegen::model::base_params(robot).map_err(|why| {
+        CliError::Argument(format!(
+            "{}: {why}; excitation needs inertial data for every link",
+            o.robot.display()
+        ))
+    })?;
+    if !(o.period > 0.0 && o.period.is_finite() && o.dt > 0.0 && o.dt < o.period) {
+        return Err(CliError::Argument(format!(
+            "--period {} and --dt {}: both positive, dt below the period",
+            o.period, o.dt
+        )));
+    }
+    if o.harmonics == 0 || o.harmonics > 50 {
+        return Err(CliError::Argument(format!(
+            "--harmonics {}: 1 to 50",
+            o.harmonics
+        )));
+    }
+    if o.acceleration.is_nan() || o.acceleration <= 0.0 {
+        return Err(CliError::Argument(format!(
+            "--max-acceleration {}: must be positive",
+            o.acceleration
+        )));
+    }
+    let joints = &robot.joints;
+    let limits = Limits {
+        position: joints
+            .iter()
+            .map(|j| {
+                j.limits
+                    .map_or([f64::NEG_INFINITY, f64::INFINITY], |l| [l.min, l.max])
+            })
+            .collect(),
+        velocity: joints
+            .iter()
+            .map(|j| j.limits.and_then(|l| l.velocity).unwrap_or(f64::INFINITY))
+            .collect(),
+        acceleration: vec![o.acceleration; joints.len()],
+        effort: joints
+            .iter()
+            .map(|j| j.limits.and_then(|l| l.effort).unwrap_or(f64::INFINITY))
+            .collect(),
+    };
+    let home: Vec<f64> = joints.iter().map(|j| j.home).collect();
+    let start = Fourier::random(
+        home,
+        &vec![std::f64::consts::PI; joints.len()],
+        o.harmonics,
+        o.period,
+        o.search.seed,
+    );
+    let (source, e) = crate::robots::with_dynamics(
+        &loaded,
+        Task {
+            independent: &base.independent,
+            limits: &limits,
+            start: &start,
+            search: &o.search,
+        },
+    );
+    crate::stdout::line(&source.describe(&robot.name));
+    std::fs::create_dir_all(&o.out).map_err(CliError::write(&o.out))?;
+    let json = o.out.join("excitation.json");
+    std::fs::write(&json, e.trajectory.to_json()).map_err(CliError::write(&json))?;
+    let csv = o.out.join("excitation.csv");
+    std::fs::write(&csv, period_csv(&e.trajectory, o.dt)).map_err(CliError::write(&csv))?;
+    let criterion = match o.search.criterion {
+        Criterion::Condition => "condition number",
+        Criterion::DOptimal => "D-optimality",
+    };
+    crate::stdout::line(&format!(
+        "condition number of the base regressor (columns scaled): {:.2} optimised ({criterion}, {} evaluations), {:.2} for the random start with the same limits ({:.1}x)",
+        e.condition,
+        o.search.evaluations,
+        e.start_condition,
+        e.start_condition / e.condition
+    ));
+    crate::stdout::line(&format!("wrote {} and {}", json.display(), csv.display()));
+    Ok(())
+}
+
+/// One period of `f` at `dt`: `t, q1..qN, qd1..qdN, qdd1..qddN`.
+fn period_csv(f: &Fourier, dt: f64) -> String {
+    let n = f.joints();
+    let names = |p: &str| {
+        (1..=n)
+            .map(|i| format!("{p}{i}"))
+            .collect::<Vec<_>>()
+            .join(",")
+    };
+    let mut s = format!("t,{},{},{}\n", names("q"), names("qd"), names("qdd"));
+    let steps = (f.period / dt).round() as usize;
+    for k in 0..steps {
+        let t = k as f64 * dt;
+        let st = f.state(t);
+        let row: Vec<String> = std::iter::once(t)
+            .chain(st.q)
+            .chain(st.qd)
+            .chain(st.qdd)
+            .map(|x| format!("{x:?}"))
+            .collect();
+        s.push_str(&row.join(","));
+        s.push('\n');
+    }
+    s
+}
+
+/// The search as a task over whichever code runs the robot.
+struct Task<'a> {
+    independent: &'a [usize],
+    limits: &'a Limits,
+    start: &'a Fourier,
+    search: &'a SearchOptions,
+}
+
+impl crate::robots::DynamicsTask for Task<'_> {
+    type Output = Excitation;
+    fn run<const N: usize, R: Dynamics<N> + Copy>(self, robot: R) -> Self::Output {
+        optimise(
+            &robot,
+            self.independent,
+            self.limits,
+            self.start,
+            self.search,
+        )
+    }
+}
