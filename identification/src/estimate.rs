@@ -65,7 +65,8 @@ pub struct Estimate {
     pub identified: Vec<bool>,
     /// The RMS of each joint's residual `tau - W beta`.
     pub residual_rms: Vec<f64>,
-    /// Each joint's noise deviation estimated from the OLS residual (the WLS weights).
+    /// Each joint's noise deviation: from the OLS residual, or (WLS) from
+    /// the last weighted fit's (the weights).
     pub sigma: Vec<f64>,
     /// The condition number of the observation matrix (columns scaled to unit norm).
     pub condition: f64,
@@ -171,10 +172,10 @@ pub fn estimate(
     let ss = per_joint(&residual);
     let dof_per_joint = samples as f64 - cols.len() as f64 / n as f64;
     let sigma: Vec<f64> = ss.iter().map(|s| (s / dof_per_joint).sqrt()).collect();
-    let (x, cov_scale, solved) = match method {
+    let (x, cov_scale, solved, sigma) = match method {
         Method::Ols => {
             let s2 = residual.norm_squared() / (rows - cols.len()) as f64;
-            (ols.x.clone(), s2, ols)
+            (ols.x.clone(), s2, ols, sigma)
         }
         Method::Wls => {
             // Iterated: each joint's deviation from the residual of the
@@ -215,7 +216,7 @@ pub fn estimate(
                     break;
                 }
             }
-            (s.x.clone(), 1.0, s)
+            (s.x.clone(), 1.0, s, sig)
         }
     };
     let residual = &y - &w * &x;

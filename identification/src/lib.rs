@@ -17,7 +17,10 @@
 //!   decimation of the measurements;
 //! - [`estimate`]: the stacked base regressor (the observation matrix),
 //!   ordinary and weighted least squares, standard deviations from the
-//!   covariance, and the parameters the data cannot identify.
+//!   covariance, and the parameters the data cannot identify;
+//! - [`consistent`]: the full standard parameters with every link's
+//!   pseudo-inertia positive semi-definite, closest to the data and, where
+//!   the data say nothing, to the prior.
 //!
 //! The base parameters are the ones the code generator finds
 //! (`dhgen_codegen::base_params`); the regressor is the robot's
@@ -26,6 +29,7 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+pub mod consistent;
 pub mod data;
 pub mod estimate;
 pub mod excite;

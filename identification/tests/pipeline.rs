@@ -5,6 +5,7 @@
 //! the generated `base_params` (an independent computation: the code
 //! generator's symbolic combinations).
 
+use dhgen_identification::consistent::{combination_matrix, consistent, pseudo_inertia};
 use dhgen_identification::estimate::{Method, estimate, observation};
 use dhgen_identification::filter::{Preprocess, prepare};
 use dhgen_identification::fourier::Fourier;
@@ -159,6 +160,53 @@ macro_rules! pipeline_tests {
                     assert!(
                         error <= 1.2 * floor,
                         "joint {}: {error:e} against the floor {floor:e}",
+                        i + 1
+                    );
+                }
+                // The physically consistent estimate: every pseudo-inertia
+                // positive semi-definite (its eigenvalues computed here), and
+                // the validation error within 1.1 times the OLS estimate's
+                // and the WLS estimate's.
+                let description = dhgen_codegen::load(std::path::Path::new(concat!(
+                    env!("CARGO_MANIFEST_DIR"),
+                    "/../robots/",
+                    stringify!($m),
+                    ".yaml"
+                )))
+                .unwrap();
+                let base = dhgen_codegen::model::base_params(&description.robot).unwrap();
+                assert_eq!(base.independent, $m::BASE_PARAM_INDICES);
+                let k = combination_matrix(&base.combinations, $m::NUM_PARAMS);
+                let started = std::time::Instant::now();
+                let c = consistent(&obs, &e.sigma, &k, &$m::PARAMS);
+                eprintln!(
+                    "{}: consistent estimate in {} iterations, {:.2} s",
+                    stringify!($m),
+                    c.iterations,
+                    started.elapsed().as_secs_f64()
+                );
+                for i in 0..n {
+                    let j = pseudo_inertia(&c.params[13 * i..13 * i + 10]);
+                    let lowest = j.symmetric_eigen().eigenvalues.min();
+                    assert!(
+                        lowest >= -1e-12 * j.trace().abs(),
+                        "link {}: eigenvalue {lowest:e}",
+                        i + 1
+                    );
+                }
+                let ols = estimate(&obs, Method::Ols, &prior).unwrap();
+                for i in 0..n {
+                    // OLS's error, and the weighted estimate's where it is lower.
+                    let (error, reference) =
+                        (rms(&c.beta, i), rms(&ols.beta, i).min(rms(&e.beta, i)));
+                    eprintln!(
+                        "{}: joint {}: consistent validation rms {error:.4e}, OLS {reference:.4e}",
+                        stringify!($m),
+                        i + 1
+                    );
+                    assert!(
+                        error <= 1.1 * reference,
+                        "joint {}: {error:e} against OLS {reference:e}",
                         i + 1
                     );
                 }
