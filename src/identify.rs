@@ -2,17 +2,21 @@
 //! recording of its motion (`t, q1..qN, tau1..tauN`, optionally `qd`,
 //! `qdd`), by ordinary and weighted least squares on the base regressor,
 //! with standard deviations, the parameters the data leave poorly excited or
-//! undetermined, and (with `--validate`) the torque prediction error on
-//! another recording.
+//! undetermined, the physically consistent full parameter set (written as an
+//! identified robot YAML with `-o`), and (with `--validate`) the torque
+//! prediction error on another recording.
 
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
+use dhgen_identification::consistent::{
+    Consistent, combination_matrix, consistent, identified_robot,
+};
 use dhgen_identification::estimate::{Estimate, Method, estimate, observation};
 use dhgen_identification::filter::{Preprocess, prepare};
 use dhgen_identification::{Recording, estimate::Observation};
 use dhgen_runtime::Dynamics;
-use dhgen_runtime::nalgebra::DVector;
+use dhgen_runtime::nalgebra::{DMatrix, DVector};
 
 use crate::error::CliError;
 
@@ -24,6 +28,8 @@ pub struct Options {
     pub data: PathBuf,
     /// A recording to validate the estimate on.
     pub validate: Option<PathBuf>,
+    /// Where the identified robot goes (YAML).
+    pub output: Option<PathBuf>,
     /// Filtering and decimation.
     pub preprocess: Preprocess,
     /// Relative standard deviation (percent) above which a parameter is
@@ -60,6 +66,7 @@ pub fn run(o: &Options) -> Result<(), CliError> {
     let check = o.validate.as_ref().map(read).transpose()?;
     let prior_full = dhgen_codegen::params::standard_params(robot).unwrap_or_default();
     let prior = base.values(&prior_full);
+    let k = combination_matrix(&base.combinations, prior_full.len());
     let (source, result) = crate::robots::with_dynamics(
         &loaded,
         Task {
@@ -67,26 +74,41 @@ pub fn run(o: &Options) -> Result<(), CliError> {
             data: &data,
             check: check.as_ref(),
             prior: &prior,
+            prior_full: &prior_full,
+            k: &k,
         },
     );
     crate::stdout::line(&source.describe(&robot.name));
-    let (ols, wls, validation) = result?;
+    let outcome = result?;
     let names = base.names();
-    crate::stdout::write(&report(
-        &names,
-        &prior,
-        &ols,
-        &wls,
-        validation.as_deref(),
-        o,
-        data.len(),
-    ));
+    crate::stdout::write(&report(&names, &prior, &outcome, o, data.len()));
+    if let Some(path) = &o.output {
+        let mut identified = identified_robot(robot, &outcome.consistent.params);
+        identified.description = format!(
+            "Identified by dhgen identify from {} ({} samples after a {} Hz zero-phase filter and 1-in-{} decimation): weighted least squares on the base regressor, then the physically consistent full parameter set (every pseudo-inertia positive semi-definite) nearest the data and, where the data say nothing, the prior. Geometry and the prior from {}: {}",
+            o.data.display(),
+            data.len(),
+            o.preprocess.cutoff,
+            o.preprocess.decimate,
+            o.robot.display(),
+            robot.description
+        );
+        std::fs::write(path, dhgen_codegen::yaml::to_yaml(&identified))
+            .map_err(CliError::write(path))?;
+        crate::stdout::line(&format!("wrote {}", path.display()));
+    }
     Ok(())
 }
 
-/// The two estimates and, with a validation recording, its per-joint
-/// prediction RMS and torque RMS.
-type Outcome = (Estimate, Estimate, Option<Vec<(f64, f64)>>);
+/// The estimates and, with a validation recording, their per-joint
+/// prediction RMS.
+struct Outcome {
+    ols: Estimate,
+    wls: Estimate,
+    consistent: Consistent,
+    /// Per joint: the WLS and consistent estimates' prediction RMS, and the torque RMS.
+    validation: Option<Vec<[f64; 3]>>,
+}
 
 /// The estimates as a task over whichever code runs the robot.
 struct Task<'a> {
@@ -94,6 +116,8 @@ struct Task<'a> {
     data: &'a Recording,
     check: Option<&'a Recording>,
     prior: &'a [f64],
+    prior_full: &'a [f64],
+    k: &'a DMatrix<f64>,
 }
 
 impl crate::robots::DynamicsTask for Task<'_> {
@@ -104,35 +128,46 @@ impl crate::robots::DynamicsTask for Task<'_> {
             |e: dhgen_identification::estimate::EstimateError| CliError::Failed(e.to_string());
         let ols = estimate(&obs, Method::Ols, self.prior).map_err(fail)?;
         let wls = estimate(&obs, Method::Wls, self.prior).map_err(fail)?;
+        let consistent = consistent(&obs, &wls.sigma, self.k, self.prior_full);
         let validation = self.check.map(|c| {
             let v = observation(&robot, self.independent, c);
-            prediction_error(&v, &wls.beta)
+            let (w, p) = (
+                prediction_error(&v, &wls.beta),
+                prediction_error(&v, &consistent.beta),
+            );
+            let y = prediction_error(&v, &vec![0.0; wls.beta.len()]);
+            (0..N).map(|i| [w[i], p[i], y[i]]).collect()
         });
-        Ok((ols, wls, validation))
+        Ok(Outcome {
+            ols,
+            wls,
+            consistent,
+            validation,
+        })
     }
 }
 
-/// Per joint: the RMS of `y - W beta` and of `y`.
-fn prediction_error(obs: &Observation, beta: &[f64]) -> Vec<(f64, f64)> {
+/// Per joint: the RMS of `y - W beta`.
+fn prediction_error(obs: &Observation, beta: &[f64]) -> Vec<f64> {
     let r = &obs.y - &obs.w * DVector::from_column_slice(beta);
     let n = obs.joints;
-    let rms = |v: &DVector<f64>, i: usize| {
-        let s: Vec<f64> = v.iter().skip(i).step_by(n).copied().collect();
-        (s.iter().map(|x| x * x).sum::<f64>() / s.len().max(1) as f64).sqrt()
-    };
-    (0..n).map(|i| (rms(&r, i), rms(&obs.y, i))).collect()
+    (0..n)
+        .map(|i| {
+            let s: Vec<f64> = r.iter().skip(i).step_by(n).copied().collect();
+            (s.iter().map(|x| x * x).sum::<f64>() / s.len().max(1) as f64).sqrt()
+        })
+        .collect()
 }
 
 /// The report: the estimates with deviations, the residuals, the warnings.
 fn report(
     names: &[String],
     prior: &[f64],
-    ols: &Estimate,
-    wls: &Estimate,
-    validation: Option<&[(f64, f64)]>,
+    outcome: &Outcome,
     o: &Options,
     samples: usize,
 ) -> String {
+    let (ols, wls, c) = (&outcome.ols, &outcome.wls, &outcome.consistent);
     let mut s = String::new();
     let _ = writeln!(
         s,
@@ -142,20 +177,21 @@ fn report(
     let width = names.iter().map(String::len).max().unwrap_or(4).max(9);
     let _ = writeln!(
         s,
-        "{:width$}  {:>13}  {:>13}  {:>11}  {:>13}  {:>11}  {:>8}",
-        "parameter", "prior", "OLS", "std", "WLS", "std", "std %"
+        "{:width$}  {:>13}  {:>13}  {:>11}  {:>13}  {:>11}  {:>8}  {:>13}",
+        "parameter", "prior", "OLS", "std", "WLS", "std", "std %", "consistent"
     );
     let wls_rel = wls.relative_std();
     for (j, name) in names.iter().enumerate() {
         let _ = writeln!(
             s,
-            "{name:width$}  {:>13.6e}  {:>13.6e}  {:>11.3e}  {:>13.6e}  {:>11.3e}  {:>8.2}{}",
+            "{name:width$}  {:>13.6e}  {:>13.6e}  {:>11.3e}  {:>13.6e}  {:>11.3e}  {:>8.2}  {:>13.6e}{}",
             prior[j],
             ols.beta[j],
             ols.std[j],
             wls.beta[j],
             wls.std[j],
             wls_rel[j],
+            c.beta[j],
             if wls.identified[j] {
                 ""
             } else {
@@ -172,20 +208,31 @@ fn report(
             wls.sigma[i]
         );
     }
-    if let Some(v) = validation {
+    let _ = writeln!(
+        s,
+        "physically consistent estimate: {} iterations, smallest pseudo-inertia eigenvalue per link {}",
+        c.iterations,
+        c.min_eigenvalue
+            .iter()
+            .map(|x| format!("{x:.3e}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+    if let Some(v) = &outcome.validation {
         let _ = writeln!(
             s,
-            "validation ({}), WLS estimate:",
+            "validation ({}): prediction error RMS of the WLS and the consistent estimates, of the torque RMS:",
             o.validate
                 .as_ref()
                 .map_or(String::new(), |p| p.display().to_string())
         );
-        for (i, (e, y)) in v.iter().enumerate() {
+        for (i, [w, p, y]) in v.iter().enumerate() {
             let _ = writeln!(
                 s,
-                "  joint {}: prediction error RMS {e:.4e} of torque RMS {y:.4e} ({:.2} %)",
+                "  joint {}: {w:.4e} ({:.2} %), {p:.4e} ({:.2} %), of {y:.4e}",
                 i + 1,
-                100.0 * e / y
+                100.0 * w / y,
+                100.0 * p / y
             );
         }
     }

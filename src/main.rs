@@ -158,6 +158,9 @@ enum Command {
         /// A second recording to validate the estimate on.
         #[arg(long)]
         validate: Option<PathBuf>,
+        /// Write the identified robot (the physically consistent estimate) as YAML.
+        #[arg(short, long)]
+        output: Option<PathBuf>,
         /// Low-pass cutoff for q and tau, Hz.
         #[arg(long, default_value_t = 20.0, allow_hyphen_values = true)]
         cutoff: f64,
@@ -284,6 +287,7 @@ fn main() -> ExitCode {
             robot,
             data,
             validate,
+            output,
             cutoff,
             decimate,
             sampled_torque,
@@ -293,6 +297,7 @@ fn main() -> ExitCode {
             robot,
             data,
             validate,
+            output,
             preprocess: dhgen_identification::filter::Preprocess {
                 cutoff,
                 decimate,

@@ -41,6 +41,7 @@ pub mod render;
 pub mod rnea;
 pub mod rustc;
 pub mod sym;
+pub mod yaml;
 
 pub use builder::{Builder, Error, Generated, emit_loaded};
 pub use description::{Loaded, Robot, load, parse};

@@ -18,7 +18,8 @@
 //! converges in tens of iterations; the data enter only through `K^T W^T
 //! Sigma^-1 W K` and `K^T W^T Sigma^-1 y`, computed once.
 //!
-//! Rotor inertia and friction stay linear (unconstrained).
+//! Rotor inertia and friction stay linear, bounded below by 0 (each step is
+//! projected onto the bound), as the description format requires.
 
 use dhgen_runtime::dhgen_kernels::params::PARAMS_PER_JOINT;
 use dhgen_runtime::nalgebra::{DMatrix, DVector, Matrix4};
@@ -148,7 +149,9 @@ fn joint_theta(p: &[f64], floor: f64) -> [f64; PARAMS_PER_JOINT] {
     for (k, &(r, c)) in ENTRIES.iter().enumerate() {
         t[k] = if k < 4 { l[(r, c)].ln() } else { l[(r, c)] };
     }
-    t[10..13].copy_from_slice(&p[10..13]);
+    for k in 10..13 {
+        t[k] = p[k].max(0.0);
+    }
     t
 }
 
@@ -255,7 +258,20 @@ pub fn consistent(obs: &Observation, sigma: &[f64], k: &DMatrix<f64>, prior: &[f
                 lambda *= 10.0;
                 continue;
             };
-            let trial: Vec<f64> = theta.iter().zip(step.iter()).map(|(t, s)| t + s).collect();
+            // Rotor inertia and friction are projected onto >= 0.
+            let trial: Vec<f64> = theta
+                .iter()
+                .zip(step.iter())
+                .enumerate()
+                .map(|(j, (t, s))| {
+                    let v = t + s;
+                    if j % PARAMS_PER_JOINT >= 10 {
+                        v.max(0.0)
+                    } else {
+                        v
+                    }
+                })
+                .collect();
             let (tp, tj) = params_of(&trial);
             let tf = cost(&tp);
             if tf.is_finite() && tf <= f {
@@ -303,4 +319,41 @@ pub fn combination_matrix(combinations: &[Vec<(usize, f64)>], np: usize) -> DMat
         }
     }
     k
+}
+
+/// `robot` with every joint's inertia and actuator terms replaced by those
+/// of the standard parameters `p` (13 per joint): mass, centre of mass `h /
+/// m`, the tensor about the centre `I_o - m (|c|^2 1 - c c^T)`; a link of
+/// zero mass keeps its tensor about the frame origin. Rotor inertia and
+/// friction below zero (rounding) become zero.
+pub fn identified_robot(robot: &dhgen_codegen::Robot, p: &[f64]) -> dhgen_codegen::Robot {
+    let mut out = robot.clone();
+    for (i, j) in out.joints.iter_mut().enumerate() {
+        let b = &p[PARAMS_PER_JOINT * i..PARAMS_PER_JOINT * (i + 1)];
+        let m = b[9];
+        let c = if m > 0.0 {
+            [b[6] / m, b[7] / m, b[8] / m]
+        } else {
+            [0.0; 3]
+        };
+        let cc = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
+        let io = [[b[0], b[1], b[2]], [b[1], b[3], b[4]], [b[2], b[4], b[5]]];
+        let tensor = std::array::from_fn(|r| {
+            std::array::from_fn(|s| {
+                let delta = if r == s { 1.0 } else { 0.0 };
+                io[r][s] - m.max(0.0) * (cc * delta - c[r] * c[s])
+            })
+        });
+        j.inertia = Some(dhgen_codegen::description::Inertia {
+            mass: m.max(0.0),
+            com: c,
+            tensor,
+        });
+        j.actuator = dhgen_codegen::description::Actuator {
+            inertia: b[10].max(0.0),
+            viscous: b[11].max(0.0),
+            coulomb: b[12].max(0.0),
+        };
+    }
+    out
 }
