@@ -6,7 +6,9 @@
 //!   evaluated on the measured state or on the reference;
 //! - [`AdaptiveComputedTorque`]: Craig, Hsu & Sastry's adaptive computed
 //!   torque, the seed paper's law (3-3, 3-17 with the sign corrected);
-//! - [`SlotineLi`]: Slotine & Li's adaptive law (no q'' needed).
+//! - [`SlotineLi`]: Slotine & Li's adaptive law (no q'' needed);
+//! - [`RecursiveLeastSquares`]: online identification of the base
+//!   parameters, with forgetting.
 //!
 //! Errors follow the paper: `e = q_d - q`.
 
@@ -15,6 +17,7 @@ mod adaptive;
 mod computed_torque;
 mod lyapunov;
 mod pd;
+mod rls;
 mod slotine_li;
 
 pub use adaptation::{Adaptation, ParameterSet};
@@ -22,6 +25,7 @@ pub use adaptive::{AccelerationSource, AdaptiveComputedTorque};
 pub use computed_torque::{ComputedTorque, ModelState};
 pub use lyapunov::{LyapunovBlock, lyapunov_2x2};
 pub use pd::PdGravity;
+pub use rls::RecursiveLeastSquares;
 pub use slotine_li::SlotineLi;
 
 use nalgebra::SVector;
