@@ -34,7 +34,7 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parent.parent
 RESULTS = REPO / "benches" / "results"
-BENCHES = ["kinematics", "dynamics", "ik", "control"]
+BENCHES = ["kinematics", "dynamics", "ik", "control", "identification"]
 CRITERION_ARGS = ["--warm-up-time", "1", "--measurement-time", "3"]
 ROUNDS = 2
 
@@ -319,6 +319,18 @@ def render():
     sim = "excavator5/simulate_10s_slotine_li/generated"
     if sim in ids:
         out += ["", f"10 s of closed loop: {rd.cell(sim)}."]
+
+    ident = [(m, f"ur5/identify_60s/{m}") for m in ("ols", "wls", "consistent")]
+    if all(i in ids for _, i in ident):
+        out += ["", "## Identification", "",
+                "The ur5 (generated code) from 60 s at 1 kHz of simulated measurements (encoder",
+                "2^-20 rev, torque noise 1 % of the peak): zero-phase filtering, differences and",
+                "decimation to 100 Hz, the observation matrix, then the estimate.", "",
+                "| estimate | time (whole pipeline after reading the CSV) |", "|---|---|"]
+        names = {"ols": "ordinary least squares", "wls": "weighted least squares (iterated weights)",
+                 "consistent": "WLS, then the physically consistent estimate"}
+        for m, i in ident:
+            out.append(f"| {names[m]} | {rd.cell(i)} |")
 
     out += ["", "## Generation and build", ""]
     gen = "generate/chain12_fk_jacobian"
