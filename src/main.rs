@@ -60,6 +60,11 @@ enum Command {
         /// What the adaptive laws estimate: the payload mass, or the base parameters.
         #[arg(long, value_enum, default_value = "payload")]
         adapt: simulate::AdaptForm,
+        /// The controllers' model: a description of the same arm (e.g. from
+        /// `dhgen identify -o`) whose inertial and friction values replace the
+        /// robot's own in the controllers; the plant keeps the robot's.
+        #[arg(long)]
+        model: Option<PathBuf>,
     },
     /// Inverse kinematics: every solution found for a target pose.
     Ik {
@@ -120,7 +125,7 @@ enum Command {
         /// Sampling (and control) period, s.
         #[arg(long, default_value_t = 1e-3, allow_hyphen_values = true)]
         dt: f64,
-        /// Payload at the tool origin, kg.
+        /// Payload, kg, at the description's payload centre (the tool origin without one).
         #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
         payload: f64,
         /// Encoder resolution, bits per revolution (0: exact positions).
@@ -320,6 +325,7 @@ fn main() -> ExitCode {
             duration,
             out,
             adapt,
+            model,
         } => controllers(&controller).and_then(|controllers| {
             simulate::run_command(&simulate::Options {
                 robot,
@@ -328,6 +334,7 @@ fn main() -> ExitCode {
                 duration,
                 out,
                 adapt,
+                model,
             })
         }),
         Command::Emit {

@@ -1,5 +1,6 @@
 //! `dhgen record`: the simulator's recording mode. The plant (the
-//! description's robot, friction included, carrying a payload) tracks a
+//! description's robot, friction included, carrying a payload at the
+//! description's payload centre) tracks a
 //! Fourier excitation (random, or from `dhgen excite`) under computed torque; the encoder-quantised
 //! positions and the noisy torques are written as the CSV `dhgen identify`
 //! reads.
@@ -42,7 +43,10 @@ pub fn run(o: &Options) -> Result<(), CliError> {
             o.robot.display()
         )));
     }
-    let e = &o.experiment;
+    let e = &dhgen_identification::record::Experiment {
+        payload_com: robot.payload.map_or([0.0; 3], |p| p.com),
+        ..o.experiment
+    };
     let positive = |name: &str, v: f64| {
         if v > 0.0 && v.is_finite() {
             Ok(())

@@ -52,6 +52,10 @@ pub struct Options {
     pub out: PathBuf,
     /// What the adaptive laws estimate.
     pub adapt: AdaptForm,
+    /// A description of the same arm whose inertial and friction values the
+    /// controllers use instead of the robot's own (an identified model); the
+    /// plant keeps the robot's.
+    pub model: Option<PathBuf>,
 }
 
 /// What the adaptive laws estimate.
@@ -82,6 +86,9 @@ struct Setup {
     revolute: Vec<bool>,
     rated_mass: f64,
     payload_com: [f64; 3],
+    /// The controllers' standard parameters (13 per joint), when a `--model`
+    /// replaces the robot's own.
+    model: Option<Vec<f64>>,
 }
 
 /// The longest run, s.
@@ -186,7 +193,13 @@ pub fn run_command(o: &Options) -> Result<(), CliError> {
             o.robot.display()
         );
     }
+    let model = o
+        .model
+        .as_ref()
+        .map(|path| model_params(robot, path))
+        .transpose()?;
     let setup = Setup {
+        model,
         label: robot.name.clone(),
         joint_names: robot.joints.iter().map(|j| j.name.clone()).collect(),
         revolute: robot
@@ -225,6 +238,32 @@ pub fn run_command(o: &Options) -> Result<(), CliError> {
             stopped.join("; ")
         )))
     }
+}
+
+/// The standard parameters of the description at `path`, which must be the
+/// same arm as `robot` (joints, DH rows, convention, tool) with inertial data
+/// for every link.
+fn model_params(robot: &dhgen_codegen::Robot, path: &Path) -> Result<Vec<f64>, CliError> {
+    let model = crate::load(path)?.robot;
+    let geometry = |r: &dhgen_codegen::Robot| {
+        (
+            r.convention,
+            r.tool,
+            r.joints.iter().map(|j| (j.kind, j.dh)).collect::<Vec<_>>(),
+        )
+    };
+    if geometry(&model) != geometry(robot) {
+        return Err(CliError::Argument(format!(
+            "--model {}: not the same arm (its joints, DH rows or tool differ from the robot's)",
+            path.display()
+        )));
+    }
+    dhgen_codegen::params::standard_params(&model).ok_or_else(|| {
+        CliError::Argument(format!(
+            "--model {}: every link needs inertial data",
+            path.display()
+        ))
+    })
 }
 
 /// Whether the running code knows the base parameters.
@@ -356,7 +395,10 @@ fn sweep<const N: usize, R: Dynamics<N> + Copy>(
     o: &Options,
     setup: &Setup,
 ) -> Result<Vec<Run>, CliError> {
-    let nominal = robot.params();
+    let nominal: [JointParams; N] = match &setup.model {
+        Some(p) => std::array::from_fn(|i| std::array::from_fn(|k| p[13 * i + k])),
+        None => robot.params(),
+    };
     let home: [f64; N] = robot.home().into();
     let traj = trajectory(home, robot.limits());
     let defaults = SimConfig::<N>::default();

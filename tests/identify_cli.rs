@@ -37,9 +37,9 @@ fn rows(report: &str) -> Vec<(String, [f64; 5])> {
         .collect()
 }
 
-#[test]
-fn a_noise_free_recording_identifies_the_descriptions_parameters() {
-    let csv = scratch("planar2.csv");
+/// A noise-free 10 s recording of planar2 with its derivatives, at `name`.
+fn noise_free_planar2(name: &str) -> std::path::PathBuf {
+    let csv = scratch(name);
     let out = dhgen(&[
         "record",
         &robot("planar2"),
@@ -58,13 +58,44 @@ fn a_noise_free_recording_identifies_the_descriptions_parameters() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let out = dhgen(&["identify", &robot("planar2"), csv.to_str().unwrap()]);
+    csv
+}
+
+#[test]
+fn a_noise_free_recording_identifies_the_descriptions_parameters() {
+    let csv = noise_free_planar2("planar2.csv");
+    let written = scratch("planar2_identified.yaml");
+    let out = dhgen(&[
+        "identify",
+        &robot("planar2"),
+        csv.to_str().unwrap(),
+        "-o",
+        written.to_str().unwrap(),
+    ]);
     assert!(
         out.status.success(),
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
     let report = String::from_utf8(out.stdout).unwrap();
+    // The identified robot loads without warnings (every link a rigid body)
+    // and has the description's base parameters.
+    let original = dhgen_codegen::load(robot("planar2")).unwrap().robot;
+    let identified = dhgen_codegen::load(&written).unwrap();
+    assert!(
+        identified.warnings.is_empty(),
+        "{}",
+        identified.render_warnings()
+    );
+    let base = dhgen_codegen::model::base_params(&original).unwrap();
+    let want = base.values(&dhgen_codegen::params::standard_params(&original).unwrap());
+    let got = base.values(&dhgen_codegen::params::standard_params(&identified.robot).unwrap());
+    for (g, w) in got.iter().zip(&want) {
+        assert!(
+            (g - w).abs() <= 1e-6 * w.abs().max(1e-3),
+            "{got:?} against {want:?}"
+        );
+    }
     let rows = rows(&report);
     assert_eq!(rows.len(), 11, "{report}");
     for (name, [prior, ols, _, wls, _]) in &rows {
@@ -164,4 +195,130 @@ fn an_excitation_is_written_and_replayed() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
+}
+
+/// The identified model in the controllers: on the payload experiment,
+/// computed torque and the paper's adaptive law started from a model
+/// identified with the payload on track better than from the description.
+#[test]
+fn an_identified_model_serves_the_controllers() {
+    let csv = scratch("excavator5.csv");
+    let robot = robot("excavator5");
+    // 10 % of the rated 3500 kg, as in the payload experiment's 10 % run.
+    let out = dhgen(&[
+        "record",
+        &robot,
+        "-o",
+        csv.to_str().unwrap(),
+        "--duration",
+        "30",
+        "--payload",
+        "350",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let model = scratch("excavator5_identified.yaml");
+    let out = dhgen(&[
+        "identify",
+        &robot,
+        csv.to_str().unwrap(),
+        "-o",
+        model.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let rms = |with_model: bool| -> Vec<(String, f64)> {
+        let dir = scratch(if with_model {
+            "sim_identified"
+        } else {
+            "sim_nominal"
+        });
+        let mut args = vec![
+            "simulate",
+            &robot,
+            "--payload",
+            "10",
+            "--controller",
+            "ct,adaptive",
+            "--duration",
+            "5",
+            "--out",
+            dir.to_str().unwrap(),
+        ];
+        if with_model {
+            args.extend(["--model", model.to_str().unwrap()]);
+        }
+        let out = dhgen(&args);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let summary = std::fs::read_to_string(dir.join("summary.md")).unwrap();
+        summary
+            .lines()
+            .filter(|l| l.starts_with("| ct ") || l.starts_with("| adaptive "))
+            .map(|l| {
+                let cells: Vec<&str> = l.split('|').map(str::trim).collect();
+                // | controller | payload % | RMS e1 | ... : the RMS of joints 1-5.
+                let e: f64 = cells[3..8]
+                    .iter()
+                    .map(|c| c.parse::<f64>().unwrap().powi(2))
+                    .sum();
+                (cells[1].to_string(), e.sqrt())
+            })
+            .collect()
+    };
+    let (nominal, identified) = (rms(false), rms(true));
+    assert_eq!(nominal.len(), 2, "{nominal:?}");
+    for ((c, a), (_, b)) in nominal.iter().zip(&identified) {
+        eprintln!(
+            "{c}: RMS error {a:.4} deg from the description, {b:.4} deg from the identified model"
+        );
+        assert!(*b < 0.5 * a, "{c}: {b} against {a}");
+    }
+}
+
+/// A joint that never moves: the parameters only its motion reveals are
+/// named as not determined by the data, and keep the description's values.
+#[test]
+fn a_joint_that_never_moves_is_named() {
+    let csv = noise_free_planar2("still.csv");
+    // Hold joint 2: q2 at 0, qd2 and qdd2 zero.
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let held: Vec<usize> = ["q2", "qd2", "qdd2"]
+        .iter()
+        .map(|c| header.iter().position(|h| h == c).unwrap())
+        .collect();
+    let mut still = header.join(",") + "\n";
+    for l in lines {
+        let mut f: Vec<String> = l.split(',').map(String::from).collect();
+        for &c in &held {
+            f[c] = "0.0".into();
+        }
+        still.push_str(&(f.join(",") + "\n"));
+    }
+    std::fs::write(&csv, still).unwrap();
+    let out = dhgen(&["identify", &robot("planar2"), csv.to_str().unwrap()]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let report = String::from_utf8(out.stdout).unwrap();
+    let warning = report
+        .lines()
+        .find(|l| l.starts_with("warning: the data do not determine"))
+        .unwrap_or_else(|| panic!("no warning:\n{report}"));
+    for name in ["IA2", "FV2", "FC2"] {
+        assert!(warning.contains(name), "{warning}");
+    }
 }

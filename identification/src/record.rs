@@ -22,8 +22,10 @@ pub struct Experiment {
     pub duration: f64,
     /// Control and sampling period, s.
     pub dt: f64,
-    /// Payload mass carried at the tool origin, kg.
+    /// Payload mass, kg.
     pub payload: f64,
+    /// Where the payload sits, tool frame, m.
+    pub payload_com: [f64; 3],
     /// Encoder resolution in bits per revolution (prismatic joints: a
     /// resolution of `2^-bits` m); `None`: exact positions.
     pub encoder_bits: Option<u32>,
@@ -45,6 +47,7 @@ impl Default for Experiment {
             duration: 60.0,
             dt: 1e-3,
             payload: 0.0,
+            payload_com: [0.0; 3],
             encoder_bits: Some(20),
             torque_noise: 0.01,
             with_derivatives: false,
@@ -71,7 +74,7 @@ pub fn record<const N: usize, R: Dynamics<N> + Copy>(
     trajectory: &Fourier,
     experiment: &Experiment,
 ) -> Result<Recorded<N>, SimError> {
-    let plant = Plant::with_payload(robot, experiment.payload, [0.0; 3]);
+    let plant = Plant::with_payload(robot, experiment.payload, experiment.payload_com);
     let mut controller = ComputedTorque {
         gains: Gains::critically_damped(experiment.bandwidth),
         params: robot.params(),
