@@ -2,7 +2,7 @@
 //! series per joint optimised for the conditioning of the base regressor
 //! within the joint limits. Writes its coefficients (JSON, which `dhgen
 //! record --excitation` and any controller can replay), one period sampled
-//! at the control rate (CSV) and prints the condition number against the
+//! at the control rate (CSV), a figure of it (PNG, SVG) and prints the condition number against the
 //! random series it started from.
 
 use std::path::PathBuf;
@@ -103,6 +103,13 @@ pub fn run(o: &Options) -> Result<(), CliError> {
     std::fs::write(&json, e.trajectory.to_json()).map_err(CliError::write(&json))?;
     let csv = o.out.join("excitation.csv");
     std::fs::write(&csv, period_csv(&e.trajectory, o.dt)).map_err(CliError::write(&csv))?;
+    let figure = crate::report::plot::series_figure(
+        &o.out,
+        "excitation",
+        &format!("{} · excitation over one period", robot.name),
+        period_panels(robot, &e.trajectory),
+    )
+    .map_err(CliError::Failed)?;
     let criterion = match o.search.criterion {
         Criterion::Condition => "condition number",
         Criterion::DOptimal => "D-optimality",
@@ -114,8 +121,57 @@ pub fn run(o: &Options) -> Result<(), CliError> {
         e.start_condition,
         e.start_condition / e.condition
     ));
-    crate::stdout::line(&format!("wrote {} and {}", json.display(), csv.display()));
+    crate::stdout::line(&format!(
+        "wrote {}, {} and {}",
+        json.display(),
+        csv.display(),
+        figure
+            .iter()
+            .map(|p| p.display().to_string())
+            .collect::<Vec<_>>()
+            .join(", ")
+    ));
     Ok(())
+}
+
+/// One panel per joint: q over one period (deg, or m for prismatic joints).
+fn period_panels(
+    robot: &dhgen_codegen::Robot,
+    f: &Fourier,
+) -> Vec<crate::report::plot::SeriesPanel> {
+    let samples = 1000;
+    let states: Vec<(f64, Vec<f64>)> = (0..=samples)
+        .map(|k| {
+            let t = f.period * k as f64 / samples as f64;
+            (t, f.state(t).q)
+        })
+        .collect();
+    robot
+        .joints
+        .iter()
+        .enumerate()
+        .map(|(i, j)| {
+            let revolute = j.kind == dhgen_codegen::description::JointKind::Revolute;
+            let scale = if revolute {
+                180.0 / std::f64::consts::PI
+            } else {
+                1.0
+            };
+            crate::report::plot::SeriesPanel {
+                caption: format!("joint {} ({})", i + 1, j.name),
+                y_desc: if revolute {
+                    "q (deg)".into()
+                } else {
+                    "q (m)".into()
+                },
+                lines: vec![(
+                    "q".into(),
+                    states.iter().map(|(t, q)| (*t, q[i] * scale)).collect(),
+                    false,
+                )],
+            }
+        })
+        .collect()
 }
 
 /// One period of `f` at `dt`: `t, q1..qN, qd1..qdN, qdd1..qddN`.

@@ -19,6 +19,7 @@ use dhgen_runtime::Dynamics;
 use dhgen_runtime::nalgebra::{DMatrix, DVector};
 
 use crate::error::CliError;
+use crate::report::plot::Points;
 
 /// What `dhgen identify` was asked for.
 pub struct Options {
@@ -30,6 +31,9 @@ pub struct Options {
     pub validate: Option<PathBuf>,
     /// Where the identified robot goes (YAML).
     pub output: Option<PathBuf>,
+    /// Where the report (report.md) and, with a validation recording, its
+    /// figure (validation.png, .svg) go.
+    pub out: PathBuf,
     /// Filtering and decimation.
     pub preprocess: Preprocess,
     /// Relative standard deviation (percent) above which a parameter is
@@ -81,7 +85,44 @@ pub fn run(o: &Options) -> Result<(), CliError> {
     crate::stdout::line(&source.describe(&robot.name));
     let outcome = result?;
     let names = base.names();
-    crate::stdout::write(&report(&names, &prior, &outcome, o, data.len()));
+    let text = report(&names, &prior, &outcome, o, data.len());
+    crate::stdout::write(&text);
+    std::fs::create_dir_all(&o.out).map_err(CliError::write(&o.out))?;
+    let report_path = o.out.join("report.md");
+    std::fs::write(
+        &report_path,
+        format!("# Identification of {}\n\n```\n{text}```\n", robot.name),
+    )
+    .map_err(CliError::write(&report_path))?;
+    if let Some(curves) = &outcome.predicted {
+        let panels = curves
+            .iter()
+            .enumerate()
+            .map(|(i, [y, w, c])| crate::report::plot::SeriesPanel {
+                caption: format!("joint {} ({})", i + 1, robot.joints[i].name),
+                y_desc: match robot.joints[i].kind {
+                    dhgen_codegen::description::JointKind::Revolute => "tau (N·m)".into(),
+                    dhgen_codegen::description::JointKind::Prismatic => "tau (N)".into(),
+                },
+                lines: vec![
+                    ("measured (filtered)".into(), y.clone(), false),
+                    ("WLS".into(), w.clone(), true),
+                    ("consistent".into(), c.clone(), true),
+                ],
+            })
+            .collect();
+        crate::report::plot::series_figure(
+            &o.out,
+            "validation",
+            &format!(
+                "{} · validation torques, measured and predicted",
+                robot.name
+            ),
+            panels,
+        )
+        .map_err(CliError::Failed)?;
+    }
+    crate::stdout::line(&format!("report in {}", o.out.display()));
     if let Some(path) = &o.output {
         let mut identified = identified_robot(robot, &outcome.consistent.params);
         identified.description = format!(
@@ -108,6 +149,9 @@ struct Outcome {
     consistent: Consistent,
     /// Per joint: the WLS and consistent estimates' prediction RMS, and the torque RMS.
     validation: Option<Vec<[f64; 3]>>,
+    /// Per joint: the validation torques, measured and predicted by the WLS
+    /// and the consistent estimates, against time.
+    predicted: Option<Vec<[Points; 3]>>,
 }
 
 /// The estimates as a task over whichever code runs the robot.
@@ -129,20 +173,39 @@ impl crate::robots::DynamicsTask for Task<'_> {
         let ols = estimate(&obs, Method::Ols, self.prior).map_err(fail)?;
         let wls = estimate(&obs, Method::Wls, self.prior).map_err(fail)?;
         let consistent = consistent(&obs, &wls.sigma, self.k, self.prior_full);
-        let validation = self.check.map(|c| {
+        let checked = self.check.map(|c| {
             let v = observation(&robot, self.independent, c);
             let (w, p) = (
                 prediction_error(&v, &wls.beta),
                 prediction_error(&v, &consistent.beta),
             );
             let y = prediction_error(&v, &vec![0.0; wls.beta.len()]);
-            (0..N).map(|i| [w[i], p[i], y[i]]).collect()
+            let errors: Vec<[f64; 3]> = (0..N).map(|i| [w[i], p[i], y[i]]).collect();
+            let (pw, pc) = (
+                &v.w * DVector::from_column_slice(&wls.beta),
+                &v.w * DVector::from_column_slice(&consistent.beta),
+            );
+            let series = |x: &DVector<f64>, i: usize| -> Points {
+                c.t.iter()
+                    .enumerate()
+                    .map(|(k, &t)| (t, x[N * k + i]))
+                    .collect()
+            };
+            let curves: Vec<[Points; 3]> = (0..N)
+                .map(|i| [series(&v.y, i), series(&pw, i), series(&pc, i)])
+                .collect();
+            (errors, curves)
         });
+        let (validation, predicted) = match checked {
+            Some((e, c)) => (Some(e), Some(c)),
+            None => (None, None),
+        };
         Ok(Outcome {
             ols,
             wls,
             consistent,
             validation,
+            predicted,
         })
     }
 }

@@ -166,6 +166,9 @@ enum Command {
         /// Write the identified robot (the physically consistent estimate) as YAML.
         #[arg(short, long)]
         output: Option<PathBuf>,
+        /// Directory of the report (report.md) and the validation figure.
+        #[arg(long, default_value = "target/identify")]
+        out: PathBuf,
         /// Low-pass cutoff for q and tau, Hz.
         #[arg(long, default_value_t = 20.0, allow_hyphen_values = true)]
         cutoff: f64,
@@ -293,6 +296,7 @@ fn main() -> ExitCode {
             data,
             validate,
             output,
+            out,
             cutoff,
             decimate,
             sampled_torque,
@@ -303,6 +307,7 @@ fn main() -> ExitCode {
             data,
             validate,
             output,
+            out,
             preprocess: dhgen_identification::filter::Preprocess {
                 cutoff,
                 decimate,

@@ -6,6 +6,12 @@
 use std::process::{Command, Output};
 
 fn dhgen(args: &[&str]) -> Output {
+    let mut args: Vec<&str> = args.to_vec();
+    // Reports into the test's scratch directory, not the working copy's target/.
+    let out = scratch("report");
+    if args.first() == Some(&"identify") && !args.contains(&"--out") {
+        args.extend(["--out", out.to_str().unwrap()]);
+    }
     Command::new(env!("CARGO_BIN_EXE_dhgen"))
         .args(args)
         .output()
@@ -65,12 +71,17 @@ fn noise_free_planar2(name: &str) -> std::path::PathBuf {
 fn a_noise_free_recording_identifies_the_descriptions_parameters() {
     let csv = noise_free_planar2("planar2.csv");
     let written = scratch("planar2_identified.yaml");
+    let report_dir = scratch("planar2_report");
     let out = dhgen(&[
         "identify",
         &robot("planar2"),
         csv.to_str().unwrap(),
+        "--validate",
+        csv.to_str().unwrap(),
         "-o",
         written.to_str().unwrap(),
+        "--out",
+        report_dir.to_str().unwrap(),
     ]);
     assert!(
         out.status.success(),
@@ -95,6 +106,9 @@ fn a_noise_free_recording_identifies_the_descriptions_parameters() {
             (g - w).abs() <= 1e-6 * w.abs().max(1e-3),
             "{got:?} against {want:?}"
         );
+    }
+    for f in ["report.md", "validation.png", "validation.svg"] {
+        assert!(report_dir.join(f).exists(), "{f}");
     }
     let rows = rows(&report);
     assert_eq!(rows.len(), 11, "{report}");
@@ -173,6 +187,7 @@ fn an_excitation_is_written_and_replayed() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
+    assert!(dir.join("excitation.png").exists() && dir.join("excitation.svg").exists());
     let period = std::fs::read_to_string(dir.join("excitation.csv")).unwrap();
     assert_eq!(
         period.lines().count(),

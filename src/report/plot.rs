@@ -120,6 +120,41 @@ pub fn summary_figure(runs: &[Run], dir: &Path) -> Result<Vec<PathBuf>, String> 
     save(dir, "summary", &SummaryFigure { runs })
 }
 
+/// A line's points, (x, y).
+pub type Points = Vec<(f64, f64)>;
+
+/// One panel of [`series_figure`]: a caption, the y axis, and its lines
+/// (label, points, dashed).
+pub struct SeriesPanel {
+    /// The panel's caption (e.g. the joint).
+    pub caption: String,
+    /// The y axis description.
+    pub y_desc: String,
+    /// The lines.
+    pub lines: Vec<(String, Points, bool)>,
+}
+
+/// A figure of panels against time, two columns (one for a single panel),
+/// each line in its own colour: the excitation of `dhgen excite`, the
+/// measured and predicted torques of `dhgen identify --validate`.
+///
+/// Writes `<stem>.png` and `.svg` into `dir`; returns their paths.
+pub fn series_figure(
+    dir: &Path,
+    stem: &str,
+    title: &str,
+    panels: Vec<SeriesPanel>,
+) -> Result<Vec<PathBuf>, String> {
+    save(
+        dir,
+        stem,
+        &SeriesFigure {
+            title: title.to_string(),
+            panels,
+        },
+    )
+}
+
 // ---------------------------------------------------------------------------
 // Writing both formats
 
@@ -455,6 +490,32 @@ impl Figure for SummaryFigure<'_> {
             panel.y_zero = true;
         }
         draw_panel(&body, &panel)
+    }
+}
+
+/// See [`series_figure`].
+struct SeriesFigure {
+    title: String,
+    panels: Vec<SeriesPanel>,
+}
+
+impl Figure for SeriesFigure {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), String> {
+        root.fill(&WHITE).map_err(|e| e.to_string())?;
+        let body = titled(root, &self.title)?;
+        let cols = if self.panels.len() > 1 { 2 } else { 1 };
+        let rows = self.panels.len().div_ceil(cols).max(1);
+        let areas = body.split_evenly((rows, cols));
+        for (area, p) in areas.iter().zip(&self.panels) {
+            let mut panel = Panel::new(p.caption.clone(), "t (s)", p.y_desc.clone());
+            let n = p.lines.len();
+            for (i, (label, points, dashed)) in p.lines.iter().enumerate() {
+                let line = Line::new(label.clone(), points.clone(), palette(i, n));
+                panel.lines.push(if *dashed { line.dashed() } else { line });
+            }
+            draw_panel(area, &panel)?;
+        }
+        Ok(())
     }
 }
 
