@@ -299,18 +299,35 @@ fn report(
             );
         }
     }
-    let poor: Vec<&str> = names
-        .iter()
-        .enumerate()
-        .filter(|&(j, _)| wls.identified[j] && (wls_rel[j] > o.warn_above || wls_rel[j].is_nan()))
-        .map(|(_, n)| n.as_str())
-        .collect();
+    // Above the threshold: a parameter within two deviations of zero is
+    // reported as indistinguishable from zero (it may simply be zero, as
+    // products of inertia and friction often are); the others as poorly
+    // excited.
+    let loose = |j: usize| wls.identified[j] && (wls_rel[j] > o.warn_above || wls_rel[j].is_nan());
+    let near_zero = |j: usize| wls.beta[j].abs() <= 2.0 * wls.std[j];
+    let list = |keep: &dyn Fn(usize) -> bool| -> Vec<&str> {
+        names
+            .iter()
+            .enumerate()
+            .filter(|&(j, _)| keep(j))
+            .map(|(_, n)| n.as_str())
+            .collect()
+    };
+    let poor = list(&|j| loose(j) && !near_zero(j));
     if !poor.is_empty() {
         let _ = writeln!(
             s,
             "warning: poorly excited (relative deviation above {} %): {}",
             o.warn_above,
             poor.join(", ")
+        );
+    }
+    let zero = list(&|j| loose(j) && near_zero(j));
+    if !zero.is_empty() {
+        let _ = writeln!(
+            s,
+            "note: within two deviations of zero (zero, or too weakly excited to tell): {}",
+            zero.join(", ")
         );
     }
     let undetermined: Vec<&str> = names
