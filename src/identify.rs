@@ -13,7 +13,7 @@ use dhgen_identification::consistent::{
     Consistent, combination_matrix, consistent, identified_robot,
 };
 use dhgen_identification::estimate::{Estimate, Method, estimate, observation};
-use dhgen_identification::filter::{Preprocess, prepare};
+use dhgen_identification::filter::{Preprocess, Samples, prepare};
 use dhgen_identification::{Recording, estimate::Observation};
 use dhgen_runtime::Dynamics;
 use dhgen_runtime::nalgebra::{DMatrix, DVector};
@@ -60,7 +60,7 @@ pub fn run(o: &Options) -> Result<(), CliError> {
                 .map_or([f64::NEG_INFINITY, f64::INFINITY], |l| [l.min, l.max])
         })
         .collect();
-    let read = |path: &PathBuf| -> Result<Recording, CliError> {
+    let read = |path: &PathBuf| -> Result<Samples, CliError> {
         let rec =
             Recording::read(path, n, &limits).map_err(|e| CliError::Argument(e.to_string()))?;
         prepare(&rec, &o.preprocess)
@@ -157,8 +157,8 @@ struct Outcome {
 /// The estimates as a task over whichever code runs the robot.
 struct Task<'a> {
     independent: &'a [usize],
-    data: &'a Recording,
-    check: Option<&'a Recording>,
+    data: &'a Samples,
+    check: Option<&'a Samples>,
     prior: &'a [f64],
     prior_full: &'a [f64],
     k: &'a DMatrix<f64>,

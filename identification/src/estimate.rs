@@ -23,7 +23,7 @@ use dhgen_runtime::dhgen_kernels::params::PARAMS_PER_JOINT;
 use dhgen_runtime::nalgebra::{DMatrix, DVector, SVector};
 use dhgen_runtime::{Dynamics, JointParams};
 
-use crate::data::Recording;
+use crate::filter::Samples;
 
 /// The estimator.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -83,19 +83,16 @@ impl Estimate {
     }
 }
 
-/// The observation matrix of `data` (which must carry q', q'') for `robot`,
-/// with the base parameters kept in the standard columns `independent`.
+/// The observation matrix of `data` for `robot`, with the base parameters
+/// kept in the standard columns `independent`.
 pub fn observation<const N: usize, R: Dynamics<N>>(
     robot: &R,
     independent: &[usize],
-    data: &Recording,
+    data: &Samples,
 ) -> Observation {
     let m = data.len();
     let nb = independent.len();
-    let (qd, qdd) = (
-        data.qd.as_ref().expect("derivatives prepared"),
-        data.qdd.as_ref().expect("derivatives prepared"),
-    );
+    let (qd, qdd) = (&data.qd, &data.qdd);
     let mut w = DMatrix::zeros(m * N, nb);
     let mut y = DVector::zeros(m * N);
     for k in 0..m {

@@ -226,13 +226,41 @@ pub enum PreprocessError {
     },
 }
 
-/// The samples `tau = W beta` is stacked over: a recording with q' and q''.
+/// The samples `tau = W beta` is stacked over: every signal present, one
+/// entry per kept sample, `[joint][sample]`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Samples {
+    /// Times, s.
+    pub t: Vec<f64>,
+    /// q.
+    pub q: Vec<Vec<f64>>,
+    /// q'.
+    pub qd: Vec<Vec<f64>>,
+    /// q''.
+    pub qdd: Vec<Vec<f64>>,
+    /// tau.
+    pub tau: Vec<Vec<f64>>,
+}
+
+impl Samples {
+    /// The number of samples.
+    pub fn len(&self) -> usize {
+        self.t.len()
+    }
+
+    /// True when no sample is left.
+    pub fn is_empty(&self) -> bool {
+        self.t.is_empty()
+    }
+}
+
+/// The samples of `rec` for the estimate.
 ///
 /// Where the recording carries q' and q'', they are used as they are, and
 /// nothing is filtered (only decimated). Otherwise q and tau are filtered
 /// alike ([`Butterworth::filtfilt`]), q' and q'' are differences of the
 /// filtered q, and [`Butterworth::edge`] samples are dropped at each end.
-pub fn prepare(rec: &Recording, options: &Preprocess) -> Result<Recording, PreprocessError> {
+pub fn prepare(rec: &Recording, options: &Preprocess) -> Result<Samples, PreprocessError> {
     let step = options.decimate.max(1);
     let pick = |x: &[f64], skip: usize| -> Vec<f64> {
         x[skip..x.len() - skip]
@@ -245,11 +273,11 @@ pub fn prepare(rec: &Recording, options: &Preprocess) -> Result<Recording, Prepr
         s.iter().map(|x| pick(x, skip)).collect()
     };
     if let (Some(qd), Some(qdd)) = (&rec.qd, &rec.qdd) {
-        return Ok(Recording {
+        return Ok(Samples {
             t: pick(&rec.t, 0),
             q: picks(&rec.q, 0),
-            qd: Some(picks(qd, 0)),
-            qdd: Some(picks(qdd, 0)),
+            qd: picks(qd, 0),
+            qdd: picks(qdd, 0),
             tau: picks(&rec.tau, 0),
         });
     }
@@ -305,11 +333,11 @@ pub fn prepare(rec: &Recording, options: &Preprocess) -> Result<Recording, Prepr
             .map(|x| kept.iter().map(|&k| x[k]).collect())
             .collect()
     };
-    Ok(Recording {
+    Ok(Samples {
         t: kept.iter().map(|&k| rec.t[k]).collect(),
         q: select(&q),
-        qd: Some(select(&qd)),
-        qdd: Some(select(&qdd)),
+        qd: select(&qd),
+        qdd: select(&qdd),
         tau: select(&tau),
     })
 }
