@@ -273,8 +273,13 @@ fn report(
     }
     let _ = writeln!(
         s,
-        "physically consistent estimate: {} iterations, smallest pseudo-inertia eigenvalue per link {}",
+        "physically consistent estimate: {} iterations ({}), smallest pseudo-inertia eigenvalue per link {}",
         c.iterations,
+        if c.converged {
+            "converged"
+        } else {
+            "at the cap, still approaching the boundary of the PSD cone"
+        },
         c.min_eigenvalue
             .iter()
             .map(|x| format!("{x:.3e}"))

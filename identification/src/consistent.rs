@@ -15,7 +15,7 @@
 //! definite matrices, so every stationary point of the reparametrised
 //! problem is the convex problem's minimum (reached in the limit where it
 //! lies on the boundary). Levenberg-Marquardt on the 13-per-joint `theta`
-//! converges in tens of iterations; the data enter only through `K^T W^T
+//! takes tens to hundreds of iterations; the data enter only through `K^T W^T
 //! Sigma^-1 W K` and `K^T W^T Sigma^-1 y`, computed once.
 //!
 //! Rotor inertia and friction stay linear, bounded below by 0 (each step is
@@ -40,6 +40,12 @@ pub struct Consistent {
     pub min_eigenvalue: Vec<f64>,
     /// Iterations taken.
     pub iterations: usize,
+    /// The iteration stopped because the cost no longer fell (1e-9 of it),
+    /// not at `MAX_ITERATIONS`. An optimum on the boundary of the PSD cone
+    /// (a link whose data pin a pseudo-inertia eigenvalue to 0) is approached
+    /// slowly along the log-Cholesky coordinates, so the cap can be reached
+    /// with the estimate already as good as the data allow.
+    pub converged: bool,
 }
 
 /// The pseudo-inertia of one joint's block of standard parameters.
@@ -241,6 +247,7 @@ pub fn consistent(obs: &Observation, sigma: &[f64], k: &DMatrix<f64>, prior: &[f
     let mut f = cost(&p);
     let mut lambda = 1e-3;
     let mut iterations = 0;
+    let mut converged = false;
     let h_p = &g + DMatrix::from_diagonal(&inv_s2);
     for it in 0..MAX_ITERATIONS {
         iterations = it + 1;
@@ -279,7 +286,9 @@ pub fn consistent(obs: &Observation, sigma: &[f64], k: &DMatrix<f64>, prior: &[f
                 theta = trial;
                 p = tp;
                 jac = tj;
-                improved = drop > 1e-14 * f.abs().max(1e-300);
+                // The cost is a chi-square (rows weighted by their noise):
+                // decreases below 1e-9 of it change nothing a test could see.
+                improved = drop > 1e-9 * f.abs().max(1.0);
                 f = tf;
                 lambda = (lambda / 3.0).max(1e-12);
                 break;
@@ -287,6 +296,7 @@ pub fn consistent(obs: &Observation, sigma: &[f64], k: &DMatrix<f64>, prior: &[f
             lambda *= 10.0;
         }
         if !improved {
+            converged = true;
             break;
         }
     }
@@ -305,6 +315,7 @@ pub fn consistent(obs: &Observation, sigma: &[f64], k: &DMatrix<f64>, prior: &[f
         beta,
         min_eigenvalue,
         iterations,
+        converged,
     }
 }
 
