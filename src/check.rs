@@ -6,14 +6,17 @@ use std::path::Path;
 use dhgen_codegen::analysis::{Relation, axis_relations};
 use dhgen_codegen::derivatives::{Costs, Mode, forward_mode_through_ldlt};
 use dhgen_codegen::description::{Convention, JointKind, Robot};
-use dhgen_codegen::{EmitOptions, Module, emit_loaded};
+use dhgen_codegen::{EmitOptions, Model, Module, emit_derived};
 
 use crate::error::CliError;
 
 /// Runs the check and prints the summary; the error text on failure.
 pub fn run(path: &Path) -> Result<(), CliError> {
     let loaded = crate::load(path)?;
-    let module = emit_loaded(&loaded, EmitOptions::default());
+    // Derived once: the module is rendered from it, and the derivatives'
+    // candidate counts read it.
+    let model = dhgen_codegen::derive(&loaded.robot);
+    let module = emit_derived(&loaded, &model, EmitOptions::default());
     let mut out = summary(&loaded.robot, &path.display().to_string());
     let _ = writeln!(out, "generated functions (operations per call):");
     let width = module
@@ -50,7 +53,7 @@ pub fn run(path: &Path) -> Result<(), CliError> {
         let _ = writeln!(out, "{why}");
     }
     if let Some(costs) = &module.derivative_costs {
-        derivative_report(&mut out, &loaded.robot, costs, &module);
+        derivative_report(&mut out, &model, costs, &module);
     }
     if let Some(base) = &module.base_params {
         let total = dhgen_codegen::params::PARAMS_PER_JOINT * loaded.robot.dof();
@@ -65,7 +68,7 @@ pub fn run(path: &Path) -> Result<(), CliError> {
 
 /// The candidate methods for the derivatives and their operation counts
 /// (the parameters symbolic).
-fn derivative_report(out: &mut String, robot: &Robot, costs: &Costs, module: &Module) {
+fn derivative_report(out: &mut String, model: &Model, costs: &Costs, module: &Module) {
     let mode = |m: Mode| match m {
         Mode::Forward => "forward mode",
         Mode::Reverse => "reverse mode",
@@ -84,7 +87,6 @@ fn derivative_report(out: &mut String, robot: &Robot, costs: &Costs, module: &Mo
         .find(|f| f.name == "forward_dynamics_derivatives")
         .map(|f| f.ops.total());
     if let Some(kept) = kept {
-        let model = dhgen_codegen::derive(robot);
         let dynamics = model.dynamics.as_ref().expect("the module has dynamics");
         let through = forward_mode_through_ldlt(&model.graph, &dynamics.terms);
         let _ = writeln!(

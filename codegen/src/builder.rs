@@ -216,13 +216,23 @@ pub fn yaml_files(dir: impl AsRef<Path>) -> std::io::Result<Vec<PathBuf>> {
 
 /// The module text of a loaded description (what `dhgen emit` prints).
 pub fn emit_loaded(loaded: &Loaded, options: EmitOptions) -> Module {
+    emit_derived(
+        loaded,
+        &model::derive_with(&loaded.robot, options.free_joint),
+        options,
+    )
+}
+
+/// As [`emit_loaded`], from a model already derived from `loaded` (with the
+/// same free joint), for callers that also read the model.
+pub fn emit_derived(loaded: &Loaded, model: &model::Model, options: EmitOptions) -> Module {
     // The file name only: the text must not depend on where the checkout lives.
     let label = loaded.path.file_name().map_or_else(
         || loaded.path.display().to_string(),
         |f| f.to_string_lossy().into_owned(),
     );
     render::render(
-        &model::derive_with(&loaded.robot, options.free_joint),
+        model,
         Origin {
             label: &label,
             text: &loaded.source_text,

@@ -43,7 +43,7 @@ pub mod rustc;
 pub mod sym;
 pub mod yaml;
 
-pub use builder::{Builder, Error, Generated, emit_loaded};
+pub use builder::{Builder, Error, Generated, emit_derived, emit_loaded};
 pub use description::{Loaded, Robot, load, parse};
 pub use diagnostic::{Diagnostic, LoadError, Severity};
 pub use emit::EmitOptions;
