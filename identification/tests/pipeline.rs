@@ -5,12 +5,15 @@
 //! the generated `base_params` (an independent computation: the code
 //! generator's symbolic combinations).
 
-use dhgen_identification::consistent::{combination_matrix, consistent, pseudo_inertia};
+use dhgen_identification::consistent::{
+    combination_matrix, consistent, identified_robot, pseudo_inertia,
+};
 use dhgen_identification::estimate::{Method, estimate, observation};
+use dhgen_identification::excite::{Limits, Options as ExciteOptions, optimise};
 use dhgen_identification::filter::{Preprocess, prepare};
 use dhgen_identification::fourier::Fourier;
 use dhgen_identification::record::{Experiment, flatten, record};
-use dhgen_runtime::Robot;
+use dhgen_runtime::{Dynamics, Robot};
 
 /// A random excitation around the robot's home, 0.4 rad (0.05 m) each way.
 fn excitation<const N: usize, R: Robot<N>>(robot: &R, prismatic: &[bool; N], seed: u64) -> Fourier {
@@ -19,6 +22,33 @@ fn excitation<const N: usize, R: Robot<N>>(robot: &R, prismatic: &[bool; N], see
         .map(|&p| if p { 0.05 } else { 0.4 })
         .collect();
     Fourier::random(robot.home().as_slice().to_vec(), &amplitude, 5, 10.0, seed)
+}
+
+/// An excitation optimised for the base regressor (`excite`) within 0.4 rad
+/// (0.05 m) of home and 20 rad/s^2, from the random one of `seed`.
+fn optimised_excitation<const N: usize, R: Dynamics<N>>(
+    robot: &R,
+    prismatic: &[bool; N],
+    independent: &[usize],
+    seed: u64,
+) -> Fourier {
+    let start = excitation(robot, prismatic, seed);
+    let limits = Limits {
+        position: (0..N)
+            .map(|i| {
+                let a = if prismatic[i] { 0.05 } else { 0.4 };
+                [start.offset[i] - a, start.offset[i] + a]
+            })
+            .collect(),
+        velocity: vec![f64::INFINITY; N],
+        acceleration: vec![20.0; N],
+        effort: robot.effort_limits().to_vec(),
+    };
+    let options = ExciteOptions {
+        evaluations: 300,
+        ..ExciteOptions::default()
+    };
+    optimise(robot, independent, &limits, &start, &options).trajectory
 }
 
 macro_rules! pipeline_tests {
@@ -82,7 +112,7 @@ macro_rules! pipeline_tests {
                 let run = record(
                     robot,
                     &prismatic,
-                    &excitation(&robot, &prismatic, 7),
+                    &optimised_excitation(&robot, &prismatic, &$m::BASE_PARAM_INDICES, 7),
                     &experiment,
                 )
                 .expect("the experiment runs");
@@ -192,6 +222,24 @@ macro_rules! pipeline_tests {
                         lowest >= -1e-12 * j.trace().abs(),
                         "link {}: eigenvalue {lowest:e}",
                         i + 1
+                    );
+                }
+                // Written as a robot description and read back: the same base
+                // parameters.
+                let identified = identified_robot(&description.robot, &c.params);
+                let back = dhgen_codegen::parse(
+                    "identified.yaml",
+                    &dhgen_codegen::yaml::to_yaml(&identified),
+                )
+                .unwrap();
+                let again =
+                    base.values(&dhgen_codegen::params::standard_params(&back.robot).unwrap());
+                let big = c.beta.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+                for (a, b) in again.iter().zip(&c.beta) {
+                    assert!(
+                        (a - b).abs() <= 1e-9 * big,
+                        "{again:?} against {:?}",
+                        c.beta
                     );
                 }
                 let ols = estimate(&obs, Method::Ols, &prior).unwrap();
