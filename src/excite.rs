@@ -63,22 +63,10 @@ pub fn run(o: &Options) -> Result<(), CliError> {
     }
     let joints = &robot.joints;
     let limits = Limits {
-        position: joints
-            .iter()
-            .map(|j| {
-                j.limits
-                    .map_or([f64::NEG_INFINITY, f64::INFINITY], |l| [l.min, l.max])
-            })
-            .collect(),
-        velocity: joints
-            .iter()
-            .map(|j| j.limits.and_then(|l| l.velocity).unwrap_or(f64::INFINITY))
-            .collect(),
+        position: joints.iter().map(|j| j.position_limits()).collect(),
+        velocity: joints.iter().map(|j| j.velocity_limit()).collect(),
         acceleration: vec![o.acceleration; joints.len()],
-        effort: joints
-            .iter()
-            .map(|j| j.limits.and_then(|l| l.effort).unwrap_or(f64::INFINITY))
-            .collect(),
+        effort: joints.iter().map(|j| j.effort_limit()).collect(),
     };
     let home: Vec<f64> = joints.iter().map(|j| j.home).collect();
     let start = Fourier::random(

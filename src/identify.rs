@@ -9,12 +9,12 @@
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
+use dhgen_identification::Recording;
 use dhgen_identification::consistent::{
     Consistent, combination_matrix, consistent, identified_robot,
 };
 use dhgen_identification::estimate::{Estimate, Method, estimate, observation};
 use dhgen_identification::filter::{Preprocess, Samples, prepare};
-use dhgen_identification::{Recording, estimate::Observation};
 use dhgen_runtime::Dynamics;
 use dhgen_runtime::nalgebra::{DMatrix, DVector};
 
@@ -52,14 +52,7 @@ pub fn run(o: &Options) -> Result<(), CliError> {
         ))
     })?;
     let n = robot.dof();
-    let limits: Vec<[f64; 2]> = robot
-        .joints
-        .iter()
-        .map(|j| {
-            j.limits
-                .map_or([f64::NEG_INFINITY, f64::INFINITY], |l| [l.min, l.max])
-        })
-        .collect();
+    let limits: Vec<[f64; 2]> = robot.joints.iter().map(|j| j.position_limits()).collect();
     let read = |path: &PathBuf| -> Result<Samples, CliError> {
         let rec =
             Recording::read(path, n, &limits).map_err(|e| CliError::Argument(e.to_string()))?;
@@ -175,16 +168,14 @@ impl crate::robots::DynamicsTask for Task<'_> {
         let consistent = consistent(&obs, &wls.sigma, self.k, self.prior_full);
         let checked = self.check.map(|c| {
             let v = observation(&robot, self.independent, c);
-            let (w, p) = (
-                prediction_error(&v, &wls.beta),
-                prediction_error(&v, &consistent.beta),
+            // Each prediction once: its error RMS and its curve.
+            let (pw, pc) = (v.predict(&wls.beta), v.predict(&consistent.beta));
+            let (w, p, y) = (
+                v.joint_rms(&(&v.y - &pw)),
+                v.joint_rms(&(&v.y - &pc)),
+                v.joint_rms(&v.y),
             );
-            let y = prediction_error(&v, &vec![0.0; wls.beta.len()]);
             let errors: Vec<[f64; 3]> = (0..N).map(|i| [w[i], p[i], y[i]]).collect();
-            let (pw, pc) = (
-                &v.w * DVector::from_column_slice(&wls.beta),
-                &v.w * DVector::from_column_slice(&consistent.beta),
-            );
             let series = |x: &DVector<f64>, i: usize| -> Points {
                 c.t.iter()
                     .enumerate()
@@ -208,18 +199,6 @@ impl crate::robots::DynamicsTask for Task<'_> {
             predicted,
         })
     }
-}
-
-/// Per joint: the RMS of `y - W beta`.
-fn prediction_error(obs: &Observation, beta: &[f64]) -> Vec<f64> {
-    let r = &obs.y - &obs.w * DVector::from_column_slice(beta);
-    let n = obs.joints;
-    (0..n)
-        .map(|i| {
-            let s: Vec<f64> = r.iter().skip(i).step_by(n).copied().collect();
-            (s.iter().map(|x| x * x).sum::<f64>() / s.len().max(1) as f64).sqrt()
-        })
-        .collect()
 }
 
 /// The report: the estimates with deviations, the residuals, the warnings.

@@ -64,13 +64,8 @@ pub fn reference_robot<const N: usize>(robot: &dhgen_codegen::Robot) -> Referenc
         params: std::array::from_fn(|i| std::array::from_fn(|k| params[flat_index(i, k)])),
         gravity: robot.gravity,
         home: std::array::from_fn(|i| j(i).home),
-        limits: std::array::from_fn(|i| {
-            j(i).limits
-                .map_or([f64::NEG_INFINITY, f64::INFINITY], |l| [l.min, l.max])
-        }),
-        effort_limits: std::array::from_fn(|i| {
-            j(i).limits.and_then(|l| l.effort).unwrap_or(f64::INFINITY)
-        }),
+        limits: std::array::from_fn(|i| j(i).position_limits()),
+        effort_limits: std::array::from_fn(|i| j(i).effort_limit()),
     }
 }
 

@@ -93,6 +93,26 @@ pub struct Joint {
     pub actuator: Actuator,
 }
 
+impl Joint {
+    /// `[min, max]` of q, infinite where the joint has no limits.
+    pub fn position_limits(&self) -> [f64; 2] {
+        self.limits
+            .map_or([f64::NEG_INFINITY, f64::INFINITY], |l| [l.min, l.max])
+    }
+
+    /// The largest |qd|, infinite where not given.
+    pub fn velocity_limit(&self) -> f64 {
+        self.limits
+            .and_then(|l| l.velocity)
+            .unwrap_or(f64::INFINITY)
+    }
+
+    /// The largest |tau|, infinite where not given.
+    pub fn effort_limit(&self) -> f64 {
+        self.limits.and_then(|l| l.effort).unwrap_or(f64::INFINITY)
+    }
+}
+
 /// A load carried at the tool frame (the simulator's business).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Payload {

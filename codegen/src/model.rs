@@ -122,14 +122,7 @@ pub fn base_params(robot: &Robot) -> Result<BaseParams, String> {
 
 /// Each joint's position limits, infinite where it has none.
 fn joint_limits(robot: &Robot) -> Vec<[f64; 2]> {
-    robot
-        .joints
-        .iter()
-        .map(|j| {
-            j.limits
-                .map_or([f64::NEG_INFINITY, f64::INFINITY], |l| [l.min, l.max])
-        })
-        .collect()
+    robot.joints.iter().map(|j| j.position_limits()).collect()
 }
 
 /// The dynamics, base parameters and nominal variants of a robot whose

@@ -976,18 +976,17 @@ fn constants(robot: &Robot) -> TokenStream {
     let names = robot.joints.iter().map(|j| j.name.as_str());
     let home = robot.joints.iter().map(|j| emit::literal(j.home));
     let limits = robot.joints.iter().map(|j| {
-        let (lo, hi) = j
-            .limits
-            .map_or((f64::NEG_INFINITY, f64::INFINITY), |l| (l.min, l.max));
-        let (lo, hi) = (emit::literal_or_infinity(lo), emit::literal_or_infinity(hi));
+        let [lo, hi] = j.position_limits().map(emit::literal_or_infinity);
         quote!([#lo, #hi])
     });
-    let effort = robot.joints.iter().map(|j| {
-        emit::literal_or_infinity(j.limits.and_then(|l| l.effort).unwrap_or(f64::INFINITY))
-    });
-    let velocity = robot.joints.iter().map(|j| {
-        emit::literal_or_infinity(j.limits.and_then(|l| l.velocity).unwrap_or(f64::INFINITY))
-    });
+    let effort = robot
+        .joints
+        .iter()
+        .map(|j| emit::literal_or_infinity(j.effort_limit()));
+    let velocity = robot
+        .joints
+        .iter()
+        .map(|j| emit::literal_or_infinity(j.velocity_limit()));
     let row = |r: &crate::description::DhRow| {
         let v = r.to_array().map(emit::literal);
         quote!([#(#v),*])

@@ -24,7 +24,7 @@
 use dhgen_runtime::dhgen_kernels::params::PARAMS_PER_JOINT;
 use dhgen_runtime::nalgebra::{DMatrix, DVector, Matrix4};
 
-use crate::estimate::Observation;
+use crate::estimate::{Observation, weighted};
 
 /// Levenberg-Marquardt iterations at most.
 pub const MAX_ITERATIONS: usize = 500;
@@ -190,18 +190,7 @@ pub fn consistent(obs: &Observation, sigma: &[f64], k: &DMatrix<f64>, prior: &[f
     let n = obs.joints;
     let np = prior.len();
     // K^T W^T S^-1 W K and K^T W^T S^-1 y.
-    let mut ww = obs.w.clone();
-    let mut yw = obs.y.clone();
-    for r in 0..ww.nrows() {
-        let s = sigma[r % n];
-        let w = if s > 0.0 && s.is_finite() {
-            1.0 / s
-        } else {
-            1.0
-        };
-        ww.row_mut(r).scale_mut(w);
-        yw[r] *= w;
-    }
+    let (ww, yw) = weighted(&obs.w, &obs.y, sigma, n);
     let wk = &ww * k;
     let g = wk.tr_mul(&wk);
     let b = wk.tr_mul(&yw);
@@ -340,31 +329,15 @@ pub fn combination_matrix(combinations: &[Vec<(usize, f64)>], np: usize) -> DMat
 pub fn identified_robot(robot: &dhgen_codegen::Robot, p: &[f64]) -> dhgen_codegen::Robot {
     let mut out = robot.clone();
     for (i, j) in out.joints.iter_mut().enumerate() {
-        let b = &p[PARAMS_PER_JOINT * i..PARAMS_PER_JOINT * (i + 1)];
-        let m = b[9];
-        let c = if m > 0.0 {
-            [b[6] / m, b[7] / m, b[8] / m]
-        } else {
-            [0.0; 3]
-        };
-        let cc = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
-        let io = [[b[0], b[1], b[2]], [b[1], b[3], b[4]], [b[2], b[4], b[5]]];
-        let tensor = std::array::from_fn(|r| {
-            std::array::from_fn(|s| {
-                let delta = if r == s { 1.0 } else { 0.0 };
-                io[r][s] - m.max(0.0) * (cc * delta - c[r] * c[s])
-            })
-        });
-        j.inertia = Some(dhgen_codegen::description::Inertia {
-            mass: m.max(0.0),
-            com: c,
-            tensor,
-        });
-        j.actuator = dhgen_codegen::description::Actuator {
-            inertia: b[10].max(0.0),
-            viscous: b[11].max(0.0),
-            coulomb: b[12].max(0.0),
-        };
+        let (mut inertia, mut actuator) = dhgen_codegen::params::joint_terms(
+            &p[PARAMS_PER_JOINT * i..PARAMS_PER_JOINT * (i + 1)],
+        );
+        inertia.mass = inertia.mass.max(0.0);
+        actuator.inertia = actuator.inertia.max(0.0);
+        actuator.viscous = actuator.viscous.max(0.0);
+        actuator.coulomb = actuator.coulomb.max(0.0);
+        j.inertia = Some(inertia);
+        j.actuator = actuator;
     }
     out
 }

@@ -155,6 +155,8 @@ impl Recording {
         let header_names: Vec<String> = header.iter().map(|s| s.trim().to_string()).collect();
         let width = header_names.len();
         let signal = || vec![Vec::new(); n];
+        // Each sample's line in the file, for the sampling check's error.
+        let mut lines = Vec::new();
         let mut out = Recording {
             t: Vec::new(),
             q: signal(),
@@ -204,6 +206,7 @@ impl Recording {
                 ));
             }
             out.t.push(t);
+            lines.push(line);
             for i in 0..n {
                 let q = value(cols.q[i])?;
                 let [lo, hi] = limits
@@ -239,22 +242,21 @@ impl Recording {
                 ),
             });
         }
-        out.check_sampling(path)?;
+        out.check_sampling(path, &lines)?;
         Ok(out)
     }
 
     /// Refuses a recording whose sample interval is not uniform (the filter
-    /// and the differences assume it), naming the first row where it
-    /// departs from the median interval.
-    fn check_sampling(&self, path: &str) -> Result<(), DataError> {
+    /// and the differences assume it), naming the first row (`lines[k]` is
+    /// sample k's line) where it departs from the median interval.
+    fn check_sampling(&self, path: &str, lines: &[u64]) -> Result<(), DataError> {
         let h = self.period();
         for (k, w) in self.t.windows(2).enumerate() {
             let dt = w[1] - w[0];
             if (dt - h).abs() > SAMPLING_TOLERANCE * h {
                 return Err(DataError::Row {
                     path: path.to_string(),
-                    // The header is line 1, sample k is line k + 2.
-                    line: k as u64 + 3,
+                    line: lines[k + 1],
                     message: format!(
                         "the interval {dt:.6e} s since the previous row departs from the median {h:.6e} s: resample to a uniform rate first"
                     ),

@@ -52,6 +52,57 @@ pub struct Observation {
     pub joints: usize,
 }
 
+impl Observation {
+    /// The torques `W beta` predicts, stacked like `y`.
+    pub fn predict(&self, beta: &[f64]) -> DVector<f64> {
+        &self.w * DVector::from_column_slice(beta)
+    }
+
+    /// Per joint: the sum of squares of its rows of a stacked vector `v`.
+    pub fn joint_sum_squares(&self, v: &DVector<f64>) -> Vec<f64> {
+        let n = self.joints;
+        (0..n)
+            .map(|i| v.iter().skip(i).step_by(n).map(|x| x * x).sum())
+            .collect()
+    }
+
+    /// Per joint: the RMS of its rows of a stacked vector `v`.
+    pub fn joint_rms(&self, v: &DVector<f64>) -> Vec<f64> {
+        let samples = (v.len() / self.joints.max(1)).max(1) as f64;
+        self.joint_sum_squares(v)
+            .iter()
+            .map(|s| (s / samples).sqrt())
+            .collect()
+    }
+}
+
+/// `w` and `y` with each joint's rows divided by its deviation `sigma[i]`
+/// (row `r` is joint `r % joints`); a joint without a positive finite
+/// deviation (exact data) keeps unit weight.
+pub fn weighted(
+    w: &DMatrix<f64>,
+    y: &DVector<f64>,
+    sigma: &[f64],
+    joints: usize,
+) -> (DMatrix<f64>, DVector<f64>) {
+    let weight: Vec<f64> = sigma
+        .iter()
+        .map(|&s| {
+            if s > 0.0 && s.is_finite() {
+                1.0 / s
+            } else {
+                1.0
+            }
+        })
+        .collect();
+    let (mut ww, mut yw) = (w.clone(), y.clone());
+    for r in 0..ww.nrows() {
+        ww.row_mut(r).scale_mut(weight[r % joints]);
+        yw[r] *= weight[r % joints];
+    }
+    (ww, yw)
+}
+
 /// An estimate of the base parameters.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Estimate {
@@ -160,15 +211,15 @@ pub fn estimate(
     let ols = least_squares(&w, &y);
     let residual = &y - &w * &ols.x;
     let n = obs.joints;
-    let per_joint = |r: &DVector<f64>| -> Vec<f64> {
-        (0..n)
-            .map(|i| r.iter().skip(i).step_by(n).map(|x| x * x).sum::<f64>())
+    let samples = rows / n;
+    let dof_per_joint = samples as f64 - cols.len() as f64 / n as f64;
+    let deviations = |r: &DVector<f64>| -> Vec<f64> {
+        obs.joint_sum_squares(r)
+            .iter()
+            .map(|s| (s / dof_per_joint).sqrt())
             .collect()
     };
-    let samples = rows / n;
-    let ss = per_joint(&residual);
-    let dof_per_joint = samples as f64 - cols.len() as f64 / n as f64;
-    let sigma: Vec<f64> = ss.iter().map(|s| (s / dof_per_joint).sqrt()).collect();
+    let sigma = deviations(&residual);
     let (x, cov_scale, solved, sigma) = match method {
         Method::Ols => {
             let s2 = residual.norm_squared() / (rows - cols.len()) as f64;
@@ -179,31 +230,11 @@ pub fn estimate(
             // previous weighted fit (the OLS residual of a joint with little
             // torque is mostly other joints' noise, fitted through shared
             // parameters), until the weights settle.
-            let mut sig = sigma.clone();
-            let mut s = least_squares(&w, &y);
+            let (mut sig, mut s) = (sigma, ols);
             for _ in 0..WLS_ITERATIONS {
-                // A joint without residual (exact data) keeps unit weight.
-                let weight: Vec<f64> = sig
-                    .iter()
-                    .map(|&s| {
-                        if s > 0.0 && s.is_finite() {
-                            1.0 / s
-                        } else {
-                            1.0
-                        }
-                    })
-                    .collect();
-                let mut ww = w.clone();
-                let mut yw = y.clone();
-                for r in 0..rows {
-                    ww.row_mut(r).scale_mut(weight[r % n]);
-                    yw[r] *= weight[r % n];
-                }
+                let (ww, yw) = weighted(&w, &y, &sig, n);
                 s = least_squares(&ww, &yw);
-                let next: Vec<f64> = per_joint(&(&y - &w * &s.x))
-                    .iter()
-                    .map(|r| (r / dof_per_joint).sqrt())
-                    .collect();
+                let next = deviations(&(&y - &w * &s.x));
                 let settled = next
                     .iter()
                     .zip(&sig)
@@ -229,10 +260,7 @@ pub fn estimate(
         beta,
         std,
         identified,
-        residual_rms: per_joint(&residual)
-            .iter()
-            .map(|s| (s / samples as f64).sqrt())
-            .collect(),
+        residual_rms: obs.joint_rms(&residual),
         sigma,
         condition: solved.condition,
     })

@@ -262,24 +262,26 @@ impl Samples {
 /// filtered q, and [`Butterworth::edge`] samples are dropped at each end.
 pub fn prepare(rec: &Recording, options: &Preprocess) -> Result<Samples, PreprocessError> {
     let step = options.decimate.max(1);
-    let pick = |x: &[f64], skip: usize| -> Vec<f64> {
-        x[skip..x.len() - skip]
-            .iter()
-            .step_by(step)
-            .copied()
+    let m = rec.len();
+    // The kept sample indices, then every signal at them.
+    let select = |kept: &[usize], s: &[Vec<f64>]| -> Vec<Vec<f64>> {
+        s.iter()
+            .map(|x| kept.iter().map(|&k| x[k]).collect())
             .collect()
     };
-    let picks = |s: &[Vec<f64>], skip: usize| -> Vec<Vec<f64>> {
-        s.iter().map(|x| pick(x, skip)).collect()
-    };
+    let samples =
+        |kept: Vec<usize>, q: &[Vec<f64>], qd: &[Vec<f64>], qdd: &[Vec<f64>], tau: &[Vec<f64>]| {
+            Samples {
+                t: kept.iter().map(|&k| rec.t[k]).collect(),
+                q: select(&kept, q),
+                qd: select(&kept, qd),
+                qdd: select(&kept, qdd),
+                tau: select(&kept, tau),
+            }
+        };
     if let (Some(qd), Some(qdd)) = (&rec.qd, &rec.qdd) {
-        return Ok(Samples {
-            t: pick(&rec.t, 0),
-            q: picks(&rec.q, 0),
-            qd: picks(qd, 0),
-            qdd: picks(qdd, 0),
-            tau: picks(&rec.tau, 0),
-        });
+        let kept = (0..m).step_by(step).collect();
+        return Ok(samples(kept, &rec.q, qd, qdd, &rec.tau));
     }
     let h = rec.period();
     let fs = 1.0 / h;
@@ -288,9 +290,9 @@ pub fn prepare(rec: &Recording, options: &Preprocess) -> Result<Samples, Preproc
         fs,
     })?;
     let skip = filter.edge();
-    if rec.len() <= 2 * skip + 4 {
+    if m <= 2 * skip + 4 {
         return Err(PreprocessError::TooShort {
-            samples: rec.len(),
+            samples: m,
             cutoff: options.cutoff,
             dropped: skip,
         });
@@ -298,23 +300,20 @@ pub fn prepare(rec: &Recording, options: &Preprocess) -> Result<Samples, Preproc
     let q: Vec<Vec<f64>> = rec.q.iter().map(|x| filter.filtfilt(x)).collect();
     let qd: Vec<Vec<f64>> = q.iter().map(|x| differentiate(x, h)).collect();
     let qdd: Vec<Vec<f64>> = q.iter().map(|x| differentiate2(x, h)).collect();
-    let held: Vec<Vec<f64>> = rec
+    let tau: Vec<Vec<f64>> = rec
         .tau
         .iter()
         .map(|x| {
-            (0..x.len())
-                .map(|k| {
-                    if options.zero_order_hold {
-                        0.5 * (x[k.saturating_sub(1)] + x[k])
-                    } else {
-                        x[k]
-                    }
-                })
-                .collect()
+            if options.zero_order_hold {
+                let held: Vec<f64> = (0..x.len())
+                    .map(|k| 0.5 * (x[k.saturating_sub(1)] + x[k]))
+                    .collect();
+                filter.filtfilt(&held)
+            } else {
+                filter.filtfilt(x)
+            }
         })
         .collect();
-    let tau: Vec<Vec<f64>> = held.iter().map(|x| filter.filtfilt(x)).collect();
-    let m = rec.len();
     let window = (options.reversal_window.max(0.0) / h).round() as usize;
     let mut keep = vec![true; m];
     for v in &qd {
@@ -324,20 +323,9 @@ pub fn prepare(rec: &Recording, options: &Preprocess) -> Result<Samples, Preproc
             }
         }
     }
-    let kept: Vec<usize> = (skip..m - skip)
+    let kept = (skip..m - skip)
         .filter(|&k| keep[k])
         .step_by(step)
         .collect();
-    let select = |s: &[Vec<f64>]| -> Vec<Vec<f64>> {
-        s.iter()
-            .map(|x| kept.iter().map(|&k| x[k]).collect())
-            .collect()
-    };
-    Ok(Samples {
-        t: kept.iter().map(|&k| rec.t[k]).collect(),
-        q: select(&q),
-        qd: select(&qd),
-        qdd: select(&qdd),
-        tau: select(&tau),
-    })
+    Ok(samples(kept, &q, &qd, &qdd, &tau))
 }

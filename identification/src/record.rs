@@ -8,7 +8,6 @@
 //! `dhgen identify` reads.
 
 use dhgen_runtime::control::{ComputedTorque, Gains, ModelState};
-use dhgen_runtime::nalgebra::SVector;
 use dhgen_runtime::sim::{self, Plant, SimConfig, SimError};
 use dhgen_runtime::{Dynamics, JointParams, SplitMix64};
 
@@ -158,14 +157,4 @@ fn measure<const N: usize>(rec: &mut Recording, prismatic: &[bool; N], e: &Exper
             }
         }
     }
-}
-
-/// The standard parameters as one flat vector (13 per joint, joint after joint).
-pub fn flatten<const N: usize>(p: &[JointParams; N]) -> Vec<f64> {
-    p.iter().flatten().copied().collect()
-}
-
-/// `v` as a static vector (0 past its end).
-pub fn svector<const N: usize>(v: &[f64]) -> SVector<f64, N> {
-    SVector::from_fn(|i, _| v.get(i).copied().unwrap_or(0.0))
 }

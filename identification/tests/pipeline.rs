@@ -12,7 +12,7 @@ use dhgen_identification::estimate::{Method, estimate, observation};
 use dhgen_identification::excite::{Limits, Options as ExciteOptions, optimise};
 use dhgen_identification::filter::{Preprocess, prepare};
 use dhgen_identification::fourier::Fourier;
-use dhgen_identification::record::{Experiment, flatten, record};
+use dhgen_identification::record::{Experiment, record};
 use dhgen_runtime::{Dynamics, Robot};
 
 /// A random excitation around the robot's home, 0.4 rad (0.05 m) each way.
@@ -78,7 +78,7 @@ macro_rules! pipeline_tests {
                     &experiment,
                 )
                 .expect("the experiment runs");
-                let truth = $m::base_params(&flatten(&run.params).try_into().unwrap());
+                let truth = $m::base_params(&run.params.as_flattened().try_into().unwrap());
                 let prior = $m::base_params(&$m::PARAMS);
                 let data = prepare(&run.recording, &Preprocess::default()).unwrap();
                 let obs = observation(&robot, &$m::BASE_PARAM_INDICES, &data);
@@ -116,7 +116,7 @@ macro_rules! pipeline_tests {
                     &experiment,
                 )
                 .expect("the experiment runs");
-                let truth = $m::base_params(&flatten(&run.params).try_into().unwrap());
+                let truth = $m::base_params(&run.params.as_flattened().try_into().unwrap());
                 let prior = $m::base_params(&$m::PARAMS);
                 let options = Preprocess {
                     decimate: 10,

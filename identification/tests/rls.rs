@@ -3,7 +3,7 @@
 //! with forgetting it follows a payload picked up mid-run.
 
 use dhgen_identification::fourier::Fourier;
-use dhgen_identification::record::{Experiment, Recorded, flatten, record};
+use dhgen_identification::record::{Experiment, Recorded, record};
 use dhgen_runtime::control::RecursiveLeastSquares;
 
 fn run<const N: usize, R: dhgen_runtime::Dynamics<N> + Copy>(
@@ -51,7 +51,7 @@ macro_rules! rls_tests {
                 (0..NB).all(|j| (theta[j] - truth[j]).abs() <= tol * truth[j].abs().max(1e-3 * big))
             };
             let before = run(robot, &$m::PRISMATIC, 0.0, 10.0);
-            let truth = $m::base_params(&flatten(&before.params).try_into().unwrap());
+            let truth = $m::base_params(&before.params.as_flattened().try_into().unwrap());
             feed(&mut rls, &before);
             assert!(
                 close(&rls.theta, &truth, 1e-6),
@@ -61,7 +61,7 @@ macro_rules! rls_tests {
             // A 2 kg payload: forgetting (a memory of 1000 samples) follows it.
             rls.forgetting = 0.999;
             let after = run(robot, &$m::PRISMATIC, 2.0, 60.0);
-            let moved = $m::base_params(&flatten(&after.params).try_into().unwrap());
+            let moved = $m::base_params(&after.params.as_flattened().try_into().unwrap());
             assert!(
                 !close(&rls.theta, &moved, 1e-3),
                 "the payload changes the parameters"
