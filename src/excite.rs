@@ -2,8 +2,8 @@
 //! series per joint optimised for the conditioning of the base regressor
 //! within the joint limits. Writes its coefficients (JSON, which `dhgen
 //! record --excitation` and any controller can replay), one period sampled
-//! at the control rate (CSV), a figure of it (PNG, SVG) and prints the condition number against the
-//! random series it started from.
+//! at the control rate (CSV), a figure of it (PNG, SVG) and prints the
+//! condition numbers against the random series it started from.
 
 use std::path::PathBuf;
 
@@ -14,6 +14,29 @@ use dhgen_identification::fourier::Fourier;
 use dhgen_runtime::Dynamics;
 
 use crate::error::CliError;
+
+/// The criterion `dhgen excite --criterion` optimises.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum CriterionArg {
+    /// The condition number with the regressor's columns scaled to unit
+    /// norm (independent of the parameters' units).
+    Scaled,
+    /// The condition number of the regressor in SI units, as in Swevers et
+    /// al. 1997 and FloBaRoID.
+    Unscaled,
+    /// D-optimality: the log-determinant of the scaled information matrix.
+    DOptimal,
+}
+
+impl From<CriterionArg> for Criterion {
+    fn from(c: CriterionArg) -> Self {
+        match c {
+            CriterionArg::Scaled => Criterion::Condition,
+            CriterionArg::Unscaled => Criterion::UnscaledCondition,
+            CriterionArg::DOptimal => Criterion::DOptimal,
+        }
+    }
+}
 
 /// What `dhgen excite` was asked for.
 pub struct Options {
@@ -99,16 +122,31 @@ pub fn run(o: &Options) -> Result<(), CliError> {
     )
     .map_err(CliError::Failed)?;
     let criterion = match o.search.criterion {
-        Criterion::Condition => "condition number",
+        Criterion::Condition => "scaled condition number",
+        Criterion::UnscaledCondition => "unscaled condition number",
         Criterion::DOptimal => "D-optimality",
     };
     crate::stdout::line(&format!(
-        "condition number of the base regressor (columns scaled): {:.2} optimised ({criterion}, {} evaluations), {:.2} for the random start with the same limits ({:.1}x)",
-        e.condition,
-        o.search.evaluations,
-        e.start_condition,
-        e.start_condition / e.condition
+        "optimised for the {criterion} ({} evaluations)",
+        o.search.evaluations
     ));
+    for (what, a, b) in [
+        (
+            "columns scaled to unit norm",
+            e.condition.scaled,
+            e.start_condition.scaled,
+        ),
+        (
+            "unscaled, SI",
+            e.condition.unscaled,
+            e.start_condition.unscaled,
+        ),
+    ] {
+        crate::stdout::line(&format!(
+            "condition number of the base regressor ({what}): {a:.2} optimised, {b:.2} for the random start with the same limits ({:.1}x)",
+            b / a
+        ));
+    }
     crate::stdout::line(&format!(
         "wrote {}, {} and {}",
         json.display(),

@@ -101,9 +101,9 @@ enum Command {
         /// Criterion evaluations.
         #[arg(long, default_value_t = 1000)]
         evaluations: usize,
-        /// Optimise D-optimality (log det) instead of the condition number.
-        #[arg(long)]
-        d_optimal: bool,
+        /// What the search minimises.
+        #[arg(long, value_enum, default_value_t = excite::CriterionArg::Scaled)]
+        criterion: excite::CriterionArg,
         /// Sampling period of the written CSV, s.
         #[arg(long, default_value_t = 1e-3, allow_hyphen_values = true)]
         dt: f64,
@@ -237,7 +237,7 @@ fn main() -> ExitCode {
             period,
             max_acceleration,
             evaluations,
-            d_optimal,
+            criterion,
             dt,
             seed,
         } => excite::run(&excite::Options {
@@ -248,11 +248,7 @@ fn main() -> ExitCode {
             acceleration: max_acceleration,
             search: dhgen_identification::excite::Options {
                 evaluations,
-                criterion: if d_optimal {
-                    dhgen_identification::excite::Criterion::DOptimal
-                } else {
-                    dhgen_identification::excite::Criterion::Condition
-                },
+                criterion: criterion.into(),
                 seed,
                 ..Default::default()
             },

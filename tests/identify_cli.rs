@@ -163,13 +163,29 @@ fn an_excitation_is_written_and_replayed() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let text = String::from_utf8(out.stdout).unwrap();
-    // "... : C optimised (...), S for the random start ..."
-    let numbers: Vec<f64> = text
-        .split(|c: char| c.is_whitespace() || c == ',' || c == '(')
-        .filter_map(|w| w.parse().ok())
-        .collect();
-    assert!(numbers[0] < numbers[2], "{text}");
+    // "condition number ... (columns scaled ...): C optimised, S for the random start ..."
+    let improved = |stdout: Vec<u8>, which: &str| {
+        let text = String::from_utf8(stdout).unwrap();
+        let line = text.lines().find(|l| l.contains(which)).unwrap();
+        let numbers: Vec<f64> = line
+            .split(|c: char| c.is_whitespace() || c == ',')
+            .filter_map(|w| w.parse().ok())
+            .collect();
+        assert!(numbers[0] < numbers[1], "{text}");
+    };
+    improved(out.stdout, "columns scaled");
+    let unscaled = dhgen(&[
+        "excite",
+        &robot("planar2"),
+        "--out",
+        scratch("excite-unscaled").to_str().unwrap(),
+        "--evaluations",
+        "200",
+        "--criterion",
+        "unscaled",
+    ]);
+    assert!(unscaled.status.success());
+    improved(unscaled.stdout, "unscaled, SI");
     let csv = scratch("replayed.csv");
     let json = dir.join("excitation.json");
     let out = dhgen(&[

@@ -42,9 +42,13 @@ pub struct Limits {
 /// What the search minimises.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Criterion {
-    /// The condition number of the observation matrix.
+    /// The condition number of the observation matrix with its columns
+    /// scaled to unit norm (independent of the parameters' units).
     Condition,
-    /// `-log det(W^T W)` (D-optimality).
+    /// The condition number of the observation matrix as it stands, in SI
+    /// units (the figure Swevers et al. 1997 and FloBaRoID optimise).
+    UnscaledCondition,
+    /// `-log det(W^T W)` of the scaled matrix (D-optimality).
     DOptimal,
 }
 
@@ -77,12 +81,45 @@ impl Default for Options {
 pub struct Excitation {
     /// The optimised series.
     pub trajectory: Fourier,
-    /// Its condition number.
-    pub condition: f64,
-    /// The starting series' condition number (after fitting it to the limits).
-    pub start_condition: f64,
+    /// Its condition numbers.
+    pub condition: Conditioning,
+    /// The starting series' condition numbers (after fitting it to the limits).
+    pub start_condition: Conditioning,
     /// The criterion's value, optimised and at the start.
     pub value: (f64, f64),
+}
+
+/// The condition numbers of one series' observation matrix.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Conditioning {
+    /// With the columns scaled to unit norm.
+    pub scaled: f64,
+    /// As it stands, in SI units.
+    pub unscaled: f64,
+}
+
+impl Conditioning {
+    /// Both condition numbers of `f` over `samples` instants of a period.
+    pub fn of<const N: usize, R: Dynamics<N>>(
+        robot: &R,
+        independent: &[usize],
+        f: &Fourier,
+        samples: usize,
+    ) -> Self {
+        let (info, _) = information(robot, independent, f, samples, &[]);
+        Self {
+            scaled: criteria(&info, true).0.exp(),
+            unscaled: criteria(&info, false).0.exp(),
+        }
+    }
+
+    /// The figure `criterion` works on (the scaled one for D-optimality).
+    pub fn of_criterion(&self, criterion: Criterion) -> f64 {
+        match criterion {
+            Criterion::UnscaledCondition => self.unscaled,
+            Criterion::Condition | Criterion::DOptimal => self.scaled,
+        }
+    }
 }
 
 /// Scales each joint's harmonics so that the series stays within `limits`
@@ -141,12 +178,18 @@ fn information<const N: usize, R: Dynamics<N>>(
     (w.tr_mul(&w), within)
 }
 
-/// `(log cond, -log det)` of `W` with its columns scaled to unit norm (the
-/// conditioning that bounds the relative accuracy of every parameter,
-/// whatever its unit), from `W^T W`; infinite for a singular one.
-fn criteria(info: &DMatrix<f64>) -> (f64, f64) {
+/// `(log cond, -log det)` of `W`, from `W^T W`, infinite for a singular
+/// one. `scaled`: with `W`'s columns scaled to unit norm (the conditioning
+/// that bounds the relative accuracy of every parameter, whatever its unit).
+fn criteria(info: &DMatrix<f64>, scaled: bool) -> (f64, f64) {
     let d: Vec<f64> = (0..info.nrows())
-        .map(|i| 1.0 / info[(i, i)].sqrt())
+        .map(|i| {
+            if scaled {
+                1.0 / info[(i, i)].sqrt()
+            } else {
+                1.0
+            }
+        })
         .collect();
     let scaled = DMatrix::from_fn(info.nrows(), info.ncols(), |i, j| {
         info[(i, j)] * d[i] * d[j]
@@ -157,19 +200,6 @@ fn criteria(info: &DMatrix<f64>) -> (f64, f64) {
         return (f64::INFINITY, f64::INFINITY);
     }
     (0.5 * (hi / lo).ln(), -e.iter().map(|x| x.ln()).sum::<f64>())
-}
-
-/// The condition number of the observation matrix of `f` over `samples`
-/// instants of a period, columns scaled to unit norm (infinite where
-/// singular).
-pub fn condition<const N: usize, R: Dynamics<N>>(
-    robot: &R,
-    independent: &[usize],
-    f: &Fourier,
-    samples: usize,
-) -> f64 {
-    let (info, _) = information(robot, independent, f, samples, &[]);
-    criteria(&info).0.exp()
 }
 
 /// Searches for the series best for `criterion`, starting from `start`
@@ -186,16 +216,16 @@ pub fn optimise<const N: usize, R: Dynamics<N>>(
         if !within {
             return f64::INFINITY;
         }
-        let (c, d) = criteria(&info);
         match options.criterion {
-            Criterion::Condition => c,
-            Criterion::DOptimal => d,
+            Criterion::Condition => criteria(&info, true).0,
+            Criterion::UnscaledCondition => criteria(&info, false).0,
+            Criterion::DOptimal => criteria(&info, true).1,
         }
     };
     let mut best = start.clone();
     fit(&mut best, limits);
     let start_value = score(&best);
-    let start_condition = condition(robot, independent, &best, options.samples);
+    let start_condition = Conditioning::of(robot, independent, &best, options.samples);
     let mut value = start_value;
     let mut rng = SplitMix64::new(options.seed);
     // The step, relative to each joint's coefficient scale (its largest
@@ -237,7 +267,7 @@ pub fn optimise<const N: usize, R: Dynamics<N>>(
         sigma = sigma.clamp(1e-4, 2.0);
     }
     Excitation {
-        condition: condition(robot, independent, &best, options.samples),
+        condition: Conditioning::of(robot, independent, &best, options.samples),
         trajectory: best,
         start_condition,
         value: (value, start_value),
