@@ -282,6 +282,7 @@ def render():
                 "general subproblem decomposition; wrist_general6, parallel_offset6: its quartic splits",
                 "(three meeting axes, three parallel axes); elbow3, oblique3: three-joint positioning arms",
                 "(the tool origin placed, axes 2-3 parallel and oblique axes: the position split's quartic);",
+                "pan_tilt: two joints, the tool origin placed on the surface it reaches;",
                 "scara: four joints, the tool origin by that split, joint 4 by SP1; wrist5: five joints,",
                 "the six-joint solver with a virtual sixth axis held at 0;",
                 "ur10e_calibrated: the UR kernel on the nominal table,",

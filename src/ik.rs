@@ -9,7 +9,7 @@ use dhgen_codegen::ik::Solver;
 use dhgen_runtime::ik::{
     IK_GENERAL_SOLUTIONS, IkBranch, IkSolutionSet, MAX_IK_SOLUTIONS, ik_free, ik_general,
     ik_is_rigid, ik_pieper, ik_pieper_five, ik_pieper_position, ik_pieper_position_roll, ik_planar,
-    ik_polish_to, ik_three_parallel, ik_ur, ik_wrist,
+    ik_polish_to, ik_three_parallel, ik_two_joint, ik_ur, ik_wrist,
 };
 use dhgen_runtime::nalgebra::{Matrix4, Rotation3, SVector};
 use dhgen_runtime::{Robot, SplitMix64};
@@ -271,6 +271,10 @@ fn closed_form<const N: usize, R: Robot<N>>(
         Solver::PositionRoll(table) => {
             let limits4 = limits_as::<4, N, R>(robot);
             report(&ik_pieper_position_roll(table, &limits4, &t), revolute)
+        }
+        Solver::TwoJoint(table) => {
+            let limits2 = limits_as::<2, N, R>(robot);
+            report(&ik_two_joint(table, &limits2, &t), revolute)
         }
         Solver::Positioning(table) => {
             let limits3 = limits_as::<3, N, R>(robot);

@@ -233,29 +233,32 @@ fn negative_numbers_and_absurd_targets() {
     );
 }
 
-/// A three-joint positioning arm: `dhgen check` names the position split,
-/// and every configuration `dhgen ik` lists puts the tool origin at the
-/// target's position on the reference DH chain (its rotation is not used:
-/// an identity rotation is given, which the arm does not reach).
+/// Positioning arms (three joints, and a two-joint pan-tilt head): `dhgen
+/// check` names the solver, and every configuration `dhgen ik` lists puts
+/// the tool origin at the target's position on the reference DH chain (its
+/// rotation is not used: an identity rotation is given, which the arm does
+/// not reach).
 #[test]
 fn positioning_arms_place_the_tool_origin() {
-    let check = dhgen(&["check", "robots/oblique3.yaml"]);
+    places_the_tool_origin("robots/oblique3.yaml", [0.3, -0.8, 1.2], "positioning arm");
+    places_the_tool_origin("robots/pan_tilt.yaml", [0.4, -0.3], "two-joint chain");
+}
+
+fn places_the_tool_origin<const N: usize>(file: &str, q: [f64; N], solver: &str) {
+    let check = dhgen(&["check", file]);
     let stdout = String::from_utf8_lossy(&check.stdout);
-    assert!(stdout.contains("positioning arm"), "{stdout}");
-    let robot = dhgen_codegen::load("robots/oblique3.yaml")
-        .expect("loads")
-        .robot;
-    let chain = dhgen_runtime::DhChain::<3>::new(
-        true,
+    assert!(stdout.contains(solver), "{stdout}");
+    let robot = dhgen_codegen::load(file).expect("loads").robot;
+    let chain = dhgen_runtime::DhChain::<N>::new(
+        robot.convention == dhgen_codegen::description::Convention::Modified,
         std::array::from_fn(|i| robot.joints[i].dh.to_array()),
-        [false; 3],
+        [false; N],
         robot.tool.expect("a tool row").to_array(),
     );
-    let q = [0.3, -0.8, 1.2];
     let t = chain.fk(&dhgen_runtime::nalgebra::SVector::from(q));
     let (x, y, z) = (t[(0, 3)], t[(1, 3)], t[(2, 3)]);
     let pose = [x, y, z, 0.0, 0.0, 0.0].map(|v| format!("{v:e}"));
-    let mut args = vec!["ik", "robots/oblique3.yaml", "--pose"];
+    let mut args = vec!["ik", file, "--pose"];
     args.extend(pose.iter().map(String::as_str));
     let out = dhgen(&args);
     let stdout = String::from_utf8_lossy(&out.stdout);
@@ -264,7 +267,7 @@ fn positioning_arms_place_the_tool_origin() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let rows: Vec<[f64; 3]> = stdout
+    let rows: Vec<[f64; N]> = stdout
         .lines()
         .filter(|l| {
             l.trim_start()
@@ -278,10 +281,10 @@ fn positioning_arms_place_the_tool_origin() {
                 .split(':')
                 .nth(1)?
                 .split_whitespace()
-                .take(3)
+                .take(N)
                 .filter_map(|w| w.parse().ok())
                 .collect();
-            (v.len() == 3).then(|| [v[0], v[1], v[2]].map(f64::to_radians))
+            (v.len() == N).then(|| std::array::from_fn(|i| v[i].to_radians()))
         })
         .collect();
     assert!(!rows.is_empty(), "{stdout}");

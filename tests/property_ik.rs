@@ -14,7 +14,7 @@ use dhgen_runtime::DhChain;
 use dhgen_runtime::ik::{
     IK_GENERAL_SOLUTIONS, IkSolutionSet, ik_free, ik_general, ik_pieper, ik_pieper_five,
     ik_pieper_position, ik_pieper_position_roll, ik_planar, ik_polish, ik_polish_to,
-    ik_three_parallel, ik_ur, ik_wrist,
+    ik_three_parallel, ik_two_joint, ik_ur, ik_wrist,
 };
 use dhgen_runtime::nalgebra::SVector;
 use proptest::prelude::*;
@@ -1046,4 +1046,95 @@ fn five_round_trip(r: &Robot, q: &[f64]) -> Result<(), String> {
         ),
         _ => None,
     })
+}
+
+/// A two-joint chain: `kind` 0 general, 1 axes parallel, 2 axes meeting, 3
+/// axes square; joint `i` prismatic where `prismatic[i]`; a tool offset off
+/// both axes (twist 2 random, so the tool origin leaves any plane).
+fn two_joint_robot(
+    kind: u8,
+    prismatic: [bool; 2],
+    twists: &[f64],
+    lengths: &[f64],
+    offsets: &[f64],
+) -> Robot {
+    let mut alpha = [twists[0], twists[1]];
+    let mut a = [lengths[0], lengths[1]];
+    let d = [lengths[2], lengths[3]];
+    match kind {
+        1 => alpha[0] = 0.0,
+        2 => a[0] = 0.0,
+        3 => alpha[0] = FRAC_PI_2,
+        _ => {}
+    }
+    let mut r = dh_robot(
+        &alpha,
+        &a,
+        &d,
+        &[offsets[0], offsets[1], 0.0, 0.0, 0.0, offsets[2]],
+        lengths[4],
+    );
+    for (j, &p) in r.joints.iter_mut().zip(&prismatic) {
+        if p {
+            j.kind = JointKind::Prismatic;
+        }
+        j.limits = None;
+    }
+    r
+}
+
+fn two_joint_round_trip(r: &Robot, q: &[f64]) -> Result<(), String> {
+    let (family, solver) = recognise(r).map_err(|e| format!("not recognised: {e}"))?;
+    let Solver::TwoJoint(table) = &solver else {
+        return Err(format!("{family:?}"));
+    };
+    let chain = chain_of::<2>(r);
+    let qa = [q[0], q[1]];
+    let m = chain.fk(&SVector::from(qa));
+    let target: [[f64; 4]; 4] = std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)]));
+    let sols = ik_two_joint(table, &[[f64::NEG_INFINITY, f64::INFINITY]; 2], &target);
+    for s in sols.as_slice() {
+        let f = chain.fk(&SVector::from(*s));
+        let err = (0..3).fold(0.0f64, |e, i| e.max((f[(i, 3)] - m[(i, 3)]).abs()));
+        if err > 1e-9 {
+            return Err(format!("solution {s:?} off the position by {err:e}"));
+        }
+    }
+    // Where the position's Jacobian is near rank 1 (a fold of the surface,
+    // two solutions merging), q is pinned down to ~sqrt(eps) only.
+    let j = chain.jacobian(&SVector::from(qa));
+    let (u, v) = (j.fixed_view::<3, 1>(0, 0), j.fixed_view::<3, 1>(0, 1));
+    if u.cross(&v).norm() > 1e-3 * u.norm() * v.norm() && !contains(r, sols.as_slice(), &qa) {
+        return Err(format!("q = {q:?} not among {:?}", sols.as_slice()));
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+    /// Random two-joint chains (revolute or prismatic joints, axes general,
+    /// parallel, meeting or square), in both conventions: every solution
+    /// places the tool origin, and the configuration is among them. Two
+    /// prismatic joints on parallel axes move the tool along a line: no
+    /// closed form, and `recognise` says so.
+    #[test]
+    fn random_two_joint_chains_round_trip(
+        kind in 0u8..4,
+        prismatic in (any::<bool>(), any::<bool>()),
+        twists in prop::collection::vec(prop_oneof![0.3f64..2.8, -2.8f64..-0.3], 2),
+        lengths in prop::collection::vec(prop_oneof![0.05f64..0.6, -0.6f64..-0.05], 5),
+        offsets in prop::collection::vec(-3.0f64..3.0, 3),
+        qs in prop::collection::vec(prop::collection::vec(-3.1f64..3.1, 2), 20),
+        base in (-3.0f64..3.0, -0.5f64..0.5),
+    ) {
+        let prismatic = [prismatic.0, prismatic.1];
+        let r = two_joint_robot(kind, prismatic, &twists, &lengths, &offsets);
+        if kind == 1 && prismatic == [true, true] {
+            let why = recognise(&r).unwrap_err();
+            prop_assert!(why.contains("curve"), "{why}");
+        } else {
+            let res = both_conventions(&r, base, &qs, two_joint_round_trip);
+            prop_assert!(res.is_ok(), "kind {kind}, prismatic {prismatic:?}: {}", res.unwrap_err());
+        }
+    }
 }

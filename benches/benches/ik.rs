@@ -1,7 +1,7 @@
 //! Inverse kinematics: dhgen's closed form (all branches) for ur5, the
 //! five-joint excavator, puma560 and rx90 (spherical wrist; rx90 in modified
 //! DH), the general subproblem decomposition (stanford_rtb, shoulder6), the
-//! three-joint positioning arms (elbow3, oblique3), a SCARA, a five-joint
+//! positioning arms (pan_tilt, two joints; elbow3, oblique3), a SCARA, a five-joint
 //! arm with a pitch-roll wrist (wrist5), the
 //! seven-joint arms with a free joint (iiwa14, panda), the general 6R
 //! solver (general6r, jaco2, crx_type) against k's numeric solver on the
@@ -21,7 +21,7 @@ use std::hint::black_box;
 use criterion::{Criterion, criterion_group, criterion_main};
 use dhgen_benches::IterKept;
 use dhgen_generated::{
-    crx_type, elbow3, excavator5, general6r, iiwa14, irb2400, jaco2, oblique3, panda,
+    crx_type, elbow3, excavator5, general6r, iiwa14, irb2400, jaco2, oblique3, pan_tilt, panda,
     parallel_offset6, puma560, rx90, scara, shoulder6, stanford_rtb, ur5, ur10e_calibrated,
     wrist_general6, wrist5,
 };
@@ -180,6 +180,8 @@ fn closed_form(c: &mut Criterion) {
     // split of the spherical-wrist solver): parallel axes 2-3, and oblique
     // axes (the quartic).
     bench_ik!(elbow3, [0.3, -0.8, 1.2]);
+    // A pan-tilt head (two joints, the tool origin placed on its surface).
+    bench_ik!(pan_tilt, [0.4, -0.3]);
     bench_ik!(oblique3, [0.3, -0.8, 1.2]);
     // A SCARA (four joints, the tool origin on axis 4): the position split
     // for joints 1-3, joint 4 by SP1.

@@ -9,7 +9,9 @@
 use nalgebra::Vector3;
 
 use crate::poe::Poe;
-use dhgen_kernels::tables::{IkChain, IkFreeTable, IkParallelTable, IkPieperTable, IkPosition};
+use dhgen_kernels::tables::{
+    IkChain, IkFreeTable, IkParallelTable, IkPieperTable, IkPosition, IkTwoTable,
+};
 
 type V3 = Vector3<f64>;
 
@@ -345,6 +347,89 @@ fn free_joint_table(poe: &Poe, f: usize) -> Result<IkFreeTable, String> {
         reversed,
     };
     self_check(poe, &table)?;
+    Ok(table)
+}
+
+/// The table of a two-joint chain for `dhgen_kernels::two_joint::ik_two_joint`,
+/// or why there is none: the tool origin must reach a surface (a chain that
+/// moves it along a curve only, such as coincident axes or a tool origin on
+/// the axis of a revolute joint 2, has no isolated solutions). Accepted
+/// after the kernel has found random configurations of it again.
+pub fn two_joint(poe: &Poe) -> Result<IkTwoTable, String> {
+    if poe.h.len() != 2 {
+        return Err(format!(
+            "{} joints (the two-joint solver takes 2)",
+            poe.h.len()
+        ));
+    }
+    let tip = poe.tool.fixed_view::<3, 1>(0, 3).into_owned();
+    let (h1, h2) = (poe.h[0], poe.h[1]);
+    let p = [poe.o[0], poe.o[1] - poe.o[0], tip - poe.o[1]];
+    // The position's Jacobian must have rank 2 somewhere.
+    let mut rng = dhgen_kernels::SplitMix64::new(0x2a2a);
+    let size = 1.0 + p.iter().map(|v| v.norm()).sum::<f64>();
+    let samples: Vec<[f64; 2]> = (0..16)
+        .map(|_| [rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0)])
+        .collect();
+    let rank2 = samples.iter().any(|q| {
+        let at = |q: &[f64; 2]| poe.fk(q).fixed_view::<3, 1>(0, 3).into_owned();
+        let e = 1e-6;
+        let col = |j: usize| {
+            let (mut a, mut b) = (*q, *q);
+            a[j] += e;
+            b[j] -= e;
+            (at(&a) - at(&b)) / (2.0 * e)
+        };
+        col(0).cross(&col(1)).norm() > 1e-6 * size
+    });
+    if !rank2 {
+        return Err(
+            "the tool origin moves along a curve only (coincident axes, or the tool origin on a revolute axis 2)"
+                .into(),
+        );
+    }
+    // Two unit vectors normal to h1.
+    let seed = if h1.x.abs() < 0.9 { V3::x() } else { V3::y() };
+    let m1 = (seed - h1 * h1.dot(&seed)).normalize();
+    let m2 = h1.cross(&m1);
+    let table = IkTwoTable {
+        h: [arr(h1), arr(h2)],
+        p: p.map(arr),
+        prismatic: [poe.prismatic[0], poe.prismatic[1]],
+        normal: [arr(m1), arr(m2)],
+        size,
+    };
+    // The kernel on the table finds random configurations again, and every
+    // solution it returns places the tool origin.
+    let mut hits = 0;
+    for q in &samples {
+        let m = poe.fk(q);
+        let target: [[f64; 4]; 4] = core::array::from_fn(|i| core::array::from_fn(|j| m[(i, j)]));
+        let sols = dhgen_kernels::two_joint::ik_two_joint::<StdMath>(
+            &table,
+            &[[f64::NEG_INFINITY, f64::INFINITY]; 2],
+            &target,
+        );
+        for s in sols.as_slice() {
+            let miss = (poe.fk(s) - m).fixed_view::<3, 1>(0, 3).norm();
+            if miss > 1e-8 * size {
+                return Err(format!("the closed form misses the target by {miss:.1e} m"));
+            }
+        }
+        if sols
+            .as_slice()
+            .iter()
+            .any(|s| (0..2).all(|j| angle_gap(s[j], q[j]) < 1e-6))
+        {
+            hits += 1;
+        }
+    }
+    if hits + 2 < samples.len() {
+        return Err(format!(
+            "the closed form found {hits} of {} random configurations again",
+            samples.len()
+        ));
+    }
     Ok(table)
 }
 

@@ -36,7 +36,10 @@
 //! up to 4 solutions, by the position split of the six-joint solver), and
 //! four-joint chains whose tool origin lies on axis 4 (a SCARA: that split,
 //! then joint 4 by SP1), and five-joint chains whose axes 4 and 5 meet (the
-//! six-joint solver with a virtual sixth axis held at 0). A
+//! six-joint solver with a virtual sixth axis held at 0), and two-joint
+//! chains that are not planar 2R (a pan-tilt head, a polar or Cartesian
+//! pair: the tool origin placed on the surface it reaches, up to 2
+//! solutions). A
 //! six-joint table within calibration distance of one of these structures
 //! gets the nominal structure's solver, polished by Newton's method.
 //! Everything else gets the numeric solver only, and `dhgen check` says why.
@@ -63,7 +66,7 @@ pub const CALIBRATION_ANGLE: f64 = 1e-2;
 
 pub use dhgen_kernels::tables::{
     IkChain, IkFrame, IkFreeTable, IkGeneralTable, IkParallelTable, IkPieperTable, IkPlanarTable,
-    IkPosition, IkUrTable, IkWristTable,
+    IkPosition, IkTwoTable, IkUrTable, IkWristTable,
 };
 
 use crate::decomposition;
@@ -121,6 +124,13 @@ pub enum Family {
         /// The elimination runs on the reversed chain.
         reversed: bool,
     },
+    /// Two joints, not a planar 2R chain (`Planar`): the tool origin placed
+    /// at the target's position on the surface it reaches (the rotation is
+    /// not used), by `two_joint::ik_two_joint`.
+    TwoJoint {
+        /// Which joints are prismatic.
+        prismatic: [bool; 2],
+    },
     /// Three joints, not planar: the tool origin placed at the target's
     /// position (the rotation is not used), by the position split of the
     /// `Pieper` solver (`ik_pieper_position`).
@@ -173,6 +183,8 @@ pub enum Solver {
     Calibrated(Box<Solver>),
     /// The general six-joint solver (its table is large: boxed).
     General(Box<IkGeneralTable>),
+    /// The two-joint position solver.
+    TwoJoint(IkTwoTable),
     /// The three-joint position solver (a padded six-joint table).
     Positioning(IkPieperTable),
     /// The four-joint position-and-roll solver (a padded six-joint table).
@@ -270,6 +282,14 @@ impl Family {
                 return format!(
                     "four joints, the tool origin on axis 4, {}: the tool origin by subproblems, joint 4 by SP1, up to 4 solutions (targets whose rotation the arm cannot reach have none)",
                     position_words(*position, |i| i)
+                );
+            }
+            Family::TwoJoint { prismatic } => {
+                let kind = |p: bool| if p { 'P' } else { 'R' };
+                return format!(
+                    "two-joint chain ({}{}, not planar 2R): the tool origin on the surface it reaches by subproblems, up to 2 solutions (the target's rotation is not used; a target off the surface has none)",
+                    kind(prismatic[0]),
+                    kind(prismatic[1])
                 );
             }
             Family::Positioning { position } => {
@@ -472,8 +492,26 @@ pub fn recognise_with(
         } else {
             planar(&chain)
         };
-        if n == 2 || planar.is_ok() {
+        if planar.is_ok() {
             return planar;
+        }
+        if n == 2 {
+            let poe = chain.poe();
+            return decomposition::two_joint(&poe)
+                .map(|t| {
+                    (
+                        Family::TwoJoint {
+                            prismatic: t.prismatic,
+                        },
+                        Solver::TwoJoint(t),
+                    )
+                })
+                .map_err(|why| {
+                    format!(
+                        "not planar ({}), and no two-joint closed form ({why})",
+                        planar.unwrap_err()
+                    )
+                });
         }
         // Three joints off a plane: a positioning arm.
         return decomposition::positioning(&chain.poe())

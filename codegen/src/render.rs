@@ -319,6 +319,9 @@ fn ik_closed_form_items(family: &Family, solver: &crate::ik::Solver) -> TokenStr
                 crate::ik::Solver::PositionRoll(_) => format!(
                     " Closed-form inverse kinematics of a four-joint arm with its tool origin on axis 4: every configuration reaching the target (see `{kernel}`); a target whose rotation the arm cannot reach has no solution."
                 ),
+                crate::ik::Solver::TwoJoint(_) => format!(
+                    " Closed-form position inverse kinematics of a two-joint chain: every configuration that puts the tool origin at the target's translation (see `{kernel}`); a translation off the surface the tool origin reaches has no solution, and the target's rotation is not used."
+                ),
                 crate::ik::Solver::Positioning(_) => format!(
                     " Closed-form position inverse kinematics: every configuration that puts the tool origin at the target's translation (see `{kernel}`); the target's rotation is not used."
                 ),
@@ -458,6 +461,28 @@ fn solver_table(solver: &crate::ik::Solver) -> (TokenStream, TokenStream, &'stat
                     target
                 )),
                 "dhgen_kernels::three_parallel::ik_three_parallel",
+            )
+        }
+        crate::ik::Solver::TwoJoint(t) => {
+            let (h, p, normal) = (rows(&t.h), rows(&t.p), rows(&t.normal));
+            let [p1, p2] = t.prismatic;
+            let size = emit::literal(t.size);
+            (
+                quote! {
+                    pub use kernels::tables::IkTwoTable;
+                    /// This robot's constants for the two-joint position solver: its
+                    /// chain in product-of-exponentials form at q = 0.
+                    #allow
+                    pub const IK_TWO_TABLE: IkTwoTable = IkTwoTable {
+                        h: #h, p: #p, prismatic: [#p1, #p2], normal: #normal, size: #size,
+                    };
+                },
+                quote!(kernels::two_joint::ik_two_joint::<PlatformMath>(
+                    &IK_TWO_TABLE,
+                    &LIMITS,
+                    target
+                )),
+                "dhgen_kernels::two_joint::ik_two_joint",
             )
         }
         crate::ik::Solver::Positioning(t) => pieper_table(

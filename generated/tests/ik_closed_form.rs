@@ -765,3 +765,28 @@ fn oblique3_round_trip() {
 fn elbow3_round_trip() {
     short_arm!(elbow3, Target::Position, 32);
 }
+
+/// A pan-tilt head (two joints, axes square and apart): the tool origin
+/// placed on the surface it reaches; a translation moved off that surface
+/// (along its normal, the cross product of the Jacobian's position columns)
+/// has no solution, and one moved along it still has.
+#[test]
+fn pan_tilt_round_trip() {
+    short_arm!(pan_tilt, Target::Position, 35);
+    use dhgen_generated::pan_tilt as m;
+    let q = [0.4, -0.3];
+    let j = m::jacobian(&q);
+    let (u, v) = ([j[0][0], j[1][0], j[2][0]], [j[0][1], j[1][1], j[2][1]]);
+    let n = [
+        u[1] * v[2] - u[2] * v[1],
+        u[2] * v[0] - u[0] * v[2],
+        u[0] * v[1] - u[1] * v[0],
+    ];
+    let norm = n.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let mut off = m::fk(&q);
+    for i in 0..3 {
+        off[i][3] += 1e-6 * n[i] / norm;
+    }
+    assert!(m::ik(&off).is_empty(), "{:?}", m::ik(&off).as_slice());
+    assert!(!m::ik(&m::fk(&q)).is_empty());
+}

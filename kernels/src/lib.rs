@@ -6,6 +6,7 @@
 //! - closed-form inverse kinematics: [`ur`] (the UR family and the
 //!   five-joint excavator arm), [`wrist`] (spherical wrists on PUMA- and
 //!   Stanford-type arms), [`planar`] (2R and 3R), built on [`rotations`];
+//!   [`two_joint`] (any two-joint chain, placing the tool origin);
 //!   [`pieper`] (any six-joint chain with three consecutive axes meeting in
 //!   a point, in product-of-exponentials form), built on the Paden-Kahan
 //!   [`subproblems`]; [`free_joint`] (seven-joint arms with one joint held);
@@ -51,6 +52,7 @@ pub mod solutions;
 pub mod subproblems;
 pub mod tables;
 pub mod three_parallel;
+pub mod two_joint;
 pub mod ur;
 pub mod wrist;
 
@@ -62,14 +64,14 @@ pub use rng::SplitMix64;
 pub use solutions::{IkBranch, IkSolutionSet, MAX_IK_SOLUTIONS};
 pub use tables::{
     IkChain, IkFrame, IkFreeTable, IkGeneralTable, IkParallelTable, IkPieperTable, IkPlanarTable,
-    IkPosition, IkUrTable, IkWristTable,
+    IkPosition, IkTwoTable, IkUrTable, IkWristTable,
 };
 
 /// The source text of every module of this crate, `(name, text)`, exactly as
 /// compiled here. Each refers to its siblings through `super::`, so the set
 /// pasted as `mod kernels { pub mod name { text } ... }` compiles as it does
 /// here.
-pub const SOURCES: [(&str, &str); 20] = [
+pub const SOURCES: [(&str, &str); 21] = [
     ("dense", include_str!("dense.rs")),
     ("dh", include_str!("dh.rs")),
     ("free_joint", include_str!("free_joint.rs")),
@@ -88,6 +90,7 @@ pub const SOURCES: [(&str, &str); 20] = [
     ("subproblems", include_str!("subproblems.rs")),
     ("tables", include_str!("tables.rs")),
     ("three_parallel", include_str!("three_parallel.rs")),
+    ("two_joint", include_str!("two_joint.rs")),
     ("ur", include_str!("ur.rs")),
     ("wrist", include_str!("wrist.rs")),
 ];

@@ -205,3 +205,24 @@ pub struct IkGeneralTable {
     /// `f_a(t_hidden) f_b(t_middle) f_c(t_last)`, with `f = (1, cos, sin)`.
     pub left: [[f64; 27]; 14],
 }
+
+/// The constants of the two-joint position solver
+/// (`two_joint::ik_two_joint`): the chain in product-of-exponentials form at
+/// `q = 0`, `p_0T = p_01 + M_1 (p_12 + M_2 p_2T)` with `M_i` a rotation by
+/// `q_i` about the unit axis `h_i`, or (prismatic) `q_i h_i` added.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct IkTwoTable {
+    /// The joint axes `h_1, h_2`.
+    pub h: [[f64; 3]; 2],
+    /// `p_01` (a point on axis 1), `p_12` (from it to a point on axis 2),
+    /// `p_2T` (from that point to the tool origin).
+    pub p: [[f64; 3]; 3],
+    /// Which joints are prismatic.
+    pub prismatic: [bool; 2],
+    /// Two unit vectors normal to `h_1` and to each other (used when joint 1
+    /// is prismatic).
+    pub normal: [[f64; 3]; 2],
+    /// The chain's size, `1 + |p_01| + |p_12| + |p_2T|` (m): the scale of
+    /// the reach tolerance.
+    pub size: f64,
+}

@@ -9,7 +9,7 @@ pub use dhgen_kernels::numeric_ik::{
 pub use dhgen_kernels::raghavan_roth::{IK_GENERAL_CANDIDATES, IK_GENERAL_SOLUTIONS};
 pub use dhgen_kernels::{
     IkBranch, IkChain, IkError, IkFrame, IkFreeTable, IkGeneralTable, IkParallelTable,
-    IkPieperTable, IkPlanarTable, IkPosition, IkSolutionSet, IkUrTable, IkWristTable,
+    IkPieperTable, IkPlanarTable, IkPosition, IkSolutionSet, IkTwoTable, IkUrTable, IkWristTable,
     MAX_IK_SOLUTIONS, Math, ik_is_rigid,
 };
 
@@ -69,6 +69,16 @@ pub fn ik_pieper(
     target: &[[f64; 4]; 4],
 ) -> IkSolutionSet<6> {
     dhgen_kernels::pieper::ik_pieper::<Libm>(t, limits, target)
+}
+
+/// Every configuration of a two-joint chain that puts its tool origin at
+/// the target's position (see [`dhgen_kernels::two_joint::ik_two_joint`]).
+pub fn ik_two_joint(
+    t: &IkTwoTable,
+    limits: &[[f64; 2]; 2],
+    target: &[[f64; 4]; 4],
+) -> IkSolutionSet<2> {
+    dhgen_kernels::two_joint::ik_two_joint::<Libm>(t, limits, target)
 }
 
 /// Every configuration of a three-joint positioning chain that puts its
