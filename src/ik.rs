@@ -7,9 +7,10 @@ use std::fmt::Write as _;
 
 use dhgen_codegen::ik::Solver;
 use dhgen_runtime::ik::{
-    IK_GENERAL_SOLUTIONS, IkBranch, IkSolutionSet, MAX_IK_SOLUTIONS, ik_free, ik_general,
-    ik_is_rigid, ik_pieper, ik_pieper_five, ik_pieper_position, ik_pieper_position_roll, ik_planar,
-    ik_polish_to, ik_three_parallel, ik_two_joint, ik_ur, ik_wrist,
+    IK_GENERAL_SOLUTIONS, IkBranch, IkGeneralTable, IkSolutionSet, MAX_IK_SOLUTIONS, ik_calibrated,
+    ik_free, ik_general, ik_is_rigid, ik_pieper, ik_pieper_five, ik_pieper_position,
+    ik_pieper_position_roll, ik_planar, ik_polish_to, ik_three_parallel, ik_two_joint, ik_ur,
+    ik_wrist,
 };
 use dhgen_runtime::nalgebra::{Matrix4, Rotation3, SVector};
 use dhgen_runtime::{Robot, SplitMix64};
@@ -237,16 +238,16 @@ fn closed_form<const N: usize, R: Robot<N>>(
             &six(solver).unwrap_or(IkSolutionSet::<6>::empty()),
             revolute,
         ),
-        Solver::Calibrated(nominal) => {
+        Solver::Calibrated(nominal, general) => {
             let nominal = six(nominal).unwrap_or(IkSolutionSet::empty());
-            report(
-                &polish::<N, 8, 8, R>(robot, &nominal, &t, revolute),
-                revolute,
-            )
+            let sols: IkSolutionSet<6, IK_GENERAL_SOLUTIONS> =
+                polish(robot, &nominal, &t, revolute, Some(general.as_deref()));
+            report(&sols, revolute)
         }
         Solver::General(table) => {
             let raw = ik_general(table, &limits6(), &t);
-            let sols: IkSolutionSet<6, IK_GENERAL_SOLUTIONS> = polish(robot, &raw, &t, revolute);
+            let sols: IkSolutionSet<6, IK_GENERAL_SOLUTIONS> =
+                polish(robot, &raw, &t, revolute, None);
             report(&sols, revolute)
         }
         Solver::Free(table) => {
@@ -292,12 +293,15 @@ fn closed_form<const N: usize, R: Robot<N>>(
 
 /// `raw` (six-joint solutions near the target's) refined by Newton's method
 /// on the robot's own fk and Jacobian; the branches that do not converge
-/// dropped.
+/// dropped. `calibrated`: `raw` is a calibrated arm's nominal closed form,
+/// polished as the generated module does (`ik_calibrated`, with the real
+/// table's general-solver table where there is one).
 fn polish<const N: usize, const CI: usize, const C: usize, R: Robot<N>>(
     robot: &R,
     raw: &IkSolutionSet<6, CI>,
     t: &[[f64; 4]; 4],
     revolute: &[bool],
+    calibrated: Option<Option<&IkGeneralTable>>,
 ) -> IkSolutionSet<6, C> {
     let pad = |q: &[f64; 6]| SVector::<f64, N>::from_fn(|i, _| q[i.min(5)]);
     let fk = |q: &[f64; 6]| {
@@ -310,7 +314,18 @@ fn polish<const N: usize, const CI: usize, const C: usize, R: Robot<N>>(
     };
     let prismatic: [bool; 6] = std::array::from_fn(|i| !revolute[i.min(N - 1)]);
     let limits = limits_as::<6, N, R>(robot);
-    ik_polish_to(fk, |q| (fk(q), jacobian(q)), &limits, &prismatic, raw, t)
+    match calibrated {
+        Some(general) => ik_calibrated(
+            fk,
+            |q| (fk(q), jacobian(q)),
+            &limits,
+            &prismatic,
+            raw,
+            general,
+            t,
+        ),
+        None => ik_polish_to(fk, |q| (fk(q), jacobian(q)), &limits, &prismatic, raw, t),
+    }
 }
 
 /// The solutions as text, one line each; five joints add the roll error.

@@ -12,9 +12,9 @@ use dhgen_codegen::description::{Actuator, Convention, DhRow, Joint, JointKind, 
 use dhgen_codegen::ik::{Family, Solver, recognise};
 use dhgen_runtime::DhChain;
 use dhgen_runtime::ik::{
-    IK_GENERAL_SOLUTIONS, IkSolutionSet, ik_free, ik_general, ik_pieper, ik_pieper_five,
-    ik_pieper_position, ik_pieper_position_roll, ik_planar, ik_polish, ik_polish_to,
-    ik_three_parallel, ik_two_joint, ik_ur, ik_wrist,
+    IK_GENERAL_SOLUTIONS, IkSolutionSet, ik_calibrated, ik_free, ik_general, ik_pieper,
+    ik_pieper_five, ik_pieper_position, ik_pieper_position_roll, ik_planar, ik_polish,
+    ik_polish_to, ik_three_parallel, ik_two_joint, ik_ur, ik_wrist,
 };
 use dhgen_runtime::nalgebra::SVector;
 use proptest::prelude::*;
@@ -200,8 +200,10 @@ fn round_trip<const N: usize>(r: &Robot, q: &[f64]) -> Result<(), String> {
         }
     }
     let qa: [f64; N] = std::array::from_fn(|i| q[i]);
-    let near_singular =
-        q[4].sin().abs() < 1e-6 || q[2].sin().abs() < 1e-6 || near_singular(&chain, &qa);
+    let near_singular = q[4].sin().abs() < 1e-6
+        || q[2].sin().abs() < 1e-6
+        || near_singular(&chain, &qa)
+        || (N == 5 && near_singular_5d(&chain, &qa));
     if !near_singular
         && !contains(
             r,
@@ -212,6 +214,31 @@ fn round_trip<const N: usize>(r: &Robot, q: &[f64]) -> Result<(), String> {
         return Err(format!("q = {q:?} not among {:?}", sols.as_slice()));
     }
     Ok(())
+}
+
+/// A five-joint arm near a singular configuration of its 5-D target (the
+/// tool point and the tool axis): the smallest singular value of the
+/// position rows and the two angular rows square to the tool axis below
+/// 1e-5.
+fn near_singular_5d<const N: usize>(chain: &DhChain<N>, q: &[f64; N]) -> bool {
+    let qv = SVector::from(*q);
+    let j = chain.jacobian(&qv);
+    let z = chain.fk(&qv).fixed_view::<3, 1>(0, 2).into_owned();
+    let x = z.cross(&dhgen_runtime::nalgebra::Vector3::x());
+    let x = if x.norm() > 0.1 {
+        x
+    } else {
+        z.cross(&dhgen_runtime::nalgebra::Vector3::y())
+    }
+    .normalize();
+    let y = z.cross(&x);
+    let w = j.fixed_view::<3, N>(3, 0).into_owned();
+    let mut j5 = dhgen_runtime::nalgebra::DMatrix::<f64>::zeros(5, N);
+    j5.view_mut((0, 0), (3, N))
+        .copy_from(&j.fixed_view::<3, N>(0, 0));
+    j5.row_mut(3).copy_from(&(x.transpose() * w).row(0));
+    j5.row_mut(4).copy_from(&(y.transpose() * w).row(0));
+    j5.singular_values().min() < 1e-5
 }
 
 proptest! {
@@ -702,7 +729,7 @@ proptest! {
 /// nominal structure's singularities, never returned wrong).
 fn calibrated_round_trip(r: &Robot, qs: &[Vec<f64>]) -> Result<(), String> {
     polished_round_trip(r, qs, 15, |solver, fk, jacobian, target| {
-        let Solver::Calibrated(nominal) = solver else {
+        let Solver::Calibrated(nominal, _) = solver else {
             return None;
         };
         let rough = match nominal.as_ref() {
@@ -722,6 +749,32 @@ fn calibrated_round_trip(r: &Robot, qs: &[Vec<f64>]) -> Result<(), String> {
             .as_slice()
             .to_vec(),
         )
+    })
+}
+
+/// UR-type arms with every DH entry moved by up to 2e-4: the nominal UR
+/// closed form polished, and the general solver on the real table where the
+/// nominal one is near its singularities (`ik_calibrated`). q is found in at
+/// least 19 of every 20 configurations.
+fn calibrated_ur_round_trip(r: &Robot, qs: &[Vec<f64>]) -> Result<(), String> {
+    polished_round_trip(r, qs, 19, |solver, fk, jacobian, target| {
+        let Solver::Calibrated(nominal, general) = solver else {
+            return None;
+        };
+        let Solver::Ur(t) = nominal.as_ref() else {
+            return None;
+        };
+        let rough = ik_ur::<6>(t, &FREE, target);
+        let sols: IkSolutionSet<6, IK_GENERAL_SOLUTIONS> = ik_calibrated(
+            fk,
+            |q| (fk(q), jacobian(q)),
+            &FREE,
+            &[false; 6],
+            &rough,
+            general.as_deref(),
+            target,
+        );
+        Some(sols.as_slice().to_vec())
     })
 }
 
@@ -797,6 +850,26 @@ proptest! {
             j.dh.d += offsets_cal[3 * i + 2];
         }
         let res = calibrated_round_trip(&r, &qs);
+        prop_assert!(res.is_ok(), "{}", res.unwrap_err());
+    }
+
+    /// Random UR-type arms (both signs of every right angle, any lengths
+    /// and offsets), every DH entry moved by a calibration-sized amount.
+    #[test]
+    fn random_calibrated_ur_arms_round_trip(
+        lengths in prop::collection::vec(prop_oneof![0.05f64..0.6, -0.6f64..-0.05], 8),
+        signs in (any::<bool>(), any::<bool>(), any::<bool>()),
+        offsets in prop::collection::vec(-3.0f64..3.0, 6),
+        offsets_cal in prop::collection::vec(prop_oneof![1e-5f64..2e-4, -2e-4f64..-1e-5], 18),
+        qs in prop::collection::vec(prop::collection::vec(-3.1f64..3.1, 6), 20),
+    ) {
+        let mut r = robot(6, &lengths, [signs.0, signs.1, signs.2], &offsets, lengths[7]);
+        for (i, j) in r.joints.iter_mut().enumerate() {
+            j.dh.alpha += offsets_cal[3 * i];
+            j.dh.a += offsets_cal[3 * i + 1];
+            j.dh.d += offsets_cal[3 * i + 2];
+        }
+        let res = calibrated_ur_round_trip(&r, &qs);
         prop_assert!(res.is_ok(), "{}", res.unwrap_err());
     }
 }

@@ -54,10 +54,33 @@ pub const TOLERANCE: f64 = 1e-9;
 /// calibrated instance of the structure with that length 0.
 pub const CALIBRATION_LENGTH: f64 = 1e-3;
 
-/// The reach slack of a calibrated arm's nominal table (UR family and the
-/// subproblem solvers; see `IkUrTable::slack`, `subproblems::ik_sp4`): 1 %,
-/// far more than calibration offsets move the reach.
+/// The least reach slack of a calibrated arm's nominal table (UR family and
+/// the subproblem solvers; see `IkUrTable::slack`, `subproblems::ik_sp4`):
+/// 1 %, far more than calibration offsets move the reach of an arm of
+/// ordinary size (see `calibration_slack`).
 pub const CALIBRATION_SLACK: f64 = 1e-2;
+
+/// The reach slack of a calibrated arm's nominal table: `CALIBRATION_SLACK`,
+/// or five times the relative size of the calibration (the largest length
+/// moved over the shortest non-zero length of the nominal table, plus the
+/// largest twist moved) where that is more: a small arm's reach moves by
+/// more than 1 % under offsets of a fraction of a millimetre.
+fn calibration_slack(nominal: &Robot, length: f64, angle: f64) -> f64 {
+    let shortest = nominal
+        .joints
+        .iter()
+        .flat_map(|j| [j.dh.a, j.dh.d])
+        .chain(nominal.tool.iter().flat_map(|t| [t.a, t.d]))
+        .map(f64::abs)
+        .filter(|x| *x > CALIBRATION_LENGTH)
+        .fold(f64::INFINITY, f64::min);
+    let relative = if shortest.is_finite() {
+        length / shortest
+    } else {
+        0.0
+    };
+    CALIBRATION_SLACK.max(5.0 * (relative + angle))
+}
 
 /// How far (rad) a twist may be from a multiple of 90 degrees for a
 /// six-joint table to count as a calibrated instance of the structure with
@@ -105,6 +128,9 @@ pub enum Family {
         length: f64,
         /// The largest twist moved to reach it (rad).
         angle: f64,
+        /// The general solver on the real table backs the closed form up
+        /// near the nominal structure's singularities (six revolute joints).
+        general: bool,
     },
     /// Six revolute joints, three consecutive axes parallel (2-4, or 3-5
     /// when `reversed`), any other geometry: the product-of-exponentials
@@ -179,8 +205,10 @@ pub enum Solver {
     Parallel(IkParallelTable),
     /// The seven-joint solver with one joint held.
     Free(IkFreeTable),
-    /// The nominal structure's solver, polished on the real table.
-    Calibrated(Box<Solver>),
+    /// The nominal structure's solver, polished on the real table; and the
+    /// real table's general-solver table (six revolute joints), asked where
+    /// the polished set is in doubt.
+    Calibrated(Box<Solver>, Option<Box<IkGeneralTable>>),
     /// The general six-joint solver (its table is large: boxed).
     General(Box<IkGeneralTable>),
     /// The two-joint position solver.
@@ -214,9 +242,15 @@ impl Family {
                 nominal,
                 length,
                 angle,
+                general,
             } => {
+                let backup = if *general {
+                    "; near its singularities also the general 6R solver on the real table"
+                } else {
+                    ""
+                };
                 return format!(
-                    "calibrated: within {length:.1e} m and {angle:.1e} rad of a solvable table; its closed form ({}), every branch polished by Newton's method on the real table (non-converging branches dropped)",
+                    "calibrated: within {length:.1e} m and {angle:.1e} rad of a solvable table; its closed form ({}), every branch polished by Newton's method on the real table (non-converging branches dropped){backup}",
                     nominal.describe()
                 );
             }
@@ -561,21 +595,26 @@ pub fn recognise_with(
     six_joint(&chain, ur)
         .or_else(|why| match snapped(robot) {
             Some((nominal, length, angle)) => {
-                let chain = standard_chain(&nominal);
-                six_joint(&chain, self::ur(&chain))
+                let nominal_chain = standard_chain(&nominal);
+                six_joint(&nominal_chain, self::ur(&nominal_chain))
                     .map(|(family, mut solver)| {
+                        let slack = calibration_slack(&nominal, length, angle);
                         match &mut solver {
-                            Solver::Ur(t) => t.slack = CALIBRATION_SLACK,
-                            Solver::Pieper(t) => t.chain.slack = CALIBRATION_SLACK,
-                            Solver::Parallel(t) => t.chain.slack = CALIBRATION_SLACK,
+                            Solver::Ur(t) => t.slack = slack,
+                            Solver::Pieper(t) => t.chain.slack = slack,
+                            Solver::Parallel(t) => t.chain.slack = slack,
                             _ => {}
                         }
+                        // The fallback near the nominal structure's
+                        // singularities: the general solver on the real table.
+                        let general = decomposition::general(&chain.poe()).ok().map(Box::new);
                         let family = Family::Calibrated {
                             nominal: Box::new(family),
                             length,
                             angle,
+                            general: general.is_some(),
                         };
-                        (family, Solver::Calibrated(Box::new(solver)))
+                        (family, Solver::Calibrated(Box::new(solver), general))
                     })
                     .map_err(|_| why)
             }

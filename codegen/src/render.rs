@@ -284,8 +284,16 @@ fn ik_closed_form_items(family: &Family, solver: &crate::ik::Solver) -> TokenStr
     let specific = match solver {
         crate::ik::Solver::Free(t) => free_joint_items(t),
         crate::ik::Solver::General(t) => general_items(t),
-        crate::ik::Solver::Calibrated(nominal) => {
+        crate::ik::Solver::Calibrated(nominal, general) => {
             let (table, call, kernel) = solver_table(nominal);
+            let (general_table, general_arg, fallback) = match general {
+                Some(g) => (
+                    general_table_item(g),
+                    quote!(Some(&IK_GENERAL_TABLE)),
+                    " Where that set is in doubt (the nominal closed form near a singular configuration of its structure, or a branch lost), the general solver on the real table adds every real solution (`IK_GENERAL_TABLE`).",
+                ),
+                None => (quote!(), quote!(None), ""),
+            };
             let doc = format!(
                 " The closed form of the nominal structure this calibrated table lies near (see `{kernel}`): every branch, to about the calibration offsets."
             );
@@ -295,18 +303,22 @@ fn ik_closed_form_items(family: &Family, solver: &crate::ik::Solver) -> TokenStr
                 #[doc = ""]
                 #[doc = #IK_NON_FINITE]
                 #[must_use]
-                pub fn ik_nominal(target: &[[f64; 4]; 4]) -> IkSolutions {
+                pub fn ik_nominal(target: &[[f64; 4]; 4]) -> IkSolutionSet<DOF> {
                     #call
                 }
+                #general_table
                 /// Closed-form inverse kinematics of this calibrated arm: every branch of
                 /// `ik_nominal` polished by Newton's method on `fk` and `fk_jacobian` (see
-                /// `dhgen_kernels::polish::ik_polish`); a branch that does not converge
+                /// `dhgen_kernels::calibrated::ik_calibrated`); a branch that does not converge
                 /// is dropped.
+                #[doc = #fallback]
                 #[doc = ""]
                 #[doc = #IK_NON_FINITE]
                 #[must_use]
                 pub fn ik(target: &[[f64; 4]; 4]) -> IkSolutions {
-                    kernels::polish::ik_polish(fk, fk_jacobian, &LIMITS, &PRISMATIC, &ik_nominal(target), target)
+                    kernels::calibrated::ik_calibrated::<PlatformMath, { kernels::solutions::MAX_IK_SOLUTIONS }, MAX_IK_SOLUTIONS>(
+                        fk, fk_jacobian, &LIMITS, &PRISMATIC, &ik_nominal(target), #general_arg, target,
+                    )
                 }
             }
         }
@@ -340,7 +352,9 @@ fn ik_closed_form_items(family: &Family, solver: &crate::ik::Solver) -> TokenStr
         }
     };
     let capacity = proc_macro2::Literal::usize_unsuffixed(match solver {
-        crate::ik::Solver::General(_) => dhgen_kernels::raghavan_roth::IK_GENERAL_SOLUTIONS,
+        crate::ik::Solver::General(_) | crate::ik::Solver::Calibrated(_, Some(_)) => {
+            dhgen_kernels::raghavan_roth::IK_GENERAL_SOLUTIONS
+        }
         _ => dhgen_kernels::MAX_IK_SOLUTIONS,
     });
     quote! {
@@ -508,7 +522,7 @@ fn solver_table(solver: &crate::ik::Solver) -> (TokenStream, TokenStream, &'stat
         ),
         // Not nested: `derive` wraps only the structured six-joint solvers.
         crate::ik::Solver::Free(_)
-        | crate::ik::Solver::Calibrated(_)
+        | crate::ik::Solver::Calibrated(..)
         | crate::ik::Solver::General(_) => (quote!(), quote!(IkSolutionSet::empty()), ""),
     }
 }
@@ -540,28 +554,43 @@ fn pieper_table(
 
 /// An `IkChain` literal.
 fn chain_literal(c: &crate::ik::IkChain) -> TokenStream {
-    let (h, p, r6t) = (rows(&c.h), rows(&c.p), rows(&c.r6t));
-    let (reversed, slack) = (c.reversed, emit::literal(c.slack));
-    quote!(IkChain { h: #h, p: #p, r6t: #r6t, reversed: #reversed, slack: #slack })
+    chain_literal_named(c, quote!(IkChain))
 }
 
-/// The table, `ik_unpolished` and `ik` of a general six-joint arm.
-fn general_items(t: &crate::ik::IkGeneralTable) -> TokenStream {
+/// An `IkChain` literal with the type spelt `name`.
+fn chain_literal_named(c: &crate::ik::IkChain, name: TokenStream) -> TokenStream {
+    let (h, p, r6t) = (rows(&c.h), rows(&c.p), rows(&c.r6t));
+    let (reversed, slack) = (c.reversed, emit::literal(c.slack));
+    quote!(#name { h: #h, p: #p, r6t: #r6t, reversed: #reversed, slack: #slack })
+}
+
+/// The `IK_GENERAL_TABLE` constant (its types spelt by their paths, so that
+/// it sits beside any other table's imports).
+fn general_table_item(t: &crate::ik::IkGeneralTable) -> TokenStream {
     let allow = emit::allow_attrs();
-    let (chain, left) = (chain_literal(&t.chain), rows(&t.left));
+    let chain = chain_literal_named(&t.chain, quote!(kernels::tables::IkChain));
+    let left = rows(&t.left);
     let length = emit::literal(t.length);
     let hidden = proc_macro2::Literal::usize_unsuffixed(t.hidden);
     let multiply_last = t.multiply_last;
     quote! {
-        pub use kernels::tables::{IkChain, IkGeneralTable};
         /// This robot's constants for the general solver: its chain in
         /// product-of-exponentials form at q = 0 (lengths in units of
         /// `length`) and the left side of Raghavan and Roth's equations.
         #allow
-        pub const IK_GENERAL_TABLE: IkGeneralTable = IkGeneralTable {
+        pub const IK_GENERAL_TABLE: kernels::tables::IkGeneralTable = kernels::tables::IkGeneralTable {
             chain: #chain, length: #length, hidden: #hidden, multiply_last: #multiply_last,
             left: #left,
         };
+    }
+}
+
+/// The table, `ik_unpolished` and `ik` of a general six-joint arm.
+fn general_items(t: &crate::ik::IkGeneralTable) -> TokenStream {
+    let table = general_table_item(t);
+    quote! {
+        pub use kernels::tables::{IkChain, IkGeneralTable};
+        #table
         /// Every real solution of the elimination, to about 1e-10 (see
         /// `dhgen_kernels::raghavan_roth::ik_general`), before the polish: up
         /// to `IK_GENERAL_CANDIDATES`, near-repeats of one solution included.

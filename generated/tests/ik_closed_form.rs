@@ -472,18 +472,13 @@ fn panda_round_trip_with_joint_7_held() {
 }
 
 /// A calibrated UR10e (every DH entry off by up to 2e-4): the nominal UR
-/// closed form polished by Newton's method on the real table. Within about
-/// 0.2 rad of the nominal arm's elbow (sin q3 = 0) or wrist (sin q5 = 0)
-/// singularity a branch may be lost (its Newton iteration leaves for the
-/// other root or stalls): at most 1 in 1,000 configurations, and only there.
+/// closed form polished by Newton's method on the real table, and near the
+/// nominal structure's singularities the general solver on the real table
+/// as well. Held to the closed forms' standard: misses only near a singular
+/// configuration, at most 1 in 10,000.
 #[test]
 fn ur10e_calibrated_round_trip() {
-    let arm = Arm {
-        excused: |q, _| q[2].sin().abs() < 0.2 || q[4].sin().abs() < 0.2,
-        miss_rate: 1e-3,
-        ..arm!(ur10e_calibrated)
-    };
-    six_joint_round_trip(arm, 0x10e);
+    six_joint_round_trip(arm!(ur10e_calibrated), 0x10e);
 }
 
 /// Each module says which structure its closed form was derived from.

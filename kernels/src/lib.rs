@@ -11,7 +11,8 @@
 //!   a point, in product-of-exponentials form), built on the Paden-Kahan
 //!   [`subproblems`]; [`free_joint`] (seven-joint arms with one joint held);
 //!   [`three_parallel`] (six joints with three consecutive parallel axes);
-//!   [`polish`] (Newton refinement for calibrated arms);
+//!   [`polish`] (Newton refinement) and [`calibrated`] (calibrated arms:
+//!   the nominal closed form polished, the general solver where in doubt);
 //!   [`raghavan_roth`] (the general six-joint arm, every real solution),
 //!   with the small dense linear algebra of [`dense`];
 //!   each
@@ -34,6 +35,7 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+pub mod calibrated;
 pub mod dense;
 pub mod dh;
 pub mod free_joint;
@@ -71,7 +73,8 @@ pub use tables::{
 /// compiled here. Each refers to its siblings through `super::`, so the set
 /// pasted as `mod kernels { pub mod name { text } ... }` compiles as it does
 /// here.
-pub const SOURCES: [(&str, &str); 21] = [
+pub const SOURCES: [(&str, &str); 22] = [
+    ("calibrated", include_str!("calibrated.rs")),
     ("dense", include_str!("dense.rs")),
     ("dh", include_str!("dh.rs")),
     ("free_joint", include_str!("free_joint.rs")),

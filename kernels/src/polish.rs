@@ -17,6 +17,10 @@ use super::tables::IkChain;
 /// Newton iterations per branch at most.
 pub const IK_POLISH_ITERATIONS: usize = 24;
 
+/// The largest joint step of one Newton iteration (rad, or m): near a
+/// singular configuration the full step overshoots into another basin.
+pub const IK_POLISH_STEP: f64 = 0.5;
+
 /// The pose error below which a branch has converged: the largest entry of
 /// the difference of the two poses' top three rows (m for the position,
 /// dimensionless for the rotation).
@@ -48,14 +52,9 @@ fn ik_error(c: &[[f64; 4]; 4], t: &[[f64; 4]; 4]) -> ([f64; 6], f64) {
     (e, worst)
 }
 
-/// Every solution in `nominal` (a closed form of the nearest solvable
-/// structure) refined by Newton's method on the arm's forward kinematics
-/// (`fk`) and its geometric Jacobian (`fk_jacobian` gives both at one
-/// configuration) until its pose is within `IK_POLISH_TOLERANCE` of
-/// `target`; the others are dropped, and those that converge to one already
-/// found (the output holds `MO`: the general solver's candidates are more
-/// than its solutions). Branch flags are kept; angles are wrapped into the
-/// limits.
+/// Newton's method from `q` until the pose is within `IK_POLISH_TOLERANCE`
+/// of `target` (`None` if it is not after `IK_POLISH_ITERATIONS` steps or
+/// the Jacobian is singular).
 ///
 /// Every step uses the Jacobian at the current configuration, so the error
 /// squares from one step to the next: a branch that starts within
@@ -63,7 +62,80 @@ fn ik_error(c: &[[f64; 4]; 4], t: &[[f64; 4]; 4]) -> ([f64; 6], f64) {
 /// below 1e-7 the next one is predicted below the tolerance, and that pose
 /// is evaluated without the Jacobian (which is computed only if it is still
 /// needed).
+///
+/// With solutions in `away`, the steps are those of Newton's method on the
+/// error deflated by them, `f(q) / prod_k |q - a_k|` (Brown & Gearhart 1971;
+/// Allgower & Georg 1990, sec. 11.5): the plain step `dq` divided by
+/// `1 + sum_k u_k . dq`, `u_k = (q - a_k) / |q - a_k|^2` (angles wrapped),
+/// which repels the iteration from the roots already found and leaves the
+/// others' quadratic convergence intact. Every step is held to
+/// `IK_POLISH_STEP` in each joint.
 #[allow(clippy::needless_range_loop)] // index loops over small fixed arrays
+#[inline(always)]
+fn ik_newton(
+    fk: &impl Fn(&[f64; 6]) -> [[f64; 4]; 4],
+    fk_jacobian: &impl Fn(&[f64; 6]) -> ([[f64; 4]; 4], [[f64; 6]; 6]),
+    prismatic: &[bool; 6],
+    mut q: [f64; 6],
+    target: &[[f64; 4]; 4],
+    away: &[[f64; 6]],
+) -> Option<[f64; 6]> {
+    let mut last = f64::INFINITY;
+    for _ in 0..IK_POLISH_ITERATIONS {
+        let (pose, jacobian) = if last < 1e-7 {
+            (fk(&q), None)
+        } else {
+            let (pose, jacobian) = fk_jacobian(&q);
+            (pose, Some(jacobian))
+        };
+        let (e, worst) = ik_error(&pose, target);
+        if worst < IK_POLISH_TOLERANCE {
+            return Some(q);
+        }
+        let jacobian = jacobian.unwrap_or_else(|| fk_jacobian(&q).1);
+        let mut dq = ik_lu(jacobian)?.solve(&e);
+        let mut scale = 1.0;
+        if !away.is_empty() {
+            let mut along = 0.0;
+            for a in away {
+                let mut d = [0.0; 6];
+                for j in 0..6 {
+                    d[j] = if prismatic[j] {
+                        q[j] - a[j]
+                    } else {
+                        ik_wrap(q[j] - a[j], f64::NEG_INFINITY, f64::INFINITY)
+                    };
+                }
+                let dd: f64 = d.iter().map(|x| x * x).sum();
+                if dd > 0.0 {
+                    along += (0..6).map(|j| d[j] * dq[j]).sum::<f64>() / dd;
+                }
+            }
+            scale = 1.0 / (1.0 + along);
+        }
+        let big = dq.iter().fold(0.0f64, |m, x| m.max((x * scale).abs()));
+        if big > IK_POLISH_STEP {
+            scale *= IK_POLISH_STEP / big;
+        }
+        if scale != 1.0 {
+            dq.iter_mut().for_each(|x| *x *= scale);
+        }
+        for j in 0..6 {
+            q[j] += dq[j];
+        }
+        last = worst;
+    }
+    None
+}
+
+/// Every solution in `nominal` (a closed form of the nearest solvable
+/// structure) refined by Newton's method on the arm's forward kinematics
+/// (`fk`) and its geometric Jacobian (`fk_jacobian` gives both at one
+/// configuration) until its pose is within `IK_POLISH_TOLERANCE` of
+/// `target` (`ik_newton`); the others are dropped, and those that converge
+/// to one already found (the output holds `MO`: the general solver's
+/// candidates are more than its solutions). Branch flags are kept; angles
+/// are wrapped into the limits.
 #[inline(always)]
 pub fn ik_polish_to<const MI: usize, const MO: usize>(
     fk: impl Fn(&[f64; 6]) -> [[f64; 4]; 4],
@@ -73,34 +145,28 @@ pub fn ik_polish_to<const MI: usize, const MO: usize>(
     nominal: &IkSolutionSet<6, MI>,
     target: &[[f64; 4]; 4],
 ) -> IkSolutionSet<6, MO> {
+    ik_polish_deflating(fk, fk_jacobian, limits, prismatic, nominal, target, false)
+}
+
+/// `ik_polish_to`; with `deflate`, a branch whose iteration stalls or
+/// reaches a solution already found is started again with its steps
+/// deflated by the solutions found so far (`ik_newton`). Near a singular
+/// configuration of the nominal arm two of its branches lie close together,
+/// and on the real arm both may run to the same root; the deflated restart
+/// finds the other.
+#[allow(clippy::needless_range_loop)] // index loops over small fixed arrays
+#[inline(always)]
+pub(crate) fn ik_polish_deflating<const MI: usize, const MO: usize>(
+    fk: impl Fn(&[f64; 6]) -> [[f64; 4]; 4],
+    fk_jacobian: impl Fn(&[f64; 6]) -> ([[f64; 4]; 4], [[f64; 6]; 6]),
+    limits: &[[f64; 2]; 6],
+    prismatic: &[bool; 6],
+    nominal: &IkSolutionSet<6, MI>,
+    target: &[[f64; 4]; 4],
+    deflate: bool,
+) -> IkSolutionSet<6, MO> {
     let mut out = IkSolutionSet::empty();
-    for k in 0..nominal.len() {
-        let mut q = nominal.as_slice()[k];
-        let mut converged = false;
-        let mut last = f64::INFINITY;
-        for _ in 0..IK_POLISH_ITERATIONS {
-            let (pose, jacobian) = if last < 1e-7 {
-                (fk(&q), None)
-            } else {
-                let (pose, jacobian) = fk_jacobian(&q);
-                (pose, Some(jacobian))
-            };
-            let (e, worst) = ik_error(&pose, target);
-            if worst < IK_POLISH_TOLERANCE {
-                converged = true;
-                break;
-            }
-            let jacobian = jacobian.unwrap_or_else(|| fk_jacobian(&q).1);
-            let Some(f) = ik_lu(jacobian) else { break };
-            let dq = f.solve(&e);
-            for j in 0..6 {
-                q[j] += dq[j];
-            }
-            last = worst;
-        }
-        if !converged {
-            continue;
-        }
+    let wrapped = |mut q: [f64; 6]| {
         let mut within = true;
         for j in 0..6 {
             let [lo, hi] = limits[j];
@@ -109,12 +175,28 @@ pub fn ik_polish_to<const MI: usize, const MO: usize>(
             }
             within &= q[j] >= lo && q[j] <= hi;
         }
-        out.push(q, nominal.branch(k).unwrap_or_default(), 0.0, within);
+        (q, within)
+    };
+    for k in 0..nominal.len() {
+        let start = nominal.as_slice()[k];
+        let mut found = ik_newton(&fk, &fk_jacobian, prismatic, start, target, &[]).map(wrapped);
+        let lost = found.is_none_or(|(q, _)| out.contains(&q));
+        if deflate && lost && !out.is_empty() {
+            found = ik_newton(&fk, &fk_jacobian, prismatic, start, target, out.as_slice())
+                .map(wrapped)
+                .or(found);
+        }
+        if let Some((q, within)) = found {
+            out.push(q, nominal.branch(k).unwrap_or_default(), 0.0, within);
+        }
     }
     out
 }
 
-/// `ik_polish_to` into a set of the nominal one's capacity.
+/// `ik_polish_to` into a set of the nominal one's capacity, for a
+/// calibrated arm: a branch lost near a singular configuration of the
+/// nominal arm (its iteration stalls or joins another branch's root) is
+/// started again, deflated by the roots found (`ik_newton`).
 #[inline(always)]
 pub fn ik_polish<const M: usize>(
     fk: impl Fn(&[f64; 6]) -> [[f64; 4]; 4],
@@ -124,7 +206,7 @@ pub fn ik_polish<const M: usize>(
     nominal: &IkSolutionSet<6, M>,
     target: &[[f64; 4]; 4],
 ) -> IkSolutionSet<6, M> {
-    ik_polish_to(fk, fk_jacobian, limits, prismatic, nominal, target)
+    ik_polish_deflating(fk, fk_jacobian, limits, prismatic, nominal, target, true)
 }
 
 /// The pose of a chain in product-of-exponentials form (`tables::IkChain`,

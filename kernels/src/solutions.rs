@@ -29,6 +29,7 @@ pub struct IkSolutionSet<const N: usize, const M: usize = MAX_IK_SOLUTIONS> {
     roll: [f64; M],
     within: [bool; M],
     len: usize,
+    doubtful: bool,
 }
 
 impl<const N: usize, const M: usize> IkSolutionSet<N, M> {
@@ -44,6 +45,7 @@ impl<const N: usize, const M: usize> IkSolutionSet<N, M> {
             roll: [0.0; M],
             within: [false; M],
             len: 0,
+            doubtful: false,
         }
     }
 
@@ -60,6 +62,20 @@ impl<const N: usize, const M: usize> IkSolutionSet<N, M> {
     /// True when there is none (out of reach, or an invalid target).
     pub fn is_empty(&self) -> bool {
         self.len == 0
+    }
+
+    /// True when the solver may have missed solutions: a calibrated arm's
+    /// nominal closed form near a singular configuration of its structure,
+    /// where the nominal branches are poor starting points for the real arm
+    /// (`calibrated::ik_calibrated` then asks the general solver).
+    pub fn is_doubtful(&self) -> bool {
+        self.doubtful
+    }
+
+    /// Marks the set as possibly incomplete (`is_doubtful`).
+    #[inline]
+    pub(crate) fn doubt(&mut self) {
+        self.doubtful = true;
     }
 
     /// Every solution found, within the limits or not.
@@ -103,23 +119,26 @@ impl<const N: usize, const M: usize> IkSolutionSet<N, M> {
             .min_by(|a, b| dist(a).total_cmp(&dist(b)))
     }
 
-    /// Adds a solution unless an equal one (to 1e-9, angles also up to one
-    /// turn) is there: branches that meet at a boundary are merged.
+    /// Whether a solution equal to `q` (to 1e-9, angles also up to one turn)
+    /// is there.
     #[inline]
-    pub(crate) fn push(&mut self, q: [f64; N], branch: IkBranch, roll: f64, within: bool) {
-        if self.len == M || !q.iter().all(|x| x.is_finite()) {
-            return;
-        }
+    pub(crate) fn contains(&self, q: &[f64; N]) -> bool {
         // Equal up to whole turns too: -pi and pi are one angle when both
         // lie within the limits.
         let same = |a: f64, b: f64| {
             let d = (a - b).abs();
             d < 1e-9 || (d - 2.0 * core::f64::consts::PI).abs() < 1e-9
         };
-        if self.q[..self.len]
+        self.q[..self.len]
             .iter()
-            .any(|s| s.iter().zip(&q).all(|(a, b)| same(*a, *b)))
-        {
+            .any(|s| s.iter().zip(q).all(|(a, b)| same(*a, *b)))
+    }
+
+    /// Adds a solution unless an equal one (`contains`) is there: branches
+    /// that meet at a boundary are merged.
+    #[inline]
+    pub(crate) fn push(&mut self, q: [f64; N], branch: IkBranch, roll: f64, within: bool) {
+        if self.len == M || !q.iter().all(|x| x.is_finite()) || self.contains(&q) {
             return;
         }
         self.q[self.len] = q;

@@ -16,6 +16,19 @@ use super::rotations::{
 use super::solutions::{IkBranch, IkSolutionSet, ik_wrap};
 use super::tables::IkUrTable;
 
+/// How near (the sine of the angle) a calibrated arm's nominal table may come
+/// to a singular configuration of its structure (shoulder, elbow or wrist)
+/// before its solution set is marked doubtful (`IkSolutionSet::is_doubtful`):
+/// there the calibration offsets move the real branches by far more than
+/// they are, and Newton's method from the nominal ones may lose some.
+pub const IK_CALIBRATED_DOUBT: f64 = 0.02;
+
+/// How far beyond the reach of a calibrated arm's nominal table a target may
+/// lie (relative, in units of the table's `slack`), at the shoulder or the
+/// elbow, before the empty branch is believed: closer than this its solution
+/// set is marked doubtful, since the real arm may still reach it.
+pub const IK_CALIBRATED_REACH: f64 = 3.0;
+
 /// The closed-form solutions for a target pose (row-major, base to tool).
 /// Six joints: the full pose; five joints: the tool position and the tool z
 /// axis (a 5-D target), each solution reporting its roll error. Out of reach,
@@ -50,6 +63,18 @@ pub fn ik_ur<M: Math, const N: usize>(
     // above the arm plane: s1 (sin th1 x - cos th1 y) = d2 + d3 + d4.
     let h = t.d[1] + t.d[2] + t.d[3];
     let (th1s, n1) = ik_trig::<M>(-c[1], c[0], h / t.s1, t.slack);
+    // A calibrated arm's nominal table within IK_CALIBRATED_DOUBT of its
+    // shoulder singularity (the wrist point on the cylinder of radius h about
+    // axis 1: sin delta of `ik_trig` small).
+    // Or beyond its reach there by less than IK_CALIBRATED_REACH slacks,
+    // which the real arm may still reach.
+    if t.slack > 0.0 {
+        let rr = c[0] * c[0] + c[1] * c[1];
+        let far = (1.0 + IK_CALIBRATED_REACH * t.slack) * (1.0 + IK_CALIBRATED_REACH * t.slack);
+        if rr - h * h < IK_CALIBRATED_DOUBT * IK_CALIBRATED_DOUBT * rr && h * h < far * rr {
+            out.doubt();
+        }
+    }
     // Five joints: no joint 6, and the roll stays free (c of the wrist is the roll error).
     let c_singular = if N == 6 { -t.theta[5] } else { 0.0 };
     // First every angle as an atan2 argument pair, then all the atan2 at once.
@@ -65,7 +90,15 @@ pub fn ik_ur<M: Math, const N: usize>(
         let to1 = |v: [f64; 3]| ik_rx_quarter_t(t.s1, ik_rz_t(c1, sn1, v));
         let w1 = to1([c[0], c[1], c[2] - t.d[0]]);
         // R16 = Rz(psi) Rx(s4) Rz(th5) Rx(s5) Rz(th6), psi = th2 + th3 + th4 (2-7..2-11).
-        let (wrists, n5) = ik_wrist_angles::<M>(to1(z), to1(xn), t.s4, t.s5, c_singular, &mut ang);
+        let z1 = to1(z);
+        // Near the wrist singularity (|sin th5| = |z1_xy| small) the nominal
+        // wrist splits th4 and th6 by the calibration offsets' noise.
+        if t.slack > 0.0
+            && z1[0] * z1[0] + z1[1] * z1[1] < IK_CALIBRATED_DOUBT * IK_CALIBRATED_DOUBT
+        {
+            out.doubt();
+        }
+        let (wrists, n5) = ik_wrist_angles::<M>(z1, to1(xn), t.s4, t.s5, c_singular, &mut ang);
         for (i5, wr) in wrists[..n5].iter().enumerate() {
             // o4 = o5 - d5 z4, z4 = Rz(psi) Rx(s4) e_z in frame 1; then the planar
             // 2R (2-12..2-16): (x, y) = a2 (c2, s2) + a3 (c23, s23).
@@ -73,10 +106,18 @@ pub fn ik_ur<M: Math, const N: usize>(
             let y = w1[1] + t.d[4] * t.s4 * wr.ca;
             let c3 = (x * x + y * y - t.a2 * t.a2 - t.a3 * t.a3) / (2.0 * t.a2 * t.a3);
             if c3.abs() > 1.0 + 1e-12 + t.slack || c3.is_nan() {
+                // Beyond the nominal elbow's reach, perhaps not the real one's.
+                if t.slack > 0.0 && c3.abs() < 1.0 + IK_CALIBRATED_REACH * t.slack {
+                    out.doubt();
+                }
                 continue;
             }
             let c3 = ik_reflect(c3, t.slack);
             let s3 = M::sqrt((1.0 - c3 * c3).max(0.0));
+            // Near the elbow singularity (stretched or folded).
+            if t.slack > 0.0 && s3 < IK_CALIBRATED_DOUBT {
+                out.doubt();
+            }
             let lanes = [
                 ang.add(s3, c3),
                 ang.add(y, x),

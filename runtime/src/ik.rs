@@ -138,6 +138,31 @@ pub fn ik_free(
 
 pub use dhgen_kernels::polish::{ik_polish, ik_polish_to};
 
+/// Every solution of a calibrated arm: the nominal closed form's `nominal`
+/// polished on the arm's `fk` and `fk_jacobian`, and where that set is in
+/// doubt the general solver's on the real table `general` (see
+/// [`dhgen_kernels::calibrated::ik_calibrated`]).
+#[allow(clippy::too_many_arguments)]
+pub fn ik_calibrated<const MI: usize, const MO: usize>(
+    fk: impl Fn(&[f64; 6]) -> [[f64; 4]; 4],
+    fk_jacobian: impl Fn(&[f64; 6]) -> ([[f64; 4]; 4], [[f64; 6]; 6]),
+    limits: &[[f64; 2]; 6],
+    prismatic: &[bool; 6],
+    nominal: &IkSolutionSet<6, MI>,
+    general: Option<&IkGeneralTable>,
+    target: &[[f64; 4]; 4],
+) -> IkSolutionSet<6, MO> {
+    dhgen_kernels::calibrated::ik_calibrated::<Libm, MI, MO>(
+        fk,
+        fk_jacobian,
+        limits,
+        prismatic,
+        nominal,
+        general,
+        target,
+    )
+}
+
 /// Every real solution of a general six-joint arm with table `t`, before the
 /// Newton polish (see [`dhgen_kernels::raghavan_roth::ik_general`]; end with
 /// [`ik_polish`] on the robot's own fk and Jacobian, evaluated together).
