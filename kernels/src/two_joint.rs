@@ -60,10 +60,13 @@ fn ik_move(h: IkV3, prismatic: bool, m: IkMotion, v: IkV3) -> IkV3 {
     }
 }
 
-/// Up to 5 candidate motions of joint 2.
+/// Up to 5 candidate motions of joint 2. `decisive`: the first is the only
+/// one that can be a solution (the two equations on joint 2 have one common
+/// root, well conditioned), the others need not be tried.
 struct IkCandidates {
     m: [IkMotion; 5],
     n: usize,
+    decisive: bool,
 }
 
 impl IkCandidates {
@@ -83,13 +86,21 @@ impl IkCandidates {
     }
 
     /// The unit `(c, s)` solving `rows . (c, s) = rhs` where the rows are
-    /// independent (to 1e-9 of their norms' product).
+    /// independent: each above 1e-9 of its natural size `scale` (below, it
+    /// is rounding noise of a row that vanishes for this geometry) and the
+    /// determinant above 1e-9 of their norms' product. Decisive where both
+    /// hold to 1e-3 (every solution solves both rows, and two independent
+    /// rows have one common point).
     #[inline(always)]
-    fn push_intersection<M: Math>(&mut self, rows: [[f64; 2]; 2], rhs: [f64; 2]) {
+    fn push_intersection<M: Math>(&mut self, rows: [[f64; 2]; 2], rhs: [f64; 2], scale: [f64; 2]) {
         let det = rows[0][0] * rows[1][1] - rows[0][1] * rows[1][0];
-        let norms = (rows[0][0] * rows[0][0] + rows[0][1] * rows[0][1])
-            * (rows[1][0] * rows[1][0] + rows[1][1] * rows[1][1]);
-        if det * det > 1e-18 * norms && norms > 0.0 {
+        let n0 = rows[0][0] * rows[0][0] + rows[0][1] * rows[0][1];
+        let n1 = rows[1][0] * rows[1][0] + rows[1][1] * rows[1][1];
+        let (s0, s1) = (scale[0] * scale[0], scale[1] * scale[1]);
+        let norms = n0 * n1;
+        if det * det > 1e-18 * norms && n0 > 1e-18 * s0 && n1 > 1e-18 * s1 {
+            self.decisive =
+                self.n == 0 && det * det > 1e-6 * norms && n0 > 1e-6 * s0 && n1 > 1e-6 * s1;
             let c = (rhs[0] * rows[1][1] - rows[0][1] * rhs[1]) / det;
             let s = (rows[0][0] * rhs[1] - rhs[0] * rows[1][0]) / det;
             // Off the unit circle the target is off the surface: the check
@@ -136,6 +147,7 @@ pub fn ik_two_joint<M: Math>(
     let mut cands = IkCandidates {
         m: [(1.0, 0.0); 5],
         n: 0,
+        decisive: false,
     };
     if !p1 {
         // h1 . v = h1 . w and |v|^2 = |w|^2, v = p12 + M2 p2T.
@@ -145,6 +157,8 @@ pub fn ik_two_joint<M: Math>(
             let along = ik_dot(h1, h2);
             if along.abs() > 1e-12 {
                 cands.push(((ik_dot(h1, w) - ik_dot(h1, e)) / along, 0.0));
+                // Joint 2 well away from square to axis 1: the linear root.
+                cands.decisive = along.abs() > 1e-3;
             }
             // q2^2 + 2 (e . h2) q2 + |e|^2 - |w|^2 = 0.
             let b = ik_dot(e, h2);
@@ -162,8 +176,12 @@ pub fn ik_two_joint<M: Math>(
             let r1 = ik_rot_row(h1, h2, p2t);
             let r2 = ik_rot_row(p12, h2, p2t);
             let d2 = 0.5 * (ww - ik_dot(p12, p12) - ik_dot(p2t, p2t));
-            cands
-                .push_intersection::<M>([[r1[0], r1[1]], [r2[0], r2[1]]], [d1 - r1[2], d2 - r2[2]]);
+            let size = ik_dot(p2t, p2t);
+            cands.push_intersection::<M>(
+                [[r1[0], r1[1]], [r2[0], r2[1]]],
+                [d1 - r1[2], d2 - r2[2]],
+                [M::sqrt(size), M::sqrt(size * ik_dot(p12, p12))],
+            );
             cands.push_roots(ik_sp4::<M>(h1, h2, p2t, d1, 0.0));
             cands.push_roots(ik_sp3::<M>(h2, p2t, ik_neg(p12), M::sqrt(ww), 0.0));
         }
@@ -183,8 +201,12 @@ pub fn ik_two_joint<M: Math>(
             let (d1, d2) = (ik_dot(m1, x), ik_dot(m2, x));
             let r1 = ik_rot_row(m1, h2, p2t);
             let r2 = ik_rot_row(m2, h2, p2t);
-            cands
-                .push_intersection::<M>([[r1[0], r1[1]], [r2[0], r2[1]]], [d1 - r1[2], d2 - r2[2]]);
+            let size = ik_norm::<M>(p2t);
+            cands.push_intersection::<M>(
+                [[r1[0], r1[1]], [r2[0], r2[1]]],
+                [d1 - r1[2], d2 - r2[2]],
+                [size, size],
+            );
             cands.push_roots(ik_sp4::<M>(m1, h2, p2t, d1, 0.0));
             cands.push_roots(ik_sp4::<M>(m2, h2, p2t, d2, 0.0));
         }
@@ -192,7 +214,12 @@ pub fn ik_two_joint<M: Math>(
     let size = t.size + ik_norm::<M>(w);
     let mut kept: [[f64; 2]; 2] = [[0.0; 2]; 2];
     let mut nk = 0;
-    for &m2 in &cands.m[..cands.n] {
+    let tried = if cands.decisive {
+        cands.n.min(1)
+    } else {
+        cands.n
+    };
+    for &m2 in &cands.m[..tried] {
         let v = ik_axpy(p12, 1.0, ik_move(h2, p2, m2, p2t));
         let m1 = if p1 {
             (ik_dot(h1, ik_sub(w, v)), 0.0)
