@@ -240,14 +240,19 @@ fn closed_form<const N: usize, R: Robot<N>>(
         ),
         Solver::Calibrated(nominal, general) => {
             let nominal = six(nominal).unwrap_or(IkSolutionSet::empty());
-            let sols: IkSolutionSet<6, IK_GENERAL_SOLUTIONS> =
-                polish(robot, &nominal, &t, revolute, Some(general.as_deref()));
+            let sols: IkSolutionSet<6, IK_GENERAL_SOLUTIONS> = polish(
+                robot,
+                &nominal,
+                &t,
+                revolute,
+                Polish::Calibrated(general.as_deref()),
+            );
             report(&sols, revolute)
         }
         Solver::General(table) => {
             let raw = ik_general(table, &limits6(), &t);
             let sols: IkSolutionSet<6, IK_GENERAL_SOLUTIONS> =
-                polish(robot, &raw, &t, revolute, None);
+                polish(robot, &raw, &t, revolute, Polish::Plain);
             report(&sols, revolute)
         }
         Solver::Free(table) => {
@@ -291,17 +296,25 @@ fn closed_form<const N: usize, R: Robot<N>>(
     }
 }
 
+/// How `polish` refines its starting points.
+enum Polish<'a> {
+    /// Newton's method on each (`ik_polish_to`).
+    Plain,
+    /// A calibrated arm's nominal closed form, polished as the generated
+    /// module does (`ik_calibrated`, with the real table's general-solver
+    /// table where there is one).
+    Calibrated(Option<&'a IkGeneralTable>),
+}
+
 /// `raw` (six-joint solutions near the target's) refined by Newton's method
 /// on the robot's own fk and Jacobian; the branches that do not converge
-/// dropped. `calibrated`: `raw` is a calibrated arm's nominal closed form,
-/// polished as the generated module does (`ik_calibrated`, with the real
-/// table's general-solver table where there is one).
+/// dropped, as `how` says.
 fn polish<const N: usize, const CI: usize, const C: usize, R: Robot<N>>(
     robot: &R,
     raw: &IkSolutionSet<6, CI>,
     t: &[[f64; 4]; 4],
     revolute: &[bool],
-    calibrated: Option<Option<&IkGeneralTable>>,
+    how: Polish,
 ) -> IkSolutionSet<6, C> {
     let pad = |q: &[f64; 6]| SVector::<f64, N>::from_fn(|i, _| q[i.min(5)]);
     let fk = |q: &[f64; 6]| {
@@ -314,8 +327,8 @@ fn polish<const N: usize, const CI: usize, const C: usize, R: Robot<N>>(
     };
     let prismatic: [bool; 6] = std::array::from_fn(|i| !revolute[i.min(N - 1)]);
     let limits = limits_as::<6, N, R>(robot);
-    match calibrated {
-        Some(general) => ik_calibrated(
+    match how {
+        Polish::Calibrated(general) => ik_calibrated(
             fk,
             |q| (fk(q), jacobian(q)),
             &limits,
@@ -324,7 +337,7 @@ fn polish<const N: usize, const CI: usize, const C: usize, R: Robot<N>>(
             general,
             t,
         ),
-        None => ik_polish_to(fk, |q| (fk(q), jacobian(q)), &limits, &prismatic, raw, t),
+        Polish::Plain => ik_polish_to(fk, |q| (fk(q), jacobian(q)), &limits, &prismatic, raw, t),
     }
 }
 

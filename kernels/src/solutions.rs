@@ -123,11 +123,18 @@ impl<const N: usize, const M: usize> IkSolutionSet<N, M> {
     /// is there.
     #[inline]
     pub(crate) fn contains(&self, q: &[f64; N]) -> bool {
+        self.contains_near(q, 1e-9)
+    }
+
+    /// Whether a solution within `tol` of `q` in every joint (angles also up
+    /// to one turn) is there.
+    #[inline]
+    pub(crate) fn contains_near(&self, q: &[f64; N], tol: f64) -> bool {
         // Equal up to whole turns too: -pi and pi are one angle when both
         // lie within the limits.
         let same = |a: f64, b: f64| {
             let d = (a - b).abs();
-            d < 1e-9 || (d - 2.0 * core::f64::consts::PI).abs() < 1e-9
+            d < tol || (d - 2.0 * core::f64::consts::PI).abs() < tol
         };
         self.q[..self.len]
             .iter()

@@ -39,10 +39,9 @@ use super::tables::IkTwoTable;
 /// returned configuration puts the tool origin within this of the target.
 pub const IK_TWO_SURFACE: f64 = 1e-10;
 
-/// Candidates closer than this (rad, or m relative to the size) to a kept
-/// solution are the same solution found twice (near a fold of the surface
-/// the single equations' roots are accurate to about the square root of
-/// rounding only).
+/// Candidates closer than this (rad, or m) to a kept solution are the same
+/// solution found twice (near a fold of the surface the single equations'
+/// roots are accurate to about the square root of rounding only).
 const IK_TWO_SAME: f64 = 1e-7;
 
 /// A joint's motion: `(cos q, sin q)` for a revolute joint, `(q, 0)` for a
@@ -212,8 +211,6 @@ pub fn ik_two_joint<M: Math>(
         }
     }
     let size = t.size + ik_norm::<M>(w);
-    let mut kept: [[f64; 2]; 2] = [[0.0; 2]; 2];
-    let mut nk = 0;
     let tried = if cands.decisive {
         cands.n.min(1)
     } else {
@@ -233,22 +230,6 @@ pub fn ik_two_joint<M: Math>(
         }
         let angle = |p: bool, m: IkMotion| if p { m.0 } else { M::atan2(m.1, m.0) };
         let q = [angle(p1, m1), angle(p2, m2)];
-        // The same solution found again (angles up to whole turns).
-        let same = |a: &[f64; 2]| {
-            (0..2).all(|j| {
-                let d = (a[j] - q[j]).abs();
-                if t.prismatic[j] {
-                    d < IK_TWO_SAME * size
-                } else {
-                    d < IK_TWO_SAME || (d - 2.0 * core::f64::consts::PI).abs() < IK_TWO_SAME
-                }
-            })
-        };
-        if kept[..nk].iter().any(same) || nk == kept.len() {
-            continue;
-        }
-        kept[nk] = q;
-        nk += 1;
         let mut out_q = [0.0; 2];
         let mut within = true;
         for j in 0..2 {
@@ -259,6 +240,10 @@ pub fn ik_two_joint<M: Math>(
                 ik_wrap(q[j], lo, hi)
             };
             within &= out_q[j] >= lo && out_q[j] <= hi;
+        }
+        // The same solution found again (angles up to whole turns).
+        if out.contains_near(&out_q, IK_TWO_SAME) {
+            continue;
         }
         let branch = IkBranch {
             shoulder: false,
