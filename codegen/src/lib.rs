@@ -21,6 +21,7 @@ pub mod analysis;
 pub mod base_params;
 pub mod builder;
 pub mod christoffel;
+pub mod chunk;
 pub mod crba;
 pub mod decomposition;
 pub mod derivatives;

@@ -999,7 +999,22 @@ fn function(
     let (args, ret, stmts) = (f.args, f.ret, body.stmts);
     let value = (f.shape)(&body.outputs);
     let allow = emit::allow_attrs();
+    // A long body is emitted in parts (see `chunk`): same statements, less
+    // compile time.
+    let (parts, body) = match crate::chunk::split(
+        f.name,
+        &args,
+        &ret,
+        &stmts,
+        &value,
+        &allow,
+        crate::chunk::Sizes::DEFAULT,
+    ) {
+        Some(p) => (p.items, p.body),
+        None => (TokenStream::new(), quote!(#(#stmts)* #value)),
+    };
     quote! {
+        #parts
         #[doc = #doc]
         #[doc = ""]
         #[doc = #NON_FINITE]
@@ -1008,8 +1023,7 @@ fn function(
         #allow
         #[must_use]
         pub fn #name(#args) -> #ret {
-            #(#stmts)*
-            #value
+            #body
         }
     }
 }
