@@ -129,7 +129,7 @@ pub fn render(model: &Model, origin: Origin<'_>, opts: EmitOptions) -> Module {
         },
     ];
     for f in kinematic {
-        items.push(function(g, &mut functions, opts, f));
+        items.push(function(g, &mut functions, opts, &f));
     }
     items.push(ik_numeric_items());
     if let Ok((family, solver)) = &model.ik {
@@ -944,12 +944,66 @@ fn dynamics_items(
             heavy: true,
         },
     ];
-    for f in table {
-        if !(opts.lean && f.heavy) {
-            items.push(function(g, functions, opts, f));
+    let ops = |outputs: &[Id]| g.count_ops(outputs).total();
+    for f in &table {
+        if opts.lean && f.heavy {
+            continue;
+        }
+        let twin = f
+            .name
+            .strip_suffix("_nominal")
+            .and_then(|base| table.iter().find(|t| t.name == base));
+        match twin {
+            Some(t) if ops(f.outputs) * NOMINAL_GAIN_DEN >= ops(t.outputs) * NOMINAL_GAIN_NUM => {
+                items.push(delegate(f, t.name, functions));
+            }
+            _ => items.push(function(g, functions, opts, f)),
         }
     }
     items
+}
+
+/// A `_nominal` function is emitted in full only where folding the
+/// parameters in saves at least 1 - NUM/DEN of its twin's operations (15-30 %
+/// on the arms in `robots/`, next to nothing when every parameter is
+/// non-zero, as in an identified set); otherwise it calls the twin with
+/// `&PARAMS`, which halves the dynamics' source.
+const NOMINAL_GAIN_NUM: usize = 95;
+const NOMINAL_GAIN_DEN: usize = 100;
+
+/// `f` (a `_nominal` function) as a call of its parametrised twin `twin` with
+/// `&PARAMS`; its cost is the twin's.
+fn delegate(f: &Function<'_>, twin: &str, stats: &mut Vec<FunctionStats>) -> TokenStream {
+    let cost = stats
+        .iter()
+        .find(|s| s.name == twin)
+        .cloned()
+        .expect("the parametrised twin is emitted first");
+    stats.push(FunctionStats {
+        name: f.name.to_string(),
+        ..cost.clone()
+    });
+    let names = crate::chunk::argument_names(&f.args).expect("parameter lists are names and types");
+    let (name, twin) = (
+        proc_macro2::Ident::new(f.name, proc_macro2::Span::call_site()),
+        proc_macro2::Ident::new(twin, proc_macro2::Span::call_site()),
+    );
+    let doc = format!(
+        " {} Here folding the parameters in would save under {} % of the operations, so this calls the twin. Cost: {}.",
+        f.doc,
+        100 - NOMINAL_GAIN_NUM * 100 / NOMINAL_GAIN_DEN,
+        cost.ops
+    );
+    let (args, ret) = (&f.args, &f.ret);
+    quote! {
+        #[doc = #doc]
+        #[doc = ""]
+        #[doc = #NON_FINITE]
+        #[must_use]
+        pub fn #name(#args) -> #ret {
+            #twin(#(#names,)* &PARAMS)
+        }
+    }
 }
 
 /// `value` when every LDL^T pivot of D is positive (D positive definite),
@@ -984,7 +1038,7 @@ fn function(
     g: &Graph,
     stats: &mut Vec<FunctionStats>,
     opts: EmitOptions,
-    f: Function<'_>,
+    f: &Function<'_>,
 ) -> TokenStream {
     let body = emit::body(g, f.outputs, opts);
     let lets = body.stmts.len();
@@ -996,15 +1050,15 @@ fn function(
     });
     let name = proc_macro2::Ident::new(f.name, proc_macro2::Span::call_site());
     let doc = format!(" {}", f.doc);
-    let (args, ret, stmts) = (f.args, f.ret, body.stmts);
+    let (args, ret, stmts) = (&f.args, &f.ret, body.stmts);
     let value = (f.shape)(&body.outputs);
     let allow = emit::allow_attrs();
     // A long body is emitted in parts (see `chunk`): same statements, less
     // compile time.
     let (parts, body) = match crate::chunk::split(
         f.name,
-        &args,
-        &ret,
+        args,
+        ret,
         &stmts,
         &value,
         &allow,

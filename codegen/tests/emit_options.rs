@@ -88,3 +88,120 @@ fn trigonometry_is_batched_unless_asked_not_to() {
         assert!(body(&library, f).contains("sin_cos("), "{f}");
     }
 }
+
+/// A three-joint chain with every inertial parameter non-zero, as an
+/// identified set has them: folding the parameters in saves next to nothing.
+const DENSE3: &str = "
+name: dense3
+convention: standard
+units: {length: m, angle: rad}
+gravity: [0, 0, -9.81]
+joints:
+  - name: j1
+    type: revolute
+    alpha: 0.7
+    a: 0.3
+    d: 0.2
+    theta: 0.4
+    inertia:
+      mass: 3.1
+      com: [0.05, -0.04, 0.03]
+      tensor: {xx: 0.05, yy: 0.06, zz: 0.07, xy: 0.004, xz: -0.003, yz: 0.002}
+    actuator: {inertia: 0.05, viscous: 0.5, coulomb: 0.2}
+  - name: j2
+    type: revolute
+    alpha: -0.9
+    a: 0.25
+    d: 0.15
+    theta: 0.8
+    inertia:
+      mass: 2.2
+      com: [-0.06, 0.02, 0.05]
+      tensor: {xx: 0.04, yy: 0.03, zz: 0.05, xy: -0.002, xz: 0.003, yz: 0.001}
+    actuator: {inertia: 0.04, viscous: 0.4, coulomb: 0.3}
+  - name: j3
+    type: revolute
+    alpha: 1.1
+    a: 0.2
+    d: 0.1
+    theta: 0.3
+    inertia:
+      mass: 1.4
+      com: [0.03, 0.04, -0.02]
+      tensor: {xx: 0.02, yy: 0.025, zz: 0.015, xy: 0.001, xz: 0.002, yz: -0.001}
+    actuator: {inertia: 0.03, viscous: 0.3, coulomb: 0.1}
+";
+
+const NOMINAL: [(&str, &str); 7] = [
+    ("mass_matrix_nominal", "mass_matrix(q, &PARAMS)"),
+    ("gravity_torques_nominal", "gravity_torques(q, &PARAMS)"),
+    (
+        "inverse_dynamics_nominal",
+        "inverse_dynamics(q, qd, qdd, &PARAMS)",
+    ),
+    (
+        "forward_dynamics_nominal",
+        "forward_dynamics(q, qd, tau, &PARAMS)",
+    ),
+    (
+        "inverse_dynamics_derivatives_nominal",
+        "inverse_dynamics_derivatives(q, qd, qdd, &PARAMS)",
+    ),
+    (
+        "mass_matrix_inverse_nominal",
+        "mass_matrix_inverse(q, &PARAMS)",
+    ),
+    (
+        "forward_dynamics_derivatives_nominal",
+        "forward_dynamics_derivatives(q, qd, tau, &PARAMS)",
+    ),
+];
+
+#[test]
+fn nominal_functions_that_would_save_little_call_their_twin() {
+    // The ur5's many zero parameters fold away: every nominal function is
+    // written out.
+    let full = ur5(EmitOptions::default());
+    for (f, call) in NOMINAL {
+        assert!(!body(&full, f).contains(call), "ur5 {f}");
+    }
+    let loaded = dhgen_codegen::parse("dense3.yaml", DENSE3).expect("a valid description");
+    let module = emit_loaded(
+        &loaded,
+        EmitOptions {
+            standalone: true,
+            ..EmitOptions::default()
+        },
+    );
+    let cost = |name: &str| {
+        module
+            .functions
+            .iter()
+            .find(|s| s.name == name)
+            .map(|s| s.ops.total())
+            .expect("emitted")
+    };
+    let mut calls = 0;
+    for (f, call) in NOMINAL {
+        let (b, twin) = (
+            body(&module.source, f),
+            cost(f.trim_end_matches("_nominal")),
+        );
+        if b.contains(call) {
+            // A call costs what its twin costs.
+            calls += 1;
+            assert_eq!(cost(f), twin, "{f}");
+        } else {
+            // Written out only where it saves at least 5 %.
+            assert!(
+                cost(f) * 100 < twin * 95,
+                "dense3 {f}: {} of {twin}",
+                cost(f)
+            );
+        }
+    }
+    // The derivatives and D^-1 at least gain too little here.
+    assert!(calls >= 3, "{calls} calls");
+    dhgen_codegen::rustc::compile_standalone(&module.source, &["--emit=metadata"], "dense3")
+        .expect("the module compiles");
+}
