@@ -21,10 +21,11 @@ use proc_macro2::{Ident, Span, TokenStream, TokenTree};
 use quote::{format_ident, quote};
 
 /// A body of more `let` temporaries than this is split. Shorter bodies stay
-/// whole: splitting adds the parts' loads and stores (about a tenth more
-/// code), and a function that fits the instruction cache whole (64 KiB, about
-/// 5,000 temporaries) may no longer fit it.
-pub const SPLIT_LETS: usize = 6000;
+/// whole: splitting adds the parts' loads and stores, and the split
+/// functions run about 8 % slower, while a body this long still compiles in
+/// a few seconds whole (the largest function of a real 6- or 7-joint arm,
+/// `forward_dynamics_derivatives`, has 5,000-8,500).
+pub const SPLIT_LETS: usize = 9000;
 
 /// The size the parts of a split body aim at, in `let` temporaries.
 pub const PART_LETS: usize = 3000;
