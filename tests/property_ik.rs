@@ -13,8 +13,8 @@ use dhgen_codegen::ik::{Family, Solver, recognise};
 use dhgen_runtime::DhChain;
 use dhgen_runtime::ik::{
     IK_GENERAL_SOLUTIONS, IkSolutionSet, ik_calibrated, ik_free, ik_general, ik_pieper,
-    ik_pieper_five, ik_pieper_position, ik_pieper_position_roll, ik_planar, ik_polish,
-    ik_polish_to, ik_three_parallel, ik_two_joint, ik_ur, ik_wrist,
+    ik_pieper_five, ik_pieper_position, ik_pieper_position_roll, ik_planar, ik_polish_to,
+    ik_three_parallel, ik_two_joint, ik_ur, ik_wrist,
 };
 use dhgen_runtime::nalgebra::SVector;
 use proptest::prelude::*;
@@ -722,60 +722,59 @@ proptest! {
     }
 }
 
-/// The arms of `pieper_robot` with every DH entry moved by up to 2e-4 (a
-/// calibration): recognised as calibrated, solved on the nominal table and
-/// polished on the real one. Every solution returned is exact; q is found in
-/// at least 15 of every 20 configurations (branches may be lost near the
-/// nominal structure's singularities, never returned wrong).
-fn calibrated_round_trip(r: &Robot, qs: &[Vec<f64>]) -> Result<(), String> {
-    polished_round_trip(r, qs, 15, |solver, fk, jacobian, target| {
-        let Solver::Calibrated(nominal, _) = solver else {
-            return None;
-        };
-        let rough = match nominal.as_ref() {
-            Solver::Pieper(t) => ik_pieper(t, &FREE, target),
-            Solver::Parallel(t) => ik_three_parallel(t, &FREE, target),
-            _ => return None,
-        };
-        Some(
-            ik_polish(
-                fk,
-                |q| (fk(q), jacobian(q)),
-                &FREE,
-                &[false; 6],
-                &rough,
-                target,
-            )
-            .as_slice()
-            .to_vec(),
-        )
-    })
-}
-
-/// UR-type arms with every DH entry moved by up to 2e-4: the nominal UR
-/// closed form polished, and the general solver on the real table where the
-/// nominal one is near its singularities (`ik_calibrated`). q is found in at
-/// least 19 of every 20 configurations.
-fn calibrated_ur_round_trip(r: &Robot, qs: &[Vec<f64>]) -> Result<(), String> {
-    polished_round_trip(r, qs, 19, |solver, fk, jacobian, target| {
+/// Calibrated arms (every DH entry of a UR-type, Pieper-type or
+/// three-parallel arm moved by up to 2e-4): the nominal structure's closed
+/// form polished on the real table, and the general solver on the real table
+/// where the nominal set is in doubt or lost a branch (`ik_calibrated`).
+/// Every solution returned is exact; q is found in at least `per_20` of
+/// every 20 configurations: 19 for UR-type arms, whose nominal closed form
+/// marks the configurations near its singularities as in doubt; 15 for the
+/// others, whose kernels do not (there the general solver runs only where a
+/// branch was lost in the polish, and a branch the nominal structure does
+/// not have at all is missed).
+fn calibrated_round_trip(r: &Robot, qs: &[Vec<f64>], per_20: usize) -> Result<(), String> {
+    polished_round_trip(r, qs, per_20, |solver, fk, jacobian, target| {
         let Solver::Calibrated(nominal, general) = solver else {
             return None;
         };
-        let Solver::Ur(t) = nominal.as_ref() else {
-            return None;
-        };
-        let rough = ik_ur::<6>(t, &FREE, target);
-        let sols: IkSolutionSet<6, IK_GENERAL_SOLUTIONS> = ik_calibrated(
-            fk,
-            |q| (fk(q), jacobian(q)),
-            &FREE,
-            &[false; 6],
-            &rough,
-            general.as_deref(),
-            target,
-        );
-        Some(sols.as_slice().to_vec())
+        let general = general.as_deref();
+        Some(match nominal.as_ref() {
+            Solver::Ur(t) => {
+                calibrated(fk, jacobian, &ik_ur::<6>(t, &FREE, target), general, target)
+            }
+            Solver::Pieper(t) => {
+                calibrated(fk, jacobian, &ik_pieper(t, &FREE, target), general, target)
+            }
+            Solver::Parallel(t) => calibrated(
+                fk,
+                jacobian,
+                &ik_three_parallel(t, &FREE, target),
+                general,
+                target,
+            ),
+            _ => return None,
+        })
     })
+}
+
+/// `ik_calibrated` from the nominal set `rough`, on the reference model.
+fn calibrated<const MI: usize>(
+    fk: &dyn Fn(&[f64; 6]) -> [[f64; 4]; 4],
+    jacobian: &dyn Fn(&[f64; 6]) -> [[f64; 6]; 6],
+    rough: &IkSolutionSet<6, MI>,
+    general: Option<&dhgen_runtime::ik::IkGeneralTable>,
+    target: &[[f64; 4]; 4],
+) -> Vec<[f64; 6]> {
+    let sols: IkSolutionSet<6, IK_GENERAL_SOLUTIONS> = ik_calibrated(
+        fk,
+        |q| (fk(q), jacobian(q)),
+        &FREE,
+        &[false; 6],
+        rough,
+        general,
+        target,
+    );
+    sols.as_slice().to_vec()
 }
 
 /// The closed form `solve` picks from `r`'s recognised solver (`None`: not
@@ -849,7 +848,7 @@ proptest! {
             j.dh.a += offsets_cal[3 * i + 1];
             j.dh.d += offsets_cal[3 * i + 2];
         }
-        let res = calibrated_round_trip(&r, &qs);
+        let res = calibrated_round_trip(&r, &qs, 15);
         prop_assert!(res.is_ok(), "{}", res.unwrap_err());
     }
 
@@ -869,7 +868,7 @@ proptest! {
             j.dh.a += offsets_cal[3 * i + 1];
             j.dh.d += offsets_cal[3 * i + 2];
         }
-        let res = calibrated_ur_round_trip(&r, &qs);
+        let res = calibrated_round_trip(&r, &qs, 19);
         prop_assert!(res.is_ok(), "{}", res.unwrap_err());
     }
 }

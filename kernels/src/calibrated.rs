@@ -23,8 +23,8 @@ const IK_CALIBRATED_SAME: f64 = 1e-6;
 /// Every solution of a calibrated arm for `target`: `nominal` (the nominal
 /// structure's closed form) polished on the arm's `fk` and `fk_jacobian`
 /// (lost branches retried with deflation), and, where that set is in doubt
-/// and `general` (the real table's general-solver table) is given, the
-/// general solver's solutions added. Every solution reaches the target to
+/// or a branch was lost all the same, and `general` (the real table's
+/// general-solver table) is given, the general solver's solutions added. Every solution reaches the target to
 /// the polish's tolerance; none is returned twice.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
@@ -42,7 +42,9 @@ pub fn ik_calibrated<M: Math, const MI: usize, const MO: usize>(
     let Some(general) = general else {
         return out;
     };
-    if !nominal.is_doubtful() {
+    // Every nominal branch kept (none lost or merged in the polish), and none
+    // near a singularity of the nominal structure: the set is complete.
+    if !nominal.is_doubtful() && out.len() >= nominal.len() {
         return out;
     }
     let raw = ik_general::<M>(general, limits, target);
