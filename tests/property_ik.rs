@@ -726,14 +726,10 @@ proptest! {
 /// three-parallel arm moved by up to 2e-4): the nominal structure's closed
 /// form polished on the real table, and the general solver on the real table
 /// where the nominal set is in doubt or lost a branch (`ik_calibrated`).
-/// Every solution returned is exact; q is found in at least `per_20` of
-/// every 20 configurations: 19 for UR-type arms, whose nominal closed form
-/// marks the configurations near its singularities as in doubt; 15 for the
-/// others, whose kernels do not (there the general solver runs only where a
-/// branch was lost in the polish, and a branch the nominal structure does
-/// not have at all is missed).
-fn calibrated_round_trip(r: &Robot, qs: &[Vec<f64>], per_20: usize) -> Result<(), String> {
-    polished_round_trip(r, qs, per_20, |solver, fk, jacobian, target| {
+/// Every solution returned is exact; q is found in at least 19 of every 20
+/// configurations.
+fn calibrated_round_trip(r: &Robot, qs: &[Vec<f64>]) -> Result<(), String> {
+    polished_round_trip(r, qs, 19, |solver, fk, jacobian, target| {
         let Solver::Calibrated(nominal, general) = solver else {
             return None;
         };
@@ -848,7 +844,7 @@ proptest! {
             j.dh.a += offsets_cal[3 * i + 1];
             j.dh.d += offsets_cal[3 * i + 2];
         }
-        let res = calibrated_round_trip(&r, &qs, 15);
+        let res = calibrated_round_trip(&r, &qs);
         prop_assert!(res.is_ok(), "{}", res.unwrap_err());
     }
 
@@ -868,7 +864,7 @@ proptest! {
             j.dh.a += offsets_cal[3 * i + 1];
             j.dh.d += offsets_cal[3 * i + 2];
         }
-        let res = calibrated_round_trip(&r, &qs, 19);
+        let res = calibrated_round_trip(&r, &qs);
         prop_assert!(res.is_ok(), "{}", res.unwrap_err());
     }
 }

@@ -22,7 +22,7 @@ use super::rotations::{IkAngles, ik_apply, ik_chain_target};
 use super::solutions::{IkBranch, IkSolutionSet, ik_wrap};
 use super::subproblems::{
     IkTrig, IkV3, ik_axpy, ik_cross, ik_dot, ik_ellipses, ik_neg, ik_norm, ik_rot, ik_rot_t,
-    ik_sp1, ik_sp1_scaled, ik_sp2, ik_sp3, ik_sp4, ik_sub,
+    ik_sp1, ik_sp1_scaled, ik_sp2_noted, ik_sp3_noted, ik_sp4_noted, ik_sub,
 };
 use super::tables::{IkPieperTable, IkPosition};
 
@@ -38,7 +38,9 @@ struct IkArm {
 
 /// The first three joints for the wrist centre `w = p_16` (up to 4).
 #[inline(always)]
-fn ik_position<M: Math>(t: &IkPieperTable, w: IkV3) -> ([IkArm; 4], usize) {
+fn ik_position<M: Math>(t: &IkPieperTable, w: IkV3) -> ([IkArm; 4], usize, bool) {
+    // Set near a singular configuration of a calibrated arm's nominal table.
+    let mut doubt = false;
     let [h1, h2, h3, ..] = t.chain.h;
     let [_, p12, p23, p34, ..] = t.chain.p;
     let slack = t.chain.slack;
@@ -66,11 +68,12 @@ fn ik_position<M: Math>(t: &IkPieperTable, w: IkV3) -> ([IkArm; 4], usize) {
         IkPosition::Parallel23 => {
             // h2 . R1^T w = h2 . (p12 + p23 + p34), since R2 and R3 turn about h2.
             let d = ik_dot(h2, ik_axpy(ik_axpy(p12, 1.0, p23), 1.0, p34));
-            let (t1, n1) = ik_sp4::<M>(h2, ik_neg(h1), w, d, slack);
+            let (t1, n1) = ik_sp4_noted::<M>(h2, ik_neg(h1), w, d, slack, &mut doubt);
             for (i, &q1) in t1[..n1].iter().enumerate() {
                 // |R1^T w - p12| = |p23 + R3 p34|.
                 let u = ik_sub(ik_rot_t(h1, q1, w), p12);
-                let (t3, n3) = ik_sp3::<M>(h3, p34, ik_neg(p23), ik_norm::<M>(u), slack);
+                let (t3, n3) =
+                    ik_sp3_noted::<M>(h3, p34, ik_neg(p23), ik_norm::<M>(u), slack, &mut doubt);
                 for (j, &q3) in t3[..n3].iter().enumerate() {
                     let v = ik_axpy(p23, 1.0, ik_rot(h3, q3, p34));
                     push([q1, ik_sp1::<M>(h2, v, u), q3], 0.0, i, j);
@@ -80,11 +83,12 @@ fn ik_position<M: Math>(t: &IkPieperTable, w: IkV3) -> ([IkArm; 4], usize) {
         IkPosition::Parallel12 => {
             // h1 . w = h1 . (p12 + p23 + R3 p34), since R1 and R2 turn about h1.
             let d = ik_dot(h1, ik_sub(ik_sub(w, p12), p23));
-            let (t3, n3) = ik_sp4::<M>(h1, h3, p34, d, slack);
+            let (t3, n3) = ik_sp4_noted::<M>(h1, h3, p34, d, slack, &mut doubt);
             for (j, &q3) in t3[..n3].iter().enumerate() {
                 let v = ik_axpy(p23, 1.0, ik_rot(h3, q3, p34));
                 // |p12 + R2 v| = |w|.
-                let (t2, n2) = ik_sp3::<M>(h2, v, ik_neg(p12), ik_norm::<M>(w), slack);
+                let (t2, n2) =
+                    ik_sp3_noted::<M>(h2, v, ik_neg(p12), ik_norm::<M>(w), slack, &mut doubt);
                 for (i, &q2) in t2[..n2].iter().enumerate() {
                     let u = ik_axpy(p12, 1.0, ik_rot(h2, q2, v));
                     push([ik_sp1::<M>(h1, u, w), q2, q3], 0.0, i, j);
@@ -93,10 +97,11 @@ fn ik_position<M: Math>(t: &IkPieperTable, w: IkV3) -> ([IkArm; 4], usize) {
         }
         IkPosition::Meet12 => {
             // p12 = 0: |w| = |p23 + R3 p34|, then R1^T w = R2 (p23 + R3 p34).
-            let (t3, n3) = ik_sp3::<M>(h3, p34, ik_neg(p23), ik_norm::<M>(w), slack);
+            let (t3, n3) =
+                ik_sp3_noted::<M>(h3, p34, ik_neg(p23), ik_norm::<M>(w), slack, &mut doubt);
             for (j, &q3) in t3[..n3].iter().enumerate() {
                 let v = ik_axpy(p23, 1.0, ik_rot(h3, q3, p34));
-                let (t12, n12) = ik_sp2::<M>(ik_neg(h1), w, h2, v, slack);
+                let (t12, n12) = ik_sp2_noted::<M>(ik_neg(h1), w, h2, v, slack, &mut doubt);
                 for (i, &(q1, q2)) in t12[..n12].iter().enumerate() {
                     push([q1, q2, q3], 0.0, i, j);
                 }
@@ -104,10 +109,11 @@ fn ik_position<M: Math>(t: &IkPieperTable, w: IkV3) -> ([IkArm; 4], usize) {
         }
         IkPosition::Meet23 => {
             // p23 = 0: |R1^T w - p12| = |p34|, then R2^T (R1^T w - p12) = R3 p34.
-            let (t1, n1) = ik_sp3::<M>(ik_neg(h1), w, p12, ik_norm::<M>(p34), slack);
+            let (t1, n1) =
+                ik_sp3_noted::<M>(ik_neg(h1), w, p12, ik_norm::<M>(p34), slack, &mut doubt);
             for (i, &q1) in t1[..n1].iter().enumerate() {
                 let u = ik_sub(ik_rot_t(h1, q1, w), p12);
-                let (t23, n23) = ik_sp2::<M>(ik_neg(h2), u, h3, p34, slack);
+                let (t23, n23) = ik_sp2_noted::<M>(ik_neg(h2), u, h3, p34, slack, &mut doubt);
                 for (j, &(q2, q3)) in t23[..n23].iter().enumerate() {
                     push([q1, q2, q3], 0.0, i, j);
                 }
@@ -144,6 +150,9 @@ fn ik_position<M: Math>(t: &IkPieperTable, w: IkV3) -> ([IkArm; 4], usize) {
                 ik_dot(p23, p23) + ik_dot(p34, p34) + 2.0 * ik_dot(p23, h3) * k3p,
             ];
             let (pairs, np) = ik_ellipses::<M>(m1, o1, m3, o3);
+            // The quartic does not say how near its missing roots are: a
+            // calibrated table with fewer than four is in doubt.
+            doubt |= slack > 0.0 && np < 4;
             for (i, &(q1, q3)) in pairs[..np].iter().enumerate() {
                 let x1 = ik_sub(ik_rot(k, q1, w), p12);
                 let x3 = ik_axpy(p23, 1.0, ik_rot(h3, q3, p34));
@@ -158,13 +167,13 @@ fn ik_position<M: Math>(t: &IkPieperTable, w: IkV3) -> ([IkArm; 4], usize) {
             let disc = b * b - ik_dot(c, c) + ik_dot(w, w);
             let scale = ik_dot(w, w).max(ik_dot(c, c));
             if disc < -IK_DISC_TOLERANCE * scale {
-                return (arms, 0);
+                return (arms, 0, doubt);
             }
             let r = M::sqrt(disc.max(0.0));
             let roots = [-b + r, -b - r];
             for (j, &d3) in roots[..(if r == 0.0 { 1 } else { 2 })].iter().enumerate() {
                 let v = ik_axpy(c, d3, h3);
-                let (t12, n12) = ik_sp2::<M>(ik_neg(h1), w, h2, v, slack);
+                let (t12, n12) = ik_sp2_noted::<M>(ik_neg(h1), w, h2, v, slack, &mut doubt);
                 for (i, &(q1, q2)) in t12[..n12].iter().enumerate() {
                     push([q1, q2, zero], d3, i, j);
                 }
@@ -178,14 +187,15 @@ fn ik_position<M: Math>(t: &IkPieperTable, w: IkV3) -> ([IkArm; 4], usize) {
             // Then |R1^T w - p12| = |v| with v = p23 + q3 h3 + p34 (SP3 on
             // q1), and R2 v = R1^T w - p12 (SP1 on q2).
             let v = ik_axpy(ik_axpy(p23, 1.0, p34), d3, h3);
-            let (t1, n1) = ik_sp3::<M>(ik_neg(h1), w, p12, ik_norm::<M>(v), slack);
+            let (t1, n1) =
+                ik_sp3_noted::<M>(ik_neg(h1), w, p12, ik_norm::<M>(v), slack, &mut doubt);
             for (i, &q1) in t1[..n1].iter().enumerate() {
                 let u = ik_sub(ik_rot_t(h1, q1, w), p12);
                 push([q1, ik_sp1::<M>(h2, v, u), zero], d3, i, 0);
             }
         }
     }
-    (arms, n)
+    (arms, n, doubt)
 }
 
 /// Relative tolerance of a double root of the prismatic quadratic.
@@ -212,7 +222,7 @@ pub fn ik_pieper<M: Math>(
     let (r06, p) = ik_chain_target(c, target);
     let [h1, h2, h3, h4, h5, h6] = c.h;
     let w = ik_sub(ik_sub(p, c.p[0]), ik_apply(&r06, c.p[6]));
-    let (arms, na) = ik_position::<M>(t, w);
+    let (arms, na, mut doubt) = ik_position::<M>(t, w);
     let prismatic3 = t.position.prismatic3();
     // A vector normal to h6 (h5's normal part: h5 is not along h6 on a wrist
     // with three distinct axes) for SP1 on q6.
@@ -256,7 +266,7 @@ pub fn ik_pieper<M: Math>(
             }
         }
         // R4^T a = R5 h6 (SP2), then R6 u = R5^T R4^T b (SP1).
-        let (t45, n45) = ik_sp2::<M>(ik_neg(h4), a, h5, h6, c.slack);
+        let (t45, n45) = ik_sp2_noted::<M>(ik_neg(h4), a, h5, h6, c.slack, &mut doubt);
         for (i, &(q4, q5)) in t45[..n45].iter().enumerate() {
             let q6 = ik_sp1_scaled(h6, u, ik_rot_t(h5, q5, ik_rot_t(h4, q4, b)));
             sols[ns] = (
@@ -273,6 +283,9 @@ pub fn ik_pieper<M: Math>(
             );
             ns += 1;
         }
+    }
+    if doubt {
+        out.doubt();
     }
     let angle = ang.solve::<M>();
     for &(k, i, lanes) in &sols[..ns] {
@@ -310,7 +323,7 @@ fn position_arms<M: Math>(
     // p_6T is 0 (the virtual wrist centre is the tool origin); kept for a
     // table whose tool lies off it.
     let w = ik_sub(ik_sub(p, c.p[0]), ik_apply(&r06, c.p[6]));
-    let (arms, na) = ik_position::<M>(t, w);
+    let (arms, na, _) = ik_position::<M>(t, w);
     Some((r06, arms, na))
 }
 

@@ -167,15 +167,7 @@ pub fn ik_sp1_scaled(k: IkV3, p1: IkV3, p2: IkV3) -> IkTrig {
 /// starting points for Newton's method on the real arm.
 #[inline(always)]
 pub fn ik_sp4<M: Math>(h: IkV3, k: IkV3, p: IkV3, d: f64, slack: f64) -> IkRoots<IkTrig> {
-    // h . rot(k, t) p = (h.k)(k.p) + c h.p_perp + s h.(k x p) = d:
-    // a_c c + a_s s = b.
-    let kp = ik_dot(k, p);
-    let perp = ik_axpy(p, -kp, k);
-    let a_c = ik_dot(h, perp);
-    let a_s = ik_dot(h, ik_cross(k, p));
-    let b = d - ik_dot(h, k) * kp;
-    let n = a_c * a_c + a_s * a_s;
-    let scale = ik_dot(h, h) * ik_dot(p, p);
+    let (a_c, a_s, b, n, scale) = ik_sp4_equation(h, k, p, d);
     if n <= 1e-24 * scale {
         // The left side does not depend on t: every angle or none.
         return if b * b <= 1e-20 * scale.max(1e-300) {
@@ -208,13 +200,114 @@ pub fn ik_sp4<M: Math>(h: IkV3, k: IkV3, p: IkV3, d: f64, slack: f64) -> IkRoots
     ([one, two], 2)
 }
 
+/// SP4's equation `h . rot(k, t) p = d` as `a_c cos t + a_s sin t = b`:
+/// `(a_c, a_s, b, n = a_c^2 + a_s^2, |h|^2 |p|^2)`.
+#[inline(always)]
+fn ik_sp4_equation(h: IkV3, k: IkV3, p: IkV3, d: f64) -> (f64, f64, f64, f64, f64) {
+    // h . rot(k, t) p = (h.k)(k.p) + c h.p_perp + s h.(k x p) = d.
+    let kp = ik_dot(k, p);
+    let perp = ik_axpy(p, -kp, k);
+    let a_c = ik_dot(h, perp);
+    let a_s = ik_dot(h, ik_cross(k, p));
+    let b = d - ik_dot(h, k) * kp;
+    (
+        a_c,
+        a_s,
+        b,
+        a_c * a_c + a_s * a_s,
+        ik_dot(h, h) * ik_dot(p, p),
+    )
+}
+
+/// How near (the sine of the angle) a calibrated arm's nominal table may come
+/// to a singular configuration of its structure (shoulder, elbow or wrist)
+/// before its solution set is marked doubtful (`IkSolutionSet::is_doubtful`):
+/// there the calibration offsets move the real branches by far more than
+/// they are, and Newton's method from the nominal ones may lose some.
+pub const IK_CALIBRATED_DOUBT: f64 = 0.02;
+
+/// How far beyond the reach of a calibrated arm's nominal table a target may
+/// lie (relative, in units of the table's `slack`) before the empty branch is
+/// believed: closer than this its solution set is marked doubtful, since the
+/// real arm may still reach it.
+pub const IK_CALIBRATED_REACH: f64 = 3.0;
+
+/// For a calibrated arm's nominal table (`slack > 0`; always `false` at 0):
+/// whether SP4 `h . rot(k, t) p = d` is near a singular configuration, where
+/// its roots are poor starting points on the real arm: its left side nearly
+/// independent of `t` (an axis alignment, as the wrist's sin q5 = 0; within
+/// `IK_CALIBRATED_DOUBT`), its two roots nearly one (a tangency, as the
+/// stretched elbow; the sine of their half-difference within
+/// `IK_CALIBRATED_DOUBT`), or no root with the equation beyond its range by
+/// less than `IK_CALIBRATED_REACH` slacks.
+#[inline(always)]
+fn ik_sp4_doubtful(h: IkV3, k: IkV3, p: IkV3, d: f64, slack: f64) -> bool {
+    if slack <= 0.0 {
+        return false;
+    }
+    let (_, _, b, n, scale) = ik_sp4_equation(h, k, p, d);
+    let doubt = IK_CALIBRATED_DOUBT * IK_CALIBRATED_DOUBT;
+    let far = (1.0 + IK_CALIBRATED_REACH * slack) * (1.0 + IK_CALIBRATED_REACH * slack);
+    // gap = n - b^2 = n sin^2 of the roots' half-difference.
+    n < doubt * scale || ((n - b * b).abs() < doubt * n) || (b * b > n && b * b < far * n)
+}
+
 /// SP3: every `t` with `|rot(k, t) p1 - p2| = d` (`slack` as for SP4). It
 /// is SP4 with `h = p2`:
 /// `p2 . rot(k, t) p1 = (|p1|^2 + |p2|^2 - d^2) / 2`.
 #[inline(always)]
 pub fn ik_sp3<M: Math>(k: IkV3, p1: IkV3, p2: IkV3, d: f64, slack: f64) -> IkRoots<IkTrig> {
-    let rhs = 0.5 * (ik_dot(p1, p1) + ik_dot(p2, p2) - d * d);
-    ik_sp4::<M>(p2, k, p1, rhs, slack)
+    ik_sp4::<M>(p2, k, p1, ik_sp3_rhs(p1, p2, d), slack)
+}
+
+/// SP3's right side as SP4's.
+#[inline(always)]
+fn ik_sp3_rhs(p1: IkV3, p2: IkV3, d: f64) -> f64 {
+    0.5 * (ik_dot(p1, p1) + ik_dot(p2, p2) - d * d)
+}
+
+/// `ik_sp4`, and `*doubt` set where the equation is near a singular
+/// configuration of a calibrated arm's nominal table (see
+/// `ik_sp4_doubtful`; never with `slack` 0).
+#[inline(always)]
+pub fn ik_sp4_noted<M: Math>(
+    h: IkV3,
+    k: IkV3,
+    p: IkV3,
+    d: f64,
+    slack: f64,
+    doubt: &mut bool,
+) -> IkRoots<IkTrig> {
+    *doubt |= ik_sp4_doubtful(h, k, p, d, slack);
+    ik_sp4::<M>(h, k, p, d, slack)
+}
+
+/// `ik_sp3`, noting doubt as `ik_sp4_noted`.
+#[inline(always)]
+pub fn ik_sp3_noted<M: Math>(
+    k: IkV3,
+    p1: IkV3,
+    p2: IkV3,
+    d: f64,
+    slack: f64,
+    doubt: &mut bool,
+) -> IkRoots<IkTrig> {
+    ik_sp4_noted::<M>(p2, k, p1, ik_sp3_rhs(p1, p2, d), slack, doubt)
+}
+
+/// `ik_sp2`, noting doubt as `ik_sp4_noted` (either of its two SP4).
+#[inline(always)]
+pub fn ik_sp2_noted<M: Math>(
+    k1: IkV3,
+    p1: IkV3,
+    k2: IkV3,
+    p2: IkV3,
+    slack: f64,
+    doubt: &mut bool,
+) -> IkRoots<(IkTrig, IkTrig)> {
+    *doubt |= ik_sp4_doubtful(k2, k1, p1, ik_dot(k2, p2), slack)
+        || ik_sp4_doubtful(k1, k2, p2, ik_dot(k1, p1), slack);
+    ik_sp2::<M>(k1, p1, k2, p2, slack)
 }
 
 /// SP2: every `(t1, t2)` with `rot(k1, t1) p1 = rot(k2, t2) p2` (`|p1| = |p2|`

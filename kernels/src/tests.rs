@@ -285,6 +285,60 @@ fn subproblems_recover_the_angles_they_were_built_from() {
     }
 }
 
+/// The doubt of a calibrated arm's nominal table: SP4 `h . rot(k, t) p = d`
+/// is `|h_perp| |p_perp| cos(t - t0) = d - (h.k)(k.p)`, so with the right
+/// side `|h_perp| |p_perp| cos(delta)` its two roots lie `2 delta` apart.
+/// Doubt where `sin delta` is small (a tangency), the range missed by less
+/// than three slacks, or `p` nearly on `k` (also through SP2); none
+/// elsewhere, and never with no slack.
+#[test]
+fn subproblems_note_doubt_near_singular_configurations() {
+    use crate::subproblems::{ik_axpy, ik_dot, ik_sp2_noted, ik_sp4_noted};
+    let mut rng = SplitMix64::new(0xd0);
+    let slack = 1e-3;
+    let noted = |h, k, p, d, slack| {
+        let mut doubt = false;
+        ik_sp4_noted::<Libm>(h, k, p, d, slack, &mut doubt);
+        doubt
+    };
+    let mut checked = 0;
+    for _ in 0..2_000 {
+        let (h, k) = (unit(&mut rng), unit(&mut rng));
+        let p = unit(&mut rng).map(|x| x * rng.uniform(0.1, 2.0));
+        let perp = |v: [f64; 3]| ik_axpy(v, -ik_dot(k, v), k);
+        let amp = libm::sqrt(ik_dot(perp(h), perp(h)) * ik_dot(perp(p), perp(p)));
+        // Axes far from aligned only: the alignment is checked below.
+        if amp * amp < 0.01 * ik_dot(p, p) {
+            continue;
+        }
+        checked += 1;
+        let base = ik_dot(h, k) * ik_dot(k, p);
+        let at = |c: f64| base + amp * c;
+        for (cos_delta, doubtful) in [
+            (libm::cos(0.01), true),
+            (libm::cos(0.1), false),
+            (1.0 + 1.5 * slack, true),
+            (1.0 + 5.0 * slack, false),
+            (-(1.0 + 1.5 * slack), true),
+        ] {
+            assert_eq!(
+                noted(h, k, p, at(cos_delta), slack),
+                doubtful,
+                "cos delta {cos_delta}"
+            );
+            assert!(!noted(h, k, p, at(cos_delta), 0.0));
+        }
+        // p within 1e-3 of the axis: the angle barely moves the left side.
+        let on_axis = ik_axpy(k, 1e-3, perp(p));
+        assert!(noted(h, k, on_axis, ik_dot(h, k), slack));
+        // SP2 is two SP4: a wrist with its vector nearly on the first axis.
+        let mut wrist = false;
+        ik_sp2_noted::<Libm>(k, on_axis, h, ik_axpy(h, 1e-3, perp(h)), slack, &mut wrist);
+        assert!(wrist);
+    }
+    assert!(checked > 1_000, "{checked} cases");
+}
+
 /// The quartic's real roots: polynomials built from known real roots (and a
 /// complex pair, which must give none), double roots included, found to
 /// 1e-9 relative.

@@ -14,20 +14,8 @@ use super::rotations::{
     ik_wrist_angles,
 };
 use super::solutions::{IkBranch, IkSolutionSet, ik_wrap};
+use super::subproblems::{IK_CALIBRATED_DOUBT, IK_CALIBRATED_REACH};
 use super::tables::IkUrTable;
-
-/// How near (the sine of the angle) a calibrated arm's nominal table may come
-/// to a singular configuration of its structure (shoulder, elbow or wrist)
-/// before its solution set is marked doubtful (`IkSolutionSet::is_doubtful`):
-/// there the calibration offsets move the real branches by far more than
-/// they are, and Newton's method from the nominal ones may lose some.
-pub const IK_CALIBRATED_DOUBT: f64 = 0.02;
-
-/// How far beyond the reach of a calibrated arm's nominal table a target may
-/// lie (relative, in units of the table's `slack`), at the shoulder or the
-/// elbow, before the empty branch is believed: closer than this its solution
-/// set is marked doubtful, since the real arm may still reach it.
-pub const IK_CALIBRATED_REACH: f64 = 3.0;
 
 /// The closed-form solutions for a target pose (row-major, base to tool).
 /// Six joints: the full pose; five joints: the tool position and the tool z
