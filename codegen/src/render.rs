@@ -979,10 +979,6 @@ fn delegate(f: &Function<'_>, twin: &str, stats: &mut Vec<FunctionStats>) -> Tok
         .find(|s| s.name == twin)
         .cloned()
         .expect("the parametrised twin is emitted first");
-    stats.push(FunctionStats {
-        name: f.name.to_string(),
-        ..cost.clone()
-    });
     let names = crate::chunk::argument_names(&f.args).expect("parameter lists are names and types");
     let (name, twin) = (
         proc_macro2::Ident::new(f.name, proc_macro2::Span::call_site()),
@@ -994,6 +990,10 @@ fn delegate(f: &Function<'_>, twin: &str, stats: &mut Vec<FunctionStats>) -> Tok
         100 - NOMINAL_GAIN_NUM * 100 / NOMINAL_GAIN_DEN,
         cost.ops
     );
+    stats.push(FunctionStats {
+        name: f.name.to_string(),
+        ..cost
+    });
     let (args, ret) = (&f.args, &f.ret);
     quote! {
         #[doc = #doc]

@@ -24,8 +24,9 @@ const IK_CALIBRATED_SAME: f64 = 1e-6;
 /// structure's closed form) polished on the arm's `fk` and `fk_jacobian`
 /// (lost branches retried with deflation), and, where that set is in doubt
 /// or a branch was lost all the same, and `general` (the real table's
-/// general-solver table) is given, the general solver's solutions added. Every solution reaches the target to
-/// the polish's tolerance; none is returned twice.
+/// general-solver table) is given, the general solver's solutions added.
+/// Every solution reaches the target to the polish's tolerance; none is
+/// returned twice.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 pub fn ik_calibrated<M: Math, const MI: usize, const MO: usize>(

@@ -246,10 +246,18 @@ fn ik_sp4_doubtful(h: IkV3, k: IkV3, p: IkV3, d: f64, slack: f64) -> bool {
         return false;
     }
     let (_, _, b, n, scale) = ik_sp4_equation(h, k, p, d);
-    let doubt = IK_CALIBRATED_DOUBT * IK_CALIBRATED_DOUBT;
+    n < IK_CALIBRATED_DOUBT * IK_CALIBRATED_DOUBT * scale || ik_calibrated_tangency(n, b * b, slack)
+}
+
+/// For a calibrated nominal table (`slack` its slack): whether the equation
+/// `a_c cos t + a_s sin t = b` (`n = a_c^2 + a_s^2`, `b2 = b^2`) has its two
+/// roots nearly one (`n - b^2 = n sin^2` of their half-difference, within
+/// `IK_CALIBRATED_DOUBT`) or none but misses its range by less than
+/// `IK_CALIBRATED_REACH` slacks.
+#[inline(always)]
+pub fn ik_calibrated_tangency(n: f64, b2: f64, slack: f64) -> bool {
     let far = (1.0 + IK_CALIBRATED_REACH * slack) * (1.0 + IK_CALIBRATED_REACH * slack);
-    // gap = n - b^2 = n sin^2 of the roots' half-difference.
-    n < doubt * scale || ((n - b * b).abs() < doubt * n) || (b * b > n && b * b < far * n)
+    n - b2 < IK_CALIBRATED_DOUBT * IK_CALIBRATED_DOUBT * n && b2 < far * n
 }
 
 /// SP3: every `t` with `|rot(k, t) p1 - p2| = d` (`slack` as for SP4). It

@@ -14,7 +14,7 @@ use super::rotations::{
     ik_wrist_angles,
 };
 use super::solutions::{IkBranch, IkSolutionSet, ik_wrap};
-use super::subproblems::{IK_CALIBRATED_DOUBT, IK_CALIBRATED_REACH};
+use super::subproblems::{IK_CALIBRATED_DOUBT, IK_CALIBRATED_REACH, ik_calibrated_tangency};
 use super::tables::IkUrTable;
 
 /// The closed-form solutions for a target pose (row-major, base to tool).
@@ -56,12 +56,8 @@ pub fn ik_ur<M: Math, const N: usize>(
     // axis 1: sin delta of `ik_trig` small).
     // Or beyond its reach there by less than IK_CALIBRATED_REACH slacks,
     // which the real arm may still reach.
-    if t.slack > 0.0 {
-        let rr = c[0] * c[0] + c[1] * c[1];
-        let far = (1.0 + IK_CALIBRATED_REACH * t.slack) * (1.0 + IK_CALIBRATED_REACH * t.slack);
-        if rr - h * h < IK_CALIBRATED_DOUBT * IK_CALIBRATED_DOUBT * rr && h * h < far * rr {
-            out.doubt();
-        }
+    if t.slack > 0.0 && ik_calibrated_tangency(c[0] * c[0] + c[1] * c[1], h * h, t.slack) {
+        out.doubt();
     }
     // Five joints: no joint 6, and the roll stays free (c of the wrist is the roll error).
     let c_singular = if N == 6 { -t.theta[5] } else { 0.0 };
