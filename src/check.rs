@@ -66,21 +66,29 @@ pub fn run(path: &Path) -> Result<(), CliError> {
     Ok(())
 }
 
-/// The candidate methods for the derivatives and their operation counts
-/// (the parameters symbolic).
+/// The candidate methods for the derivatives and their operation counts,
+/// with the parameters symbolic and folded in.
 fn derivative_report(out: &mut String, model: &Model, costs: &Costs, module: &Module) {
+    let _ = writeln!(out, "derivatives (operations):");
     let mode = |m: Mode| match m {
         Mode::Forward => "forward mode",
         Mode::Reverse => "reverse mode",
+        Mode::Analytical => "the analytical recursion",
     };
-    let _ = writeln!(
-        out,
-        "derivatives (operations, parameters symbolic):\n  \
-         d tau/d(q, qd): forward mode {}, reverse mode {}: {} kept",
-        costs.forward,
-        costs.reverse,
-        mode(costs.chosen)
-    );
+    for (variant, c) in [
+        ("parameters symbolic", &costs.symbolic),
+        ("nominal parameters folded in", &costs.nominal),
+    ] {
+        let _ = writeln!(
+            out,
+            "  d tau/d(q, qd), {variant}: forward mode {}, reverse mode {}, \
+             analytical recursion (Carpentier-Mansard) {}: {} kept",
+            c.forward,
+            c.reverse,
+            c.analytical,
+            mode(c.chosen)
+        );
+    }
     let kept = module
         .functions
         .iter()

@@ -183,7 +183,7 @@ fn compare<const N: usize>(robot: &Robot, seed: u64) -> [f64; 3] {
 fn compare_derivatives<const N: usize>(robot: &Robot, seed: u64) -> [f64; 5] {
     let mut g = Graph::new();
     let dy = dynamics::derive(&mut g, robot);
-    let der = derivatives::derive(&mut g, &dy);
+    let (der, _) = derivatives::derive(&mut g, robot, &dy, &[]);
     let (params, blocks, chain, gv) = reference_of::<N>(robot);
     let id = |q: &[f64; N], qd: &[f64; N], qdd: &[f64; N]| -> [f64; N] {
         let (q, qd, qdd) = (SVector::from(*q), SVector::from(*qd), SVector::from(*qdd));

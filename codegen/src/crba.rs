@@ -21,10 +21,37 @@ type Sym3 = [[Id; 3]; 3];
 
 /// Mass, first moment and tensor about the frame origin.
 #[derive(Clone, Copy)]
-struct Composite {
-    m: Id,
-    h: V3,
-    j: Sym3,
+pub(crate) struct Composite {
+    /// Mass.
+    pub m: Id,
+    /// First moment (mass times the centre of mass).
+    pub h: V3,
+    /// Inertia tensor about the origin.
+    pub j: Sym3,
+}
+
+impl Composite {
+    /// One link's body from its 13 parameters (in its frame, about its origin).
+    pub(crate) fn of_link(pk: &[Id]) -> Self {
+        Composite {
+            m: pk[M],
+            h: [pk[MX], pk[MY], pk[MZ]],
+            j: [
+                [pk[XX], pk[XY], pk[XZ]],
+                [pk[XY], pk[YY], pk[YZ]],
+                [pk[XZ], pk[YZ], pk[ZZ]],
+            ],
+        }
+    }
+
+    /// The two bodies as one (both about the same origin, in the same frame).
+    pub(crate) fn plus(&self, g: &mut Graph, other: &Composite) -> Composite {
+        Composite {
+            m: g.add(self.m, other.m),
+            h: add3(g, self.h, other.h),
+            j: add_sym(g, &self.j, &other.j),
+        }
+    }
 }
 
 /// `R J R^T` for a symmetric `J`, six products of a row of `R J` with a row of `R`.
@@ -75,7 +102,7 @@ fn add_sym(g: &mut Graph, a: &Sym3, b: &Sym3) -> Sym3 {
 
 /// `C'` (in frame i+1 about o_{i+1}) expressed in frame i about o_i, where
 /// frame i+1 sits at `p` with rotation `r`.
-fn transform(g: &mut Graph, c: &Composite, r: &[[Id; 3]; 3], p: V3) -> Composite {
+pub(crate) fn transform(g: &mut Graph, c: &Composite, r: &[[Id; 3]; 3], p: V3) -> Composite {
     let rh = rot(g, r, c.h);
     let mp = scale3(g, p, c.m);
     let h = add3(g, rh, mp);
@@ -102,20 +129,10 @@ pub fn mass_matrix(g: &mut Graph, robot: &Robot, q: &[Id], p: &[Id]) -> Vec<Vec<
     let mut comp: Vec<Composite> = Vec::with_capacity(n);
     for i in (0..n).rev() {
         let pk = &p[PARAMS_PER_JOINT * i..PARAMS_PER_JOINT * (i + 1)];
-        let mut c = Composite {
-            m: pk[M],
-            h: [pk[MX], pk[MY], pk[MZ]],
-            j: [
-                [pk[XX], pk[XY], pk[XZ]],
-                [pk[XY], pk[YY], pk[YZ]],
-                [pk[XZ], pk[YZ], pk[ZZ]],
-            ],
-        };
+        let mut c = Composite::of_link(pk);
         if let Some(next) = comp.last() {
             let t = transform(g, next, &links[i + 1].r, links[i + 1].origin_in_parent);
-            c.m = g.add(c.m, t.m);
-            c.h = add3(g, c.h, t.h);
-            c.j = add_sym(g, &c.j, &t.j);
+            c = c.plus(g, &t);
         }
         comp.push(c);
     }

@@ -4,7 +4,10 @@
 //! - `d tau / d q` and `d tau / d qd` of the inverse dynamics (friction
 //!   included: `d(FV qd + FC sign qd) / d qd = diag(FV)`, the sign's
 //!   derivative taken as 0), by forward or reverse mode over the
-//!   Newton-Euler graph, whichever has fewer operations;
+//!   Newton-Euler graph or by the analytical recursion of Carpentier &
+//!   Mansard ([`crate::rnea_derivatives`]), whichever has the fewest
+//!   operations (chosen apart for the nominal variant, where the folded
+//!   parameters favour the link-frame graph);
 //! - `D^-1` from the LDL^T factors the forward dynamics already have;
 //! - the forward dynamics' derivatives at `qdd = D^-1 (tau - C qd - G - F)`:
 //!   differentiating `tau = ID(q, qd, qdd)` at fixed `tau` gives
@@ -12,8 +15,11 @@
 //!   `d qdd / d tau = D^-1` (Carpentier & Mansard 2018, section III.C), with
 //!   `dID` evaluated at that `qdd`.
 
+use crate::description::Robot;
 use crate::dynamics::Dynamics;
 use crate::ldlt;
+use crate::rnea::NeInputs;
+use crate::rnea_derivatives::rnea_derivatives;
 use crate::sym::{Graph, Id};
 
 /// How the inverse dynamics' derivatives were formed.
@@ -23,17 +29,49 @@ pub enum Mode {
     Forward,
     /// One adjoint sweep per torque (`Graph::jacobian_reverse`).
     Reverse,
+    /// The recursion of Carpentier & Mansard in the base frame
+    /// ([`crate::rnea_derivatives`]).
+    Analytical,
+}
+
+/// The three candidates' operation counts for one variant, and the one kept.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Counts {
+    /// `(dtau/dq, dtau/dqd)` by forward mode.
+    pub forward: usize,
+    /// The same by reverse mode.
+    pub reverse: usize,
+    /// The same by the analytical recursion.
+    pub analytical: usize,
+    /// The mode kept (the smallest count; the earlier of a tie).
+    pub chosen: Mode,
+}
+
+impl Counts {
+    fn of(forward: usize, reverse: usize, analytical: usize) -> Counts {
+        let chosen = if analytical < forward.min(reverse) {
+            Mode::Analytical
+        } else if reverse < forward {
+            Mode::Reverse
+        } else {
+            Mode::Forward
+        };
+        Counts {
+            forward,
+            reverse,
+            analytical,
+            chosen,
+        }
+    }
 }
 
 /// The operation counts of the candidate methods, for `dhgen check`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Costs {
-    /// `(dtau/dq, dtau/dqd)` by forward mode.
-    pub forward: usize,
-    /// The same by reverse mode.
-    pub reverse: usize,
-    /// The mode kept (the smaller count).
-    pub chosen: Mode,
+    /// With the parameters symbolic.
+    pub symbolic: Counts,
+    /// With the nominal parameters folded in.
+    pub nominal: Counts,
 }
 
 /// The derivative terms of a robot's dynamics, as graph nodes (row `i` is
@@ -56,23 +94,93 @@ pub struct Derivatives {
     pub costs: Costs,
 }
 
-/// Derives the derivative terms of `dy` into `g`.
-pub fn derive(g: &mut Graph, dy: &Dynamics) -> Derivatives {
-    let n = dy.q.len();
+/// Derives the derivative terms of `robot`'s dynamics `dy` into `g`: with
+/// the parameters symbolic, and with the values in `nominal` folded in.
+pub fn derive(
+    g: &mut Graph,
+    robot: &Robot,
+    dy: &Dynamics,
+    nominal: &[(Id, f64)],
+) -> (Derivatives, Derivatives) {
     let vars: Vec<Id> = dy.q.iter().chain(&dy.qd).copied().collect();
     let forward = g.jacobian_forward(&dy.inverse_dynamics, &vars);
     let reverse = g.jacobian_reverse(&dy.inverse_dynamics, &vars);
-    let count = |g: &Graph, m: &[Vec<Id>]| g.count_ops(&m.concat()).total();
-    let (nf, nr) = (count(g, &forward), count(g, &reverse));
-    let (chosen, jac) = if nr < nf {
-        (Mode::Reverse, reverse)
-    } else {
-        (Mode::Forward, forward)
+    let inputs = NeInputs {
+        q: dy.q.clone(),
+        qd: dy.qd.clone(),
+        qdd: dy.qdd.clone(),
+        gravity: robot.gravity.map(|x| g.constant(x)),
+        p: dy.p.clone(),
+        friction: true,
     };
-    let id_dq: Vec<Vec<Id>> = jac.iter().map(|r| r[..n].to_vec()).collect();
-    let id_dqd: Vec<Vec<Id>> = jac.iter().map(|r| r[n..].to_vec()).collect();
+    let (dq, dqd) = rnea_derivatives(g, robot, &inputs);
+    let analytical: Vec<Vec<Id>> = dq
+        .into_iter()
+        .zip(dqd)
+        .map(|(mut row, d)| {
+            row.extend(d);
+            row
+        })
+        .collect();
+    let candidates = [forward, reverse, analytical];
+    let count = |g: &Graph, m: &[Id]| g.count_ops(m).total();
+    let flat: Vec<Vec<Id>> = candidates.iter().map(|m| m.concat()).collect();
+    let sym: Vec<usize> = flat.iter().map(|m| count(g, m)).collect();
+    let nom: Vec<usize> = flat
+        .iter()
+        .map(|m| {
+            let folded = g.substitute(m, nominal);
+            count(g, &folded)
+        })
+        .collect();
+    let costs = Costs {
+        symbolic: Counts::of(sym[0], sym[1], sym[2]),
+        nominal: Counts::of(nom[0], nom[1], nom[2]),
+    };
+    let pick = |mode: Mode| match mode {
+        Mode::Forward => &candidates[0],
+        Mode::Reverse => &candidates[1],
+        Mode::Analytical => &candidates[2],
+    };
     let factors = ldlt::factor(g, &dy.mass_matrix);
     let inverse = factors.inverse(g);
+    let symbolic = assemble(
+        g,
+        dy,
+        pick(costs.symbolic.chosen),
+        &inverse,
+        &factors.pivots,
+        costs,
+    );
+    let unfolded = if costs.nominal.chosen == costs.symbolic.chosen {
+        symbolic.clone()
+    } else {
+        assemble(
+            g,
+            dy,
+            pick(costs.nominal.chosen),
+            &inverse,
+            &factors.pivots,
+            costs,
+        )
+    };
+    let folded = unfolded.substitute(g, nominal);
+    (symbolic, folded)
+}
+
+/// The derivative terms from the inverse dynamics' Jacobian `jac` (row `i`:
+/// `d tau_i / d q`, then `d tau_i / d qd`) and `D^-1`.
+fn assemble(
+    g: &mut Graph,
+    dy: &Dynamics,
+    jac: &[Vec<Id>],
+    inverse: &[Vec<Id>],
+    pivots: &[Id],
+    costs: Costs,
+) -> Derivatives {
+    let n = dy.q.len();
+    let id_dq: Vec<Vec<Id>> = jac.iter().map(|r| r[..n].to_vec()).collect();
+    let id_dqd: Vec<Vec<Id>> = jac.iter().map(|r| r[n..].to_vec()).collect();
     // dID at qdd = the forward dynamics' solution.
     let at_fd: Vec<(Id, Id)> = dy
         .qdd
@@ -101,15 +209,11 @@ pub fn derive(g: &mut Graph, dy: &Dynamics) -> Derivatives {
     Derivatives {
         id_dq,
         id_dqd,
-        mass_matrix_inverse: inverse,
+        mass_matrix_inverse: inverse.to_vec(),
         fd_dq,
         fd_dqd,
-        pivots: factors.pivots,
-        costs: Costs {
-            forward: nf,
-            reverse: nr,
-            chosen,
-        },
+        pivots: pivots.to_vec(),
+        costs,
     }
 }
 

@@ -40,6 +40,7 @@ pub mod poe;
 pub mod regressor;
 pub mod render;
 pub mod rnea;
+pub mod rnea_derivatives;
 pub mod rustc;
 pub mod sym;
 pub mod yaml;

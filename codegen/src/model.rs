@@ -174,8 +174,7 @@ fn derive_dynamics(g: &mut Graph, robot: &Robot) -> DynamicsModel {
         .copied()
         .collect();
     let forward_dynamics_nominal = g.substitute(&fd, &nominal);
-    let derivatives = derivatives::derive(g, &terms);
-    let derivatives_nominal = derivatives.substitute(g, &nominal);
+    let (derivatives, derivatives_nominal) = derivatives::derive(g, robot, &terms, &nominal);
     DynamicsModel {
         terms,
         params,
