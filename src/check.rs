@@ -4,9 +4,9 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use dhgen_codegen::analysis::{Relation, axis_relations};
-use dhgen_codegen::derivatives::{Costs, Mode, forward_mode_through_ldlt};
+use dhgen_codegen::derivatives::{Costs, Counts, Mode, forward_mode_through_ldlt};
 use dhgen_codegen::description::{Convention, JointKind, Robot};
-use dhgen_codegen::{EmitOptions, Model, Module, emit_derived};
+use dhgen_codegen::{EmitOptions, Model, emit_derived};
 
 use crate::error::CliError;
 
@@ -53,7 +53,7 @@ pub fn run(path: &Path) -> Result<(), CliError> {
         let _ = writeln!(out, "{why}");
     }
     if let Some(costs) = &module.derivative_costs {
-        derivative_report(&mut out, &model, costs, &module);
+        derivative_report(&mut out, &model, costs);
     }
     if let Some(base) = &module.base_params {
         let total = dhgen_codegen::params::PARAMS_PER_JOINT * loaded.robot.dof();
@@ -67,42 +67,40 @@ pub fn run(path: &Path) -> Result<(), CliError> {
 }
 
 /// The candidate methods for the derivatives and their operation counts,
-/// with the parameters symbolic and folded in.
-fn derivative_report(out: &mut String, model: &Model, costs: &Costs, module: &Module) {
-    let _ = writeln!(out, "derivatives (operations):");
-    let mode = |m: Mode| match m {
-        Mode::Forward => "forward mode",
-        Mode::Reverse => "reverse mode",
-        Mode::Analytical => "the analytical recursion",
+/// with the parameters symbolic and folded in; each function keeps its least.
+fn derivative_report(out: &mut String, model: &Model, costs: &Costs) {
+    let cell = |c: &Counts| {
+        let mark = |m: Mode, v: usize| {
+            if m == c.chosen {
+                format!("{v} (kept)")
+            } else {
+                v.to_string()
+            }
+        };
+        format!(
+            "{} / {} / {}",
+            mark(Mode::Forward, c.forward),
+            mark(Mode::Reverse, c.reverse),
+            mark(Mode::Analytical, c.analytical)
+        )
     };
-    for (variant, c) in [
-        ("parameters symbolic", &costs.symbolic),
-        ("nominal parameters folded in", &costs.nominal),
-    ] {
-        let _ = writeln!(
-            out,
-            "  d tau/d(q, qd), {variant}: forward mode {}, reverse mode {}, \
-             analytical recursion (Carpentier-Mansard) {}: {} kept",
-            c.forward,
-            c.reverse,
-            c.analytical,
-            mode(c.chosen)
-        );
-    }
-    let kept = module
-        .functions
-        .iter()
-        .find(|f| f.name == "forward_dynamics_derivatives")
-        .map(|f| f.ops.total());
-    if let Some(kept) = kept {
-        let dynamics = model.dynamics.as_ref().expect("the module has dynamics");
-        let through = forward_mode_through_ldlt(&model.graph, &dynamics.terms);
-        let _ = writeln!(
-            out,
-            "  d qdd/d(q, qd, tau): -D^-1 d tau at qdd = FD {kept} (kept); \
-             forward mode through the LDL^T solve {through}"
-        );
-    }
+    let _ = writeln!(
+        out,
+        "derivatives (operations by forward mode / reverse mode / the analytical \
+         recursion of Carpentier-Mansard; parameters symbolic, then folded in):\n  \
+         d tau/d(q, qd): {}; nominal {}\n  \
+         d qdd/d(q, qd, tau) = -D^-1 d tau at qdd = FD, with D^-1: {}; nominal {}",
+        cell(&costs.id),
+        cell(&costs.id_nominal),
+        cell(&costs.fd),
+        cell(&costs.fd_nominal)
+    );
+    let dynamics = model.dynamics.as_ref().expect("the module has dynamics");
+    let through = forward_mode_through_ldlt(&model.graph, &dynamics.terms);
+    let _ = writeln!(
+        out,
+        "  d qdd/d(q, qd) by forward mode straight through the LDL^T solve: {through}"
+    );
 }
 
 fn summary(robot: &Robot, file: &str) -> String {

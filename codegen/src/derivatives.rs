@@ -34,7 +34,7 @@ pub enum Mode {
     Analytical,
 }
 
-/// The three candidates' operation counts for one variant, and the one kept.
+/// The three candidates' operation counts for one function, and the one kept.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Counts {
     /// `(dtau/dq, dtau/dqd)` by forward mode.
@@ -48,7 +48,7 @@ pub struct Counts {
 }
 
 impl Counts {
-    fn of(forward: usize, reverse: usize, analytical: usize) -> Counts {
+    fn of([forward, reverse, analytical]: [usize; 3]) -> Counts {
         let chosen = if analytical < forward.min(reverse) {
             Mode::Analytical
         } else if reverse < forward {
@@ -65,13 +65,20 @@ impl Counts {
     }
 }
 
-/// The operation counts of the candidate methods, for `dhgen check`.
+/// The operation counts of the candidate methods, for `dhgen check`: each
+/// emitted function keeps its own least-count candidate (the forward
+/// dynamics' derivatives contain the inverse dynamics' at `qdd = FD`, where
+/// another candidate may share more with the forward dynamics).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Costs {
-    /// With the parameters symbolic.
-    pub symbolic: Counts,
-    /// With the nominal parameters folded in.
-    pub nominal: Counts,
+    /// `inverse_dynamics_derivatives`, the parameters symbolic.
+    pub id: Counts,
+    /// `inverse_dynamics_derivatives_nominal`.
+    pub id_nominal: Counts,
+    /// `forward_dynamics_derivatives` (with `D^-1` and the pivots).
+    pub fd: Counts,
+    /// `forward_dynamics_derivatives_nominal`.
+    pub fd_nominal: Counts,
 }
 
 /// The derivative terms of a robot's dynamics, as graph nodes (row `i` is
@@ -90,8 +97,8 @@ pub struct Derivatives {
     pub fd_dqd: Vec<Vec<Id>>,
     /// The LDL^T pivots of D (the outputs are valid when all are positive).
     pub pivots: Vec<Id>,
-    /// The candidates' operation counts.
-    pub costs: Costs,
+    /// The candidates' operation counts (once chosen among them).
+    pub costs: Option<Costs>,
 }
 
 /// Derives the derivative terms of `robot`'s dynamics `dy` into `g`: with
@@ -122,50 +129,37 @@ pub fn derive(
             row
         })
         .collect();
-    let candidates = [forward, reverse, analytical];
-    let count = |g: &Graph, m: &[Id]| g.count_ops(m).total();
-    let flat: Vec<Vec<Id>> = candidates.iter().map(|m| m.concat()).collect();
-    let sym: Vec<usize> = flat.iter().map(|m| count(g, m)).collect();
-    let nom: Vec<usize> = flat
-        .iter()
-        .map(|m| {
-            let folded = g.substitute(m, nominal);
-            count(g, &folded)
-        })
-        .collect();
-    let costs = Costs {
-        symbolic: Counts::of(sym[0], sym[1], sym[2]),
-        nominal: Counts::of(nom[0], nom[1], nom[2]),
-    };
-    let pick = |mode: Mode| match mode {
-        Mode::Forward => &candidates[0],
-        Mode::Reverse => &candidates[1],
-        Mode::Analytical => &candidates[2],
-    };
     let factors = ldlt::factor(g, &dy.mass_matrix);
     let inverse = factors.inverse(g);
-    let symbolic = assemble(
-        g,
-        dy,
-        pick(costs.symbolic.chosen),
-        &inverse,
-        &factors.pivots,
-        costs,
-    );
-    let unfolded = if costs.nominal.chosen == costs.symbolic.chosen {
-        symbolic.clone()
-    } else {
-        assemble(
-            g,
-            dy,
-            pick(costs.nominal.chosen),
-            &inverse,
-            &factors.pivots,
-            costs,
-        )
+    let symbolic: Vec<Derivatives> = [forward, reverse, analytical]
+        .iter()
+        .map(|jac| assemble(g, dy, jac, &inverse, &factors.pivots))
+        .collect();
+    let folded: Vec<Derivatives> = symbolic.iter().map(|d| d.substitute(g, nominal)).collect();
+    let counts = |g: &Graph, set: &[Derivatives], part: fn(&Derivatives) -> Vec<Id>| {
+        Counts::of(std::array::from_fn(|c| g.count_ops(&part(&set[c])).total()))
     };
-    let folded = unfolded.substitute(g, nominal);
-    (symbolic, folded)
+    let costs = Costs {
+        id: counts(g, &symbolic, Derivatives::id_outputs),
+        id_nominal: counts(g, &folded, Derivatives::id_outputs),
+        fd: counts(g, &symbolic, Derivatives::fd_outputs),
+        fd_nominal: counts(g, &folded, Derivatives::fd_outputs),
+    };
+    let index = |m: Mode| match m {
+        Mode::Forward => 0,
+        Mode::Reverse => 1,
+        Mode::Analytical => 2,
+    };
+    let mix = |set: &[Derivatives], id: Mode, fd: Mode| Derivatives {
+        id_dq: set[index(id)].id_dq.clone(),
+        id_dqd: set[index(id)].id_dqd.clone(),
+        costs: Some(costs),
+        ..set[index(fd)].clone()
+    };
+    (
+        mix(&symbolic, costs.id.chosen, costs.fd.chosen),
+        mix(&folded, costs.id_nominal.chosen, costs.fd_nominal.chosen),
+    )
 }
 
 /// The derivative terms from the inverse dynamics' Jacobian `jac` (row `i`:
@@ -176,7 +170,6 @@ fn assemble(
     jac: &[Vec<Id>],
     inverse: &[Vec<Id>],
     pivots: &[Id],
-    costs: Costs,
 ) -> Derivatives {
     let n = dy.q.len();
     let id_dq: Vec<Vec<Id>> = jac.iter().map(|r| r[..n].to_vec()).collect();
@@ -213,11 +206,27 @@ fn assemble(
         fd_dq,
         fd_dqd,
         pivots: pivots.to_vec(),
-        costs,
+        costs: None,
     }
 }
 
 impl Derivatives {
+    /// What `inverse_dynamics_derivatives` returns.
+    pub fn id_outputs(&self) -> Vec<Id> {
+        [self.id_dq.concat(), self.id_dqd.concat()].concat()
+    }
+
+    /// What `forward_dynamics_derivatives` returns, with the pivots it checks.
+    pub fn fd_outputs(&self) -> Vec<Id> {
+        [
+            self.fd_dq.concat(),
+            self.fd_dqd.concat(),
+            self.mass_matrix_inverse.concat(),
+            self.pivots.clone(),
+        ]
+        .concat()
+    }
+
     /// Every term with the variables in `values` replaced by constants (the
     /// nominal parameters folded in).
     pub fn substitute(&self, g: &mut Graph, values: &[(Id, f64)]) -> Derivatives {

@@ -178,7 +178,11 @@ pub fn render(model: &Model, origin: Origin<'_>, opts: EmitOptions) -> Module {
             .map_err(Clone::clone),
         dynamics_missing: model.dynamics.as_ref().err().cloned(),
         base_params,
-        derivative_costs: model.dynamics.as_ref().ok().map(|d| d.derivatives.costs),
+        derivative_costs: model
+            .dynamics
+            .as_ref()
+            .ok()
+            .and_then(|d| d.derivatives.costs),
     }
 }
 
@@ -727,16 +731,8 @@ fn dynamics_items(
     // The derivatives: square matrices, then (where D^-1 is in them) the
     // pivots of D's LDL^T, checked before returning.
     let derivative_outputs = |d: &Derivatives| {
-        let id: Vec<Id> = [d.id_dq.concat(), d.id_dqd.concat()].concat();
         let inv: Vec<Id> = [d.mass_matrix_inverse.concat(), d.pivots.clone()].concat();
-        let fd: Vec<Id> = [
-            d.fd_dq.concat(),
-            d.fd_dqd.concat(),
-            d.mass_matrix_inverse.concat(),
-            d.pivots.clone(),
-        ]
-        .concat();
-        [id, inv, fd]
+        [d.id_outputs(), inv, d.fd_outputs()]
     };
     let [id_d, inv, fd_d] = derivative_outputs(&model.derivatives);
     let [id_d_nom, inv_nom, fd_d_nom] = derivative_outputs(&model.derivatives_nominal);
