@@ -3,6 +3,9 @@
 
     python3 benches/report.py measure      # criterion benches, two rounds (~40 min)
     python3 benches/report.py measure ik   # only the benches named, the others' results kept
+    python3 benches/report.py measure dynamics/derivatives
+                                           # only that bench's ids matching the criterion
+                                           # filter after the slash, the others' results kept
     python3 benches/report.py stats        # generation and rustc times by joint count
     python3 benches/report.py fresh-clone  # quick start from a fresh clone (~7 min)
     python3 benches/report.py render       # BENCHMARKS.md from benches/results/
@@ -58,7 +61,10 @@ def today():
 
 
 def bench_command(name):
-    return ["cargo", "bench", "-p", "dhgen-benches", "--bench", name, "--"] + CRITERION_ARGS
+    """`name` is a bench, or `bench/filter` for the ids matching criterion's filter."""
+    bench, _, pattern = name.partition("/")
+    return (["cargo", "bench", "-p", "dhgen-benches", "--bench", bench, "--"] + CRITERION_ARGS
+            + ([pattern] if pattern else []))
 
 
 UNITS = {"ps": 1e-3, "ns": 1.0, "µs": 1e3, "us": 1e3, "ms": 1e6, "s": 1e9}
@@ -95,11 +101,19 @@ def measure(names=None):
             if out.returncode != 0:
                 sys.exit(f"{' '.join(bench_command(name))} failed:\n{out.stderr}")
             runs[r].update(parse_medians(out.stdout))
+    # A filtered run re-measures some ids only: say which, and when.
+    partial = []
+    if names != BENCHES and old.exists():
+        partial = json.loads(old.read_text()).get("partial", [])
+    filtered = [" ".join(bench_command(n)) for n in names if "/" in n]
+    partial = [p for p in partial if p["command"] not in filtered]
+    partial += [{"command": c, "date": today()} for c in filtered]
     RESULTS.mkdir(parents=True, exist_ok=True)
     (RESULTS / "criterion.json").write_text(json.dumps({
         "machine": machine(),
         "date": today(),
         "commands": [" ".join(bench_command(n)) for n in BENCHES],
+        "partial": partial,
         "rounds": runs,
     }, indent=1, ensure_ascii=False) + "\n")
 
@@ -211,6 +225,10 @@ def render():
            "", f"Machine: {crit['machine']}. Date: {crit['date']}.", "",
            "Commands:", ""]
     out += [f"    {c}" for c in crit["commands"]]
+    if crit.get("partial"):
+        out += ["", "The ids matching a filter were measured again after code that only they run",
+                "changed (both rounds; the other ids keep their figures):", ""]
+        out += [f"    {p['command']}    # {p['date']}" for p in crit["partial"]]
     spreads = sorted(rd.spread(i) for i in ids)
     if spreads:
         out += ["", f"Between the two rounds the medians moved by {spreads[len(spreads) // 2]:.0f} % "
