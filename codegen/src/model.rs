@@ -156,12 +156,14 @@ fn derive_dynamics(g: &mut Graph, robot: &Robot) -> DynamicsModel {
         .iter()
         .flat_map(|row| base.independent.iter().map(|&k| row[k]))
         .collect();
-    // The robot's own parameters folded in: zero parameters drop their terms.
+    // The robot's own parameters folded in, regrouped where that is exact:
+    // zero parameters drop their terms.
+    let folded = regrouped(g, &terms, &base, &params).unwrap_or_else(|| params.clone());
     let nominal: Vec<(Id, f64)> = terms
         .p
         .iter()
         .copied()
-        .zip(params.iter().copied())
+        .zip(folded.iter().copied())
         .collect();
     let mass: Vec<Id> = terms.mass_matrix.iter().flatten().copied().collect();
     let mass_matrix_nominal = g.substitute(&mass, &nominal);
@@ -188,4 +190,44 @@ fn derive_dynamics(g: &mut Graph, robot: &Robot) -> DynamicsModel {
         derivatives,
         derivatives_nominal,
     }
+}
+
+/// The standard vector that folds in most cheaply, with the same dynamics as
+/// `params`: each base parameter's value in its kept slot and zero in the
+/// slots grouped into it (Khalil & Kleinfinger's customised Newton-Euler on
+/// the base parameters). `Y p = Y_b beta` in every state, so every quantity
+/// linear in `p` (tau, D, G, C, F) is the same function; the zeros drop the
+/// grouped parameters' terms. The grouping coefficients are found
+/// numerically, so the inverse dynamics are compared at sampled states and
+/// the regrouping is used only when they agree to `1e-12` of the torques'
+/// size (`None` otherwise).
+fn regrouped(g: &Graph, terms: &Dynamics, base: &BaseParams, params: &[f64]) -> Option<Vec<f64>> {
+    let mut folded = vec![0.0; params.len()];
+    for (&k, beta) in base.independent.iter().zip(base.values(params)) {
+        folded[k] = beta;
+    }
+    let var = |id: Id| match g.node(id) {
+        crate::sym::Node::Var(k) => k as usize,
+        _ => unreachable!("the parameters are variables"),
+    };
+    let mut rng = dhgen_kernels::SplitMix64::new(base_params::SEED);
+    for _ in 0..8 {
+        let mut vars: Vec<f64> = (0..g.num_vars()).map(|_| rng.unit() * 4.0 - 2.0).collect();
+        let mut at = |values: &[f64]| {
+            for (&id, &v) in terms.p.iter().zip(values) {
+                vars[var(id)] = v;
+            }
+            g.eval(&terms.inverse_dynamics, &vars)
+        };
+        let (want, got) = (at(params), at(&folded));
+        let scale = want.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        if want
+            .iter()
+            .zip(&got)
+            .any(|(a, b)| (a - b).abs().is_nan() || (a - b).abs() > 1e-12 * scale)
+        {
+            return None;
+        }
+    }
+    Some(folded)
 }

@@ -960,11 +960,14 @@ fn dynamics_items(
 }
 
 /// A `_nominal` function is emitted in full only where folding the
-/// parameters in saves at least 1 - NUM/DEN of its twin's operations (15-30 %
-/// on the arms in `robots/`, next to nothing when every parameter is
-/// non-zero, as in an identified set); otherwise it calls the twin with
-/// `&PARAMS`, which halves the dynamics' source.
-const NOMINAL_GAIN_NUM: usize = 95;
+/// parameters in (regrouped on the base parameters, `model::regrouped`)
+/// saves at least 1 - NUM/DEN of its twin's operations: 16-75 % on the arms
+/// in `robots/`, 6-14 % (G about 65 %) when every parameter is non-zero, as
+/// in an identified set or the random chains of `dhgen stats`; otherwise it
+/// calls the twin with `&PARAMS`, which keeps the build of such a module
+/// from growing by a quarter (`dhgen stats --build`: 8.6 s against 10.8 s at
+/// six joints) for a tenth of the speed.
+const NOMINAL_GAIN_NUM: usize = 85;
 const NOMINAL_GAIN_DEN: usize = 100;
 
 /// `f` (a `_nominal` function) as a call of its parametrised twin `twin` with

@@ -200,8 +200,10 @@ fn nominal_functions_that_would_save_little_call_their_twin() {
             );
         }
     }
-    // The derivatives and D^-1 at least gain too little here.
-    assert!(calls >= 3, "{calls} calls");
+    // The derivatives at least gain too little here (the base parameters
+    // zero a third of the three links' parameters, which the smaller
+    // functions profit from).
+    assert!(calls >= 2, "{calls} calls");
     dhgen_codegen::rustc::compile_standalone(&module.source, &["--emit=metadata"], "dense3")
         .expect("the module compiles");
 }
