@@ -6,8 +6,9 @@
 //!   derivative taken as 0), by forward or reverse mode over the
 //!   Newton-Euler graph or by the analytical recursion of Carpentier &
 //!   Mansard ([`crate::rnea_derivatives`]), whichever has the fewest
-//!   operations (chosen apart for the nominal variant, where the folded
-//!   parameters favour the link-frame graph);
+//!   operations, chosen apart for each emitted function and its nominal
+//!   variant (the folded parameters favour the link-frame graph, and the
+//!   forward dynamics' derivatives share more with one method than another);
 //! - `D^-1` from the LDL^T factors the forward dynamics already have;
 //! - the forward dynamics' derivatives at `qdd = D^-1 (tau - C qd - G - F)`:
 //!   differentiating `tau = ID(q, qd, qdd)` at fixed `tau` gives
