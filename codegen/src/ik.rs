@@ -637,21 +637,31 @@ pub fn recognise_with(
 /// degrees set to it and every length (`a`, and `d` of a revolute joint)
 /// within `CALIBRATION_LENGTH` of 0 set to 0, with the largest length and
 /// twist moved; `None` when nothing moves.
+///
+/// Entries that do not place a joint axis relative to another are left as
+/// they are: the tool row, the offset along the first axis and along the
+/// last, and the twist and length after the last axis (standard: row n's a
+/// and alpha) or before the first (modified: row 1's). They are part of the
+/// base or tool transform, which every solver takes as it is, and moving
+/// them would move the nominal arm's tool by the lever arm behind them
+/// (a 0.5 m tool behind a twist 0.007 rad off: 3.5 mm).
 fn snapped(robot: &Robot) -> Option<(Robot, f64, f64)> {
     let quarter = std::f64::consts::FRAC_PI_2;
     let (mut length, mut angle) = (0.0f64, 0.0f64);
-    let mut snap_row = |r: &mut DhRow, revolute: bool| {
-        let k = (r.alpha / quarter).round() * quarter;
-        let da = (r.alpha - k).abs();
-        if da > 0.0 && da < CALIBRATION_ANGLE {
-            r.alpha = k;
-            angle = angle.max(da);
+    let mut snap_row = |r: &mut DhRow, twist_and_length: bool, offset: bool| {
+        if twist_and_length {
+            let k = (r.alpha / quarter).round() * quarter;
+            let da = (r.alpha - k).abs();
+            if da > 0.0 && da < CALIBRATION_ANGLE {
+                r.alpha = k;
+                angle = angle.max(da);
+            }
         }
-        let mut lengths = vec![&mut r.a];
-        if revolute {
-            lengths.push(&mut r.d);
-        }
-        for x in lengths {
+        let lengths = [
+            twist_and_length.then_some(&mut r.a),
+            offset.then_some(&mut r.d),
+        ];
+        for x in lengths.into_iter().flatten() {
             if x.abs() > 0.0 && x.abs() < CALIBRATION_LENGTH {
                 length = length.max(x.abs());
                 *x = 0.0;
@@ -659,12 +669,14 @@ fn snapped(robot: &Robot) -> Option<(Robot, f64, f64)> {
         }
     };
     let mut nominal = robot.clone();
-    for j in &mut nominal.joints {
+    let n = nominal.joints.len();
+    let modified = nominal.convention == Convention::Modified;
+    for (i, j) in nominal.joints.iter_mut().enumerate() {
         let revolute = j.kind == JointKind::Revolute;
-        snap_row(&mut j.dh, revolute);
-    }
-    if let Some(t) = &mut nominal.tool {
-        snap_row(t, true);
+        // Standard rows place axis i + 1 from axis i by (a_i, alpha_i);
+        // modified rows place axis i from axis i - 1.
+        let placing = if modified { i > 0 } else { i + 1 < n };
+        snap_row(&mut j.dh, placing, revolute && i > 0 && i + 1 < n);
     }
     (length > 0.0 || angle > 0.0).then_some((nominal, length, angle))
 }
