@@ -17,12 +17,12 @@
 
 use super::math::Math;
 use super::numeric_ik::ik_is_rigid;
-use super::polish::ik_polish_padded;
+use super::polish::{ik_polish_padded, ik_refine};
 use super::rotations::{IkAngles, ik_apply, ik_chain_target};
 use super::solutions::{IkBranch, IkSolutionSet, ik_wrap};
 use super::subproblems::{
-    IkTrig, IkV3, ik_axpy, ik_cross, ik_dot, ik_ellipses_noted, ik_neg, ik_norm, ik_rot, ik_rot_t,
-    ik_sp1, ik_sp1_scaled, ik_sp2_noted, ik_sp3_noted, ik_sp4_noted, ik_sub,
+    IkNotes, IkTrig, IkV3, ik_axpy, ik_cross, ik_dot, ik_ellipses_noted, ik_neg, ik_norm, ik_rot,
+    ik_rot_t, ik_sp1, ik_sp1_scaled, ik_sp2_noted, ik_sp3_noted, ik_sp4_noted, ik_sub,
 };
 use super::tables::{IkPieperTable, IkPosition};
 
@@ -38,9 +38,8 @@ struct IkArm {
 
 /// The first three joints for the wrist centre `w = p_16` (up to 4).
 #[inline(always)]
-fn ik_position<M: Math>(t: &IkPieperTable, w: IkV3) -> ([IkArm; 4], usize, bool) {
-    // Set near a singular configuration of a calibrated arm's nominal table.
-    let mut doubt = false;
+fn ik_position<M: Math>(t: &IkPieperTable, w: IkV3) -> ([IkArm; 4], usize, IkNotes) {
+    let mut notes = IkNotes::default();
     let [h1, h2, h3, ..] = t.chain.h;
     let [_, p12, p23, p34, ..] = t.chain.p;
     let slack = t.chain.slack;
@@ -68,12 +67,12 @@ fn ik_position<M: Math>(t: &IkPieperTable, w: IkV3) -> ([IkArm; 4], usize, bool)
         IkPosition::Parallel23 => {
             // h2 . R1^T w = h2 . (p12 + p23 + p34), since R2 and R3 turn about h2.
             let d = ik_dot(h2, ik_axpy(ik_axpy(p12, 1.0, p23), 1.0, p34));
-            let (t1, n1) = ik_sp4_noted::<M>(h2, ik_neg(h1), w, d, slack, &mut doubt);
+            let (t1, n1) = ik_sp4_noted::<M>(h2, ik_neg(h1), w, d, slack, &mut notes);
             for (i, &q1) in t1[..n1].iter().enumerate() {
                 // |R1^T w - p12| = |p23 + R3 p34|.
                 let u = ik_sub(ik_rot_t(h1, q1, w), p12);
                 let (t3, n3) =
-                    ik_sp3_noted::<M>(h3, p34, ik_neg(p23), ik_norm::<M>(u), slack, &mut doubt);
+                    ik_sp3_noted::<M>(h3, p34, ik_neg(p23), ik_norm::<M>(u), slack, &mut notes);
                 for (j, &q3) in t3[..n3].iter().enumerate() {
                     let v = ik_axpy(p23, 1.0, ik_rot(h3, q3, p34));
                     push([q1, ik_sp1::<M>(h2, v, u), q3], 0.0, i, j);
@@ -83,12 +82,12 @@ fn ik_position<M: Math>(t: &IkPieperTable, w: IkV3) -> ([IkArm; 4], usize, bool)
         IkPosition::Parallel12 => {
             // h1 . w = h1 . (p12 + p23 + R3 p34), since R1 and R2 turn about h1.
             let d = ik_dot(h1, ik_sub(ik_sub(w, p12), p23));
-            let (t3, n3) = ik_sp4_noted::<M>(h1, h3, p34, d, slack, &mut doubt);
+            let (t3, n3) = ik_sp4_noted::<M>(h1, h3, p34, d, slack, &mut notes);
             for (j, &q3) in t3[..n3].iter().enumerate() {
                 let v = ik_axpy(p23, 1.0, ik_rot(h3, q3, p34));
                 // |p12 + R2 v| = |w|.
                 let (t2, n2) =
-                    ik_sp3_noted::<M>(h2, v, ik_neg(p12), ik_norm::<M>(w), slack, &mut doubt);
+                    ik_sp3_noted::<M>(h2, v, ik_neg(p12), ik_norm::<M>(w), slack, &mut notes);
                 for (i, &q2) in t2[..n2].iter().enumerate() {
                     let u = ik_axpy(p12, 1.0, ik_rot(h2, q2, v));
                     push([ik_sp1::<M>(h1, u, w), q2, q3], 0.0, i, j);
@@ -98,10 +97,10 @@ fn ik_position<M: Math>(t: &IkPieperTable, w: IkV3) -> ([IkArm; 4], usize, bool)
         IkPosition::Meet12 => {
             // p12 = 0: |w| = |p23 + R3 p34|, then R1^T w = R2 (p23 + R3 p34).
             let (t3, n3) =
-                ik_sp3_noted::<M>(h3, p34, ik_neg(p23), ik_norm::<M>(w), slack, &mut doubt);
+                ik_sp3_noted::<M>(h3, p34, ik_neg(p23), ik_norm::<M>(w), slack, &mut notes);
             for (j, &q3) in t3[..n3].iter().enumerate() {
                 let v = ik_axpy(p23, 1.0, ik_rot(h3, q3, p34));
-                let (t12, n12) = ik_sp2_noted::<M>(ik_neg(h1), w, h2, v, slack, &mut doubt);
+                let (t12, n12) = ik_sp2_noted::<M>(ik_neg(h1), w, h2, v, slack, &mut notes);
                 for (i, &(q1, q2)) in t12[..n12].iter().enumerate() {
                     push([q1, q2, q3], 0.0, i, j);
                 }
@@ -110,10 +109,10 @@ fn ik_position<M: Math>(t: &IkPieperTable, w: IkV3) -> ([IkArm; 4], usize, bool)
         IkPosition::Meet23 => {
             // p23 = 0: |R1^T w - p12| = |p34|, then R2^T (R1^T w - p12) = R3 p34.
             let (t1, n1) =
-                ik_sp3_noted::<M>(ik_neg(h1), w, p12, ik_norm::<M>(p34), slack, &mut doubt);
+                ik_sp3_noted::<M>(ik_neg(h1), w, p12, ik_norm::<M>(p34), slack, &mut notes);
             for (i, &q1) in t1[..n1].iter().enumerate() {
                 let u = ik_sub(ik_rot_t(h1, q1, w), p12);
-                let (t23, n23) = ik_sp2_noted::<M>(ik_neg(h2), u, h3, p34, slack, &mut doubt);
+                let (t23, n23) = ik_sp2_noted::<M>(ik_neg(h2), u, h3, p34, slack, &mut notes);
                 for (j, &(q2, q3)) in t23[..n23].iter().enumerate() {
                     push([q1, q2, q3], 0.0, i, j);
                 }
@@ -149,7 +148,7 @@ fn ik_position<M: Math>(t: &IkPieperTable, w: IkV3) -> ([IkArm; 4], usize, bool)
                 ik_dot(h2, p23) + ik_dot(h2, h3) * k3p,
                 ik_dot(p23, p23) + ik_dot(p34, p34) + 2.0 * ik_dot(p23, h3) * k3p,
             ];
-            let (pairs, np) = ik_ellipses_noted::<M>(m1, o1, m3, o3, slack, &mut doubt);
+            let (pairs, np) = ik_ellipses_noted::<M>(m1, o1, m3, o3, slack, &mut notes);
             for (i, &(q1, q3)) in pairs[..np].iter().enumerate() {
                 let x1 = ik_sub(ik_rot(k, q1, w), p12);
                 let x3 = ik_axpy(p23, 1.0, ik_rot(h3, q3, p34));
@@ -164,13 +163,13 @@ fn ik_position<M: Math>(t: &IkPieperTable, w: IkV3) -> ([IkArm; 4], usize, bool)
             let disc = b * b - ik_dot(c, c) + ik_dot(w, w);
             let scale = ik_dot(w, w).max(ik_dot(c, c));
             if disc < -IK_DISC_TOLERANCE * scale {
-                return (arms, 0, doubt);
+                return (arms, 0, notes);
             }
             let r = M::sqrt(disc.max(0.0));
             let roots = [-b + r, -b - r];
             for (j, &d3) in roots[..(if r == 0.0 { 1 } else { 2 })].iter().enumerate() {
                 let v = ik_axpy(c, d3, h3);
-                let (t12, n12) = ik_sp2_noted::<M>(ik_neg(h1), w, h2, v, slack, &mut doubt);
+                let (t12, n12) = ik_sp2_noted::<M>(ik_neg(h1), w, h2, v, slack, &mut notes);
                 for (i, &(q1, q2)) in t12[..n12].iter().enumerate() {
                     push([q1, q2, zero], d3, i, j);
                 }
@@ -185,14 +184,14 @@ fn ik_position<M: Math>(t: &IkPieperTable, w: IkV3) -> ([IkArm; 4], usize, bool)
             // q1), and R2 v = R1^T w - p12 (SP1 on q2).
             let v = ik_axpy(ik_axpy(p23, 1.0, p34), d3, h3);
             let (t1, n1) =
-                ik_sp3_noted::<M>(ik_neg(h1), w, p12, ik_norm::<M>(v), slack, &mut doubt);
+                ik_sp3_noted::<M>(ik_neg(h1), w, p12, ik_norm::<M>(v), slack, &mut notes);
             for (i, &q1) in t1[..n1].iter().enumerate() {
                 let u = ik_sub(ik_rot_t(h1, q1, w), p12);
                 push([q1, ik_sp1::<M>(h2, v, u), zero], d3, i, 0);
             }
         }
     }
-    (arms, n, doubt)
+    (arms, n, notes)
 }
 
 /// Relative tolerance of a double root of the prismatic quadratic.
@@ -219,7 +218,7 @@ pub fn ik_pieper<M: Math>(
     let (r06, p) = ik_chain_target(c, target);
     let [h1, h2, h3, h4, h5, h6] = c.h;
     let w = ik_sub(ik_sub(p, c.p[0]), ik_apply(&r06, c.p[6]));
-    let (arms, na, mut doubt) = ik_position::<M>(t, w);
+    let (arms, na, mut notes) = ik_position::<M>(t, w);
     let prismatic3 = t.position.prismatic3();
     // A vector normal to h6 (h5's normal part: h5 is not along h6 on a wrist
     // with three distinct axes) for SP1 on q6.
@@ -263,7 +262,7 @@ pub fn ik_pieper<M: Math>(
             }
         }
         // R4^T a = R5 h6 (SP2), then R6 u = R5^T R4^T b (SP1).
-        let (t45, n45) = ik_sp2_noted::<M>(ik_neg(h4), a, h5, h6, c.slack, &mut doubt);
+        let (t45, n45) = ik_sp2_noted::<M>(ik_neg(h4), a, h5, h6, c.slack, &mut notes);
         for (i, &(q4, q5)) in t45[..n45].iter().enumerate() {
             let q6 = ik_sp1_scaled(h6, u, ik_rot_t(h5, q5, ik_rot_t(h4, q4, b)));
             sols[ns] = (
@@ -281,19 +280,28 @@ pub fn ik_pieper<M: Math>(
             ns += 1;
         }
     }
-    if doubt {
+    if notes.doubt {
         out.doubt();
     }
+    // Near a singular configuration of the structure the roots carry more
+    // rounding than the pose may (`IK_ROUGH`): each solution is refined on
+    // the chain (a calibrated arm's nominal table is polished on the real
+    // one instead).
+    let refine = notes.rough && c.slack == 0.0;
+    let prismatic = core::array::from_fn(|j| j == 2 && prismatic3);
     let angle = ang.solve::<M>();
     for &(k, i, lanes) in &sols[..ns] {
         let arm = arms[k];
-        let q = core::array::from_fn(|j| {
+        let mut q = core::array::from_fn(|j| {
             if j == 2 && prismatic3 {
                 arm.d3
             } else {
                 angle[lanes[j]]
             }
         });
+        if refine {
+            q = ik_refine::<M>(c, &prismatic, q, &r06, p);
+        }
         let branch = IkBranch {
             shoulder: arm.shoulder,
             wrist: i == 1,

@@ -269,7 +269,6 @@ pub(crate) fn ik_chain_pose<M: Math>(
 /// the virtual joint's 0 only to rounding: near a double root of its
 /// position split its joints are accurate to `sqrt(eps)`, while the arm's
 /// own Jacobian is well conditioned.
-#[allow(clippy::needless_range_loop)] // index loops over small fixed arrays
 #[inline(never)]
 pub(crate) fn ik_polish_padded<M: Math, const N: usize>(
     c: &IkChain,
@@ -278,30 +277,94 @@ pub(crate) fn ik_polish_padded<M: Math, const N: usize>(
     r06: &IkM3,
     p: IkV3,
 ) -> Option<[f64; 6]> {
+    q[N..].fill(0.0);
+    let (q, worst) = ik_gauss_newton::<M, N>(c, prismatic, q, r06, p, 0.0);
+    (worst < IK_POLISH_TOLERANCE).then_some(q)
+}
+
+/// The damping of `ik_refine`'s steps, relative to the Jacobian's largest
+/// column: directions the Jacobian scales by less than this are left alone.
+pub const IK_REFINE_DAMPING: f64 = 1e-8;
+
+/// A closed-form solution of a six-joint chain computed near a singular
+/// configuration of its structure (`subproblems::IK_ROUGH`: a root accurate
+/// to worse than 1e-11), refined by damped Gauss-Newton steps (Levenberg
+/// 1944: least squares on `[J; lambda I]`, `lambda` = `IK_REFINE_DAMPING`
+/// of the largest column) until its pose is within `IK_POLISH_TOLERANCE` of
+/// `(r06, p)`. The damping keeps the steps finite where the Jacobian is
+/// singular, in whose null directions the pose does not move to first
+/// order. The best configuration met is returned: never a worse one than
+/// `q`.
+#[inline(never)]
+pub(crate) fn ik_refine<M: Math>(
+    c: &IkChain,
+    prismatic: &[bool; 6],
+    q: [f64; 6],
+    r06: &IkM3,
+    p: IkV3,
+) -> [f64; 6] {
+    ik_gauss_newton::<M, 6>(c, prismatic, q, r06, p, IK_REFINE_DAMPING).0
+}
+
+/// Gauss-Newton on the first `N` joints of a chain (the others as given)
+/// towards the pose `(r06, p)`, each step the least-squares solution of
+/// `[J; lambda I] dq = [e; 0]` (`lambda` = `damping` times the Jacobian's
+/// largest column norm), until the pose is within `IK_POLISH_TOLERANCE` or
+/// after `IK_POLISH_ITERATIONS` steps: the best configuration met and its
+/// error (the largest entry of the poses' difference).
+#[allow(clippy::needless_range_loop)] // index loops over small fixed arrays
+#[inline(always)]
+fn ik_gauss_newton<M: Math, const N: usize>(
+    c: &IkChain,
+    prismatic: &[bool; 6],
+    mut q: [f64; 6],
+    r06: &IkM3,
+    p: IkV3,
+    damping: f64,
+) -> ([f64; 6], f64) {
     let mut target = [[0.0, 0.0, 0.0, 1.0]; 4];
     for i in 0..3 {
         target[i] = [r06[i][0], r06[i][1], r06[i][2], p[i]];
     }
-    for j in N..6 {
-        q[j] = 0.0;
-    }
+    let mut best = (q, f64::INFINITY);
     for _ in 0..IK_POLISH_ITERATIONS {
         let (r, pos, jacobian) = ik_chain_pose::<M>(c, prismatic, &q);
         let mut pose = [[0.0, 0.0, 0.0, 1.0]; 4];
         for i in 0..3 {
             pose[i] = [r[i][0], r[i][1], r[i][2], pos[i]];
         }
-        let (mut e, worst) = ik_error(&pose, &target);
-        if worst < IK_POLISH_TOLERANCE {
-            return Some(q);
+        let (e, worst) = ik_error(&pose, &target);
+        if worst < best.1 {
+            best = (q, worst);
         }
-        let a: [[f64; N]; 6] = core::array::from_fn(|i| core::array::from_fn(|j| jacobian[i][j]));
-        let qr = ik_qr::<M, 6, N>(a);
-        qr.apply_t(&mut e);
-        let dq = qr.solve_upper(&core::array::from_fn(|j| e[j]))?;
+        if worst < IK_POLISH_TOLERANCE {
+            break;
+        }
+        // [J; lambda I] (12 x N): the lower rows are zero without damping.
+        let mut a = [[0.0; N]; 12];
+        let mut big = 0.0f64;
+        for j in 0..N {
+            let mut norm2 = 0.0;
+            for i in 0..6 {
+                a[i][j] = jacobian[i][j];
+                norm2 += jacobian[i][j] * jacobian[i][j];
+            }
+            big = big.max(norm2);
+        }
+        let lambda = damping * M::sqrt(big);
+        for j in 0..N {
+            a[6 + j][j] = lambda;
+        }
+        let mut x = [0.0; 12];
+        x[..6].copy_from_slice(&e);
+        let qr = ik_qr::<M, 12, N>(a);
+        qr.apply_t(&mut x);
+        let Some(dq) = qr.solve_upper(&core::array::from_fn(|j| x[j])) else {
+            break;
+        };
         for j in 0..N {
             q[j] += dq[j];
         }
     }
-    None
+    best
 }

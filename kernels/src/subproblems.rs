@@ -33,6 +33,41 @@ pub type IkRoots<T> = ([T; 2], usize);
 /// range by less than this (relative to the range) has the one double root.
 pub const IK_TANGENCY: f64 = 1e-10;
 
+/// How near a singular configuration of the structure a subproblem may
+/// come (the sine of the angle, as in `ik_sp4_doubtful`) before its roots
+/// are taken as rough: SP4's angle is accurate to about `eps / sine` there
+/// (an axis nearly along another, so that the equation hardly depends on
+/// the angle) or `eps / sine` of the two roots' half-difference (nearly a
+/// tangency), and at 1e-5 that is 1e-11, the most an exact solution may
+/// carry into the pose before the pose misses the target by 1e-9.
+pub const IK_ROUGH: f64 = 1e-5;
+
+/// What the subproblems of one closed-form solve noted about their
+/// equations on the way.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct IkNotes {
+    /// A calibrated arm's nominal table (`slack > 0`) came near a singular
+    /// configuration of its structure (`ik_sp4_doubtful`): its solution set
+    /// is marked doubtful (`IkSolutionSet::is_doubtful`).
+    pub doubt: bool,
+    /// A subproblem came within `IK_ROUGH` of a singular configuration,
+    /// where its roots carry more rounding error than the pose may: the
+    /// solver refines its solutions on the chain (`polish::ik_refine`).
+    pub rough: bool,
+}
+
+impl IkNotes {
+    /// Notes SP4 `h . rot(k, t) p = d` (doubt as `ik_sp4_doubtful`, rough as
+    /// `IK_ROUGH`).
+    #[inline(always)]
+    fn sp4(&mut self, h: IkV3, k: IkV3, p: IkV3, d: f64, slack: f64) {
+        self.doubt |= ik_sp4_doubtful(h, k, p, d, slack);
+        let (_, _, b, n, scale) = ik_sp4_equation(h, k, p, d);
+        let sine2 = IK_ROUGH * IK_ROUGH;
+        self.rough |= n < sine2 * scale || (n - b * b).abs() < sine2 * n;
+    }
+}
+
 // The products below skip a factor of the axis (or first argument) that is
 // exactly zero. Axes and offsets come from a constant table, most of whose
 // entries are 0 for an arm drawn along its base axes; the compiler may not
@@ -274,9 +309,10 @@ fn ik_sp3_rhs(p1: IkV3, p2: IkV3, d: f64) -> f64 {
     0.5 * (ik_dot(p1, p1) + ik_dot(p2, p2) - d * d)
 }
 
-/// `ik_sp4`, and `*doubt` set where the equation is near a singular
-/// configuration of a calibrated arm's nominal table (see
-/// `ik_sp4_doubtful`; never with `slack` 0).
+/// `ik_sp4`, noting in `notes` where the equation is near a singular
+/// configuration: of a calibrated arm's nominal table (`IkNotes::doubt`, see
+/// `ik_sp4_doubtful`; never with `slack` 0), or within `IK_ROUGH` of one
+/// (`IkNotes::rough`).
 #[inline(always)]
 pub fn ik_sp4_noted<M: Math>(
     h: IkV3,
@@ -284,13 +320,13 @@ pub fn ik_sp4_noted<M: Math>(
     p: IkV3,
     d: f64,
     slack: f64,
-    doubt: &mut bool,
+    notes: &mut IkNotes,
 ) -> IkRoots<IkTrig> {
-    *doubt |= ik_sp4_doubtful(h, k, p, d, slack);
+    notes.sp4(h, k, p, d, slack);
     ik_sp4::<M>(h, k, p, d, slack)
 }
 
-/// `ik_sp3`, noting doubt as `ik_sp4_noted`.
+/// `ik_sp3`, noting as `ik_sp4_noted`.
 #[inline(always)]
 pub fn ik_sp3_noted<M: Math>(
     k: IkV3,
@@ -298,12 +334,12 @@ pub fn ik_sp3_noted<M: Math>(
     p2: IkV3,
     d: f64,
     slack: f64,
-    doubt: &mut bool,
+    notes: &mut IkNotes,
 ) -> IkRoots<IkTrig> {
-    ik_sp4_noted::<M>(p2, k, p1, ik_sp3_rhs(p1, p2, d), slack, doubt)
+    ik_sp4_noted::<M>(p2, k, p1, ik_sp3_rhs(p1, p2, d), slack, notes)
 }
 
-/// `ik_sp2`, noting doubt as `ik_sp4_noted` (either of its two SP4).
+/// `ik_sp2`, noting as `ik_sp4_noted` (either of its two SP4).
 #[inline(always)]
 pub fn ik_sp2_noted<M: Math>(
     k1: IkV3,
@@ -311,16 +347,17 @@ pub fn ik_sp2_noted<M: Math>(
     k2: IkV3,
     p2: IkV3,
     slack: f64,
-    doubt: &mut bool,
+    notes: &mut IkNotes,
 ) -> IkRoots<(IkTrig, IkTrig)> {
-    *doubt |= ik_sp4_doubtful(k2, k1, p1, ik_dot(k2, p2), slack)
-        || ik_sp4_doubtful(k1, k2, p2, ik_dot(k1, p1), slack);
+    notes.sp4(k2, k1, p1, ik_dot(k2, p2), slack);
+    notes.sp4(k1, k2, p2, ik_dot(k1, p1), slack);
     ik_sp2::<M>(k1, p1, k2, p2, slack)
 }
 
-/// `ik_ellipses`, and `*doubt` set for a calibrated arm's nominal table
-/// (`slack > 0`) whose quartic has fewer than four real roots: the quartic
-/// does not say how near its missing ones are, so a real arm may have them.
+/// `ik_ellipses`, and `IkNotes::doubt` set for a calibrated arm's nominal
+/// table (`slack > 0`) whose quartic has fewer than four real roots: the
+/// quartic does not say how near its missing ones are, so a real arm may
+/// have them.
 #[inline(always)]
 pub fn ik_ellipses_noted<M: Math>(
     m1: [[f64; 2]; 2],
@@ -328,10 +365,10 @@ pub fn ik_ellipses_noted<M: Math>(
     m3: [[f64; 2]; 2],
     o3: [f64; 2],
     slack: f64,
-    doubt: &mut bool,
+    notes: &mut IkNotes,
 ) -> ([(IkTrig, IkTrig); IK_MAX_ROOTS + 1], usize) {
     let (pairs, n) = ik_ellipses::<M>(m1, o1, m3, o3);
-    *doubt |= slack > 0.0 && n < 4;
+    notes.doubt |= slack > 0.0 && n < 4;
     (pairs, n)
 }
 

@@ -290,17 +290,20 @@ fn subproblems_recover_the_angles_they_were_built_from() {
 /// side `|h_perp| |p_perp| cos(delta)` its two roots lie `2 delta` apart.
 /// Doubt where `sin delta` is small (a tangency), the range missed by less
 /// than three slacks, or `p` nearly on `k` (also through SP2); none
-/// elsewhere, and never with no slack.
+/// elsewhere, and never with no slack. Rough roots (`IK_ROUGH`, any slack)
+/// within 1e-5 of a tangency or of the axis, and not at 1e-3.
 #[test]
 fn subproblems_note_doubt_near_singular_configurations() {
-    use crate::subproblems::{ik_axpy, ik_dot, ik_sp2_noted, ik_sp4_noted};
+    use crate::subproblems::{IkNotes, ik_axpy, ik_dot, ik_sp2_noted, ik_sp4_noted};
     let mut rng = SplitMix64::new(0xd0);
     let slack = 1e-3;
-    let noted = |h, k, p, d, slack| {
-        let mut doubt = false;
-        ik_sp4_noted::<Libm>(h, k, p, d, slack, &mut doubt);
-        doubt
+    let notes = |h, k, p, d, slack| {
+        let mut notes = IkNotes::default();
+        ik_sp4_noted::<Libm>(h, k, p, d, slack, &mut notes);
+        notes
     };
+    let noted = |h, k, p, d, slack| notes(h, k, p, d, slack).doubt;
+    let rough = |h, k, p, d| notes(h, k, p, d, 0.0).rough;
     let mut checked = 0;
     for _ in 0..2_000 {
         let (h, k) = (unit(&mut rng), unit(&mut rng));
@@ -328,13 +331,18 @@ fn subproblems_note_doubt_near_singular_configurations() {
             );
             assert!(!noted(h, k, p, at(cos_delta), 0.0));
         }
+        assert!(rough(h, k, p, at(libm::cos(3e-6))));
+        assert!(rough(h, k, p, at(-libm::cos(3e-6))));
+        assert!(!rough(h, k, p, at(libm::cos(1e-3))));
         // p within 1e-3 of the axis: the angle barely moves the left side.
         let on_axis = ik_axpy(k, 1e-3, perp(p));
         assert!(noted(h, k, on_axis, ik_dot(h, k), slack));
+        assert!(!rough(h, k, on_axis, ik_dot(h, k)));
+        assert!(rough(h, k, ik_axpy(k, 3e-6, perp(p)), ik_dot(h, k)));
         // SP2 is two SP4: a wrist with its vector nearly on the first axis.
-        let mut wrist = false;
+        let mut wrist = IkNotes::default();
         ik_sp2_noted::<Libm>(k, on_axis, h, ik_axpy(h, 1e-3, perp(h)), slack, &mut wrist);
-        assert!(wrist);
+        assert!(wrist.doubt);
     }
     assert!(checked > 1_000, "{checked} cases");
 }

@@ -15,11 +15,12 @@
 
 use super::math::Math;
 use super::numeric_ik::ik_is_rigid;
+use super::polish::ik_refine;
 use super::rotations::{IkAngles, ik_apply, ik_apply_t, ik_chain_target};
 use super::solutions::{IkBranch, IkSolutionSet};
 use super::subproblems::{
-    IkV3, ik_axpy, ik_cmul, ik_cross, ik_dot, ik_ellipses_noted, ik_neg, ik_rot, ik_rot_t, ik_sp1,
-    ik_sp3_noted, ik_sp4_noted, ik_sub,
+    IkNotes, IkV3, ik_axpy, ik_cmul, ik_cross, ik_dot, ik_ellipses_noted, ik_neg, ik_rot, ik_rot_t,
+    ik_sp1, ik_sp3_noted, ik_sp4_noted, ik_sub,
 };
 use super::tables::IkParallelTable;
 
@@ -45,8 +46,7 @@ pub fn ik_three_parallel<M: Math>(
     target: &[[f64; 4]; 4],
 ) -> IkSolutionSet<6> {
     let mut out = IkSolutionSet::empty();
-    // Set near a singular configuration of a calibrated arm's nominal table.
-    let mut doubt = false;
+    let mut notes = IkNotes::default();
     if !ik_is_rigid(target) {
         return out;
     }
@@ -64,10 +64,10 @@ pub fn ik_three_parallel<M: Math>(
     let mut np = 0;
     if t.decoupled {
         // h2 . R1^T p16 = h2 . sum (p56 = 0), then h2 . R5 h6 = h2 . R1^T a6.
-        let (t1, n1) = ik_sp4_noted::<M>(h2, k1, p16, ik_dot(h2, sum), c.slack, &mut doubt);
+        let (t1, n1) = ik_sp4_noted::<M>(h2, k1, p16, ik_dot(h2, sum), c.slack, &mut notes);
         for (i, &q1) in t1[..n1].iter().enumerate() {
             let d = ik_dot(h2, ik_rot(k1, q1, a6));
-            let (t5, n5) = ik_sp4_noted::<M>(h2, h5, h6, d, c.slack, &mut doubt);
+            let (t5, n5) = ik_sp4_noted::<M>(h2, h5, h6, d, c.slack, &mut notes);
             for (j, &q5) in t5[..n5].iter().enumerate() {
                 pairs[np] = (q1, q5, i == 1, j == 1);
                 np += 1;
@@ -83,7 +83,7 @@ pub fn ik_three_parallel<M: Math>(
         let o1 = [cp - ik_dot(h2, sum), ca];
         let m5 = [rp, rh];
         let o5 = [dp, dh];
-        let (roots, n) = ik_ellipses_noted::<M>(m1, o1, m5, o5, c.slack, &mut doubt);
+        let (roots, n) = ik_ellipses_noted::<M>(m1, o1, m5, o5, c.slack, &mut notes);
         for (i, &(q1, q5)) in roots[..n].iter().enumerate().take(4) {
             pairs[np] = (q1, q5, i & 1 == 1, i >> 1 == 1);
             np += 1;
@@ -111,7 +111,7 @@ pub fn ik_three_parallel<M: Math>(
         let tail = ik_rot(h2, q234, ik_axpy(p45, 1.0, ik_rot(h5, q5, p56)));
         let w = ik_sub(ik_sub(ik_rot(k1, q1, p16), p12), tail);
         let d = M::sqrt(ik_dot(w, w));
-        let (t3, n3) = ik_sp3_noted::<M>(h3, p34, ik_neg(p23), d, c.slack, &mut doubt);
+        let (t3, n3) = ik_sp3_noted::<M>(h3, p34, ik_neg(p23), d, c.slack, &mut notes);
         let lanes15 = [
             ang.add(q1.1, q1.0),
             ang.add(q5.1, q5.0),
@@ -144,12 +144,18 @@ pub fn ik_three_parallel<M: Math>(
             ns += 1;
         }
     }
-    if doubt {
+    if notes.doubt {
         out.doubt();
     }
     let angle = ang.solve::<M>();
+    // Near a singular configuration, each solution refined on the chain
+    // (as in `pieper::ik_pieper`).
+    let refine = notes.rough && c.slack == 0.0;
     for &(lanes, branch) in &sols[..ns] {
-        let q = core::array::from_fn(|j| angle[lanes[j]]);
+        let mut q = core::array::from_fn(|j| angle[lanes[j]]);
+        if refine {
+            q = ik_refine::<M>(c, &[false; 6], q, &r06, p);
+        }
         out.push_chain(q, c.reversed, None, limits, Some(branch));
     }
     out
