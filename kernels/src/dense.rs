@@ -55,46 +55,74 @@ fn ik_pivot_row<const N: usize>(a: &[[f64; N]; N], k: usize) -> usize {
 
 /// The LU factors of `a` with partial pivoting, whatever its rank: an exactly
 /// zero pivot is taken as `1e-300` (as inverse iteration wants).
-#[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
 #[inline(always)]
 fn ik_factor<const N: usize>(mut a: [[f64; N]; N]) -> IkLu<N> {
-    // Branch-free: the pivot is chosen by selects (`ik_pivot_row`) and, in a
-    // small matrix, the rows exchanged by selects over every row below
-    // (constant indices, so the matrix stays in registers, where a swap by a
-    // computed index would go through memory).
     let mut perm: [usize; N] = core::array::from_fn(|i| i);
-    for k in 0..N {
-        let p = ik_pivot_row(&a, k);
-        if N <= 8 {
-            for i in k + 1..N {
-                let here = i == p;
-                for j in 0..N {
-                    let (x, y) = (a[k][j], a[i][j]);
-                    a[k][j] = if here { y } else { x };
-                    a[i][j] = if here { x } else { y };
-                }
-                let (x, y) = (perm[k], perm[i]);
-                perm[k] = if here { y } else { x };
-                perm[i] = if here { x } else { y };
-            }
-        } else {
+    if N <= 8 {
+        // One elimination step per column with the column a constant, so
+        // that every loop in it has constant bounds and unrolls: the
+        // matrix stays in registers.
+        ik_eliminate_at::<N, 0>(&mut a, &mut perm);
+        ik_eliminate_at::<N, 1>(&mut a, &mut perm);
+        ik_eliminate_at::<N, 2>(&mut a, &mut perm);
+        ik_eliminate_at::<N, 3>(&mut a, &mut perm);
+        ik_eliminate_at::<N, 4>(&mut a, &mut perm);
+        ik_eliminate_at::<N, 5>(&mut a, &mut perm);
+        ik_eliminate_at::<N, 6>(&mut a, &mut perm);
+        ik_eliminate_at::<N, 7>(&mut a, &mut perm);
+    } else {
+        for k in 0..N {
             // A larger matrix lives in memory anyway: exchange two rows.
+            let p = ik_pivot_row(&a, k);
             a.swap(k, p);
             perm.swap(k, p);
-        }
-        if a[k][k] == 0.0 {
-            a[k][k] = 1e-300;
-        }
-        let inv = 1.0 / a[k][k];
-        for i in k + 1..N {
-            let f = a[i][k] * inv;
-            a[i][k] = f;
-            for j in k + 1..N {
-                a[i][j] -= f * a[k][j];
-            }
+            ik_eliminate(&mut a, k);
         }
     }
     IkLu { lu: a, perm }
+}
+
+/// Column `K`'s step of `ik_factor` in a small matrix (none for `K >= N`):
+/// branch-free, the pivot chosen by selects (`ik_pivot_row`) and the rows
+/// exchanged by selects over every row below (constant indices, where a swap
+/// by a computed index would go through memory).
+#[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
+#[inline(always)]
+fn ik_eliminate_at<const N: usize, const K: usize>(a: &mut [[f64; N]; N], perm: &mut [usize; N]) {
+    if K >= N {
+        return;
+    }
+    let p = ik_pivot_row(a, K);
+    for i in K + 1..N {
+        let here = i == p;
+        for j in 0..N {
+            let (x, y) = (a[K][j], a[i][j]);
+            a[K][j] = if here { y } else { x };
+            a[i][j] = if here { x } else { y };
+        }
+        let (x, y) = (perm[K], perm[i]);
+        perm[K] = if here { y } else { x };
+        perm[i] = if here { x } else { y };
+    }
+    ik_eliminate(a, K);
+}
+
+/// The elimination below pivot `k` (rows exchanged already), the
+/// multipliers stored in its place.
+#[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
+#[inline(always)]
+fn ik_eliminate<const N: usize>(a: &mut [[f64; N]; N], k: usize) {
+    if a[k][k] == 0.0 {
+        a[k][k] = 1e-300;
+    }
+    let inv = 1.0 / a[k][k];
+    for i in k + 1..N {
+        let f = a[i][k] * inv;
+        a[i][k] = f;
+        for j in k + 1..N {
+            a[i][j] -= f * a[k][j];
+        }
+    }
 }
 
 impl<const N: usize> IkLu<N> {

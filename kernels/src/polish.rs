@@ -7,7 +7,7 @@
 //! The general six-joint solver (`raghavan_roth`) ends the same way, and the
 //! five-joint solver where the closed form of its padded chain is inexact.
 
-use super::dense::{ik_lu, ik_qr};
+use super::dense::{IkLu, ik_lu, ik_qr};
 use super::math::Math;
 use super::rotations::IkM3;
 use super::solutions::{IkSolutionSet, ik_wrap};
@@ -52,16 +52,31 @@ fn ik_error(c: &[[f64; 4]; 4], t: &[[f64; 4]; 4]) -> ([f64; 6], f64) {
     (e, worst)
 }
 
+/// The pose error below which `ik_newton` keeps the Jacobian it has (the
+/// chord method): calibration-sized (the nominal branches start at about
+/// 1e-4), where the Jacobian moves by about the error between iterates.
+pub const IK_CHORD_ERROR: f64 = 1e-3;
+
+/// The least contraction of the error by a step on a kept Jacobian: a
+/// smaller one (near a singular configuration, where the Jacobian turns
+/// fast) has the Jacobian computed afresh.
+pub const IK_CHORD_RATE: f64 = 1e-2;
+
 /// Newton's method from `q` until the pose is within `IK_POLISH_TOLERANCE`
 /// of `target` (`None` if it is not after `IK_POLISH_ITERATIONS` steps or
 /// the Jacobian is singular).
 ///
-/// Every step uses the Jacobian at the current configuration, so the error
-/// squares from one step to the next: a branch that starts within
-/// calibration distance (1e-4) converges in two steps. Once the error is
-/// below 1e-7 the next one is predicted below the tolerance, and that pose
-/// is evaluated without the Jacobian (which is computed only if it is still
-/// needed).
+/// The first step uses the Jacobian at `q`; while the error stays below
+/// `IK_CHORD_ERROR` the steps after it keep that Jacobian and its
+/// factorisation (the chord method, Ortega & Rheinboldt 1970, sec. 7.1),
+/// and only the pose is evaluated. From a branch within calibration distance
+/// `d` (1e-4) of the solution the first step leaves an error of order
+/// `d^2`, and each kept-Jacobian step multiplies it by about `d`; once the
+/// last contraction times the error is far below the tolerance, the step
+/// is taken without evaluating the pose it leads to: one Jacobian, one
+/// factorisation and two more poses, where full Newton needs two of each
+/// and a pose. A step that contracts the error by less than
+/// `IK_CHORD_RATE` has the Jacobian refreshed.
 ///
 /// With solutions in `away`, the steps are those of Newton's method on the
 /// error deflated by them, `f(q) / prod_k |q - a_k|` (Brown & Gearhart 1971;
@@ -81,8 +96,11 @@ fn ik_newton(
     away: &[[f64; 6]],
 ) -> Option<[f64; 6]> {
     let mut last = f64::INFINITY;
+    // The factorised Jacobian of an earlier iterate.
+    let mut lu: Option<IkLu<6>> = None;
     for _ in 0..IK_POLISH_ITERATIONS {
-        let (pose, jacobian) = if last < 1e-7 {
+        let chord = lu.is_some() && last < IK_CHORD_ERROR;
+        let (pose, jacobian) = if chord {
             (fk(&q), None)
         } else {
             let (pose, jacobian) = fk_jacobian(&q);
@@ -92,8 +110,18 @@ fn ik_newton(
         if worst < IK_POLISH_TOLERANCE {
             return Some(q);
         }
-        let jacobian = jacobian.unwrap_or_else(|| fk_jacobian(&q).1);
-        let mut dq = ik_lu(jacobian)?.solve(&e);
+        // The contraction of the last step where this one keeps its Jacobian.
+        let mut rate = f64::INFINITY;
+        let factor = match (jacobian, lu) {
+            (Some(j), _) => lu.insert(ik_lu(j)?),
+            // The last step contracted the error as it should.
+            (None, Some(kept)) if worst <= IK_CHORD_RATE * last => {
+                rate = worst / last;
+                lu.insert(kept)
+            }
+            _ => lu.insert(ik_lu(fk_jacobian(&q).1)?),
+        };
+        let mut dq = factor.solve(&e);
         let mut scale = 1.0;
         if !away.is_empty() {
             let mut along = 0.0;
@@ -122,6 +150,13 @@ fn ik_newton(
         }
         for j in 0..6 {
             q[j] += dq[j];
+        }
+        // A step on a kept Jacobian multiplies the error by about the last
+        // one's contraction (linear convergence at a rate that shrinks with
+        // the steps): predicted a hundred times below the tolerance, the
+        // pose need not be evaluated to know it.
+        if scale == 1.0 && rate * worst < 1e-2 * IK_POLISH_TOLERANCE {
+            return Some(q);
         }
         last = worst;
     }
