@@ -231,3 +231,51 @@ fn regrouped(g: &Graph, terms: &Dynamics, base: &BaseParams, params: &[f64]) -> 
     }
     Some(folded)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::description::load;
+
+    /// The nominal functions take the regrouped parameters only where the
+    /// inverse dynamics agree with the robot's own: the UR5's grouping is
+    /// exact and used (it zeroes grouped slots), and the same grouping with
+    /// one coefficient doubled is refused.
+    #[test]
+    fn regrouping_is_refused_where_the_inverse_dynamics_differ() {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../robots/ur5.yaml");
+        let robot = load(path).expect("ur5 loads").robot;
+        let mut g = Graph::new();
+        let terms = dynamics::derive(&mut g, &robot);
+        let params = params::standard_params(&robot).expect("inertial data");
+        let base = base_params::identify(
+            &g,
+            &terms.regressor,
+            [&terms.q, &terms.qd, &terms.qdd],
+            &joint_limits(&robot),
+            base_params::SEED,
+        );
+        let folded = regrouped(&g, &terms, &base, &params).expect("an exact grouping");
+        let grouped = base.combinations.iter().flat_map(|c| &c[1..]);
+        let moved: Vec<usize> = grouped
+            .filter(|&&(k, _)| params[k] != 0.0)
+            .map(|&(k, _)| k)
+            .collect();
+        assert!(!moved.is_empty(), "the UR5 has non-zero grouped parameters");
+        assert!(moved.iter().all(|&k| folded[k] == 0.0));
+        // A grouped parameter counted twice: tau changes wherever it acts.
+        let mut wrong = base.clone();
+        let (b, t) = wrong
+            .combinations
+            .iter()
+            .enumerate()
+            .find_map(|(b, c)| {
+                (1..c.len())
+                    .find(|&t| params[c[t].0] != 0.0)
+                    .map(|t| (b, t))
+            })
+            .expect("a grouped parameter");
+        wrong.combinations[b][t].1 *= 2.0;
+        assert!(regrouped(&g, &terms, &wrong, &params).is_none());
+    }
+}
