@@ -520,30 +520,40 @@ fn modules_state_their_method() {
 /// Bad and degenerate targets on the subproblem solvers: a target out of
 /// reach or with NaN gives no solution; a singular configuration (two joint
 /// axes aligned) gives a finite set on the target, without near-duplicates
-/// (no two solutions within 1e-6 on every joint).
+/// (no two solutions within 1e-6 on every joint). Near one (the axes 1e-9
+/// to 1e-6 rad from aligned), where a subproblem's roots lose digits, every
+/// solution still reaches the target to 1e-12 (the solvers refine them on
+/// the chain: the closed form alone is up to 1.3e-8 off there).
 #[test]
 fn subproblem_solvers_on_bad_and_singular_targets() {
     use dhgen_generated::{iiwa14, shoulder6, stanford_rtb};
-    let check = |name: &str,
-                 sols: &[Vec<f64>],
-                 target: &[[f64; 4]; 4],
-                 fk: &dyn Fn(&[f64]) -> [[f64; 4]; 4]| {
+    fn rows<const N: usize>(set: &[[f64; N]]) -> Vec<Vec<f64>> {
+        set.iter().map(|s| s.to_vec()).collect()
+    }
+    let check_to = |tolerance: f64,
+                    name: &str,
+                    sols: &[Vec<f64>],
+                    target: &[[f64; 4]; 4],
+                    fk: &dyn Fn(&[f64]) -> [[f64; 4]; 4]| {
         assert!(
             !sols.is_empty(),
             "{name}: the configuration itself is a solution"
         );
         for (i, s) in sols.iter().enumerate() {
             assert!(s.iter().all(|x| x.is_finite()), "{name}: {s:?}");
-            assert!(
-                max_diff(&fk(s), target, 0..4) < 1e-9,
-                "{name}: {s:?} off target"
-            );
+            let off = max_diff(&fk(s), target, 0..4);
+            assert!(off < tolerance, "{name}: {s:?} off target by {off:e}");
             for t in &sols[..i] {
                 let far = s.iter().zip(t).any(|(a, b)| angle_diff(*a, *b) > 1e-6);
                 assert!(far, "{name}: near-duplicates {s:?} and {t:?}");
             }
         }
     };
+    let check =
+        |name: &str,
+         sols: &[Vec<f64>],
+         target: &[[f64; 4]; 4],
+         fk: &dyn Fn(&[f64]) -> [[f64; 4]; 4]| { check_to(1e-9, name, sols, target, fk) };
     let far_and_nan = |t: [[f64; 4]; 4]| {
         let mut far = t;
         far[0][3] += 10.0;
@@ -584,16 +594,33 @@ fn subproblem_solvers_on_bad_and_singular_targets() {
     // iiwa with joint 3 held: q2 = 0 and q6 = 0 align axes 1, 3 and 5, 7.
     let q = [0.3, 0.0, 0.4, -1.0, 0.5, 0.0, 0.2];
     let t = iiwa14::fk(&q);
-    let sols: Vec<Vec<f64>> = iiwa14::ik_free(&t, q[2])
-        .as_slice()
-        .iter()
-        .map(|s| s.to_vec())
-        .collect();
+    let sols = rows(iiwa14::ik_free(&t, q[2]).as_slice());
     check("iiwa14", &sols, &t, &|s| iiwa14::fk(&s.try_into().unwrap()));
     for bad in far_and_nan(t) {
         assert!(iiwa14::ik_free(&bad, q[2]).is_empty());
     }
     assert!(iiwa14::ik_free(&t, f64::NAN).is_empty());
+    // The same configurations with the aligned joints a little off.
+    for eps in [1e-9, 3e-8, 1e-7, 1e-6] {
+        let q = [0.3, 0.5, 0.6, 0.4, eps, 0.2];
+        let t = stanford_rtb::fk(&q);
+        let sols = rows(stanford_rtb::ik(&t).as_slice());
+        check_to(1e-12, "stanford_rtb near", &sols, &t, &|s| {
+            stanford_rtb::fk(&s.try_into().unwrap())
+        });
+        let q = [0.3, eps, 0.6, 0.4, 0.7, 0.2];
+        let t = shoulder6::fk(&q);
+        let sols = rows(shoulder6::ik(&t).as_slice());
+        check_to(1e-12, "shoulder6 near", &sols, &t, &|s| {
+            shoulder6::fk(&s.try_into().unwrap())
+        });
+        let q = [0.3, eps, 0.4, -1.0, 0.5, eps, 0.2];
+        let t = iiwa14::fk(&q);
+        let sols = rows(iiwa14::ik_free(&t, q[2]).as_slice());
+        check_to(1e-12, "iiwa14 near", &sols, &t, &|s| {
+            iiwa14::fk(&s.try_into().unwrap())
+        });
+    }
 }
 
 /// Bad and degenerate targets on the general 6R solver: out of reach,
