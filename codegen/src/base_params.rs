@@ -17,7 +17,7 @@
 //! `beta_b = p_b + sum_d K_db p_d`, where column d = sum_b K_db column b.
 
 use crate::params::param_name;
-use crate::sym::{Graph, Id, Node};
+use crate::sym::{Graph, Id};
 
 /// The seed of the sampled states (fixed: the base set of a description
 /// never changes between runs).
@@ -106,10 +106,6 @@ pub fn identify(
     let n = regressor.len();
     let cols = regressor.first().map_or(0, Vec::len);
     let outputs: Vec<Id> = regressor.iter().flatten().copied().collect();
-    let var_index = |id: Id| match g.node(id) {
-        Node::Var(k) => k as usize,
-        _ => unreachable!("state inputs are variables"),
-    };
     let mut rng = dhgen_kernels::SplitMix64::new(seed);
     let mut next = || rng.unit();
     // columns[k] = the stacked column k.
@@ -121,9 +117,9 @@ pub fn identify(
                 lim[0].max(-std::f64::consts::PI),
                 lim[1].min(std::f64::consts::PI),
             );
-            vars[var_index(state[0][i])] = lo + (hi - lo) * next();
-            vars[var_index(state[1][i])] = 2.0 * next() - 1.0;
-            vars[var_index(state[2][i])] = 2.0 * next() - 1.0;
+            vars[g.var_index(state[0][i])] = lo + (hi - lo) * next();
+            vars[g.var_index(state[1][i])] = 2.0 * next() - 1.0;
+            vars[g.var_index(state[2][i])] = 2.0 * next() - 1.0;
         }
         let v = g.eval(&outputs, &vars);
         for i in 0..n {

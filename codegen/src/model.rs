@@ -206,16 +206,12 @@ fn regrouped(g: &Graph, terms: &Dynamics, base: &BaseParams, params: &[f64]) -> 
     for (&k, beta) in base.independent.iter().zip(base.values(params)) {
         folded[k] = beta;
     }
-    let var = |id: Id| match g.node(id) {
-        crate::sym::Node::Var(k) => k as usize,
-        _ => unreachable!("the parameters are variables"),
-    };
     let mut rng = dhgen_kernels::SplitMix64::new(base_params::SEED);
     for _ in 0..8 {
         let mut vars: Vec<f64> = (0..g.num_vars()).map(|_| rng.unit() * 4.0 - 2.0).collect();
         let mut at = |values: &[f64]| {
             for (&id, &v) in terms.p.iter().zip(values) {
-                vars[var(id)] = v;
+                vars[g.var_index(id)] = v;
             }
             g.eval(&terms.inverse_dynamics, &vars)
         };

@@ -187,6 +187,15 @@ impl Graph {
         self.intern(Node::Var(index as u32))
     }
 
+    /// The index of input variable `id` in the values `eval` takes; panics
+    /// when `id` is not a variable.
+    pub fn var_index(&self, id: Id) -> usize {
+        match self.node(id) {
+            Node::Var(k) => k as usize,
+            _ => panic!("{id:?} is not an input variable"),
+        }
+    }
+
     /// A constant; panics on a non-finite value (descriptions are validated first).
     pub fn constant(&mut self, value: f64) -> Id {
         assert!(

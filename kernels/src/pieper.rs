@@ -285,9 +285,7 @@ pub fn ik_pieper<M: Math>(
     }
     // Near a singular configuration of the structure the roots carry more
     // rounding than the pose may (`IK_ROUGH`): each solution is refined on
-    // the chain (a calibrated arm's nominal table is polished on the real
-    // one instead).
-    let refine = notes.rough && c.slack == 0.0;
+    // the chain.
     let prismatic = core::array::from_fn(|j| j == 2 && prismatic3);
     let angle = ang.solve::<M>();
     for &(k, i, lanes) in &sols[..ns] {
@@ -299,7 +297,7 @@ pub fn ik_pieper<M: Math>(
                 angle[lanes[j]]
             }
         });
-        if refine {
+        if notes.rough {
             q = ik_refine::<M>(c, &prismatic, q, &r06, p);
         }
         let branch = IkBranch {

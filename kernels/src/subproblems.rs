@@ -50,9 +50,11 @@ pub struct IkNotes {
     /// configuration of its structure (`ik_sp4_doubtful`): its solution set
     /// is marked doubtful (`IkSolutionSet::is_doubtful`).
     pub doubt: bool,
-    /// A subproblem came within `IK_ROUGH` of a singular configuration,
-    /// where its roots carry more rounding error than the pose may: the
-    /// solver refines its solutions on the chain (`polish::ik_refine`).
+    /// A subproblem of an exact table (`slack` 0) came within `IK_ROUGH` of
+    /// a singular configuration, where its roots carry more rounding error
+    /// than the pose may: the solver refines its solutions on the chain
+    /// (`polish::ik_refine`). A calibrated arm's nominal table never sets it:
+    /// its solutions are polished on the real table anyway.
     pub rough: bool,
 }
 
@@ -64,7 +66,7 @@ impl IkNotes {
         self.doubt |= ik_sp4_doubtful(h, k, p, d, slack);
         let (_, _, b, n, scale) = ik_sp4_equation(h, k, p, d);
         let sine2 = IK_ROUGH * IK_ROUGH;
-        self.rough |= n < sine2 * scale || (n - b * b).abs() < sine2 * n;
+        self.rough |= slack <= 0.0 && (n < sine2 * scale || (n - b * b).abs() < sine2 * n);
     }
 }
 
@@ -311,8 +313,8 @@ fn ik_sp3_rhs(p1: IkV3, p2: IkV3, d: f64) -> f64 {
 
 /// `ik_sp4`, noting in `notes` where the equation is near a singular
 /// configuration: of a calibrated arm's nominal table (`IkNotes::doubt`, see
-/// `ik_sp4_doubtful`; never with `slack` 0), or within `IK_ROUGH` of one
-/// (`IkNotes::rough`).
+/// `ik_sp4_doubtful`; never with `slack` 0), or of an exact table within
+/// `IK_ROUGH` of one (`IkNotes::rough`).
 #[inline(always)]
 pub fn ik_sp4_noted<M: Math>(
     h: IkV3,

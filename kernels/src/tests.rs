@@ -290,7 +290,7 @@ fn subproblems_recover_the_angles_they_were_built_from() {
 /// side `|h_perp| |p_perp| cos(delta)` its two roots lie `2 delta` apart.
 /// Doubt where `sin delta` is small (a tangency), the range missed by less
 /// than three slacks, or `p` nearly on `k` (also through SP2); none
-/// elsewhere, and never with no slack. Rough roots (`IK_ROUGH`, any slack)
+/// elsewhere, and never with no slack. Rough roots (`IK_ROUGH`, exact tables)
 /// within 1e-5 of a tangency or of the axis, and not at 1e-3.
 #[test]
 fn subproblems_note_doubt_near_singular_configurations() {

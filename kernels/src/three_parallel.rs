@@ -150,10 +150,9 @@ pub fn ik_three_parallel<M: Math>(
     let angle = ang.solve::<M>();
     // Near a singular configuration, each solution refined on the chain
     // (as in `pieper::ik_pieper`).
-    let refine = notes.rough && c.slack == 0.0;
     for &(lanes, branch) in &sols[..ns] {
         let mut q = core::array::from_fn(|j| angle[lanes[j]]);
-        if refine {
+        if notes.rough {
             q = ik_refine::<M>(c, &[false; 6], q, &r06, p);
         }
         out.push_chain(q, c.reversed, None, limits, Some(branch));
