@@ -42,9 +42,9 @@ pub fn ik_lu<const N: usize>(a: [[f64; N]; N]) -> Option<IkLu<N>> {
 /// comparison would be mispredicted half the time.
 #[allow(clippy::needless_range_loop)] // the loop the factorisations had
 #[inline(always)]
-fn ik_pivot_row<const N: usize>(a: &[[f64; N]; N], k: usize) -> usize {
+fn ik_pivot_row<const R: usize, const C: usize>(a: &[[f64; C]; R], k: usize) -> usize {
     let (mut p, mut best) = (k, a[k][k].abs());
-    for i in k + 1..N {
+    for i in k + 1..R {
         let v = a[i][k].abs();
         let take = v > best;
         p = if take { i } else { p };
@@ -158,30 +158,56 @@ impl<const N: usize> IkLu<N> {
 /// exactly singular matrix).
 #[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
 #[inline(always)]
-pub fn ik_det<const N: usize>(mut a: [[f64; N]; N]) -> f64 {
-    let mut det = 1.0;
+pub fn ik_det<const N: usize>(a: [[f64; N]; N]) -> f64 {
+    ik_det_times(a, 1.0)
+}
+
+/// `det` times the determinant of `a`, the pivots multiplied into `det` one
+/// by one in `ik_det`'s order: the remaining block of a matrix whose first
+/// pivots `det` holds gives the same value, to the last bit, as the whole
+/// matrix would.
+#[inline(always)]
+pub fn ik_det_times<const N: usize>(mut a: [[f64; N]; N], mut det: f64) -> f64 {
     for k in 0..N {
-        // The rows exchanged even when p = k (no branch).
-        let p = ik_pivot_row(&a, k);
-        let pivot = a[p][k];
-        if pivot == 0.0 {
+        let Some(next) = ik_det_step(&mut a, k, det) else {
             return 0.0;
-        }
-        a.swap(k, p);
-        det = if p != k { -det } else { det };
-        det *= pivot;
-        let inv = 1.0 / pivot;
-        // Whole rows: the columns before k are never read again, and a
-        // fixed length vectorises (a fifth faster at 12 x 12).
-        let row = a[k];
-        for i in k + 1..N {
-            let f = a[i][k] * inv;
-            for j in 0..N {
-                a[i][j] -= f * row[j];
-            }
-        }
+        };
+        det = next;
     }
     det
+}
+
+/// Step `k` of `ik_det` on the rows `k..` of `a` (`R x C`, `C >= R` or the
+/// first `R` columns of a taller matrix whose other rows are zero in
+/// column `k`): the row with the largest entry in column `k` exchanged into
+/// row `k`, `det` times the pivot (its sign flipped by an exchange), and
+/// column `k` eliminated from the rows below; `None` for a zero pivot.
+#[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
+#[inline(always)]
+pub fn ik_det_step<const R: usize, const C: usize>(
+    a: &mut [[f64; C]; R],
+    k: usize,
+    det: f64,
+) -> Option<f64> {
+    // The rows exchanged even when p = k (no branch).
+    let p = ik_pivot_row(a, k);
+    let pivot = a[p][k];
+    if pivot == 0.0 {
+        return None;
+    }
+    a.swap(k, p);
+    let det = (if p != k { -det } else { det }) * pivot;
+    let inv = 1.0 / pivot;
+    // Whole rows: the columns before k are never read again, and a fixed
+    // length vectorises (a fifth faster at 12 x 12).
+    let row = a[k];
+    for i in k + 1..R {
+        let f = a[i][k] * inv;
+        for j in 0..C {
+            a[i][j] -= f * row[j];
+        }
+    }
+    Some(det)
 }
 
 /// Two vectors spanning the (near) null space of a matrix of rank `N - 1`

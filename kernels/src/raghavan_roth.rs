@@ -34,7 +34,7 @@
 //! to about 1e-10; the generated module's `ik` ends with Newton steps on the
 //! exact arm (`polish::ik_polish`).
 
-use super::dense::{IkQr, ik_det, ik_null_space, ik_null_vector, ik_qr};
+use super::dense::{IkQr, ik_det_step, ik_det_times, ik_null_space, ik_null_vector, ik_qr};
 use super::math::Math;
 use super::numeric_ik::ik_is_rigid;
 use super::polynomial::ik_real_roots_between;
@@ -309,7 +309,7 @@ fn from_half(den: f64, num: f64) -> IkTrig {
 /// The elimination for one target: the target's `R_06`, the QR of `Q`,
 /// `H^T P` (rows 8.. free of `Y`) and the 12x12 pencil `S = S_0 + cos t S_1 +
 /// sin t S_2`.
-struct IkRrSystem {
+pub(crate) struct IkRrSystem {
     r06: [[f64; 3]; 3],
     /// The target's point on the last axis (table units).
     o6: IkV3,
@@ -322,7 +322,7 @@ impl IkRrSystem {
     /// `S(t)` from `(cos t, sin t)`.
     #[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
     #[inline(always)]
-    fn sigma(&self, (ct, st): IkTrig) -> [[f64; 12]; 12] {
+    pub(crate) fn sigma(&self, (ct, st): IkTrig) -> [[f64; 12]; 12] {
         let s = &self.s;
         // Plain loops: nested `array::from_fn` does not vectorise here.
         let mut out = [[0.0; 12]; 12];
@@ -333,12 +333,53 @@ impl IkRrSystem {
         }
         out
     }
+
+    /// `det S(t)` from `(cos t, sin t)`, by the elimination of `ik_det` on
+    /// the structure of `S`: its top six rows are `[E 0]` and its bottom six
+    /// `[0 E]`, `E(t)` the 6 x 9 matrix of the six equations (the bottom ones
+    /// multiplied by `x_u`, their monomials shifted by three columns). The
+    /// first three columns are zero below the top six rows, so the first
+    /// three pivots come from the top rows alone and leave the bottom rows
+    /// as they are; the remaining 9 x 9 block is eliminated as usual. The
+    /// same pivots in the same order as `ik_det(self.sigma(t))` (the same
+    /// value to the last bit), at about half the operations.
+    #[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
+    #[inline(always)]
+    pub(crate) fn det(&self, (ct, st): IkTrig) -> f64 {
+        let s = &self.s;
+        let mut e = [[0.0; 9]; 6];
+        for i in 0..6 {
+            for j in 0..9 {
+                e[i][j] = s[0][i][j] + ct * s[1][i][j] + st * s[2][i][j];
+            }
+        }
+        // The top rows [E 0]: three steps of partial pivoting on E.
+        let mut top = e;
+        let mut det = 1.0;
+        for k in 0..3 {
+            let Some(next) = ik_det_step(&mut top, k, det) else {
+                return 0.0;
+            };
+            det = next;
+        }
+        // Columns 3.. of rows 3..: the top rows' remainder (zero in the last
+        // three columns), then the bottom rows [0 E] without their zeros.
+        let mut rest = [[0.0; 9]; 9];
+        for i in 0..3 {
+            rest[i][..6].copy_from_slice(&top[3 + i][3..]);
+        }
+        rest[3..].copy_from_slice(&e);
+        ik_det_times(rest, det)
+    }
 }
 
 /// The system for `target`, or `None` for an invalid or absurdly far one.
 #[allow(clippy::needless_range_loop)] // index loops over small fixed arrays
 #[inline(always)]
-fn ik_rr_system<M: Math>(t: &IkGeneralTable, target: &[[f64; 4]; 4]) -> Option<IkRrSystem> {
+pub(crate) fn ik_rr_system<M: Math>(
+    t: &IkGeneralTable,
+    target: &[[f64; 4]; 4],
+) -> Option<IkRrSystem> {
     if !ik_is_rigid(target) {
         return None;
     }
@@ -408,7 +449,7 @@ pub fn ik_rr_conditioning<M: Math>(
     hidden: IkTrig,
 ) -> Option<([f64; 17], f64)> {
     let sys = ik_rr_system::<M>(t, target)?;
-    let samples = core::array::from_fn(|m| ik_det(sys.sigma(unit17(m))));
+    let samples = core::array::from_fn(|m| sys.det(unit17(m)));
     let (_, gap) = ik_null_space(sys.sigma(hidden))?;
     Some((samples, gap))
 }
@@ -431,9 +472,8 @@ pub fn ik_general<M: Math>(
         return out;
     };
     let c = &t.chain;
-    let sigma = |th: IkTrig| sys.sigma(th);
     // det S(t) at t_m = 2 pi m / 17, its Fourier coefficients c_k, k <= 8.
-    let f: [f64; SAMPLES] = core::array::from_fn(|m| ik_det(sigma(unit17(m))));
+    let f: [f64; SAMPLES] = core::array::from_fn(|m| sys.det(unit17(m)));
     let big = f.iter().fold(0.0f64, |m, x| m.max(x.abs()));
     if !(big > 0.0 && big.is_finite()) {
         return out;
@@ -524,7 +564,7 @@ pub fn ik_general<M: Math>(
             let th = ik_cmul(unit17(m), ((1.0 - y * y) * d, 2.0 * y * d));
             // (1 + y^2)^8 det S.
             let w2 = (1.0 + y * y) * (1.0 + y * y);
-            g[j] = ik_det(sigma(th)) * (w2 * w2) * (w2 * w2);
+            g[j] = sys.det(th) * (w2 * w2) * (w2 * w2);
         }
         // Chebyshev coefficients of the interpolant in v = y / tan(pi / 17),
         // then its monomials.
@@ -599,7 +639,7 @@ pub fn ik_general<M: Math>(
 /// neighbourhood (a double root, a root of the noise) is not taken.
 #[inline(always)]
 fn ik_rr_refine(sys: &IkRrSystem, at: &impl Fn(f64) -> IkTrig, poly: &[f64; 17], x0: f64) -> f64 {
-    let det = |x: f64| ik_det(sys.sigma(at(x)));
+    let det = |x: f64| sys.det(at(x));
     let far = |x: f64| (x - x0).abs().is_nan() || (x - x0).abs() > 1e-3 * (1.0 + x0.abs());
     let f0 = det(x0);
     let mut slope = 0.0;

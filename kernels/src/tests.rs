@@ -587,6 +587,49 @@ fn general_six_joint_chains_round_trip() {
     assert!(hits * 1000 >= total * 995, "{hits} of {total}");
 }
 
+/// The general solver's determinant of `S(t)` by its block structure
+/// (`IkRrSystem::det`) is the plain elimination of the whole 12 x 12 matrix
+/// (`ik_det(sigma(t))`) to the last bit, on random chains and targets, at
+/// the 17 sample angles and at the hidden joint's own angle (a root, where
+/// the determinant is rounding-sized and its sign depends on every pivot).
+#[test]
+fn structured_determinant_is_the_whole_elimination() {
+    use crate::dense::ik_det;
+    use crate::raghavan_roth::{ik_rr_left_table, ik_rr_system};
+    use crate::tables::IkGeneralTable;
+    let mut rng = SplitMix64::new(0x67);
+    let mut compared = 0;
+    for arm in 0..20 {
+        let chain = random_chain(&mut rng);
+        let hidden = [2, 1][arm % 2];
+        let table = IkGeneralTable {
+            chain,
+            length: 1.0,
+            hidden,
+            multiply_last: arm % 4 >= 2,
+            left: ik_rr_left_table(&chain, hidden),
+        };
+        for _ in 0..5 {
+            let q: [f64; 6] = core::array::from_fn(|_| rng.uniform(-3.0, 3.0));
+            let sys = ik_rr_system::<Libm>(&table, &chain_fk(&chain, &q)).expect("a valid target");
+            let angles = (0..17)
+                .map(|m| 2.0 * core::f64::consts::PI * m as f64 / 17.0)
+                .chain([q[hidden]]);
+            for t in angles {
+                let th = (t.cos(), t.sin());
+                let (fast, full) = (sys.det(th), ik_det(sys.sigma(th)));
+                assert_eq!(
+                    fast.to_bits(),
+                    full.to_bits(),
+                    "arm {arm}, t = {t}: {fast:e} against {full:e}"
+                );
+                compared += 1;
+            }
+        }
+    }
+    assert_eq!(compared, 20 * 5 * 18);
+}
+
 /// The dense helpers on matrices built to a known answer: the determinant
 /// of L U (L unit lower, U upper triangular) is the product of U's
 /// diagonal; a product of 12 x r and r x 12 factors has rank r, and the null
