@@ -307,29 +307,42 @@ fn from_half(den: f64, num: f64) -> IkTrig {
 }
 
 /// The elimination for one target: the target's `R_06`, the QR of `Q`,
-/// `H^T P` (rows 8.. free of `Y`) and the 12x12 pencil `S = S_0 + cos t S_1 +
-/// sin t S_2`.
+/// `H^T P` (rows 8.. free of `Y`) and the six equations `E = E_0 + cos t E_1 +
+/// sin t E_2` (6 x 9) that make the 12 x 12 pencil `S = [E 0; 0 E]`.
 pub(crate) struct IkRrSystem {
     r06: [[f64; 3]; 3],
     /// The target's point on the last axis (table units).
     o6: IkV3,
     qr: IkQr<14, 8>,
     hp: [[f64; 27]; 14],
-    s: [[[f64; 12]; 12]; 3],
+    e: [[[f64; 9]; 6]; 3],
 }
 
 impl IkRrSystem {
-    /// `S(t)` from `(cos t, sin t)`.
+    /// `E(t)` from `(cos t, sin t)`.
     #[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
     #[inline(always)]
-    pub(crate) fn sigma(&self, (ct, st): IkTrig) -> [[f64; 12]; 12] {
-        let s = &self.s;
+    fn equations(&self, (ct, st): IkTrig) -> [[f64; 9]; 6] {
+        let e = &self.e;
         // Plain loops: nested `array::from_fn` does not vectorise here.
-        let mut out = [[0.0; 12]; 12];
-        for i in 0..12 {
-            for j in 0..12 {
-                out[i][j] = s[0][i][j] + ct * s[1][i][j] + st * s[2][i][j];
+        let mut out = [[0.0; 9]; 6];
+        for i in 0..6 {
+            for j in 0..9 {
+                out[i][j] = e[0][i][j] + ct * e[1][i][j] + st * e[2][i][j];
             }
+        }
+        out
+    }
+
+    /// `S(t) = [E 0; 0 E]` from `(cos t, sin t)`: the six equations, then
+    /// the same multiplied by `x_u` (their monomials three columns on).
+    #[inline(always)]
+    pub(crate) fn sigma(&self, th: IkTrig) -> [[f64; 12]; 12] {
+        let e = self.equations(th);
+        let mut out = [[0.0; 12]; 12];
+        for (i, row) in e.iter().enumerate() {
+            out[i][..9].copy_from_slice(row);
+            out[6 + i][3..].copy_from_slice(row);
         }
         out
     }
@@ -343,16 +356,9 @@ impl IkRrSystem {
     /// as they are; the remaining 9 x 9 block is eliminated as usual. The
     /// same pivots in the same order as `ik_det(self.sigma(t))` (the same
     /// value to the last bit), at about half the operations.
-    #[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
     #[inline(always)]
-    pub(crate) fn det(&self, (ct, st): IkTrig) -> f64 {
-        let s = &self.s;
-        let mut e = [[0.0; 9]; 6];
-        for i in 0..6 {
-            for j in 0..9 {
-                e[i][j] = s[0][i][j] + ct * s[1][i][j] + st * s[2][i][j];
-            }
-        }
+    pub(crate) fn det(&self, th: IkTrig) -> f64 {
+        let e = self.equations(th);
         // The top rows [E 0]: three steps of partial pivoting on E.
         let mut top = e;
         let mut det = 1.0;
@@ -413,7 +419,7 @@ pub(crate) fn ik_rr_system<M: Math>(
     // half-angle tangents, u the multiplied joint: (1 + x^2) (1, cos, sin) =
     // (1 + x^2, 1 - x^2, 2x).
     const MONO: [[f64; 3]; 3] = [[1.0, 0.0, 1.0], [1.0, 0.0, -1.0], [0.0, 2.0, 0.0]];
-    let mut s = [[[0.0; 12]; 12]; 3];
+    let mut s = [[[0.0; 9]; 6]; 3];
     for e in 0..6 {
         for k in 0..3 {
             for im in 0..3 {
@@ -427,14 +433,19 @@ pub(crate) fn ik_rr_system<M: Math>(
                             let v = coef * MONO[im][mm] * MONO[il][ml];
                             let (mu, nu) = if t.multiply_last { (ml, mm) } else { (mm, ml) };
                             s[k][e][3 * mu + nu] += v;
-                            s[k][6 + e][3 * (mu + 1) + nu] += v;
                         }
                     }
                 }
             }
         }
     }
-    Some(IkRrSystem { r06, o6, qr, hp, s })
+    Some(IkRrSystem {
+        r06,
+        o6,
+        qr,
+        hp,
+        e: s,
+    })
 }
 
 /// How well the elimination is conditioned for `target` (`None` for an
