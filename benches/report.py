@@ -90,6 +90,7 @@ def measure(names=None):
     """Every bench (or those named), ROUNDS times, interleaved. Named benches
     overwrite their own results in criterion.json and keep the others'."""
     names = names or BENCHES
+    check_machine(names)
     runs = [dict() for _ in range(ROUNDS)]
     old = RESULTS / "criterion.json"
     if names != BENCHES and old.exists():
@@ -108,14 +109,42 @@ def measure(names=None):
     filtered = [" ".join(bench_command(n)) for n in names if "/" in n]
     partial = [p for p in partial if p["command"] not in filtered]
     partial += [{"command": c, "date": today()} for c in filtered]
+    # Where each bench was measured: a whole bench measured here replaces its
+    # record (and its filtered re-measurements); the others keep theirs.
+    machines = bench_machines(json.loads(old.read_text())) if old.exists() else {}
+    for name in names:
+        if "/" not in name:
+            machines[name] = {"machine": machine(), "date": today()}
+            partial = [p for p in partial if f"--bench {name} " not in p["command"]]
     RESULTS.mkdir(parents=True, exist_ok=True)
     (RESULTS / "criterion.json").write_text(json.dumps({
         "machine": machine(),
         "date": today(),
         "commands": [" ".join(bench_command(n)) for n in BENCHES],
         "partial": partial,
+        "machines": machines,
         "rounds": runs,
     }, indent=1, ensure_ascii=False) + "\n")
+
+
+def bench_machines(crit):
+    """{bench: {machine, date}} of a criterion.json; a file from before the
+    record was kept per bench has one machine and date for all."""
+    return crit.get("machines") or {b: {"machine": crit["machine"], "date": crit["date"]} for b in BENCHES}
+
+
+def check_machine(names):
+    """A filtered re-measurement joins figures measured earlier: refuse it on
+    another machine than the one its bench was measured on."""
+    old = RESULTS / "criterion.json"
+    if not old.exists():
+        return
+    machines = bench_machines(json.loads(old.read_text()))
+    for name in names:
+        bench = name.partition("/")[0]
+        if "/" in name and bench in machines and machines[bench]["machine"] != machine():
+            sys.exit(f"{bench} was measured on {machines[bench]['machine']}; this is {machine()}: "
+                     f"measure the whole bench (`report.py measure {bench}`), not a filter of it")
 
 
 def stats():
@@ -204,6 +233,32 @@ class Rounds:
         return out
 
 
+def machine_lines(crit):
+    """The header's machines: one line if every bench ran on one machine."""
+    machines = bench_machines(crit)
+    groups = {}
+    for bench in BENCHES:
+        m = machines.get(bench)
+        if m:
+            groups.setdefault(m["machine"], []).append(f"{bench} {m['date']}")
+    if len(groups) == 1:
+        (m, runs), = groups.items()
+        return [f"Machine: {m}. Dates: {', '.join(runs)}."]
+    lines = ["Machines (bench, date; absolute times from different machines do not compare,",
+             "ratios against a peer in one table do: the peer ran in the same run):", ""]
+    lines += [f"- {m}: {', '.join(runs)}" for m, runs in groups.items()]
+    return lines
+
+
+def section_machine(crit, bench):
+    """A section's own machine line, where the benches ran on more than one."""
+    machines = bench_machines(crit)
+    if len({m["machine"] for m in machines.values()}) < 2 or bench not in machines:
+        return []
+    m = machines[bench]
+    return [f"Measured on {m['machine']}, {m['date']}.", ""]
+
+
 def pair_table(rd, title_cols, rows):
     """rows: (label, fast id, slow id)."""
     lines = ["| " + " | ".join(title_cols) + " |", "|" + "---|" * len(title_cols)]
@@ -222,8 +277,7 @@ def render():
            "Criterion medians. Every benchmark ran twice in one measurement run, round 1 then",
            "round 2 with the benchmarks interleaved; cells show `round 1 / round 2`.",
            "The machine drifts by tens of percent over minutes, so compare within a round.",
-           "", f"Machine: {crit['machine']}. Date: {crit['date']}.", "",
-           "Commands:", ""]
+           ""] + machine_lines(crit) + ["", "Commands:", ""]
     out += [f"    {c}" for c in crit["commands"]]
     if crit.get("partial"):
         out += ["", "The ids matching a filter were measured again after code that only they run",
@@ -240,6 +294,7 @@ def render():
         if m:
             robots.append(m.group(1))
     out += ["", "## Kinematics", "",
+            *section_machine(crit, "kinematics"),
             "Generated code against dhgen's numerical reference model (`dhgen_runtime::DhChain`),",
             "and the UR5 in the `k` crate.", ""]
     rows = []
@@ -252,6 +307,7 @@ def render():
                                [("ur5 fk", "ur5/fk/generated", "ur5/fk/k")])]
 
     out += ["", "## Dynamics", "",
+            *section_machine(crit, "dynamics"),
             "Generated functions (`nominal`: the description's parameters folded in; `base`: the",
             "base regressor) against the reference model (recursive Newton-Euler, CRBA).", "",
             "| robot, function | generated | nominal / base | reference model | reference / generated |",
@@ -271,6 +327,7 @@ def render():
                    f"{rd.cell(group + '/reference')} | {rd.ratios(group + '/reference', i)} |")
 
     out += ["", "## Derivatives of the dynamics", "",
+            *section_machine(crit, "dynamics"),
             "(d tau/dq, d tau/dqd), D^-1 and (d qdd/dq, d qdd/dqd, d qdd/dtau), generated with the",
             "parameters as an argument and with the description's parameters folded in (`nominal`).",
             "Pinocchio's analytical derivatives on the same robots are in the Pinocchio section.", "",
@@ -285,6 +342,7 @@ def render():
                    f"{rd.cell(nominal) if nominal in ids else '-'} |")
 
     out += ["", "## Inverse kinematics", "",
+            *section_machine(crit, "ik"),
             "Closed forms (every branch) and the numeric solver, against rs-opw-kinematics 3.0",
             "(analytic OPW solver) on the same ABB IRB 2400 (`robots/irb2400.yaml`) and",
             "against k 0.32's JacobianIkSolver on the UR5 at the same tolerance.", ""]
@@ -344,6 +402,7 @@ def render():
         out += ["", pair_table(rd, ["solver", "dhgen", "k", "k / dhgen"], rows)]
 
     out += ["", "## Control", "",
+            *section_machine(crit, "control"),
             "One controller step on excavator5 (generated code against the reference model),",
             "and 10 s of closed loop at 1 kHz (plant by RK4 and Slotine-Li).", ""]
     rows = []
@@ -359,6 +418,7 @@ def render():
     ident = [(m, f"ur5/identify_60s/{m}") for m in ("ols", "wls", "consistent")]
     if all(i in ids for _, i in ident):
         out += ["", "## Identification", "",
+                *section_machine(crit, "identification"),
                 "The ur5 (generated code) from 60 s at 1 kHz of simulated measurements (encoder",
                 "2^-20 rev, torque noise 1 % of the peak): zero-phase filtering, differences and",
                 "decimation to 100 Hz, the observation matrix, then the estimate.", "",
@@ -421,8 +481,12 @@ def render():
 
 def readme_speed(rd, ids):
     """README.md's speed section, between its markers, from the same results."""
+    crit = json.loads((RESULTS / "criterion.json").read_text())
+    runs = {(m["machine"], m["date"]) for m in bench_machines(crit).values()}
+    when = (f"{next(iter(runs))[1]}" if len(runs) == 1
+            else "each bench's machine and date are in BENCHMARKS.md; a ratio compares two figures of one run")
     lines = ["Figures from BENCHMARKS.md (criterion medians; `round 1 / round 2` of one",
-             f"measurement run, {json.loads((RESULTS / 'criterion.json').read_text())['date']}; written there and here by",
+             f"measurement run, {when}; written there and here by",
              "`python3 benches/report.py render`). Ratios: how many times faster dhgen is.", "",
              "| what | dhgen | against | ratio |", "|---|---|---|---|"]
     for r in ("excavator5", "ur5", "puma560"):
