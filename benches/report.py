@@ -482,11 +482,17 @@ def render():
 def readme_speed(rd, ids):
     """README.md's speed section, between its markers, from the same results."""
     crit = json.loads((RESULTS / "criterion.json").read_text())
-    runs = {(m["machine"], m["date"]) for m in bench_machines(crit).values()}
-    when = (f"{next(iter(runs))[1]}" if len(runs) == 1
-            else "each bench's machine and date are in BENCHMARKS.md; a ratio compares two figures of one run")
+    groups = {}
+    for bench, m in bench_machines(crit).items():
+        groups.setdefault((m["machine"].split(",")[0], m["date"]), []).append(bench)
+    if len(groups) == 1:
+        when = f"measurement run, {next(iter(groups))[1]}"
+    else:
+        when = ("measurement run per bench: " + "; ".join(
+            f"{', '.join(b)} on {m}, {d}" for (m, d), b in groups.items())
+            + "; compare the ratios, each against a peer in the same run")
     lines = ["Figures from BENCHMARKS.md (criterion medians; `round 1 / round 2` of one",
-             f"measurement run, {when}; written there and here by",
+             f"{when}; written there and here by",
              "`python3 benches/report.py render`). Ratios: how many times faster dhgen is.", "",
              "| what | dhgen | against | ratio |", "|---|---|---|---|"]
     for r in ("excavator5", "ur5", "puma560"):
