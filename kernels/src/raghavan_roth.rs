@@ -194,6 +194,27 @@ const NODES: [f64; 17] = [
     -0.9957341762950345,
 ];
 
+/// `T_k(NODES[j])`, `k, j = 0 .. 16`, by the recurrence `T_k = 2 u T_(k-1) -
+/// T_(k-2)` (the window's interpolation weights; a constant, the same values
+/// the recurrence gives at run time).
+const CHEBYSHEV_AT_NODES: [[f64; 17]; 17] = chebyshev_at_nodes();
+
+const fn chebyshev_at_nodes() -> [[f64; 17]; 17] {
+    let mut t = [[0.0; 17]; 17];
+    let mut j = 0;
+    while j < 17 {
+        t[0][j] = 1.0;
+        t[1][j] = NODES[j];
+        let mut k = 2;
+        while k < 17 {
+            t[k][j] = 2.0 * NODES[j] * t[k - 1][j] - t[k - 2][j];
+            k += 1;
+        }
+        j += 1;
+    }
+    t
+}
+
 /// The monomial coefficients of the Chebyshev polynomials `T_0 .. T_16`.
 const CHEBYSHEV: [[f64; 17]; 17] = chebyshev_basis();
 
@@ -583,17 +604,7 @@ pub fn ik_general<M: Math>(
         for k in 0..17 {
             let mut a = 0.0;
             for j in 0..17 {
-                // T_k(v_j) by the recurrence.
-                let (mut t0, mut t1) = (1.0, NODES[j]);
-                let tk = if k == 0 {
-                    1.0
-                } else {
-                    for _ in 1..k {
-                        (t0, t1) = (t1, 2.0 * NODES[j] * t1 - t0);
-                    }
-                    t1
-                };
-                a += g[j] * tk;
+                a += g[j] * CHEBYSHEV_AT_NODES[k][j];
             }
             a *= if k == 0 { 1.0 } else { 2.0 } / 17.0;
             for d in 0..17 {
