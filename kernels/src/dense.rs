@@ -179,9 +179,12 @@ pub fn ik_det_times<const N: usize>(mut a: [[f64; N]; N], mut det: f64) -> f64 {
 
 /// Step `k` of `ik_det` on the rows `k..` of `a` (`R x C`, `C >= R` or the
 /// first `R` columns of a taller matrix whose other rows are zero in
-/// column `k`): the row with the largest entry in column `k` exchanged into
-/// row `k`, `det` times the pivot (its sign flipped by an exchange), and
-/// column `k` eliminated from the rows below; `None` for a zero pivot.
+/// column `k`): the row with the largest entry in column `k` is the pivot
+/// row, `det` is multiplied by the pivot (its sign flipped where that row
+/// is not `k`), and column `k` is eliminated from the rows below `k`, which
+/// hold the others (row `k`'s old content moved to the pivot row's place);
+/// `None` for a zero pivot. Row `k` itself is left as it was: the
+/// determinant never reads it again.
 #[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
 #[inline(always)]
 pub fn ik_det_step<const R: usize, const C: usize>(
@@ -189,18 +192,19 @@ pub fn ik_det_step<const R: usize, const C: usize>(
     k: usize,
     det: f64,
 ) -> Option<f64> {
-    // The rows exchanged even when p = k (no branch).
     let p = ik_pivot_row(a, k);
     let pivot = a[p][k];
     if pivot == 0.0 {
         return None;
     }
-    a.swap(k, p);
+    // The exchange by halves, without a branch even when p = k: the pivot
+    // row into a local, row k into its place (row k is not read again).
+    let row = a[p];
+    a[p] = a[k];
     let det = (if p != k { -det } else { det }) * pivot;
     let inv = 1.0 / pivot;
     // Whole rows: the columns before k are never read again, and a fixed
     // length vectorises (a fifth faster at 12 x 12).
-    let row = a[k];
     for i in k + 1..R {
         let f = a[i][k] * inv;
         for j in 0..C {
