@@ -615,6 +615,7 @@ fn structured_determinant_is_the_whole_elimination() {
             let angles = (0..17)
                 .map(|m| 2.0 * core::f64::consts::PI * m as f64 / 17.0)
                 .chain([q[hidden]]);
+            let mut largest = 0.0f64;
             for t in angles {
                 let th = (t.cos(), t.sin());
                 let (fast, full) = (sys.det(th), ik_det(sys.sigma(th)));
@@ -624,6 +625,14 @@ fn structured_determinant_is_the_whole_elimination() {
                     "arm {arm}, t = {t}: {fast:e} against {full:e}"
                 );
                 compared += 1;
+                // The configuration's own angle (last) is a root.
+                if compared % 18 == 0 {
+                    assert!(
+                        fast.abs() <= 1e-9 * largest,
+                        "arm {arm}: det {fast:e} at the root, samples up to {largest:e}"
+                    );
+                }
+                largest = largest.max(fast.abs());
             }
         }
     }
