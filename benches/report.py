@@ -233,14 +233,20 @@ class Rounds:
         return out
 
 
-def machine_lines(crit):
-    """The header's machines: one line if every bench ran on one machine."""
+def machine_groups(crit):
+    """{machine: [(bench, date), ...]} in the order of BENCHES."""
     machines = bench_machines(crit)
     groups = {}
     for bench in BENCHES:
         m = machines.get(bench)
         if m:
-            groups.setdefault(m["machine"], []).append(f"{bench} {m['date']}")
+            groups.setdefault(m["machine"], []).append((bench, m["date"]))
+    return groups
+
+
+def machine_lines(crit):
+    """The header's machines: one line if every bench ran on one machine."""
+    groups = {m: [f"{b} {d}" for b, d in runs] for m, runs in machine_groups(crit).items()}
     if len(groups) == 1:
         (m, runs), = groups.items()
         return [f"Machine: {m}. Dates: {', '.join(runs)}."]
@@ -476,15 +482,16 @@ def render():
                 "| command | seconds |", "|---|---|"]
         out += [f"| `{s['command']}` | {s['seconds']} |" for s in fc["steps"]]
     (REPO / "BENCHMARKS.md").write_text("\n".join(out) + "\n")
-    readme_speed(rd, ids)
+    readme_speed(crit, rd, ids)
 
 
-def readme_speed(rd, ids):
+def readme_speed(crit, rd, ids):
     """README.md's speed section, between its markers, from the same results."""
-    crit = json.loads((RESULTS / "criterion.json").read_text())
+    # Benches grouped by machine (its model, without the cores and rustc) and date.
     groups = {}
-    for bench, m in bench_machines(crit).items():
-        groups.setdefault((m["machine"].split(",")[0], m["date"]), []).append(bench)
+    for m, runs in machine_groups(crit).items():
+        for bench, date in runs:
+            groups.setdefault((m.split(",")[0], date), []).append(bench)
     if len(groups) == 1:
         when = f"measurement run, {next(iter(groups))[1]}"
     else:

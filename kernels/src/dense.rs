@@ -167,14 +167,22 @@ pub fn ik_det<const N: usize>(a: [[f64; N]; N]) -> f64 {
 /// pivots `det` holds gives the same value, to the last bit, as the whole
 /// matrix would.
 #[inline(always)]
-pub fn ik_det_times<const N: usize>(mut a: [[f64; N]; N], mut det: f64) -> f64 {
-    for k in 0..N {
-        let Some(next) = ik_det_step(&mut a, k, det) else {
-            return 0.0;
-        };
-        det = next;
+pub fn ik_det_times<const N: usize>(mut a: [[f64; N]; N], det: f64) -> f64 {
+    ik_det_steps(&mut a, N, det).unwrap_or(0.0)
+}
+
+/// The first `steps` steps of `ik_det` (`ik_det_step`) on `a`: `det` times
+/// their pivots, `None` at a zero pivot.
+#[inline(always)]
+pub fn ik_det_steps<const R: usize, const C: usize>(
+    a: &mut [[f64; C]; R],
+    steps: usize,
+    mut det: f64,
+) -> Option<f64> {
+    for k in 0..steps {
+        det = ik_det_step(a, k, det)?;
     }
-    det
+    Some(det)
 }
 
 /// Step `k` of `ik_det` on the rows `k..` of `a` (`R x C`, `C >= R` or the

@@ -34,7 +34,7 @@
 //! to about 1e-10; the generated module's `ik` ends with Newton steps on the
 //! exact arm (`polish::ik_polish`).
 
-use super::dense::{IkQr, ik_det_step, ik_det_times, ik_null_space, ik_null_vector, ik_qr};
+use super::dense::{IkQr, ik_det_steps, ik_det_times, ik_null_space, ik_null_vector, ik_qr};
 use super::math::Math;
 use super::numeric_ik::ik_is_rigid;
 use super::polynomial::ik_real_roots_between;
@@ -382,13 +382,9 @@ impl IkRrSystem {
         let e = self.equations(th);
         // The top rows [E 0]: three steps of partial pivoting on E.
         let mut top = e;
-        let mut det = 1.0;
-        for k in 0..3 {
-            let Some(next) = ik_det_step(&mut top, k, det) else {
-                return 0.0;
-            };
-            det = next;
-        }
+        let Some(det) = ik_det_steps(&mut top, 3, 1.0) else {
+            return 0.0;
+        };
         // Columns 3.. of rows 3..: the top rows' remainder (zero in the last
         // three columns), then the bottom rows [0 E] without their zeros.
         let mut rest = [[0.0; 9]; 9];

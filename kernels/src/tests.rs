@@ -616,7 +616,7 @@ fn structured_determinant_is_the_whole_elimination() {
                 .map(|m| 2.0 * core::f64::consts::PI * m as f64 / 17.0)
                 .chain([q[hidden]]);
             let mut largest = 0.0f64;
-            for t in angles {
+            for (i, t) in angles.enumerate() {
                 let th = (t.cos(), t.sin());
                 let (fast, full) = (sys.det(th), ik_det(sys.sigma(th)));
                 assert_eq!(
@@ -626,7 +626,7 @@ fn structured_determinant_is_the_whole_elimination() {
                 );
                 compared += 1;
                 // The configuration's own angle (last) is a root.
-                if compared % 18 == 0 {
+                if i == 17 {
                     assert!(
                         fast.abs() <= 1e-9 * largest,
                         "arm {arm}: det {fast:e} at the root, samples up to {largest:e}"
