@@ -30,6 +30,31 @@ pub const SPLIT_LETS: usize = 9000;
 /// The size the parts of a split body aim at, in `let` temporaries.
 pub const PART_LETS: usize = 3000;
 
+/// A body of at least this many `let` temporaries that is not split is put
+/// in a private module of its own (see [`own_unit`]).
+pub const UNIT_LETS: usize = 1000;
+
+/// `item` (the function `name`) in a private module of its own, re-exported,
+/// when its body has at least [`UNIT_LETS`] temporaries; else `item` as it
+/// is. rustc puts each module in a codegen unit of its own (merging the
+/// smallest when there are more than `codegen-units`), and LLVM optimises the
+/// units in parallel: with the long functions each in its own unit, a
+/// module's build no longer waits for one core to optimise all of them in
+/// turn. The function's code is the same.
+pub fn own_unit(name: &str, lets: usize, item: TokenStream) -> TokenStream {
+    if lets < UNIT_LETS {
+        return item;
+    }
+    let (unit, name) = (format_ident!("{name}_unit"), format_ident!("{name}"));
+    quote! {
+        mod #unit {
+            use super::*;
+            #item
+        }
+        pub use #unit::#name;
+    }
+}
+
 /// Where the parts of a body begin (ascending, the first 0, the last the
 /// statement count). The parts are about [`PART_LETS`] long; each cut sits,
 /// within a quarter part of the even spacing, where the fewest temporaries
@@ -530,5 +555,38 @@ mod tests {
         let names = argument_names(&quote!(q: &[f64; DOF], tau: &[f64; DOF])).expect("parses");
         let names: Vec<String> = names.iter().map(ToString::to_string).collect();
         assert_eq!(names, ["q", "tau"]);
+    }
+
+    #[test]
+    fn long_bodies_get_a_module_of_their_own() {
+        let item = quote!(
+            pub fn f(q: &[f64; 2]) -> f64 {
+                q[0]
+            }
+        );
+        let file = |tokens: TokenStream| syn::parse2::<syn::File>(tokens).expect("parses");
+        // Short: the item as it is.
+        let short = file(own_unit("f", UNIT_LETS - 1, item.clone()));
+        assert!(matches!(&short.items[..], [syn::Item::Fn(_)]));
+        // Long: `mod f_unit { use super::*; <the item> }` and `pub use f_unit::f;`.
+        let long = file(own_unit("f", UNIT_LETS, item.clone()));
+        let [syn::Item::Mod(m), syn::Item::Use(u)] = &long.items[..] else {
+            panic!("not a module and a re-export: {}", quote!(#long));
+        };
+        assert_eq!(m.ident, "f_unit");
+        let inner = &m.content.as_ref().expect("inline module").1;
+        assert!(matches!(&inner[0], syn::Item::Use(_)));
+        assert_eq!(
+            quote!(#(#inner)*).to_string(),
+            quote!(use super::*; #item).to_string()
+        );
+        assert!(matches!(u.vis, syn::Visibility::Public(_)));
+        assert_eq!(
+            quote!(#u).to_string(),
+            quote!(
+                pub use f_unit::f;
+            )
+            .to_string()
+        );
     }
 }

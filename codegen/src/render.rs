@@ -1054,7 +1054,7 @@ fn function(
     let allow = emit::allow_attrs();
     // A long body is emitted in parts (see `chunk`): same statements, less
     // compile time.
-    let (parts, body) = match crate::chunk::split(
+    let split = crate::chunk::split(
         f.name,
         args,
         ret,
@@ -1062,12 +1062,15 @@ fn function(
         &value,
         &allow,
         crate::chunk::Sizes::DEFAULT,
-    ) {
+    );
+    // A long body that is not split gets a codegen unit of its own (a split
+    // one has its parts in theirs).
+    let unit_lets = if split.is_some() { 0 } else { lets };
+    let (parts, body) = match split {
         Some(p) => (p.items, p.body),
         None => (TokenStream::new(), quote!(#(#stmts)* #value)),
     };
-    quote! {
-        #parts
+    let item = quote! {
         #[doc = #doc]
         #[doc = ""]
         #[doc = #NON_FINITE]
@@ -1078,6 +1081,11 @@ fn function(
         pub fn #name(#args) -> #ret {
             #body
         }
+    };
+    let item = crate::chunk::own_unit(f.name, unit_lets, item);
+    quote! {
+        #parts
+        #item
     }
 }
 
