@@ -27,6 +27,28 @@ pub(crate) fn dot3(g: &mut Graph, a: V3, b: V3) -> Id {
     g.dot(&a, &b)
 }
 
+/// Khalil and Dombre's U = [dw]x + [w]x [w]x (*Modeling, Identification and
+/// Control of Robots*, 2002, eq. 9.89), so that `U v` = dw x v + w x (w x v):
+/// the acceleration of a point at v relative to a frame turning at w, dw.
+/// Formed once per link (six products of w's components), it serves every
+/// such point of the link at 9 multiplications each instead of 18.
+pub(crate) fn u_matrix(g: &mut Graph, w: V3, dw: V3) -> [[Id; 3]; 3] {
+    // [w]x [w]x = w w^T - |w|^2 I.
+    let sq = [g.mul(w[0], w[0]), g.mul(w[1], w[1]), g.mul(w[2], w[2])];
+    let xy = g.mul(w[0], w[1]);
+    let xz = g.mul(w[0], w[2]);
+    let yz = g.mul(w[1], w[2]);
+    let diag = |g: &mut Graph, a: usize, b: usize| {
+        let s = g.add(sq[a], sq[b]);
+        g.neg(s)
+    };
+    [
+        [diag(g, 1, 2), g.sub(xy, dw[2]), g.add(xz, dw[1])],
+        [g.add(xy, dw[2]), diag(g, 0, 2), g.sub(yz, dw[0])],
+        [g.sub(xz, dw[1]), g.add(yz, dw[0]), diag(g, 0, 1)],
+    ]
+}
+
 /// `R^T v` for a rotation given row-major.
 pub(crate) fn rot_t(g: &mut Graph, r: &[[Id; 3]; 3], v: V3) -> V3 {
     std::array::from_fn(|j| {

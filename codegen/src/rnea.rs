@@ -3,10 +3,14 @@
 //! Luh-Walker-Paul for standard DH), with the Newton-Euler equations written
 //! about the frame origin so that the parameters enter linearly; friction
 //! `FV qd + FC sign(qd)` and the rotor inertia `IA qdd` added per joint.
+//! Every dw x v + w x (w x v) of a link (its origin's acceleration, its first
+//! moment's force) is `U v` with Khalil and Dombre's U, formed once per link
+//! (`link::u_matrix`), as in their customised Newton-Euler algorithm.
 
 use crate::description::{Convention, JointKind, Robot};
 use crate::link::{
     LinkGeometry, V3, add3, cross3, joint_torque, link_geometry, rot, rot_t, scale3, to_parent,
+    u_matrix,
 };
 use crate::params::{FC, FV, IA, M, MX, MY, MZ, PARAMS_PER_JOINT, XX, XY, XZ, YY, YZ, ZZ};
 use crate::sym::{Graph, Id};
@@ -44,6 +48,7 @@ pub fn newton_euler(g: &mut Graph, robot: &Robot, x: &NeInputs) -> Vec<Id> {
         g.neg(x.gravity[1]),
         g.neg(x.gravity[2]),
     ];
+    let mut u = [[z0; 3]; 3];
     let mut forces = Vec::with_capacity(n);
     for i in 0..n {
         let LinkGeometry {
@@ -55,12 +60,10 @@ pub fn newton_euler(g: &mut Graph, robot: &Robot, x: &NeInputs) -> Vec<Id> {
         let revolute = robot.joints[i].kind == JointKind::Revolute;
         let (qd, qdd) = (x.qd[i], x.qdd[i]);
         if !standard {
-            // Acceleration of o_i, a point of link i-1 (Craig 6.47), then into frame i.
-            let t1 = cross3(g, dw, off);
-            let t2 = cross3(g, w, off);
-            let t2 = cross3(g, w, t2);
-            let s = add3(g, a, t1);
-            let s = add3(g, s, t2);
+            // Acceleration of o_i, a point of link i-1 (Craig 6.47; U of link
+            // i-1), then into frame i.
+            let t = rot(g, &u, off);
+            let s = add3(g, a, t);
             a = rot_t(g, &r, s);
         } else {
             a = rot_t(g, &r, a);
@@ -79,13 +82,12 @@ pub fn newton_euler(g: &mut Graph, robot: &Robot, x: &NeInputs) -> Vec<Id> {
             w = wr;
             dw = dwr;
         }
+        // dw x v + w x (w x v) for the points v of link i.
+        u = u_matrix(g, w, dw);
         if standard {
             // o_i is fixed to link i and o_{i-1} lies on its axis.
-            let t1 = cross3(g, dw, off);
-            let t2 = cross3(g, w, off);
-            let t2 = cross3(g, w, t2);
-            let s = add3(g, a, t1);
-            a = add3(g, s, t2);
+            let t = rot(g, &u, off);
+            a = add3(g, a, t);
         }
         if !revolute {
             // Sliding: 2 w x z qd + z qdd (Craig 6.49).
@@ -107,11 +109,8 @@ pub fn newton_euler(g: &mut Graph, robot: &Robot, x: &NeInputs) -> Vec<Id> {
         ];
         let h = [pk[MX], pk[MY], pk[MZ]];
         let ma = scale3(g, a, pk[M]);
-        let t1 = cross3(g, dw, h);
-        let t2 = cross3(g, w, h);
-        let t2 = cross3(g, w, t2);
-        let s = add3(g, ma, t1);
-        let force = add3(g, s, t2);
+        let uh = rot(g, &u, h);
+        let force = add3(g, ma, uh);
         let idw = rot(g, &inertia, dw);
         let iw = rot(g, &inertia, w);
         let wiw = cross3(g, w, iw);

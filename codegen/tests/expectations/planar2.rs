@@ -519,7 +519,7 @@ pub fn friction_torques(qd: &[f64; DOF], p: &[f64; NUM_PARAMS]) -> [f64; DOF] {
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 38 add, 56 mul, 2 sin, 2 cos, 2 sign (97 temporaries).
+/// Cost: 38 add, 52 mul, 2 sin, 2 cos, 2 sign (93 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn inverse_dynamics(
@@ -542,96 +542,92 @@ pub fn inverse_dynamics(
     let t14 = t13 - t12;
     let t15 = t0 * 9.81;
     let t16 = t2 * 9.81;
-    let t17 = qdd[0] * t8;
-    let t18 = qd[0] * t8;
-    let t19 = qd[0] * t18;
-    let t20 = t16 + t17;
-    let t21 = t15 - t19;
-    let t22 = p[9] * t20;
+    let t17 = qd[0] * qd[0];
+    let t18 = t8 * t17;
+    let t19 = qdd[0] * t8;
+    let t20 = t15 - t18;
+    let t21 = t16 + t19;
+    let t22 = p[9] * t21;
     let t23 = qdd[0] * p[6];
-    let t24 = qd[0] * p[7];
-    let t25 = qd[0] * t24;
-    let t26 = t22 + t23;
-    let t27 = t26 - t25;
-    let t28 = qdd[0] * p[5];
-    let t29 = p[6] * t20;
-    let t30 = p[7] * t21;
-    let t31 = t29 - t30;
-    let t32 = t28 + t31;
-    let t33 = t3 * t21;
-    let t34 = t1 * t20;
-    let t35 = t33 + t34;
-    let t36 = t1 * t21;
-    let t37 = t3 * t20;
-    let t38 = t37 - t36;
-    let t39 = qd[0] + qd[1];
-    let t40 = qdd[0] + qdd[1];
-    let t41 = t14 * t40;
-    let t42 = t11 * t40;
-    let t43 = t14 * t39;
+    let t24 = p[7] * t17;
+    let t25 = t23 - t24;
+    let t26 = t22 + t25;
+    let t27 = qdd[0] * p[5];
+    let t28 = p[6] * t21;
+    let t29 = p[7] * t20;
+    let t30 = t28 - t29;
+    let t31 = t27 + t30;
+    let t32 = t3 * t20;
+    let t33 = t1 * t21;
+    let t34 = t32 + t33;
+    let t35 = t1 * t20;
+    let t36 = t3 * t21;
+    let t37 = t36 - t35;
+    let t38 = qd[0] + qd[1];
+    let t39 = qdd[0] + qdd[1];
+    let t40 = t38 * t38;
+    let t41 = t11 * t40;
+    let t42 = t14 * t39;
+    let t43 = t41 + t42;
     let t44 = t11 * t39;
-    let t45 = t39 * t44;
-    let t46 = t39 * t43;
-    let t47 = t35 - t41;
-    let t48 = t38 + t42;
-    let t49 = t47 - t45;
-    let t50 = t48 - t46;
-    let t51 = p[22] * t49;
-    let t52 = p[22] * t50;
-    let t53 = p[20] * t40;
-    let t54 = p[19] * t40;
-    let t55 = p[20] * t39;
-    let t56 = p[19] * t39;
-    let t57 = t39 * t56;
-    let t58 = t39 * t55;
-    let t59 = t51 - t53;
-    let t60 = t52 + t54;
-    let t61 = t59 - t57;
-    let t62 = t60 - t58;
-    let t63 = p[18] * t40;
-    let t64 = p[19] * t50;
-    let t65 = p[20] * t49;
+    let t45 = t14 * t40;
+    let t46 = t44 - t45;
+    let t47 = t34 - t43;
+    let t48 = t37 + t46;
+    let t49 = p[22] * t47;
+    let t50 = p[22] * t48;
+    let t51 = p[19] * t40;
+    let t52 = p[20] * t39;
+    let t53 = t51 + t52;
+    let t54 = p[19] * t39;
+    let t55 = p[20] * t40;
+    let t56 = t54 - t55;
+    let t57 = t49 - t53;
+    let t58 = t50 + t56;
+    let t59 = p[18] * t39;
+    let t60 = p[19] * t48;
+    let t61 = p[20] * t47;
+    let t62 = t60 - t61;
+    let t63 = t59 + t62;
+    let t64 = t11 * t58;
+    let t65 = t14 * t57;
     let t66 = t64 - t65;
     let t67 = t63 + t66;
-    let t68 = t11 * t62;
-    let t69 = t14 * t61;
+    let t68 = t3 * t57;
+    let t69 = t1 * t58;
     let t70 = t68 - t69;
-    let t71 = t67 + t70;
-    let t72 = t3 * t61;
-    let t73 = t1 * t62;
-    let t74 = t72 - t73;
-    let t75 = t1 * t61;
-    let t76 = t3 * t62;
-    let t77 = t75 + t76;
-    let t78 = t4 * t77;
-    let t79 = t5 * t74;
-    let t80 = t78 - t79;
-    let t81 = t67 + t80;
-    let t82 = t27 + t77;
-    let t83 = t32 + t81;
-    let t84 = t8 * t82;
-    let t85 = t83 + t84;
-    let t86 = qdd[0] * p[10];
-    let t87 = t85 + t86;
-    let t88 = qd[0] * p[11];
-    let t89 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
-    let t90 = p[12] * t89;
-    let t91 = t88 + t90;
-    let t92 = t87 + t91;
-    let t93 = qdd[1] * p[23];
-    let t94 = t71 + t93;
-    let t95 = qd[1] * p[24];
-    let t96 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
-    let t97 = p[25] * t96;
-    let t98 = t95 + t97;
-    let t99 = t94 + t98;
-    [t92, t99]
+    let t71 = t1 * t57;
+    let t72 = t3 * t58;
+    let t73 = t71 + t72;
+    let t74 = t4 * t73;
+    let t75 = t5 * t70;
+    let t76 = t74 - t75;
+    let t77 = t63 + t76;
+    let t78 = t26 + t73;
+    let t79 = t31 + t77;
+    let t80 = t8 * t78;
+    let t81 = t79 + t80;
+    let t82 = qdd[0] * p[10];
+    let t83 = t81 + t82;
+    let t84 = qd[0] * p[11];
+    let t85 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
+    let t86 = p[12] * t85;
+    let t87 = t84 + t86;
+    let t88 = t83 + t87;
+    let t89 = qdd[1] * p[23];
+    let t90 = t67 + t89;
+    let t91 = qd[1] * p[24];
+    let t92 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
+    let t93 = p[25] * t92;
+    let t94 = t91 + t93;
+    let t95 = t90 + t94;
+    [t88, t95]
 }
 /// The regressor Y(q, qd, qdd): `Y p = inverse_dynamics(q, qd, qdd, p)`.
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 33 add, 48 mul, 2 neg, 2 sin, 2 cos, 2 sign (86 temporaries).
+/// Cost: 33 add, 42 mul, 2 neg, 2 sin, 2 cos, 2 sign (80 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn regressor(
@@ -653,78 +649,72 @@ pub fn regressor(
     let t14 = t13 - t12;
     let t15 = t0 * 9.81;
     let t16 = t2 * 9.81;
-    let t17 = qdd[0] * t8;
-    let t18 = qd[0] * t8;
-    let t19 = qd[0] * t18;
-    let t20 = t16 + t17;
-    let t21 = t15 - t19;
-    let t22 = t3 * t21;
-    let t23 = t1 * t20;
+    let t17 = qd[0] * qd[0];
+    let t18 = t8 * t17;
+    let t19 = qdd[0] * t8;
+    let t20 = t15 - t18;
+    let t21 = t16 + t19;
+    let t22 = t3 * t20;
+    let t23 = t1 * t21;
     let t24 = t22 + t23;
-    let t25 = t1 * t21;
-    let t26 = t3 * t20;
+    let t25 = t1 * t20;
+    let t26 = t3 * t21;
     let t27 = t26 - t25;
     let t28 = qd[0] + qd[1];
     let t29 = qdd[0] + qdd[1];
-    let t30 = t14 * t29;
-    let t31 = t11 * t29;
-    let t32 = t14 * t28;
-    let t33 = t11 * t28;
-    let t34 = t28 * t33;
-    let t35 = t28 * t32;
-    let t36 = t24 - t30;
-    let t37 = t27 + t31;
-    let t38 = t36 - t34;
-    let t39 = t37 - t35;
-    let t40 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
-    let t41 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
-    let t42 = qd[0] * qd[0];
-    let t43 = t17 + t20;
-    let t44 = t8 * t42;
-    let t45 = t21 + t44;
-    let t46 = -t45;
-    let t47 = t8 * t20;
-    let t48 = t28 * t28;
-    let t49 = t3 * t29;
-    let t50 = t1 * t48;
-    let t51 = t49 - t50;
-    let t52 = t1 * t29;
-    let t53 = t3 * t48;
-    let t54 = t52 + t53;
-    let t55 = t14 * t48;
-    let t56 = t31 + t55;
-    let t57 = t39 + t56;
-    let t58 = t4 * t51;
-    let t59 = t5 * t54;
-    let t60 = t58 + t59;
-    let t61 = t39 + t60;
-    let t62 = t8 * t51;
-    let t63 = t61 + t62;
-    let t64 = t11 * t48;
-    let t65 = t30 - t64;
-    let t66 = t65 - t38;
-    let t67 = t50 - t49;
-    let t68 = t4 * t54;
-    let t69 = t5 * t67;
-    let t70 = t68 + t69;
-    let t71 = t38 + t70;
-    let t72 = t8 * t54;
-    let t73 = t71 + t72;
-    let t74 = -t73;
-    let t75 = t3 * t39;
-    let t76 = t1 * t38;
-    let t77 = t75 + t76;
-    let t78 = t1 * t39;
-    let t79 = t3 * t38;
-    let t80 = t79 - t78;
-    let t81 = t11 * t39;
-    let t82 = t14 * t38;
-    let t83 = t81 - t82;
-    let t84 = t4 * t77;
-    let t85 = t5 * t80;
-    let t86 = t84 - t85;
-    let t87 = t8 * t77;
-    let t88 = t86 + t87;
+    let t30 = t28 * t28;
+    let t31 = t11 * t30;
+    let t32 = t14 * t29;
+    let t33 = t31 + t32;
+    let t34 = t11 * t29;
+    let t35 = t14 * t30;
+    let t36 = t34 - t35;
+    let t37 = t24 - t33;
+    let t38 = t27 + t36;
+    let t39 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
+    let t40 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
+    let t41 = t19 + t21;
+    let t42 = t18 + t20;
+    let t43 = -t42;
+    let t44 = t8 * t21;
+    let t45 = t3 * t29;
+    let t46 = t1 * t30;
+    let t47 = t45 - t46;
+    let t48 = t1 * t29;
+    let t49 = t3 * t30;
+    let t50 = t48 + t49;
+    let t51 = t34 + t35;
+    let t52 = t38 + t51;
+    let t53 = t4 * t47;
+    let t54 = t5 * t50;
+    let t55 = t53 + t54;
+    let t56 = t38 + t55;
+    let t57 = t8 * t47;
+    let t58 = t56 + t57;
+    let t59 = t32 - t31;
+    let t60 = t59 - t37;
+    let t61 = t46 - t45;
+    let t62 = t4 * t50;
+    let t63 = t5 * t61;
+    let t64 = t62 + t63;
+    let t65 = t37 + t64;
+    let t66 = t8 * t50;
+    let t67 = t65 + t66;
+    let t68 = -t67;
+    let t69 = t3 * t38;
+    let t70 = t1 * t37;
+    let t71 = t69 + t70;
+    let t72 = t1 * t38;
+    let t73 = t3 * t37;
+    let t74 = t73 - t72;
+    let t75 = t11 * t38;
+    let t76 = t14 * t37;
+    let t77 = t75 - t76;
+    let t78 = t4 * t71;
+    let t79 = t5 * t74;
+    let t80 = t78 - t79;
+    let t81 = t8 * t71;
+    let t82 = t80 + t81;
     [
         [
             0.0,
@@ -733,23 +723,23 @@ pub fn regressor(
             0.0,
             0.0,
             qdd[0],
+            t41,
             t43,
-            t46,
             0.0,
-            t47,
+            t44,
             qdd[0],
             qd[0],
-            t40,
+            t39,
             0.0,
             0.0,
             0.0,
             0.0,
             0.0,
             t29,
-            t63,
-            t74,
+            t58,
+            t68,
             0.0,
-            t88,
+            t82,
             0.0,
             0.0,
             0.0,
@@ -774,13 +764,13 @@ pub fn regressor(
             0.0,
             0.0,
             t29,
-            t57,
-            t66,
+            t52,
+            t60,
             0.0,
-            t83,
+            t77,
             qdd[1],
             qd[1],
-            t41,
+            t40,
         ],
     ]
 }
@@ -788,7 +778,7 @@ pub fn regressor(
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 97 add, 136 mul, 1 neg, 2 sin, 2 cos, 2 sign (237 temporaries).
+/// Cost: 91 add, 117 mul, 2 neg, 2 sin, 2 cos, 2 sign (213 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn regressor_slotine_li(
@@ -811,229 +801,205 @@ pub fn regressor_slotine_li(
     let t14 = t13 - t12;
     let t15 = t0 * 9.81;
     let t16 = t2 * 9.81;
-    let t17 = qd[0] * t8;
-    let t18 = qd[0] * t17;
+    let t17 = qd[0] * qd[0];
+    let t18 = t8 * t17;
     let t19 = qd[0] + qd[1];
-    let t20 = t14 * t19;
-    let t21 = t11 * t19;
-    let t22 = t19 * t21;
-    let t23 = t19 * t20;
-    let t24 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
-    let t25 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
-    let t26 = t3 * t15;
-    let t27 = t1 * t16;
-    let t28 = t26 + t27;
-    let t29 = t1 * t15;
-    let t30 = t3 * t16;
-    let t31 = t30 - t29;
-    let t32 = qd[0] + v[0];
-    let t33 = qd[1] + v[1];
-    let t34 = a[0] * 2.0;
-    let t35 = a[1] * 2.0;
-    let t36 = t8 * t34;
-    let t37 = t8 * t32;
-    let t38 = t32 * t37;
-    let t39 = t3 * t38;
-    let t40 = t1 * t36;
-    let t41 = t40 - t39;
-    let t42 = t1 * t38;
-    let t43 = t3 * t36;
-    let t44 = t42 + t43;
-    let t45 = t32 + t33;
-    let t46 = t34 + t35;
-    let t47 = t14 * t46;
-    let t48 = t11 * t46;
-    let t49 = t14 * t45;
+    let t20 = t19 * t19;
+    let t21 = t11 * t20;
+    let t22 = t14 * t20;
+    let t23 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
+    let t24 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
+    let t25 = t3 * t15;
+    let t26 = t1 * t16;
+    let t27 = t25 + t26;
+    let t28 = t1 * t15;
+    let t29 = t3 * t16;
+    let t30 = t29 - t28;
+    let t31 = qd[0] + v[0];
+    let t32 = qd[1] + v[1];
+    let t33 = a[0] * 2.0;
+    let t34 = a[1] * 2.0;
+    let t35 = t31 * t31;
+    let t36 = t8 * t35;
+    let t37 = t8 * t33;
+    let t38 = t3 * t36;
+    let t39 = t1 * t37;
+    let t40 = t39 - t38;
+    let t41 = t1 * t36;
+    let t42 = t3 * t37;
+    let t43 = t41 + t42;
+    let t44 = t31 + t32;
+    let t45 = t33 + t34;
+    let t46 = t44 * t44;
+    let t47 = t11 * t46;
+    let t48 = t14 * t45;
+    let t49 = t47 + t48;
     let t50 = t11 * t45;
-    let t51 = t45 * t50;
-    let t52 = t45 * t49;
-    let t53 = t41 - t47;
-    let t54 = t44 + t48;
-    let t55 = t53 - t51;
-    let t56 = t54 - t52;
-    let t57 = t3 * t18;
-    let t58 = t1 * t18;
-    let t59 = t22 + t57;
-    let t60 = t58 - t23;
-    let t61 = v[0] * t8;
-    let t62 = v[0] * t61;
-    let t63 = t3 * t62;
-    let t64 = t1 * t62;
-    let t65 = v[0] + v[1];
-    let t66 = t14 * t65;
-    let t67 = t11 * t65;
-    let t68 = t65 * t67;
-    let t69 = t65 * t66;
-    let t70 = t63 + t68;
-    let t71 = t64 - t69;
-    let t72 = qd[0] * qd[0];
-    let t73 = t32 * t32;
-    let t74 = v[0] * v[0];
-    let t75 = 0.5 * t34;
-    let t76 = t36 + t36;
-    let t77 = 0.5 * t76;
-    let t78 = t16 + t77;
-    let t79 = t8 * t72;
-    let t80 = t8 * t73;
-    let t81 = t38 - t80;
-    let t82 = t18 - t79;
-    let t83 = t8 * t74;
-    let t84 = t62 - t83;
-    let t85 = t81 - t82;
-    let t86 = t85 - t84;
-    let t87 = 0.5 * t86;
-    let t88 = t87 - t15;
-    let t89 = t8 * t36;
-    let t90 = t8 * t16;
-    let t91 = 0.5 * t89;
-    let t92 = t90 + t91;
-    let t93 = t19 * t19;
-    let t94 = t1 * t93;
-    let t95 = t3 * t93;
-    let t96 = t45 * t45;
-    let t97 = t3 * t46;
-    let t98 = t1 * t96;
-    let t99 = t97 - t98;
-    let t100 = t1 * t46;
-    let t101 = t3 * t96;
-    let t102 = t100 + t101;
-    let t103 = t65 * t65;
-    let t104 = t1 * t103;
-    let t105 = t3 * t103;
-    let t106 = 0.5 * t46;
-    let t107 = t14 * t93;
-    let t108 = t14 * t96;
-    let t109 = t48 + t108;
-    let t110 = t56 + t109;
-    let t111 = t4 * t99;
-    let t112 = t5 * t102;
-    let t113 = t111 + t112;
-    let t114 = t56 + t113;
-    let t115 = t8 * t99;
-    let t116 = t114 + t115;
-    let t117 = t60 + t107;
-    let t118 = t4 * t94;
-    let t119 = t5 * t95;
-    let t120 = t119 - t118;
-    let t121 = t60 + t120;
-    let t122 = t8 * t94;
-    let t123 = t121 - t122;
-    let t124 = t14 * t103;
-    let t125 = t71 + t124;
-    let t126 = t4 * t104;
-    let t127 = t5 * t105;
-    let t128 = t127 - t126;
-    let t129 = t71 + t128;
-    let t130 = t8 * t104;
-    let t131 = t129 - t130;
-    let t132 = t116 - t123;
-    let t133 = t132 - t131;
-    let t134 = 0.5 * t133;
-    let t135 = t31 + t134;
-    let t136 = t110 - t117;
-    let t137 = t136 - t125;
-    let t138 = 0.5 * t137;
-    let t139 = t31 + t138;
-    let t140 = t11 * t93;
-    let t141 = t11 * t96;
-    let t142 = t47 - t141;
-    let t143 = t142 - t55;
-    let t144 = t98 - t97;
-    let t145 = t4 * t102;
-    let t146 = t5 * t144;
-    let t147 = t145 + t146;
-    let t148 = t55 + t147;
-    let t149 = t8 * t102;
-    let t150 = t148 + t149;
-    let t151 = t59 - t140;
-    let t152 = t4 * t95;
-    let t153 = t5 * t94;
-    let t154 = t152 + t153;
-    let t155 = t59 - t154;
-    let t156 = t8 * t95;
-    let t157 = t155 - t156;
-    let t158 = t11 * t103;
-    let t159 = t70 - t158;
-    let t160 = t4 * t105;
-    let t161 = t5 * t104;
-    let t162 = t160 + t161;
-    let t163 = t70 - t162;
-    let t164 = t8 * t105;
-    let t165 = t163 - t164;
-    let t166 = t150 + t157;
-    let t167 = t165 + t166;
-    let t168 = 0.5 * t167;
-    let t169 = t28 + t168;
-    let t170 = -t169;
-    let t171 = t143 - t151;
-    let t172 = t171 - t159;
-    let t173 = 0.5 * t172;
-    let t174 = t173 - t28;
-    let t175 = t3 * t56;
-    let t176 = t1 * t55;
-    let t177 = t175 + t176;
-    let t178 = t1 * t56;
-    let t179 = t3 * t55;
-    let t180 = t179 - t178;
-    let t181 = t3 * t60;
-    let t182 = t1 * t59;
-    let t183 = t1 * t60;
-    let t184 = t3 * t59;
-    let t185 = t183 + t184;
-    let t186 = t3 * t71;
-    let t187 = t1 * t70;
-    let t188 = t1 * t71;
-    let t189 = t3 * t70;
-    let t190 = t188 + t189;
-    let t191 = t3 * t31;
-    let t192 = t1 * t28;
-    let t193 = t191 + t192;
-    let t194 = t1 * t31;
-    let t195 = t3 * t28;
-    let t196 = t195 - t194;
-    let t197 = t11 * t56;
-    let t198 = t14 * t55;
-    let t199 = t197 - t198;
-    let t200 = t4 * t177;
-    let t201 = t5 * t180;
-    let t202 = t200 - t201;
-    let t203 = t8 * t177;
-    let t204 = t202 + t203;
-    let t205 = t11 * t60;
-    let t206 = t14 * t59;
-    let t207 = t205 + t206;
-    let t208 = t181 - t182;
-    let t209 = t4 * t208;
-    let t210 = t5 * t185;
-    let t211 = t209 + t210;
-    let t212 = t8 * t208;
-    let t213 = t211 + t212;
-    let t214 = t11 * t71;
-    let t215 = t14 * t70;
-    let t216 = t214 + t215;
-    let t217 = t186 - t187;
-    let t218 = t4 * t217;
-    let t219 = t5 * t190;
-    let t220 = t218 + t219;
-    let t221 = t8 * t217;
-    let t222 = t220 + t221;
-    let t223 = t11 * t31;
-    let t224 = t14 * t28;
-    let t225 = t223 - t224;
-    let t226 = t4 * t193;
-    let t227 = t5 * t196;
-    let t228 = t226 - t227;
-    let t229 = t8 * t193;
-    let t230 = t228 + t229;
-    let t231 = t204 - t213;
-    let t232 = t231 - t222;
-    let t233 = 0.5 * t232;
-    let t234 = t230 + t233;
-    let t235 = t199 - t207;
-    let t236 = t235 - t216;
-    let t237 = 0.5 * t236;
-    let t238 = t225 + t237;
-    let t239 = 0.5 * t35;
+    let t51 = t14 * t46;
+    let t52 = t50 - t51;
+    let t53 = t40 - t49;
+    let t54 = t43 + t52;
+    let t55 = t3 * t18;
+    let t56 = t1 * t18;
+    let t57 = t21 + t55;
+    let t58 = t56 - t22;
+    let t59 = v[0] * v[0];
+    let t60 = t8 * t59;
+    let t61 = t3 * t60;
+    let t62 = t1 * t60;
+    let t63 = v[0] + v[1];
+    let t64 = t63 * t63;
+    let t65 = t11 * t64;
+    let t66 = t14 * t64;
+    let t67 = t61 + t65;
+    let t68 = t62 - t66;
+    let t69 = 0.5 * t33;
+    let t70 = t37 + t37;
+    let t71 = 0.5 * t70;
+    let t72 = t16 + t71;
+    let t73 = -t15;
+    let t74 = t8 * t37;
+    let t75 = t8 * t16;
+    let t76 = 0.5 * t74;
+    let t77 = t75 + t76;
+    let t78 = t1 * t20;
+    let t79 = t3 * t20;
+    let t80 = t3 * t45;
+    let t81 = t1 * t46;
+    let t82 = t80 - t81;
+    let t83 = t1 * t45;
+    let t84 = t3 * t46;
+    let t85 = t83 + t84;
+    let t86 = t1 * t64;
+    let t87 = t3 * t64;
+    let t88 = 0.5 * t45;
+    let t89 = t50 + t51;
+    let t90 = t54 + t89;
+    let t91 = t4 * t82;
+    let t92 = t5 * t85;
+    let t93 = t91 + t92;
+    let t94 = t54 + t93;
+    let t95 = t8 * t82;
+    let t96 = t94 + t95;
+    let t97 = t22 + t58;
+    let t98 = t4 * t78;
+    let t99 = t5 * t79;
+    let t100 = t99 - t98;
+    let t101 = t58 + t100;
+    let t102 = t8 * t78;
+    let t103 = t101 - t102;
+    let t104 = t66 + t68;
+    let t105 = t4 * t86;
+    let t106 = t5 * t87;
+    let t107 = t106 - t105;
+    let t108 = t68 + t107;
+    let t109 = t8 * t86;
+    let t110 = t108 - t109;
+    let t111 = t96 - t103;
+    let t112 = t111 - t110;
+    let t113 = 0.5 * t112;
+    let t114 = t30 + t113;
+    let t115 = t90 - t97;
+    let t116 = t115 - t104;
+    let t117 = 0.5 * t116;
+    let t118 = t30 + t117;
+    let t119 = t48 - t47;
+    let t120 = t119 - t53;
+    let t121 = t81 - t80;
+    let t122 = t4 * t85;
+    let t123 = t5 * t121;
+    let t124 = t122 + t123;
+    let t125 = t53 + t124;
+    let t126 = t8 * t85;
+    let t127 = t125 + t126;
+    let t128 = t57 - t21;
+    let t129 = t4 * t79;
+    let t130 = t5 * t78;
+    let t131 = t129 + t130;
+    let t132 = t57 - t131;
+    let t133 = t8 * t79;
+    let t134 = t132 - t133;
+    let t135 = t67 - t65;
+    let t136 = t4 * t87;
+    let t137 = t5 * t86;
+    let t138 = t136 + t137;
+    let t139 = t67 - t138;
+    let t140 = t8 * t87;
+    let t141 = t139 - t140;
+    let t142 = t127 + t134;
+    let t143 = t141 + t142;
+    let t144 = 0.5 * t143;
+    let t145 = t27 + t144;
+    let t146 = -t145;
+    let t147 = t120 - t128;
+    let t148 = t147 - t135;
+    let t149 = 0.5 * t148;
+    let t150 = t149 - t27;
+    let t151 = t3 * t54;
+    let t152 = t1 * t53;
+    let t153 = t151 + t152;
+    let t154 = t1 * t54;
+    let t155 = t3 * t53;
+    let t156 = t155 - t154;
+    let t157 = t3 * t58;
+    let t158 = t1 * t57;
+    let t159 = t1 * t58;
+    let t160 = t3 * t57;
+    let t161 = t159 + t160;
+    let t162 = t3 * t68;
+    let t163 = t1 * t67;
+    let t164 = t1 * t68;
+    let t165 = t3 * t67;
+    let t166 = t164 + t165;
+    let t167 = t3 * t30;
+    let t168 = t1 * t27;
+    let t169 = t167 + t168;
+    let t170 = t1 * t30;
+    let t171 = t3 * t27;
+    let t172 = t171 - t170;
+    let t173 = t11 * t54;
+    let t174 = t14 * t53;
+    let t175 = t173 - t174;
+    let t176 = t4 * t153;
+    let t177 = t5 * t156;
+    let t178 = t176 - t177;
+    let t179 = t8 * t153;
+    let t180 = t178 + t179;
+    let t181 = t11 * t58;
+    let t182 = t14 * t57;
+    let t183 = t181 + t182;
+    let t184 = t157 - t158;
+    let t185 = t4 * t184;
+    let t186 = t5 * t161;
+    let t187 = t185 + t186;
+    let t188 = t8 * t184;
+    let t189 = t187 + t188;
+    let t190 = t11 * t68;
+    let t191 = t14 * t67;
+    let t192 = t190 + t191;
+    let t193 = t162 - t163;
+    let t194 = t4 * t193;
+    let t195 = t5 * t166;
+    let t196 = t194 + t195;
+    let t197 = t8 * t193;
+    let t198 = t196 + t197;
+    let t199 = t11 * t30;
+    let t200 = t14 * t27;
+    let t201 = t199 - t200;
+    let t202 = t4 * t169;
+    let t203 = t5 * t172;
+    let t204 = t202 - t203;
+    let t205 = t8 * t169;
+    let t206 = t204 + t205;
+    let t207 = t180 - t189;
+    let t208 = t207 - t198;
+    let t209 = 0.5 * t208;
+    let t210 = t206 + t209;
+    let t211 = t175 - t183;
+    let t212 = t211 - t192;
+    let t213 = 0.5 * t212;
+    let t214 = t201 + t213;
+    let t215 = 0.5 * t34;
     [
         [
             0.0,
@@ -1041,24 +1007,24 @@ pub fn regressor_slotine_li(
             0.0,
             0.0,
             0.0,
-            t75,
-            t78,
-            t88,
+            t69,
+            t72,
+            t73,
             0.0,
-            t92,
-            t75,
+            t77,
+            t69,
             qd[0],
-            t24,
+            t23,
             0.0,
             0.0,
             0.0,
             0.0,
             0.0,
-            t106,
-            t135,
-            t170,
+            t88,
+            t114,
+            t146,
             0.0,
-            t234,
+            t210,
             0.0,
             0.0,
             0.0,
@@ -1082,14 +1048,14 @@ pub fn regressor_slotine_li(
             0.0,
             0.0,
             0.0,
-            t106,
-            t139,
-            t174,
+            t88,
+            t118,
+            t150,
             0.0,
-            t238,
-            t239,
+            t214,
+            t215,
             qd[1],
-            t25,
+            t24,
         ],
     ]
 }
@@ -1097,30 +1063,29 @@ pub fn regressor_slotine_li(
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 7 add, 6 mul (13 temporaries).
+/// Cost: 7 add, 5 mul (12 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn base_params(p: &[f64; NUM_PARAMS]) -> [f64; NUM_BASE_PARAMS] {
     let t0 = p[9] * 1.0000000000000002;
-    let t1 = p[22] * 1.0000000000000007;
-    let t2 = p[5] - t0;
-    let t3 = p[10] + t2;
-    let t4 = t3 - t1;
-    let t5 = p[9] * 0.9999999999999999;
-    let t6 = p[22] * 0.9999999999999999;
-    let t7 = p[6] + t5;
-    let t8 = t6 + t7;
-    let t9 = p[22] * 0.6399999999999998;
-    let t10 = p[18] - t9;
-    let t11 = 0.8 * p[22];
-    let t12 = p[19] + t11;
-    [t4, t8, p[7], p[11], p[12], t10, t12, p[20], p[23], p[24], p[25]]
+    let t1 = p[5] - t0;
+    let t2 = p[10] + t1;
+    let t3 = t2 - p[22];
+    let t4 = p[9] * 0.9999999999999999;
+    let t5 = p[22] * 0.9999999999999999;
+    let t6 = p[6] + t4;
+    let t7 = t5 + t6;
+    let t8 = p[22] * 0.6399999999999999;
+    let t9 = p[18] - t8;
+    let t10 = 0.8 * p[22];
+    let t11 = p[19] + t10;
+    [t3, t7, p[7], p[11], p[12], t9, t11, p[20], p[23], p[24], p[25]]
 }
 /// The base regressor: `base_regressor(q, qd, qdd) · base_params(p) = inverse_dynamics(q, qd, qdd, p)`.
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 28 add, 38 mul, 2 neg, 2 sin, 2 cos, 2 sign (71 temporaries).
+/// Cost: 28 add, 32 mul, 2 neg, 2 sin, 2 cos, 2 sign (65 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn base_regressor(
@@ -1142,66 +1107,60 @@ pub fn base_regressor(
     let t14 = t13 - t12;
     let t15 = t0 * 9.81;
     let t16 = t2 * 9.81;
-    let t17 = qdd[0] * t8;
-    let t18 = qd[0] * t8;
-    let t19 = qd[0] * t18;
-    let t20 = t16 + t17;
-    let t21 = t15 - t19;
-    let t22 = t3 * t21;
-    let t23 = t1 * t20;
+    let t17 = qd[0] * qd[0];
+    let t18 = t8 * t17;
+    let t19 = qdd[0] * t8;
+    let t20 = t15 - t18;
+    let t21 = t16 + t19;
+    let t22 = t3 * t20;
+    let t23 = t1 * t21;
     let t24 = t22 + t23;
-    let t25 = t1 * t21;
-    let t26 = t3 * t20;
+    let t25 = t1 * t20;
+    let t26 = t3 * t21;
     let t27 = t26 - t25;
     let t28 = qd[0] + qd[1];
     let t29 = qdd[0] + qdd[1];
-    let t30 = t14 * t29;
-    let t31 = t11 * t29;
-    let t32 = t14 * t28;
-    let t33 = t11 * t28;
-    let t34 = t28 * t33;
-    let t35 = t28 * t32;
-    let t36 = t24 - t30;
-    let t37 = t27 + t31;
-    let t38 = t36 - t34;
-    let t39 = t37 - t35;
-    let t40 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
-    let t41 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
-    let t42 = qd[0] * qd[0];
-    let t43 = t17 + t20;
-    let t44 = t8 * t42;
-    let t45 = t21 + t44;
-    let t46 = -t45;
-    let t47 = t28 * t28;
-    let t48 = t3 * t29;
-    let t49 = t1 * t47;
-    let t50 = t48 - t49;
-    let t51 = t1 * t29;
-    let t52 = t3 * t47;
-    let t53 = t51 + t52;
-    let t54 = t14 * t47;
-    let t55 = t31 + t54;
-    let t56 = t39 + t55;
-    let t57 = t4 * t50;
-    let t58 = t5 * t53;
-    let t59 = t57 + t58;
-    let t60 = t39 + t59;
-    let t61 = t8 * t50;
-    let t62 = t60 + t61;
-    let t63 = t11 * t47;
-    let t64 = t30 - t63;
-    let t65 = t64 - t38;
-    let t66 = t49 - t48;
-    let t67 = t4 * t53;
-    let t68 = t5 * t66;
-    let t69 = t67 + t68;
-    let t70 = t38 + t69;
-    let t71 = t8 * t53;
-    let t72 = t70 + t71;
-    let t73 = -t72;
+    let t30 = t28 * t28;
+    let t31 = t11 * t30;
+    let t32 = t14 * t29;
+    let t33 = t31 + t32;
+    let t34 = t11 * t29;
+    let t35 = t14 * t30;
+    let t36 = t34 - t35;
+    let t37 = t24 - t33;
+    let t38 = t27 + t36;
+    let t39 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
+    let t40 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
+    let t41 = t19 + t21;
+    let t42 = t18 + t20;
+    let t43 = -t42;
+    let t44 = t3 * t29;
+    let t45 = t1 * t30;
+    let t46 = t44 - t45;
+    let t47 = t1 * t29;
+    let t48 = t3 * t30;
+    let t49 = t47 + t48;
+    let t50 = t34 + t35;
+    let t51 = t38 + t50;
+    let t52 = t4 * t46;
+    let t53 = t5 * t49;
+    let t54 = t52 + t53;
+    let t55 = t38 + t54;
+    let t56 = t8 * t46;
+    let t57 = t55 + t56;
+    let t58 = t32 - t31;
+    let t59 = t58 - t37;
+    let t60 = t45 - t44;
+    let t61 = t4 * t49;
+    let t62 = t5 * t60;
+    let t63 = t61 + t62;
+    let t64 = t37 + t63;
+    let t65 = t8 * t49;
+    let t66 = t64 + t65;
+    let t67 = -t66;
     [
-        [qdd[0], t43, t46, qd[0], t40, t29, t62, t73, 0.0, 0.0, 0.0],
-        [0.0, 0.0, 0.0, 0.0, 0.0, t29, t56, t65, qdd[1], qd[1], t41],
+        [qdd[0], t41, t43, qd[0], t39, t29, t57, t67, 0.0, 0.0, 0.0],
+        [0.0, 0.0, 0.0, 0.0, 0.0, t29, t51, t59, qdd[1], qd[1], t40],
     ]
 }
 /// `mass_matrix(q, &PARAMS)` with the description's parameters folded into the code.
@@ -1227,14 +1186,14 @@ pub fn mass_matrix_nominal(q: &[f64; DOF]) -> [[f64; DOF]; DOF] {
     let t15 = t5 * t13;
     let t16 = t14 + t15;
     let t17 = t16 + t16;
-    let t18 = t17 - 0.46999999999999975;
+    let t18 = t17 - 0.46999999999999986;
     let t19 = 1.9999999999999996 + t12;
-    let t20 = t18 - 2.430000000000001;
+    let t20 = t18 - 2.4300000000000006;
     let t21 = t8 * t19;
     let t22 = t20 + t21;
     let t23 = t21 + t22;
     let t24 = t11 * 0.4;
-    let t25 = t24 - 0.46999999999999975;
+    let t25 = t24 - 0.46999999999999986;
     let t26 = t24 + t25;
     let t27 = 0.03 + t26;
     let t28 = t16 + t25;
@@ -1265,7 +1224,7 @@ pub fn gravity_torques_nominal(q: &[f64; DOF]) -> [f64; DOF] {
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 26 add, 40 mul, 2 sin, 2 cos, 2 sign (69 temporaries).
+/// Cost: 26 add, 39 mul, 2 sin, 2 cos, 2 sign (68 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn inverse_dynamics_nominal(
@@ -1287,68 +1246,67 @@ pub fn inverse_dynamics_nominal(
     let t14 = t13 - t12;
     let t15 = t0 * 9.81;
     let t16 = t2 * 9.81;
-    let t17 = qdd[0] * t8;
-    let t18 = qd[0] * t8;
-    let t19 = qd[0] * t18;
-    let t20 = t16 + t17;
-    let t21 = t15 - t19;
-    let t22 = t1 * t21;
-    let t23 = t3 * t20;
+    let t17 = qd[0] * qd[0];
+    let t18 = t8 * t17;
+    let t19 = qdd[0] * t8;
+    let t20 = t15 - t18;
+    let t21 = t16 + t19;
+    let t22 = t1 * t20;
+    let t23 = t3 * t21;
     let t24 = t23 - t22;
     let t25 = qd[0] + qd[1];
     let t26 = qdd[0] + qdd[1];
-    let t27 = t11 * t26;
-    let t28 = t14 * t25;
-    let t29 = t25 * t28;
-    let t30 = t24 + t27;
-    let t31 = t30 - t29;
+    let t27 = t25 * t25;
+    let t28 = t11 * t26;
+    let t29 = t14 * t27;
+    let t30 = t28 - t29;
+    let t31 = t24 + t30;
     let t32 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
     let t33 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
     let t34 = qdd[0] * 1.9999999999999996;
-    let t35 = qdd[0] * 2.430000000000001;
-    let t36 = t20 * 1.9999999999999996;
+    let t35 = qdd[0] * 2.4300000000000006;
+    let t36 = t21 * 1.9999999999999996;
     let t37 = t36 - t35;
-    let t38 = t26 * 0.4;
-    let t39 = t25 * 0.4;
-    let t40 = t25 * t39;
-    let t41 = t26 * 0.46999999999999975;
-    let t42 = t31 * 0.4;
-    let t43 = t42 - t41;
-    let t44 = t11 * t38;
-    let t45 = t14 * t40;
-    let t46 = t44 + t45;
-    let t47 = t43 + t46;
-    let t48 = t3 * t40;
-    let t49 = t1 * t38;
-    let t50 = t48 + t49;
-    let t51 = t1 * t40;
-    let t52 = t3 * t38;
-    let t53 = t52 - t51;
-    let t54 = t4 * t53;
-    let t55 = t5 * t50;
-    let t56 = t54 + t55;
-    let t57 = t43 + t56;
-    let t58 = t34 + t53;
-    let t59 = t37 + t57;
-    let t60 = t8 * t58;
-    let t61 = t59 + t60;
-    let t62 = qd[0] * 0.5;
-    let t63 = t32 * 0.2;
-    let t64 = t62 + t63;
-    let t65 = t61 + t64;
-    let t66 = qdd[1] * 0.03;
-    let t67 = t47 + t66;
-    let t68 = qd[1] * 0.3;
-    let t69 = t33 * 0.1;
-    let t70 = t68 + t69;
-    let t71 = t67 + t70;
-    [t65, t71]
+    let t38 = t27 * 0.4;
+    let t39 = t26 * 0.4;
+    let t40 = t26 * 0.46999999999999986;
+    let t41 = t31 * 0.4;
+    let t42 = t41 - t40;
+    let t43 = t11 * t39;
+    let t44 = t14 * t38;
+    let t45 = t43 + t44;
+    let t46 = t42 + t45;
+    let t47 = t3 * t38;
+    let t48 = t1 * t39;
+    let t49 = t47 + t48;
+    let t50 = t1 * t38;
+    let t51 = t3 * t39;
+    let t52 = t51 - t50;
+    let t53 = t4 * t52;
+    let t54 = t5 * t49;
+    let t55 = t53 + t54;
+    let t56 = t42 + t55;
+    let t57 = t34 + t52;
+    let t58 = t37 + t56;
+    let t59 = t8 * t57;
+    let t60 = t58 + t59;
+    let t61 = qd[0] * 0.5;
+    let t62 = t32 * 0.2;
+    let t63 = t61 + t62;
+    let t64 = t60 + t63;
+    let t65 = qdd[1] * 0.03;
+    let t66 = t46 + t65;
+    let t67 = qd[1] * 0.3;
+    let t68 = t33 * 0.1;
+    let t69 = t67 + t68;
+    let t70 = t66 + t69;
+    [t64, t70]
 }
 /// Forward dynamics qdd = D^-1 (tau - C qd - G - F), by LDL^T of D in generated code; all NaN when D is not positive definite (non-physical p).
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 59 add, 79 mul, 2 div, 2 sin, 2 cos, 2 sign (143 temporaries).
+/// Cost: 59 add, 75 mul, 2 div, 2 sin, 2 cos, 2 sign (139 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn forward_dynamics(
@@ -1371,142 +1329,138 @@ pub fn forward_dynamics(
     let t14 = t13 - t12;
     let t15 = t0 * 9.81;
     let t16 = t2 * 9.81;
-    let t17 = qd[0] * t8;
-    let t18 = qd[0] * t17;
+    let t17 = qd[0] * qd[0];
+    let t18 = t8 * t17;
     let t19 = t15 - t18;
-    let t20 = qd[0] * p[7];
-    let t21 = qd[0] * t20;
-    let t22 = p[7] * t19;
-    let t23 = t3 * t19;
-    let t24 = t1 * t19;
-    let t25 = qd[0] + qd[1];
-    let t26 = t14 * t25;
-    let t27 = t11 * t25;
-    let t28 = t25 * t27;
-    let t29 = t25 * t26;
-    let t30 = p[20] * t25;
-    let t31 = p[19] * t25;
-    let t32 = t25 * t31;
-    let t33 = t25 * t30;
-    let t34 = qd[0] * p[11];
-    let t35 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
-    let t36 = p[12] * t35;
+    let t20 = p[7] * t17;
+    let t21 = p[7] * t19;
+    let t22 = t3 * t19;
+    let t23 = t1 * t19;
+    let t24 = qd[0] + qd[1];
+    let t25 = t24 * t24;
+    let t26 = t11 * t25;
+    let t27 = t14 * t25;
+    let t28 = p[19] * t25;
+    let t29 = p[20] * t25;
+    let t30 = qd[0] * p[11];
+    let t31 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
+    let t32 = p[12] * t31;
+    let t33 = t30 + t32;
+    let t34 = qd[1] * p[24];
+    let t35 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
+    let t36 = p[25] * t35;
     let t37 = t34 + t36;
-    let t38 = qd[1] * p[24];
-    let t39 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
-    let t40 = p[25] * t39;
-    let t41 = t38 + t40;
-    let t42 = p[9] * t16;
-    let t43 = p[6] * t16;
-    let t44 = t1 * t16;
-    let t45 = t3 * t16;
-    let t46 = t3 * p[19];
-    let t47 = t1 * p[20];
-    let t48 = t46 - t47;
-    let t49 = t1 * p[19];
-    let t50 = t3 * p[20];
-    let t51 = t49 + t50;
-    let t52 = t4 * p[22];
-    let t53 = t5 * p[22];
-    let t54 = t48 + t52;
-    let t55 = t52 * 0.5;
-    let t56 = t53 * 0.5;
-    let t57 = t48 + t55;
-    let t58 = t51 + t56;
-    let t59 = t4 * t57;
-    let t60 = t5 * t58;
-    let t61 = t59 + t60;
-    let t62 = t61 + t61;
-    let t63 = p[18] + t62;
-    let t64 = p[9] + p[22];
-    let t65 = p[6] + t54;
-    let t66 = p[5] + t63;
-    let t67 = t8 * t64;
-    let t68 = t8 * t65;
-    let t69 = t65 + t67;
-    let t70 = t66 + t68;
-    let t71 = t8 * t69;
-    let t72 = t70 + t71;
-    let t73 = p[10] + t72;
-    let t74 = p[22] * t14;
-    let t75 = p[22] * t11;
-    let t76 = p[19] * t11;
-    let t77 = p[20] * t14;
-    let t78 = t76 + t77;
-    let t79 = p[20] + t74;
-    let t80 = p[19] + t75;
-    let t81 = p[18] + t78;
-    let t82 = t11 * t80;
-    let t83 = t14 * t79;
-    let t84 = t82 + t83;
-    let t85 = t81 + t84;
-    let t86 = p[23] + t85;
-    let t87 = t3 * t79;
-    let t88 = t1 * t80;
-    let t89 = t87 + t88;
-    let t90 = t1 * t79;
-    let t91 = t3 * t80;
-    let t92 = t91 - t90;
-    let t93 = t4 * t92;
-    let t94 = t5 * t89;
-    let t95 = t93 + t94;
-    let t96 = t81 + t95;
-    let t97 = t8 * t92;
-    let t98 = t96 + t97;
-    let t99 = t42 - t21;
-    let t100 = t43 - t22;
-    let t101 = t23 + t44;
-    let t102 = t45 - t24;
+    let t38 = p[9] * t16;
+    let t39 = p[6] * t16;
+    let t40 = t1 * t16;
+    let t41 = t3 * t16;
+    let t42 = t3 * p[19];
+    let t43 = t1 * p[20];
+    let t44 = t42 - t43;
+    let t45 = t1 * p[19];
+    let t46 = t3 * p[20];
+    let t47 = t45 + t46;
+    let t48 = t4 * p[22];
+    let t49 = t5 * p[22];
+    let t50 = t44 + t48;
+    let t51 = t48 * 0.5;
+    let t52 = t49 * 0.5;
+    let t53 = t44 + t51;
+    let t54 = t47 + t52;
+    let t55 = t4 * t53;
+    let t56 = t5 * t54;
+    let t57 = t55 + t56;
+    let t58 = t57 + t57;
+    let t59 = p[18] + t58;
+    let t60 = p[9] + p[22];
+    let t61 = p[6] + t50;
+    let t62 = p[5] + t59;
+    let t63 = t8 * t60;
+    let t64 = t8 * t61;
+    let t65 = t61 + t63;
+    let t66 = t62 + t64;
+    let t67 = t8 * t65;
+    let t68 = t66 + t67;
+    let t69 = p[10] + t68;
+    let t70 = p[22] * t14;
+    let t71 = p[22] * t11;
+    let t72 = p[19] * t11;
+    let t73 = p[20] * t14;
+    let t74 = t72 + t73;
+    let t75 = p[20] + t70;
+    let t76 = p[19] + t71;
+    let t77 = p[18] + t74;
+    let t78 = t11 * t76;
+    let t79 = t14 * t75;
+    let t80 = t78 + t79;
+    let t81 = t77 + t80;
+    let t82 = p[23] + t81;
+    let t83 = t3 * t75;
+    let t84 = t1 * t76;
+    let t85 = t83 + t84;
+    let t86 = t1 * t75;
+    let t87 = t3 * t76;
+    let t88 = t87 - t86;
+    let t89 = t4 * t88;
+    let t90 = t5 * t85;
+    let t91 = t89 + t90;
+    let t92 = t77 + t91;
+    let t93 = t8 * t88;
+    let t94 = t92 + t93;
+    let t95 = t38 - t20;
+    let t96 = t39 - t21;
+    let t97 = t22 + t40;
+    let t98 = t41 - t23;
+    let t99 = t97 - t26;
+    let t100 = t98 - t27;
+    let t101 = p[22] * t99;
+    let t102 = p[22] * t100;
     let t103 = t101 - t28;
     let t104 = t102 - t29;
-    let t105 = p[22] * t103;
-    let t106 = p[22] * t104;
-    let t107 = t105 - t32;
-    let t108 = t106 - t33;
-    let t109 = p[19] * t104;
-    let t110 = p[20] * t103;
-    let t111 = t109 - t110;
-    let t112 = t11 * t108;
-    let t113 = t14 * t107;
+    let t105 = p[19] * t100;
+    let t106 = p[20] * t99;
+    let t107 = t105 - t106;
+    let t108 = t11 * t104;
+    let t109 = t14 * t103;
+    let t110 = t108 - t109;
+    let t111 = t107 + t110;
+    let t112 = t3 * t103;
+    let t113 = t1 * t104;
     let t114 = t112 - t113;
-    let t115 = t111 + t114;
-    let t116 = t3 * t107;
-    let t117 = t1 * t108;
-    let t118 = t116 - t117;
-    let t119 = t1 * t107;
-    let t120 = t3 * t108;
-    let t121 = t119 + t120;
-    let t122 = t4 * t121;
-    let t123 = t5 * t118;
-    let t124 = t122 - t123;
-    let t125 = t111 + t124;
-    let t126 = t99 + t121;
-    let t127 = t100 + t125;
-    let t128 = t8 * t126;
-    let t129 = t127 + t128;
-    let t130 = t37 + t129;
-    let t131 = t41 + t115;
-    let t132 = tau[0] - t130;
-    let t133 = tau[1] - t131;
-    let t134 = 1.0 / t73;
-    let t135 = t98 * t134;
-    let t136 = t135 * t135;
-    let t137 = t73 * t136;
-    let t138 = t86 - t137;
-    let t139 = 1.0 / t138;
-    let t140 = t132 * t135;
-    let t141 = t133 - t140;
-    let t142 = t139 * t141;
-    let t143 = t132 * t134;
-    let t144 = t135 * t142;
-    let t145 = t143 - t144;
-    if t73 > 0.0 && t138 > 0.0 { [t145, t142] } else { [f64::NAN; DOF] }
+    let t115 = t1 * t103;
+    let t116 = t3 * t104;
+    let t117 = t115 + t116;
+    let t118 = t4 * t117;
+    let t119 = t5 * t114;
+    let t120 = t118 - t119;
+    let t121 = t107 + t120;
+    let t122 = t95 + t117;
+    let t123 = t96 + t121;
+    let t124 = t8 * t122;
+    let t125 = t123 + t124;
+    let t126 = t33 + t125;
+    let t127 = t37 + t111;
+    let t128 = tau[0] - t126;
+    let t129 = tau[1] - t127;
+    let t130 = 1.0 / t69;
+    let t131 = t94 * t130;
+    let t132 = t131 * t131;
+    let t133 = t69 * t132;
+    let t134 = t82 - t133;
+    let t135 = 1.0 / t134;
+    let t136 = t128 * t131;
+    let t137 = t129 - t136;
+    let t138 = t135 * t137;
+    let t139 = t128 * t130;
+    let t140 = t131 * t138;
+    let t141 = t139 - t140;
+    if t69 > 0.0 && t134 > 0.0 { [t141, t138] } else { [f64::NAN; DOF] }
 }
 /// `forward_dynamics(q, qd, tau, &PARAMS)` with the description's parameters folded into the code.
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 33 add, 44 mul, 2 div, 2 sin, 2 cos, 2 sign (82 temporaries).
+/// Cost: 33 add, 43 mul, 2 div, 2 sin, 2 cos, 2 sign (81 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn forward_dynamics_nominal(
@@ -1528,13 +1482,13 @@ pub fn forward_dynamics_nominal(
     let t14 = t13 - t12;
     let t15 = t0 * 9.81;
     let t16 = t2 * 9.81;
-    let t17 = qd[0] * t8;
-    let t18 = qd[0] * t17;
+    let t17 = qd[0] * qd[0];
+    let t18 = t8 * t17;
     let t19 = t15 - t18;
     let t20 = t1 * t19;
     let t21 = qd[0] + qd[1];
-    let t22 = t14 * t21;
-    let t23 = t21 * t22;
+    let t22 = t21 * t21;
+    let t23 = t14 * t22;
     let t24 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
     let t25 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
     let t26 = t3 * t16;
@@ -1546,57 +1500,56 @@ pub fn forward_dynamics_nominal(
     let t32 = t5 * t30;
     let t33 = t31 + t32;
     let t34 = t33 + t33;
-    let t35 = t34 - 0.46999999999999975;
+    let t35 = t34 - 0.46999999999999986;
     let t36 = 1.9999999999999996 + t29;
-    let t37 = t35 - 2.430000000000001;
+    let t37 = t35 - 2.4300000000000006;
     let t38 = t8 * t36;
     let t39 = t37 + t38;
     let t40 = t38 + t39;
     let t41 = t11 * 0.4;
-    let t42 = t41 - 0.46999999999999975;
+    let t42 = t41 - 0.46999999999999986;
     let t43 = t41 + t42;
     let t44 = 0.03 + t43;
     let t45 = t33 + t42;
     let t46 = t8 * t29;
     let t47 = t45 + t46;
     let t48 = t16 * 1.9999999999999996;
-    let t49 = t21 * 0.4;
-    let t50 = t21 * t49;
-    let t51 = t14 * t50;
-    let t52 = t3 * t50;
-    let t53 = t1 * t50;
-    let t54 = qd[0] * 0.5;
-    let t55 = t24 * 0.2;
-    let t56 = t54 + t55;
-    let t57 = qd[1] * 0.3;
-    let t58 = t25 * 0.1;
-    let t59 = t57 + t58;
-    let t60 = t28 * 0.4;
-    let t61 = t51 + t60;
-    let t62 = t4 * t53;
-    let t63 = t5 * t52;
-    let t64 = t63 - t62;
-    let t65 = t60 + t64;
-    let t66 = t48 + t65;
-    let t67 = t8 * t53;
-    let t68 = t66 - t67;
-    let t69 = t56 + t68;
-    let t70 = t59 + t61;
-    let t71 = tau[0] - t69;
-    let t72 = tau[1] - t70;
-    let t73 = 1.0 / t40;
-    let t74 = t47 * t73;
-    let t75 = t74 * t74;
-    let t76 = t40 * t75;
-    let t77 = t44 - t76;
-    let t78 = 1.0 / t77;
-    let t79 = t71 * t74;
-    let t80 = t72 - t79;
-    let t81 = t78 * t80;
-    let t82 = t71 * t73;
-    let t83 = t74 * t81;
-    let t84 = t82 - t83;
-    if t40 > 0.0 && t77 > 0.0 { [t84, t81] } else { [f64::NAN; DOF] }
+    let t49 = t22 * 0.4;
+    let t50 = t14 * t49;
+    let t51 = t3 * t49;
+    let t52 = t1 * t49;
+    let t53 = qd[0] * 0.5;
+    let t54 = t24 * 0.2;
+    let t55 = t53 + t54;
+    let t56 = qd[1] * 0.3;
+    let t57 = t25 * 0.1;
+    let t58 = t56 + t57;
+    let t59 = t28 * 0.4;
+    let t60 = t50 + t59;
+    let t61 = t4 * t52;
+    let t62 = t5 * t51;
+    let t63 = t62 - t61;
+    let t64 = t59 + t63;
+    let t65 = t48 + t64;
+    let t66 = t8 * t52;
+    let t67 = t65 - t66;
+    let t68 = t55 + t67;
+    let t69 = t58 + t60;
+    let t70 = tau[0] - t68;
+    let t71 = tau[1] - t69;
+    let t72 = 1.0 / t40;
+    let t73 = t47 * t72;
+    let t74 = t73 * t73;
+    let t75 = t40 * t74;
+    let t76 = t44 - t75;
+    let t77 = 1.0 / t76;
+    let t78 = t70 * t73;
+    let t79 = t71 - t78;
+    let t80 = t77 * t79;
+    let t81 = t70 * t72;
+    let t82 = t73 * t80;
+    let t83 = t81 - t82;
+    if t40 > 0.0 && t76 > 0.0 { [t83, t80] } else { [f64::NAN; DOF] }
 }
 /// The partial derivatives of the inverse dynamics, (d tau / d q, d tau / d qd): element [i][j] is d tau_i / d q_j. Friction included: d(FV qd + FC sign qd)/d qd = diag(FV), the sign's derivative taken as 0.
 ///
@@ -1813,7 +1766,7 @@ pub fn mass_matrix_inverse(q: &[f64; DOF], p: &[f64; NUM_PARAMS]) -> [[f64; DOF]
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 110 add, 157 mul, 2 div, 8 neg, 2 sin, 2 cos, 2 sign (280 temporaries).
+/// Cost: 110 add, 153 mul, 2 div, 8 neg, 2 sin, 2 cos, 2 sign (276 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn forward_dynamics_derivatives(
@@ -1850,263 +1803,259 @@ pub fn forward_dynamics_derivatives(
     let t28 = t27 - t26;
     let t29 = t0 * 9.81;
     let t30 = t2 * 9.81;
-    let t31 = qd[0] * t22;
-    let t32 = qd[0] * t31;
+    let t31 = qd[0] * qd[0];
+    let t32 = t22 * t31;
     let t33 = t29 - t32;
-    let t34 = qd[0] * p[7];
-    let t35 = qd[0] * t34;
-    let t36 = p[7] * t33;
-    let t37 = t3 * t33;
-    let t38 = t1 * t33;
-    let t39 = qd[0] + qd[1];
-    let t40 = t28 * t39;
-    let t41 = t25 * t39;
-    let t42 = t39 * t41;
-    let t43 = t39 * t40;
-    let t44 = p[20] * t39;
-    let t45 = p[19] * t39;
-    let t46 = t39 * t45;
-    let t47 = t39 * t44;
-    let t48 = qd[0] * p[11];
-    let t49 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
-    let t50 = p[12] * t49;
+    let t34 = p[7] * t31;
+    let t35 = p[7] * t33;
+    let t36 = t3 * t33;
+    let t37 = t1 * t33;
+    let t38 = qd[0] + qd[1];
+    let t39 = t38 * t38;
+    let t40 = t25 * t39;
+    let t41 = t28 * t39;
+    let t42 = p[19] * t39;
+    let t43 = p[20] * t39;
+    let t44 = qd[0] * p[11];
+    let t45 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
+    let t46 = p[12] * t45;
+    let t47 = t44 + t46;
+    let t48 = qd[1] * p[24];
+    let t49 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
+    let t50 = p[25] * t49;
     let t51 = t48 + t50;
-    let t52 = qd[1] * p[24];
-    let t53 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
-    let t54 = p[25] * t53;
-    let t55 = t52 + t54;
-    let t56 = p[9] * t30;
-    let t57 = p[6] * t30;
-    let t58 = t1 * t30;
-    let t59 = t3 * t30;
-    let t60 = t3 * p[19];
-    let t61 = t1 * p[20];
-    let t62 = t60 - t61;
-    let t63 = t1 * p[19];
-    let t64 = t3 * p[20];
-    let t65 = t63 + t64;
-    let t66 = t4 * p[22];
-    let t67 = t5 * p[22];
-    let t68 = t62 + t66;
-    let t69 = t66 * 0.5;
-    let t70 = t67 * 0.5;
-    let t71 = t62 + t69;
-    let t72 = t65 + t70;
-    let t73 = t4 * t71;
-    let t74 = t5 * t72;
-    let t75 = t73 + t74;
-    let t76 = t75 + t75;
-    let t77 = p[18] + t76;
-    let t78 = p[9] + p[22];
-    let t79 = p[6] + t68;
-    let t80 = p[5] + t77;
-    let t81 = t22 * t78;
-    let t82 = t22 * t79;
-    let t83 = t79 + t81;
-    let t84 = t80 + t82;
-    let t85 = t22 * t83;
-    let t86 = t84 + t85;
-    let t87 = p[10] + t86;
-    let t88 = p[22] * t28;
-    let t89 = p[22] * t25;
-    let t90 = p[19] * t25;
-    let t91 = p[20] * t28;
-    let t92 = t90 + t91;
-    let t93 = p[20] + t88;
-    let t94 = p[19] + t89;
-    let t95 = p[18] + t92;
-    let t96 = t25 * t94;
-    let t97 = t28 * t93;
-    let t98 = t96 + t97;
-    let t99 = t95 + t98;
-    let t100 = p[23] + t99;
-    let t101 = t3 * t93;
-    let t102 = t1 * t94;
-    let t103 = t101 + t102;
-    let t104 = t1 * t93;
-    let t105 = t3 * t94;
-    let t106 = t105 - t104;
-    let t107 = t4 * t106;
-    let t108 = t5 * t103;
-    let t109 = t107 + t108;
-    let t110 = t95 + t109;
-    let t111 = t22 * t106;
-    let t112 = t110 + t111;
-    let t113 = t56 - t35;
-    let t114 = t57 - t36;
-    let t115 = t37 + t58;
-    let t116 = t59 - t38;
+    let t52 = p[9] * t30;
+    let t53 = p[6] * t30;
+    let t54 = t1 * t30;
+    let t55 = t3 * t30;
+    let t56 = t3 * p[19];
+    let t57 = t1 * p[20];
+    let t58 = t56 - t57;
+    let t59 = t1 * p[19];
+    let t60 = t3 * p[20];
+    let t61 = t59 + t60;
+    let t62 = t4 * p[22];
+    let t63 = t5 * p[22];
+    let t64 = t58 + t62;
+    let t65 = t62 * 0.5;
+    let t66 = t63 * 0.5;
+    let t67 = t58 + t65;
+    let t68 = t61 + t66;
+    let t69 = t4 * t67;
+    let t70 = t5 * t68;
+    let t71 = t69 + t70;
+    let t72 = t71 + t71;
+    let t73 = p[18] + t72;
+    let t74 = p[9] + p[22];
+    let t75 = p[6] + t64;
+    let t76 = p[5] + t73;
+    let t77 = t22 * t74;
+    let t78 = t22 * t75;
+    let t79 = t75 + t77;
+    let t80 = t76 + t78;
+    let t81 = t22 * t79;
+    let t82 = t80 + t81;
+    let t83 = p[10] + t82;
+    let t84 = p[22] * t28;
+    let t85 = p[22] * t25;
+    let t86 = p[19] * t25;
+    let t87 = p[20] * t28;
+    let t88 = t86 + t87;
+    let t89 = p[20] + t84;
+    let t90 = p[19] + t85;
+    let t91 = p[18] + t88;
+    let t92 = t25 * t90;
+    let t93 = t28 * t89;
+    let t94 = t92 + t93;
+    let t95 = t91 + t94;
+    let t96 = p[23] + t95;
+    let t97 = t3 * t89;
+    let t98 = t1 * t90;
+    let t99 = t97 + t98;
+    let t100 = t1 * t89;
+    let t101 = t3 * t90;
+    let t102 = t101 - t100;
+    let t103 = t4 * t102;
+    let t104 = t5 * t99;
+    let t105 = t103 + t104;
+    let t106 = t91 + t105;
+    let t107 = t22 * t102;
+    let t108 = t106 + t107;
+    let t109 = t52 - t34;
+    let t110 = t53 - t35;
+    let t111 = t36 + t54;
+    let t112 = t55 - t37;
+    let t113 = t111 - t40;
+    let t114 = t112 - t41;
+    let t115 = p[22] * t113;
+    let t116 = p[22] * t114;
     let t117 = t115 - t42;
     let t118 = t116 - t43;
-    let t119 = p[22] * t117;
-    let t120 = p[22] * t118;
-    let t121 = t119 - t46;
-    let t122 = t120 - t47;
-    let t123 = p[19] * t118;
-    let t124 = p[20] * t117;
-    let t125 = t123 - t124;
-    let t126 = t25 * t122;
-    let t127 = t28 * t121;
+    let t119 = p[19] * t114;
+    let t120 = p[20] * t113;
+    let t121 = t119 - t120;
+    let t122 = t25 * t118;
+    let t123 = t28 * t117;
+    let t124 = t122 - t123;
+    let t125 = t121 + t124;
+    let t126 = t3 * t117;
+    let t127 = t1 * t118;
     let t128 = t126 - t127;
-    let t129 = t125 + t128;
-    let t130 = t3 * t121;
-    let t131 = t1 * t122;
-    let t132 = t130 - t131;
-    let t133 = t1 * t121;
-    let t134 = t3 * t122;
-    let t135 = t133 + t134;
-    let t136 = t4 * t135;
-    let t137 = t5 * t132;
-    let t138 = t136 - t137;
-    let t139 = t125 + t138;
-    let t140 = t113 + t135;
-    let t141 = t114 + t139;
-    let t142 = t22 * t140;
-    let t143 = t141 + t142;
-    let t144 = t51 + t143;
-    let t145 = t55 + t129;
-    let t146 = tau[0] - t144;
-    let t147 = tau[1] - t145;
-    let t148 = 1.0 / t87;
-    let t149 = t112 * t148;
-    let t150 = t149 * t149;
-    let t151 = t87 * t150;
-    let t152 = t100 - t151;
-    let t153 = 1.0 / t152;
-    let t154 = t146 * t149;
-    let t155 = t147 - t154;
-    let t156 = t153 * t155;
-    let t157 = t146 * t148;
-    let t158 = t149 * t156;
-    let t159 = t157 - t158;
-    let t160 = t0 * p[6];
-    let t161 = t2 * p[7];
-    let t162 = t160 + t161;
-    let t163 = t0 * p[9];
-    let t164 = t162 + t163;
-    let t165 = t2 * qd[0];
-    let t166 = t0 * qd[0];
-    let t167 = qd[0] * t166;
-    let t168 = qd[0] * t165;
-    let t169 = t0 * qd[1];
-    let t170 = t2 * qd[1];
-    let t171 = qd[1] * t165;
-    let t172 = qd[1] * t166;
-    let t173 = t8 * p[19];
-    let t174 = t11 * p[20];
-    let t175 = t173 - t174;
-    let t176 = t11 * p[19];
-    let t177 = t8 * p[20];
-    let t178 = t176 + t177;
-    let t179 = t15 * p[22];
-    let t180 = t19 * p[22];
-    let t181 = t175 + t179;
-    let t182 = t178 + t180;
-    let t183 = p[22] * t169;
-    let t184 = p[22] * t170;
-    let t185 = t39 * t182;
-    let t186 = t39 * t181;
-    let t187 = t183 - t185;
-    let t188 = t186 - t184;
-    let t189 = t39 * t188;
-    let t190 = t39 * t187;
-    let t191 = t169 * t181;
-    let t192 = t170 * t182;
-    let t193 = t191 - t192;
-    let t194 = t193 + t193;
-    let t195 = t164 + t182;
-    let t196 = t0 * p[22];
-    let t197 = t2 * p[22];
-    let t198 = t196 - t182;
-    let t199 = t181 - t197;
-    let t200 = t2 * t187;
-    let t201 = t0 * t188;
-    let t202 = t200 + t201;
-    let t203 = 2.0 * t202;
-    let t204 = t194 - t203;
-    let t205 = 9.81 * t195;
-    let t206 = 9.81 * t198;
-    let t207 = 2.0 * t165;
-    let t208 = 2.0 * t166;
-    let t209 = t198 * t207;
-    let t210 = t199 * t208;
-    let t211 = t209 + t210;
-    let t212 = t204 + t211;
-    let t213 = t181 * t208;
-    let t214 = t182 * t207;
-    let t215 = t213 - t214;
-    let t216 = t194 + t215;
-    let t217 = p[11] + t194;
-    let t218 = p[24] + t212;
-    let t219 = t150 * t153;
-    let t220 = t148 + t219;
-    let t221 = t149 * t153;
-    let t222 = -t221;
-    let t223 = t156 + t159;
-    let t224 = t2 * t159;
-    let t225 = t0 * t159;
-    let t226 = 9.81 + t224;
-    let t227 = t226 - t167;
-    let t228 = t168 + t225;
-    let t229 = t0 * t156;
-    let t230 = t2 * t156;
-    let t231 = 9.81 - t230;
-    let t232 = t171 + t229;
-    let t233 = t172 + t231;
-    let t234 = p[22] * t232;
-    let t235 = p[22] * t233;
-    let t236 = t182 * t223;
-    let t237 = t181 * t223;
-    let t238 = t234 - t236;
-    let t239 = t235 + t237;
-    let t240 = t238 - t189;
-    let t241 = t190 + t239;
-    let t242 = t198 * t227;
-    let t243 = t199 * t228;
-    let t244 = t242 + t243;
-    let t245 = t181 * t228;
-    let t246 = t182 * t227;
-    let t247 = t245 - t246;
-    let t248 = t0 * t241;
-    let t249 = t2 * t240;
+    let t129 = t1 * t117;
+    let t130 = t3 * t118;
+    let t131 = t129 + t130;
+    let t132 = t4 * t131;
+    let t133 = t5 * t128;
+    let t134 = t132 - t133;
+    let t135 = t121 + t134;
+    let t136 = t109 + t131;
+    let t137 = t110 + t135;
+    let t138 = t22 * t136;
+    let t139 = t137 + t138;
+    let t140 = t47 + t139;
+    let t141 = t51 + t125;
+    let t142 = tau[0] - t140;
+    let t143 = tau[1] - t141;
+    let t144 = 1.0 / t83;
+    let t145 = t108 * t144;
+    let t146 = t145 * t145;
+    let t147 = t83 * t146;
+    let t148 = t96 - t147;
+    let t149 = 1.0 / t148;
+    let t150 = t142 * t145;
+    let t151 = t143 - t150;
+    let t152 = t149 * t151;
+    let t153 = t142 * t144;
+    let t154 = t145 * t152;
+    let t155 = t153 - t154;
+    let t156 = t0 * p[6];
+    let t157 = t2 * p[7];
+    let t158 = t156 + t157;
+    let t159 = t0 * p[9];
+    let t160 = t158 + t159;
+    let t161 = t2 * qd[0];
+    let t162 = t0 * qd[0];
+    let t163 = qd[0] * t162;
+    let t164 = qd[0] * t161;
+    let t165 = t0 * qd[1];
+    let t166 = t2 * qd[1];
+    let t167 = qd[1] * t161;
+    let t168 = qd[1] * t162;
+    let t169 = t8 * p[19];
+    let t170 = t11 * p[20];
+    let t171 = t169 - t170;
+    let t172 = t11 * p[19];
+    let t173 = t8 * p[20];
+    let t174 = t172 + t173;
+    let t175 = t15 * p[22];
+    let t176 = t19 * p[22];
+    let t177 = t171 + t175;
+    let t178 = t174 + t176;
+    let t179 = p[22] * t165;
+    let t180 = p[22] * t166;
+    let t181 = t38 * t178;
+    let t182 = t38 * t177;
+    let t183 = t179 - t181;
+    let t184 = t182 - t180;
+    let t185 = t38 * t184;
+    let t186 = t38 * t183;
+    let t187 = t165 * t177;
+    let t188 = t166 * t178;
+    let t189 = t187 - t188;
+    let t190 = t189 + t189;
+    let t191 = t160 + t178;
+    let t192 = t0 * p[22];
+    let t193 = t2 * p[22];
+    let t194 = t192 - t178;
+    let t195 = t177 - t193;
+    let t196 = t2 * t183;
+    let t197 = t0 * t184;
+    let t198 = t196 + t197;
+    let t199 = 2.0 * t198;
+    let t200 = t190 - t199;
+    let t201 = 9.81 * t191;
+    let t202 = 9.81 * t194;
+    let t203 = 2.0 * t161;
+    let t204 = 2.0 * t162;
+    let t205 = t194 * t203;
+    let t206 = t195 * t204;
+    let t207 = t205 + t206;
+    let t208 = t200 + t207;
+    let t209 = t177 * t204;
+    let t210 = t178 * t203;
+    let t211 = t209 - t210;
+    let t212 = t190 + t211;
+    let t213 = p[11] + t190;
+    let t214 = p[24] + t208;
+    let t215 = t146 * t149;
+    let t216 = t144 + t215;
+    let t217 = t145 * t149;
+    let t218 = -t217;
+    let t219 = t152 + t155;
+    let t220 = t2 * t155;
+    let t221 = t0 * t155;
+    let t222 = 9.81 + t220;
+    let t223 = t222 - t163;
+    let t224 = t164 + t221;
+    let t225 = t0 * t152;
+    let t226 = t2 * t152;
+    let t227 = 9.81 - t226;
+    let t228 = t167 + t225;
+    let t229 = t168 + t227;
+    let t230 = p[22] * t228;
+    let t231 = p[22] * t229;
+    let t232 = t178 * t219;
+    let t233 = t177 * t219;
+    let t234 = t230 - t232;
+    let t235 = t231 + t233;
+    let t236 = t234 - t185;
+    let t237 = t186 + t235;
+    let t238 = t194 * t223;
+    let t239 = t195 * t224;
+    let t240 = t238 + t239;
+    let t241 = t177 * t224;
+    let t242 = t178 * t223;
+    let t243 = t241 - t242;
+    let t244 = t0 * t237;
+    let t245 = t2 * t236;
+    let t246 = t244 + t245;
+    let t247 = t243 + t246;
+    let t248 = t201 * t216;
+    let t249 = t202 * t217;
     let t250 = t248 + t249;
-    let t251 = t247 + t250;
-    let t252 = t205 * t220;
-    let t253 = t206 * t221;
-    let t254 = t252 + t253;
-    let t255 = t220 * t251;
-    let t256 = t221 * t244;
-    let t257 = t255 - t256;
+    let t251 = t216 * t247;
+    let t252 = t217 * t240;
+    let t253 = t251 - t252;
+    let t254 = -t253;
+    let t255 = t201 * t217;
+    let t256 = t149 * t202;
+    let t257 = t255 + t256;
     let t258 = -t257;
-    let t259 = t205 * t221;
-    let t260 = t153 * t206;
-    let t261 = t259 + t260;
+    let t259 = t217 * t247;
+    let t260 = t149 * t240;
+    let t261 = t260 - t259;
     let t262 = -t261;
-    let t263 = t221 * t251;
-    let t264 = t153 * t244;
-    let t265 = t264 - t263;
+    let t263 = t213 * t216;
+    let t264 = t200 * t217;
+    let t265 = t263 - t264;
     let t266 = -t265;
-    let t267 = t217 * t220;
-    let t268 = t204 * t221;
+    let t267 = t212 * t216;
+    let t268 = t214 * t217;
     let t269 = t267 - t268;
     let t270 = -t269;
-    let t271 = t216 * t220;
-    let t272 = t218 * t221;
-    let t273 = t271 - t272;
+    let t271 = t213 * t217;
+    let t272 = t149 * t200;
+    let t273 = t272 - t271;
     let t274 = -t273;
-    let t275 = t217 * t221;
-    let t276 = t153 * t204;
+    let t275 = t212 * t217;
+    let t276 = t149 * t214;
     let t277 = t276 - t275;
     let t278 = -t277;
-    let t279 = t216 * t221;
-    let t280 = t153 * t218;
-    let t281 = t280 - t279;
-    let t282 = -t281;
-    if t87 > 0.0 && t152 > 0.0 {
+    if t83 > 0.0 && t148 > 0.0 {
         (
-            [[t254, t258], [t262, t266]],
-            [[t270, t274], [t278, t282]],
-            [[t220, t222], [t222, t153]],
+            [[t250, t254], [t258, t262]],
+            [[t266, t270], [t274, t278]],
+            [[t216, t218], [t218, t149]],
         )
     } else {
         ([[f64::NAN; DOF]; DOF], [[f64::NAN; DOF]; DOF], [[f64::NAN; DOF]; DOF])
@@ -2210,14 +2159,14 @@ pub fn mass_matrix_inverse_nominal(q: &[f64; DOF]) -> [[f64; DOF]; DOF] {
     let t15 = t5 * t13;
     let t16 = t14 + t15;
     let t17 = t16 + t16;
-    let t18 = t17 - 0.46999999999999975;
+    let t18 = t17 - 0.46999999999999986;
     let t19 = 1.9999999999999996 + t12;
-    let t20 = t18 - 2.430000000000001;
+    let t20 = t18 - 2.4300000000000006;
     let t21 = t8 * t19;
     let t22 = t20 + t21;
     let t23 = t21 + t22;
     let t24 = t11 * 0.4;
-    let t25 = t24 - 0.46999999999999975;
+    let t25 = t24 - 0.46999999999999986;
     let t26 = t24 + t25;
     let t27 = 0.03 + t26;
     let t28 = t16 + t25;
@@ -2243,7 +2192,7 @@ pub fn mass_matrix_inverse_nominal(q: &[f64; DOF]) -> [[f64; DOF]; DOF] {
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 69 add, 86 mul, 2 div, 6 neg, 2 sin, 2 cos, 2 sign (166 temporaries).
+/// Cost: 68 add, 88 mul, 2 div, 6 neg, 2 sin, 2 cos, 2 sign (167 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn forward_dynamics_derivatives_nominal(
@@ -2265,14 +2214,14 @@ pub fn forward_dynamics_derivatives_nominal(
     let t14 = t13 - t12;
     let t15 = t0 * 9.81;
     let t16 = t2 * 9.81;
-    let t17 = qd[0] * t8;
-    let t18 = qd[0] * t17;
+    let t17 = qd[0] * qd[0];
+    let t18 = t8 * t17;
     let t19 = t15 - t18;
     let t20 = t3 * t19;
     let t21 = t1 * t19;
     let t22 = qd[0] + qd[1];
-    let t23 = t14 * t22;
-    let t24 = t22 * t23;
+    let t23 = t22 * t22;
+    let t24 = t14 * t23;
     let t25 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
     let t26 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
     let t27 = t3 * t15;
@@ -2287,141 +2236,142 @@ pub fn forward_dynamics_derivatives_nominal(
     let t36 = t5 * t34;
     let t37 = t35 + t36;
     let t38 = t37 + t37;
-    let t39 = t38 - 0.46999999999999975;
+    let t39 = t38 - 0.46999999999999986;
     let t40 = 1.9999999999999996 + t33;
-    let t41 = t39 - 2.430000000000001;
+    let t41 = t39 - 2.4300000000000006;
     let t42 = t8 * t40;
     let t43 = t41 + t42;
     let t44 = t42 + t43;
     let t45 = t11 * 0.4;
-    let t46 = t45 - 0.46999999999999975;
+    let t46 = t45 - 0.46999999999999986;
     let t47 = t45 + t46;
     let t48 = 0.03 + t47;
     let t49 = t37 + t46;
     let t50 = t8 * t33;
     let t51 = t49 + t50;
     let t52 = t16 * 1.9999999999999996;
-    let t53 = t22 * 0.4;
-    let t54 = t22 * t53;
-    let t55 = t14 * t54;
-    let t56 = t3 * t54;
-    let t57 = t1 * t54;
-    let t58 = qd[0] * 0.5;
-    let t59 = t25 * 0.2;
-    let t60 = t58 + t59;
-    let t61 = qd[1] * 0.3;
-    let t62 = t26 * 0.1;
-    let t63 = t61 + t62;
-    let t64 = t32 * 0.4;
-    let t65 = t55 + t64;
-    let t66 = t4 * t57;
-    let t67 = t5 * t56;
-    let t68 = t67 - t66;
-    let t69 = t64 + t68;
-    let t70 = t52 + t69;
-    let t71 = t8 * t57;
-    let t72 = t70 - t71;
-    let t73 = t60 + t72;
-    let t74 = t63 + t65;
-    let t75 = tau[0] - t73;
-    let t76 = tau[1] - t74;
-    let t77 = 1.0 / t44;
-    let t78 = t51 * t77;
-    let t79 = t78 * t78;
-    let t80 = t44 * t79;
-    let t81 = t48 - t80;
-    let t82 = 1.0 / t81;
-    let t83 = t75 * t78;
-    let t84 = t76 - t83;
-    let t85 = t82 * t84;
-    let t86 = t75 * t77;
-    let t87 = t78 * t85;
-    let t88 = t86 - t87;
-    let t89 = t17 + t17;
+    let t53 = t23 * 0.4;
+    let t54 = t14 * t53;
+    let t55 = t3 * t53;
+    let t56 = t1 * t53;
+    let t57 = qd[0] * 0.5;
+    let t58 = t25 * 0.2;
+    let t59 = t57 + t58;
+    let t60 = qd[1] * 0.3;
+    let t61 = t26 * 0.1;
+    let t62 = t60 + t61;
+    let t63 = t32 * 0.4;
+    let t64 = t54 + t63;
+    let t65 = t4 * t56;
+    let t66 = t5 * t55;
+    let t67 = t66 - t65;
+    let t68 = t63 + t67;
+    let t69 = t52 + t68;
+    let t70 = t8 * t56;
+    let t71 = t69 - t70;
+    let t72 = t59 + t71;
+    let t73 = t62 + t64;
+    let t74 = tau[0] - t72;
+    let t75 = tau[1] - t73;
+    let t76 = 1.0 / t44;
+    let t77 = t51 * t76;
+    let t78 = t77 * t77;
+    let t79 = t44 * t78;
+    let t80 = t48 - t79;
+    let t81 = 1.0 / t80;
+    let t82 = t74 * t77;
+    let t83 = t75 - t82;
+    let t84 = t81 * t83;
+    let t85 = t74 * t76;
+    let t86 = t77 * t84;
+    let t87 = t85 - t86;
+    let t88 = qd[0] + qd[0];
+    let t89 = t8 * t88;
     let t90 = t1 * t89;
-    let t91 = t23 + t23;
-    let t92 = t90 - t91;
-    let t93 = t15 * 1.9999999999999996;
-    let t94 = t29 * 0.4;
-    let t95 = t93 + t94;
-    let t96 = t53 + t53;
-    let t97 = 0.4 * t92;
-    let t98 = t14 * t96;
-    let t99 = t97 + t98;
-    let t100 = t3 * t96;
-    let t101 = t1 * t96;
-    let t102 = t4 * t101;
-    let t103 = t5 * t100;
-    let t104 = t103 - t102;
-    let t105 = t97 + t104;
-    let t106 = t8 * t101;
-    let t107 = t105 - t106;
-    let t108 = 0.5 + t107;
-    let t109 = 0.4 * t91;
-    let t110 = t98 - t109;
-    let t111 = t102 - t103;
-    let t112 = t109 + t111;
-    let t113 = t106 + t112;
-    let t114 = 0.3 + t110;
-    let t115 = t79 * t82;
-    let t116 = t77 + t115;
-    let t117 = t78 * t82;
-    let t118 = -t117;
-    let t119 = t8 * t88;
-    let t120 = t16 + t119;
-    let t121 = t1 * t120;
-    let t122 = t20 + t121;
-    let t123 = t85 + t88;
-    let t124 = 0.4 * t123;
-    let t125 = t1 * t124;
-    let t126 = t56 + t125;
-    let t127 = t3 * t124;
-    let t128 = t127 - t57;
-    let t129 = 0.4 * t122;
-    let t130 = t57 - t127;
-    let t131 = t5 * t128;
-    let t132 = t4 * t126;
-    let t133 = t131 + t132;
-    let t134 = t5 * t130;
-    let t135 = t134 - t132;
-    let t136 = t133 + t135;
-    let t137 = t129 + t136;
-    let t138 = t8 * t126;
-    let t139 = t137 + t138;
-    let t140 = t95 * t116;
-    let t141 = t94 * t117;
-    let t142 = t141 - t140;
-    let t143 = -t142;
-    let t144 = t116 * t139;
-    let t145 = t117 * t129;
-    let t146 = t145 - t144;
-    let t147 = -t146;
-    let t148 = t95 * t117;
-    let t149 = t82 * t94;
-    let t150 = t149 - t148;
-    let t151 = t117 * t139;
-    let t152 = t82 * t129;
-    let t153 = t152 - t151;
-    let t154 = t108 * t116;
-    let t155 = t99 * t117;
-    let t156 = t154 - t155;
-    let t157 = -t156;
-    let t158 = t113 * t116;
+    let t91 = t22 + t22;
+    let t92 = t14 * t91;
+    let t93 = t90 - t92;
+    let t94 = t15 * 1.9999999999999996;
+    let t95 = t29 * 0.4;
+    let t96 = t94 + t95;
+    let t97 = 0.4 * t91;
+    let t98 = 0.4 * t93;
+    let t99 = t14 * t97;
+    let t100 = t98 + t99;
+    let t101 = t3 * t97;
+    let t102 = t1 * t97;
+    let t103 = t4 * t102;
+    let t104 = t5 * t101;
+    let t105 = t104 - t103;
+    let t106 = t98 + t105;
+    let t107 = t8 * t102;
+    let t108 = t106 - t107;
+    let t109 = 0.5 + t108;
+    let t110 = 0.4 * t92;
+    let t111 = t99 - t110;
+    let t112 = t103 - t104;
+    let t113 = t110 + t112;
+    let t114 = t107 + t113;
+    let t115 = 0.3 + t111;
+    let t116 = t78 * t81;
+    let t117 = t76 + t116;
+    let t118 = t77 * t81;
+    let t119 = -t118;
+    let t120 = t8 * t87;
+    let t121 = t16 + t120;
+    let t122 = t1 * t121;
+    let t123 = t20 + t122;
+    let t124 = t84 + t87;
+    let t125 = 0.4 * t124;
+    let t126 = t1 * t125;
+    let t127 = t55 + t126;
+    let t128 = t3 * t125;
+    let t129 = t128 - t56;
+    let t130 = 0.4 * t123;
+    let t131 = t56 - t128;
+    let t132 = t5 * t129;
+    let t133 = t4 * t127;
+    let t134 = t132 + t133;
+    let t135 = t5 * t131;
+    let t136 = t135 - t133;
+    let t137 = t134 + t136;
+    let t138 = t130 + t137;
+    let t139 = t8 * t127;
+    let t140 = t138 + t139;
+    let t141 = t96 * t117;
+    let t142 = t95 * t118;
+    let t143 = t142 - t141;
+    let t144 = -t143;
+    let t145 = t117 * t140;
+    let t146 = t118 * t130;
+    let t147 = t146 - t145;
+    let t148 = -t147;
+    let t149 = t96 * t118;
+    let t150 = t81 * t95;
+    let t151 = t150 - t149;
+    let t152 = t118 * t140;
+    let t153 = t81 * t130;
+    let t154 = t153 - t152;
+    let t155 = t109 * t117;
+    let t156 = t100 * t118;
+    let t157 = t155 - t156;
+    let t158 = -t157;
     let t159 = t114 * t117;
-    let t160 = t158 + t159;
-    let t161 = t108 * t117;
-    let t162 = t82 * t99;
-    let t163 = t162 - t161;
-    let t164 = -t163;
-    let t165 = t113 * t117;
-    let t166 = t82 * t114;
-    let t167 = t165 + t166;
-    let t168 = -t167;
-    if t44 > 0.0 && t81 > 0.0 {
+    let t160 = t115 * t118;
+    let t161 = t159 + t160;
+    let t162 = t109 * t118;
+    let t163 = t81 * t100;
+    let t164 = t163 - t162;
+    let t165 = -t164;
+    let t166 = t114 * t118;
+    let t167 = t81 * t115;
+    let t168 = t166 + t167;
+    let t169 = -t168;
+    if t44 > 0.0 && t80 > 0.0 {
         (
-            [[t143, t147], [t150, t153]],
-            [[t157, t160], [t164, t168]],
-            [[t116, t118], [t118, t82]],
+            [[t144, t148], [t151, t154]],
+            [[t158, t161], [t165, t169]],
+            [[t117, t119], [t119, t81]],
         )
     } else {
         ([[f64::NAN; DOF]; DOF], [[f64::NAN; DOF]; DOF], [[f64::NAN; DOF]; DOF])
