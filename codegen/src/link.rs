@@ -88,10 +88,15 @@ pub(crate) fn link_geometry(g: &mut Graph, robot: &Robot, q: &[Id]) -> Vec<LinkG
         .map(|(i, joint)| {
             let f = dh_transform(g, robot.convention, &joint.dh, joint.kind, Some(q[i]));
             if standard {
-                // In frame i: joint axis z_{i-1} = third row of R, o_i - o_{i-1} = R^T p.
+                // In frame i: joint axis z_{i-1} = third row of R, o_i - o_{i-1} =
+                // R^T p = Rx(alpha)^T (a, 0, d) = (a, d sin alpha, d cos alpha)
+                // (p = Rz(theta) (a, 0, d)): written so, it holds no
+                // a (cos^2 + sin^2) for the graph to carry.
+                let (d, [_, sa, ca]) = (f.p[2], f.r[2]);
+                let a = g.constant(joint.dh.a);
                 LinkGeometry {
                     r: f.r,
-                    offset: rot_t(g, &f.r, f.p),
+                    offset: [a, g.mul(d, sa), g.mul(d, ca)],
                     axis: f.r[2],
                     origin_in_parent: f.p,
                 }

@@ -318,82 +318,61 @@ pub type JointMatrix = [[f64; DOF]; DOF];
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 30 add, 34 mul, 2 sin, 2 cos (65 temporaries).
+/// Cost: 24 add, 19 mul, 1 sin, 1 cos (44 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn mass_matrix(q: &[f64; DOF], p: &[f64; NUM_PARAMS]) -> [[f64; DOF]; DOF] {
-    let ([t0, t1], [t2, t3]) = sin_cos_joints([q[0], q[1]]);
-    let t4 = t3 * 0.8;
-    let t5 = t1 * 0.8;
-    let t6 = t2 * t2;
-    let t7 = t0 * t0;
-    let t8 = t6 + t7;
-    let t9 = t3 * t4;
-    let t10 = t1 * t5;
-    let t11 = t9 + t10;
-    let t12 = t1 * t4;
-    let t13 = t3 * t5;
-    let t14 = t13 - t12;
-    let t15 = t3 * p[19];
-    let t16 = t1 * p[20];
-    let t17 = t15 - t16;
-    let t18 = t1 * p[19];
-    let t19 = t3 * p[20];
-    let t20 = t18 + t19;
-    let t21 = t4 * p[22];
-    let t22 = t5 * p[22];
-    let t23 = t17 + t21;
-    let t24 = t21 * 0.5;
-    let t25 = t22 * 0.5;
-    let t26 = t17 + t24;
-    let t27 = t20 + t25;
-    let t28 = t4 * t26;
-    let t29 = t5 * t27;
-    let t30 = t28 + t29;
-    let t31 = t30 + t30;
-    let t32 = p[18] + t31;
-    let t33 = p[9] + p[22];
-    let t34 = p[6] + t23;
-    let t35 = p[5] + t32;
-    let t36 = t8 * t33;
-    let t37 = t8 * t34;
-    let t38 = t34 + t36;
-    let t39 = t35 + t37;
-    let t40 = t8 * t38;
-    let t41 = t39 + t40;
-    let t42 = p[10] + t41;
-    let t43 = p[22] * t14;
-    let t44 = p[22] * t11;
-    let t45 = p[19] * t11;
-    let t46 = p[20] * t14;
-    let t47 = t45 + t46;
-    let t48 = p[20] + t43;
-    let t49 = p[19] + t44;
-    let t50 = p[18] + t47;
-    let t51 = t11 * t49;
-    let t52 = t14 * t48;
-    let t53 = t51 + t52;
-    let t54 = t50 + t53;
-    let t55 = p[23] + t54;
-    let t56 = t3 * t48;
-    let t57 = t1 * t49;
-    let t58 = t56 + t57;
-    let t59 = t1 * t48;
-    let t60 = t3 * t49;
-    let t61 = t60 - t59;
-    let t62 = t4 * t61;
-    let t63 = t5 * t58;
-    let t64 = t62 + t63;
-    let t65 = t50 + t64;
-    let t66 = t8 * t61;
-    let t67 = t65 + t66;
-    [[t42, t67], [t67, t55]]
+    let ([t0, _], [t1, _]) = sin_cos_joints([q[1], 0.0]);
+    let t2 = t1 * 0.8;
+    let t3 = t0 * 0.8;
+    let t4 = t1 * p[19];
+    let t5 = t0 * p[20];
+    let t6 = t4 - t5;
+    let t7 = t0 * p[19];
+    let t8 = t1 * p[20];
+    let t9 = t7 + t8;
+    let t10 = t2 * p[22];
+    let t11 = t3 * p[22];
+    let t12 = t6 + t10;
+    let t13 = t10 * 0.5;
+    let t14 = t11 * 0.5;
+    let t15 = t6 + t13;
+    let t16 = t9 + t14;
+    let t17 = t2 * t15;
+    let t18 = t3 * t16;
+    let t19 = t17 + t18;
+    let t20 = t19 + t19;
+    let t21 = p[18] + t20;
+    let t22 = p[9] + p[22];
+    let t23 = p[6] + t12;
+    let t24 = p[5] + t21;
+    let t25 = t22 + t23;
+    let t26 = t23 + t24;
+    let t27 = t25 + t26;
+    let t28 = p[10] + t27;
+    let t29 = 0.8 * p[22];
+    let t30 = 0.8 * p[19];
+    let t31 = p[19] + t29;
+    let t32 = p[18] + t30;
+    let t33 = 0.8 * t31;
+    let t34 = t32 + t33;
+    let t35 = p[23] + t34;
+    let t36 = t0 * t31;
+    let t37 = t8 + t36;
+    let t38 = t1 * t31;
+    let t39 = t38 - t5;
+    let t40 = t2 * t39;
+    let t41 = t3 * t37;
+    let t42 = t40 + t41;
+    let t43 = t32 + t42;
+    let t44 = t39 + t43;
+    [[t28, t44], [t44, t35]]
 }
 /// The Christoffel-symbol Coriolis matrix C(q, qd): dD/dt - 2C is skew-symmetric.
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 11 add, 23 mul, 2 neg, 2 sin, 2 cos (37 temporaries).
+/// Cost: 7 add, 12 mul, 2 neg, 1 sin, 1 cos (22 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn coriolis_matrix(
@@ -401,101 +380,74 @@ pub fn coriolis_matrix(
     qd: &[f64; DOF],
     p: &[f64; NUM_PARAMS],
 ) -> [[f64; DOF]; DOF] {
-    let ([t0, t1], [t2, t3]) = sin_cos_joints([q[0], q[1]]);
-    let t4 = t3 * 0.8;
-    let t5 = t1 * 0.8;
-    let t6 = t2 * t2;
-    let t7 = t0 * t0;
-    let t8 = t6 + t7;
-    let t9 = t3 * t4;
-    let t10 = t1 * t5;
-    let t11 = t9 + t10;
-    let t12 = t1 * t4;
-    let t13 = t3 * t5;
-    let t14 = t13 - t12;
-    let t15 = t1 * p[19];
-    let t16 = t3 * p[20];
-    let t17 = t15 + t16;
-    let t18 = t5 * p[22];
-    let t19 = t17 + t18;
-    let t20 = p[22] * t14;
-    let t21 = p[22] * t11;
-    let t22 = p[20] + t20;
-    let t23 = p[19] + t21;
-    let t24 = t3 * t22;
-    let t25 = t1 * t23;
-    let t26 = t24 + t25;
-    let t27 = t8 * t19;
-    let t28 = t27 + t27;
-    let t29 = t8 * t26;
-    let t30 = qd[1] * t28;
-    let t31 = 0.5 * t30;
-    let t32 = -t31;
-    let t33 = qd[0] * t28;
-    let t34 = t29 + t29;
-    let t35 = qd[1] * t34;
-    let t36 = t33 + t35;
-    let t37 = 0.5 * t36;
-    let t38 = -t37;
-    let t39 = 0.5 * t33;
-    [[t32, t38], [t39, 0.0]]
+    let ([t0, _], [t1, _]) = sin_cos_joints([q[1], 0.0]);
+    let t2 = t0 * 0.8;
+    let t3 = t0 * p[19];
+    let t4 = t1 * p[20];
+    let t5 = t3 + t4;
+    let t6 = t2 * p[22];
+    let t7 = t5 + t6;
+    let t8 = 0.8 * p[22];
+    let t9 = p[19] + t8;
+    let t10 = t0 * t9;
+    let t11 = t4 + t10;
+    let t12 = t7 + t7;
+    let t13 = qd[1] * t12;
+    let t14 = 0.5 * t13;
+    let t15 = -t14;
+    let t16 = qd[0] * t12;
+    let t17 = t11 + t11;
+    let t18 = qd[1] * t17;
+    let t19 = t16 + t18;
+    let t20 = 0.5 * t19;
+    let t21 = -t20;
+    let t22 = 0.5 * t16;
+    [[t15, t21], [t22, 0.0]]
 }
 /// The gravity torques G(q).
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 16 add, 30 mul, 2 sin, 2 cos (47 temporaries).
+/// Cost: 12 add, 22 mul, 2 sin, 2 cos (35 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn gravity_torques(q: &[f64; DOF], p: &[f64; NUM_PARAMS]) -> [f64; DOF] {
     let ([t0, t1], [t2, t3]) = sin_cos_joints([q[0], q[1]]);
     let t4 = t3 * 0.8;
     let t5 = t1 * 0.8;
-    let t6 = t2 * t2;
-    let t7 = t0 * t0;
-    let t8 = t6 + t7;
-    let t9 = t3 * t4;
-    let t10 = t1 * t5;
-    let t11 = t9 + t10;
-    let t12 = t1 * t4;
-    let t13 = t3 * t5;
-    let t14 = t13 - t12;
-    let t15 = t0 * 9.81;
-    let t16 = t2 * 9.81;
-    let t17 = p[9] * t16;
-    let t18 = p[6] * t16;
-    let t19 = p[7] * t15;
-    let t20 = t18 - t19;
-    let t21 = t3 * t15;
-    let t22 = t1 * t16;
-    let t23 = t21 + t22;
-    let t24 = t1 * t15;
-    let t25 = t3 * t16;
-    let t26 = t25 - t24;
-    let t27 = p[22] * t23;
-    let t28 = p[22] * t26;
-    let t29 = p[19] * t26;
-    let t30 = p[20] * t23;
-    let t31 = t29 - t30;
-    let t32 = t11 * t28;
-    let t33 = t14 * t27;
-    let t34 = t32 - t33;
-    let t35 = t31 + t34;
-    let t36 = t3 * t27;
-    let t37 = t1 * t28;
-    let t38 = t36 - t37;
-    let t39 = t1 * t27;
-    let t40 = t3 * t28;
-    let t41 = t39 + t40;
-    let t42 = t4 * t41;
-    let t43 = t5 * t38;
-    let t44 = t42 - t43;
-    let t45 = t31 + t44;
-    let t46 = t17 + t41;
-    let t47 = t20 + t45;
-    let t48 = t8 * t46;
-    let t49 = t47 + t48;
-    [t49, t35]
+    let t6 = t0 * 9.81;
+    let t7 = t2 * 9.81;
+    let t8 = p[9] * t7;
+    let t9 = p[6] * t7;
+    let t10 = p[7] * t6;
+    let t11 = t9 - t10;
+    let t12 = t3 * t6;
+    let t13 = t1 * t7;
+    let t14 = t12 + t13;
+    let t15 = t1 * t6;
+    let t16 = t3 * t7;
+    let t17 = t16 - t15;
+    let t18 = p[22] * t14;
+    let t19 = p[22] * t17;
+    let t20 = p[19] * t17;
+    let t21 = p[20] * t14;
+    let t22 = t20 - t21;
+    let t23 = 0.8 * t19;
+    let t24 = t22 + t23;
+    let t25 = t3 * t18;
+    let t26 = t1 * t19;
+    let t27 = t25 - t26;
+    let t28 = t1 * t18;
+    let t29 = t3 * t19;
+    let t30 = t28 + t29;
+    let t31 = t4 * t30;
+    let t32 = t5 * t27;
+    let t33 = t31 - t32;
+    let t34 = t22 + t33;
+    let t35 = t8 + t30;
+    let t36 = t11 + t34;
+    let t37 = t35 + t36;
+    [t37, t24]
 }
 /// Friction `FV qd + FC sign(qd)`, sign(0) = 0.
 ///
@@ -519,7 +471,7 @@ pub fn friction_torques(qd: &[f64; DOF], p: &[f64; NUM_PARAMS]) -> [f64; DOF] {
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 38 add, 52 mul, 2 sin, 2 cos, 2 sign (93 temporaries).
+/// Cost: 32 add, 40 mul, 2 sin, 2 cos, 2 sign (75 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn inverse_dynamics(
@@ -531,103 +483,85 @@ pub fn inverse_dynamics(
     let ([t0, t1], [t2, t3]) = sin_cos_joints([q[0], q[1]]);
     let t4 = t3 * 0.8;
     let t5 = t1 * 0.8;
-    let t6 = t2 * t2;
-    let t7 = t0 * t0;
-    let t8 = t6 + t7;
-    let t9 = t3 * t4;
-    let t10 = t1 * t5;
-    let t11 = t9 + t10;
-    let t12 = t1 * t4;
-    let t13 = t3 * t5;
-    let t14 = t13 - t12;
-    let t15 = t0 * 9.81;
-    let t16 = t2 * 9.81;
-    let t17 = qd[0] * qd[0];
-    let t18 = t8 * t17;
-    let t19 = qdd[0] * t8;
-    let t20 = t15 - t18;
-    let t21 = t16 + t19;
-    let t22 = p[9] * t21;
-    let t23 = qdd[0] * p[6];
-    let t24 = p[7] * t17;
-    let t25 = t23 - t24;
-    let t26 = t22 + t25;
-    let t27 = qdd[0] * p[5];
-    let t28 = p[6] * t21;
-    let t29 = p[7] * t20;
-    let t30 = t28 - t29;
-    let t31 = t27 + t30;
-    let t32 = t3 * t20;
-    let t33 = t1 * t21;
-    let t34 = t32 + t33;
-    let t35 = t1 * t20;
-    let t36 = t3 * t21;
-    let t37 = t36 - t35;
-    let t38 = qd[0] + qd[1];
-    let t39 = qdd[0] + qdd[1];
-    let t40 = t38 * t38;
-    let t41 = t11 * t40;
-    let t42 = t14 * t39;
-    let t43 = t41 + t42;
-    let t44 = t11 * t39;
-    let t45 = t14 * t40;
-    let t46 = t44 - t45;
-    let t47 = t34 - t43;
-    let t48 = t37 + t46;
-    let t49 = p[22] * t47;
-    let t50 = p[22] * t48;
-    let t51 = p[19] * t40;
-    let t52 = p[20] * t39;
-    let t53 = t51 + t52;
-    let t54 = p[19] * t39;
-    let t55 = p[20] * t40;
-    let t56 = t54 - t55;
-    let t57 = t49 - t53;
-    let t58 = t50 + t56;
-    let t59 = p[18] * t39;
-    let t60 = p[19] * t48;
-    let t61 = p[20] * t47;
-    let t62 = t60 - t61;
-    let t63 = t59 + t62;
-    let t64 = t11 * t58;
-    let t65 = t14 * t57;
-    let t66 = t64 - t65;
-    let t67 = t63 + t66;
-    let t68 = t3 * t57;
-    let t69 = t1 * t58;
-    let t70 = t68 - t69;
-    let t71 = t1 * t57;
-    let t72 = t3 * t58;
-    let t73 = t71 + t72;
-    let t74 = t4 * t73;
-    let t75 = t5 * t70;
-    let t76 = t74 - t75;
-    let t77 = t63 + t76;
-    let t78 = t26 + t73;
-    let t79 = t31 + t77;
-    let t80 = t8 * t78;
-    let t81 = t79 + t80;
-    let t82 = qdd[0] * p[10];
-    let t83 = t81 + t82;
-    let t84 = qd[0] * p[11];
-    let t85 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
-    let t86 = p[12] * t85;
-    let t87 = t84 + t86;
-    let t88 = t83 + t87;
-    let t89 = qdd[1] * p[23];
-    let t90 = t67 + t89;
-    let t91 = qd[1] * p[24];
-    let t92 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
-    let t93 = p[25] * t92;
-    let t94 = t91 + t93;
-    let t95 = t90 + t94;
-    [t88, t95]
+    let t6 = t0 * 9.81;
+    let t7 = t2 * 9.81;
+    let t8 = qd[0] * qd[0];
+    let t9 = t6 - t8;
+    let t10 = qdd[0] + t7;
+    let t11 = p[9] * t10;
+    let t12 = qdd[0] * p[6];
+    let t13 = p[7] * t8;
+    let t14 = t12 - t13;
+    let t15 = t11 + t14;
+    let t16 = qdd[0] * p[5];
+    let t17 = p[6] * t10;
+    let t18 = p[7] * t9;
+    let t19 = t17 - t18;
+    let t20 = t16 + t19;
+    let t21 = t3 * t9;
+    let t22 = t1 * t10;
+    let t23 = t21 + t22;
+    let t24 = t1 * t9;
+    let t25 = t3 * t10;
+    let t26 = t25 - t24;
+    let t27 = qd[0] + qd[1];
+    let t28 = qdd[0] + qdd[1];
+    let t29 = t27 * t27;
+    let t30 = 0.8 * t29;
+    let t31 = 0.8 * t28;
+    let t32 = t23 - t30;
+    let t33 = t26 + t31;
+    let t34 = p[22] * t32;
+    let t35 = p[22] * t33;
+    let t36 = p[19] * t29;
+    let t37 = p[20] * t28;
+    let t38 = t36 + t37;
+    let t39 = p[19] * t28;
+    let t40 = p[20] * t29;
+    let t41 = t39 - t40;
+    let t42 = t34 - t38;
+    let t43 = t35 + t41;
+    let t44 = p[18] * t28;
+    let t45 = p[19] * t33;
+    let t46 = p[20] * t32;
+    let t47 = t45 - t46;
+    let t48 = t44 + t47;
+    let t49 = 0.8 * t43;
+    let t50 = t48 + t49;
+    let t51 = t3 * t42;
+    let t52 = t1 * t43;
+    let t53 = t51 - t52;
+    let t54 = t1 * t42;
+    let t55 = t3 * t43;
+    let t56 = t54 + t55;
+    let t57 = t4 * t56;
+    let t58 = t5 * t53;
+    let t59 = t57 - t58;
+    let t60 = t48 + t59;
+    let t61 = t15 + t56;
+    let t62 = t20 + t60;
+    let t63 = t61 + t62;
+    let t64 = qdd[0] * p[10];
+    let t65 = t63 + t64;
+    let t66 = qd[0] * p[11];
+    let t67 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
+    let t68 = p[12] * t67;
+    let t69 = t66 + t68;
+    let t70 = t65 + t69;
+    let t71 = qdd[1] * p[23];
+    let t72 = t50 + t71;
+    let t73 = qd[1] * p[24];
+    let t74 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
+    let t75 = p[25] * t74;
+    let t76 = t73 + t75;
+    let t77 = t72 + t76;
+    [t70, t77]
 }
 /// The regressor Y(q, qd, qdd): `Y p = inverse_dynamics(q, qd, qdd, p)`.
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 33 add, 42 mul, 2 neg, 2 sin, 2 cos, 2 sign (80 temporaries).
+/// Cost: 25 add, 27 mul, 3 neg, 2 sin, 2 cos, 2 sign (58 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn regressor(
@@ -638,83 +572,61 @@ pub fn regressor(
     let ([t0, t1], [t2, t3]) = sin_cos_joints([q[0], q[1]]);
     let t4 = t3 * 0.8;
     let t5 = t1 * 0.8;
-    let t6 = t2 * t2;
-    let t7 = t0 * t0;
-    let t8 = t6 + t7;
-    let t9 = t3 * t4;
-    let t10 = t1 * t5;
-    let t11 = t9 + t10;
-    let t12 = t1 * t4;
-    let t13 = t3 * t5;
-    let t14 = t13 - t12;
-    let t15 = t0 * 9.81;
-    let t16 = t2 * 9.81;
-    let t17 = qd[0] * qd[0];
-    let t18 = t8 * t17;
-    let t19 = qdd[0] * t8;
-    let t20 = t15 - t18;
-    let t21 = t16 + t19;
-    let t22 = t3 * t20;
-    let t23 = t1 * t21;
-    let t24 = t22 + t23;
-    let t25 = t1 * t20;
-    let t26 = t3 * t21;
-    let t27 = t26 - t25;
-    let t28 = qd[0] + qd[1];
-    let t29 = qdd[0] + qdd[1];
-    let t30 = t28 * t28;
-    let t31 = t11 * t30;
-    let t32 = t14 * t29;
-    let t33 = t31 + t32;
-    let t34 = t11 * t29;
-    let t35 = t14 * t30;
-    let t36 = t34 - t35;
-    let t37 = t24 - t33;
-    let t38 = t27 + t36;
-    let t39 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
-    let t40 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
-    let t41 = t19 + t21;
-    let t42 = t18 + t20;
-    let t43 = -t42;
-    let t44 = t8 * t21;
-    let t45 = t3 * t29;
-    let t46 = t1 * t30;
-    let t47 = t45 - t46;
-    let t48 = t1 * t29;
-    let t49 = t3 * t30;
-    let t50 = t48 + t49;
-    let t51 = t34 + t35;
-    let t52 = t38 + t51;
-    let t53 = t4 * t47;
-    let t54 = t5 * t50;
-    let t55 = t53 + t54;
-    let t56 = t38 + t55;
-    let t57 = t8 * t47;
-    let t58 = t56 + t57;
-    let t59 = t32 - t31;
-    let t60 = t59 - t37;
-    let t61 = t46 - t45;
-    let t62 = t4 * t50;
-    let t63 = t5 * t61;
-    let t64 = t62 + t63;
-    let t65 = t37 + t64;
-    let t66 = t8 * t50;
-    let t67 = t65 + t66;
-    let t68 = -t67;
-    let t69 = t3 * t38;
-    let t70 = t1 * t37;
-    let t71 = t69 + t70;
-    let t72 = t1 * t38;
-    let t73 = t3 * t37;
-    let t74 = t73 - t72;
-    let t75 = t11 * t38;
-    let t76 = t14 * t37;
-    let t77 = t75 - t76;
-    let t78 = t4 * t71;
-    let t79 = t5 * t74;
-    let t80 = t78 - t79;
-    let t81 = t8 * t71;
-    let t82 = t80 + t81;
+    let t6 = t0 * 9.81;
+    let t7 = t2 * 9.81;
+    let t8 = qd[0] * qd[0];
+    let t9 = t6 - t8;
+    let t10 = qdd[0] + t7;
+    let t11 = t3 * t9;
+    let t12 = t1 * t10;
+    let t13 = t11 + t12;
+    let t14 = t1 * t9;
+    let t15 = t3 * t10;
+    let t16 = t15 - t14;
+    let t17 = qd[0] + qd[1];
+    let t18 = qdd[0] + qdd[1];
+    let t19 = t17 * t17;
+    let t20 = 0.8 * t19;
+    let t21 = 0.8 * t18;
+    let t22 = t13 - t20;
+    let t23 = t16 + t21;
+    let t24 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
+    let t25 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
+    let t26 = qdd[0] + t10;
+    let t27 = t8 + t9;
+    let t28 = -t27;
+    let t29 = t3 * t18;
+    let t30 = t1 * t19;
+    let t31 = t29 - t30;
+    let t32 = t1 * t18;
+    let t33 = t3 * t19;
+    let t34 = t32 + t33;
+    let t35 = t21 + t23;
+    let t36 = t4 * t31;
+    let t37 = t5 * t34;
+    let t38 = t36 + t37;
+    let t39 = t23 + t38;
+    let t40 = t31 + t39;
+    let t41 = t20 + t22;
+    let t42 = -t41;
+    let t43 = t30 - t29;
+    let t44 = t4 * t34;
+    let t45 = t5 * t43;
+    let t46 = t44 + t45;
+    let t47 = t22 + t46;
+    let t48 = t34 + t47;
+    let t49 = -t48;
+    let t50 = t3 * t23;
+    let t51 = t1 * t22;
+    let t52 = t50 + t51;
+    let t53 = t1 * t23;
+    let t54 = t3 * t22;
+    let t55 = t54 - t53;
+    let t56 = 0.8 * t23;
+    let t57 = t4 * t52;
+    let t58 = t5 * t55;
+    let t59 = t57 - t58;
+    let t60 = t52 + t59;
     [
         [
             0.0,
@@ -723,23 +635,23 @@ pub fn regressor(
             0.0,
             0.0,
             qdd[0],
-            t41,
-            t43,
+            t26,
+            t28,
             0.0,
-            t44,
+            t10,
             qdd[0],
             qd[0],
-            t39,
+            t24,
             0.0,
             0.0,
             0.0,
             0.0,
             0.0,
-            t29,
-            t58,
-            t68,
+            t18,
+            t40,
+            t49,
             0.0,
-            t82,
+            t60,
             0.0,
             0.0,
             0.0,
@@ -763,14 +675,14 @@ pub fn regressor(
             0.0,
             0.0,
             0.0,
-            t29,
-            t52,
-            t60,
+            t18,
+            t35,
+            t42,
             0.0,
-            t77,
+            t56,
             qdd[1],
             qd[1],
-            t40,
+            t25,
         ],
     ]
 }
@@ -778,7 +690,7 @@ pub fn regressor(
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 91 add, 117 mul, 2 neg, 2 sin, 2 cos, 2 sign (213 temporaries).
+/// Cost: 76 add, 86 mul, 3 neg, 2 sin, 2 cos, 2 sign (168 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn regressor_slotine_li(
@@ -790,216 +702,171 @@ pub fn regressor_slotine_li(
     let ([t0, t1], [t2, t3]) = sin_cos_joints([q[0], q[1]]);
     let t4 = t3 * 0.8;
     let t5 = t1 * 0.8;
-    let t6 = t2 * t2;
-    let t7 = t0 * t0;
-    let t8 = t6 + t7;
-    let t9 = t3 * t4;
-    let t10 = t1 * t5;
-    let t11 = t9 + t10;
-    let t12 = t1 * t4;
-    let t13 = t3 * t5;
-    let t14 = t13 - t12;
-    let t15 = t0 * 9.81;
-    let t16 = t2 * 9.81;
-    let t17 = qd[0] * qd[0];
-    let t18 = t8 * t17;
-    let t19 = qd[0] + qd[1];
-    let t20 = t19 * t19;
-    let t21 = t11 * t20;
-    let t22 = t14 * t20;
-    let t23 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
-    let t24 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
-    let t25 = t3 * t15;
-    let t26 = t1 * t16;
-    let t27 = t25 + t26;
-    let t28 = t1 * t15;
-    let t29 = t3 * t16;
-    let t30 = t29 - t28;
-    let t31 = qd[0] + v[0];
-    let t32 = qd[1] + v[1];
-    let t33 = a[0] * 2.0;
-    let t34 = a[1] * 2.0;
-    let t35 = t31 * t31;
-    let t36 = t8 * t35;
-    let t37 = t8 * t33;
-    let t38 = t3 * t36;
-    let t39 = t1 * t37;
-    let t40 = t39 - t38;
-    let t41 = t1 * t36;
-    let t42 = t3 * t37;
-    let t43 = t41 + t42;
-    let t44 = t31 + t32;
-    let t45 = t33 + t34;
-    let t46 = t44 * t44;
-    let t47 = t11 * t46;
-    let t48 = t14 * t45;
-    let t49 = t47 + t48;
-    let t50 = t11 * t45;
-    let t51 = t14 * t46;
-    let t52 = t50 - t51;
-    let t53 = t40 - t49;
-    let t54 = t43 + t52;
-    let t55 = t3 * t18;
-    let t56 = t1 * t18;
-    let t57 = t21 + t55;
-    let t58 = t56 - t22;
-    let t59 = v[0] * v[0];
-    let t60 = t8 * t59;
-    let t61 = t3 * t60;
-    let t62 = t1 * t60;
-    let t63 = v[0] + v[1];
-    let t64 = t63 * t63;
-    let t65 = t11 * t64;
-    let t66 = t14 * t64;
-    let t67 = t61 + t65;
-    let t68 = t62 - t66;
-    let t69 = 0.5 * t33;
-    let t70 = t37 + t37;
-    let t71 = 0.5 * t70;
-    let t72 = t16 + t71;
-    let t73 = -t15;
-    let t74 = t8 * t37;
-    let t75 = t8 * t16;
-    let t76 = 0.5 * t74;
-    let t77 = t75 + t76;
-    let t78 = t1 * t20;
-    let t79 = t3 * t20;
-    let t80 = t3 * t45;
-    let t81 = t1 * t46;
-    let t82 = t80 - t81;
-    let t83 = t1 * t45;
-    let t84 = t3 * t46;
-    let t85 = t83 + t84;
-    let t86 = t1 * t64;
-    let t87 = t3 * t64;
-    let t88 = 0.5 * t45;
-    let t89 = t50 + t51;
-    let t90 = t54 + t89;
-    let t91 = t4 * t82;
-    let t92 = t5 * t85;
+    let t6 = t0 * 9.81;
+    let t7 = t2 * 9.81;
+    let t8 = qd[0] * qd[0];
+    let t9 = qd[0] + qd[1];
+    let t10 = t9 * t9;
+    let t11 = 0.8 * t10;
+    let t12 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
+    let t13 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
+    let t14 = t3 * t6;
+    let t15 = t1 * t7;
+    let t16 = t14 + t15;
+    let t17 = t1 * t6;
+    let t18 = t3 * t7;
+    let t19 = t18 - t17;
+    let t20 = qd[0] + v[0];
+    let t21 = qd[1] + v[1];
+    let t22 = a[0] * 2.0;
+    let t23 = a[1] * 2.0;
+    let t24 = t20 * t20;
+    let t25 = t3 * t24;
+    let t26 = t1 * t22;
+    let t27 = t26 - t25;
+    let t28 = t1 * t24;
+    let t29 = t3 * t22;
+    let t30 = t28 + t29;
+    let t31 = t20 + t21;
+    let t32 = t22 + t23;
+    let t33 = t31 * t31;
+    let t34 = 0.8 * t33;
+    let t35 = 0.8 * t32;
+    let t36 = t27 - t34;
+    let t37 = t30 + t35;
+    let t38 = t3 * t8;
+    let t39 = t1 * t8;
+    let t40 = t11 + t38;
+    let t41 = v[0] * v[0];
+    let t42 = t3 * t41;
+    let t43 = t1 * t41;
+    let t44 = v[0] + v[1];
+    let t45 = t44 * t44;
+    let t46 = 0.8 * t45;
+    let t47 = t42 + t46;
+    let t48 = 0.5 * t22;
+    let t49 = t22 + t22;
+    let t50 = 0.5 * t49;
+    let t51 = t7 + t50;
+    let t52 = -t6;
+    let t53 = t7 + t48;
+    let t54 = t1 * t10;
+    let t55 = t3 * t10;
+    let t56 = t3 * t32;
+    let t57 = t1 * t33;
+    let t58 = t56 - t57;
+    let t59 = t1 * t32;
+    let t60 = t3 * t33;
+    let t61 = t59 + t60;
+    let t62 = t1 * t45;
+    let t63 = t3 * t45;
+    let t64 = 0.5 * t32;
+    let t65 = t35 + t37;
+    let t66 = t4 * t58;
+    let t67 = t5 * t61;
+    let t68 = t66 + t67;
+    let t69 = t37 + t68;
+    let t70 = t58 + t69;
+    let t71 = t4 * t54;
+    let t72 = t5 * t55;
+    let t73 = t72 - t71;
+    let t74 = t39 + t73;
+    let t75 = t74 - t54;
+    let t76 = t4 * t62;
+    let t77 = t5 * t63;
+    let t78 = t77 - t76;
+    let t79 = t43 + t78;
+    let t80 = t79 - t62;
+    let t81 = t70 - t75;
+    let t82 = t81 - t80;
+    let t83 = 0.5 * t82;
+    let t84 = t19 + t83;
+    let t85 = t65 - t39;
+    let t86 = t85 - t43;
+    let t87 = 0.5 * t86;
+    let t88 = t19 + t87;
+    let t89 = t34 + t36;
+    let t90 = t57 - t56;
+    let t91 = t4 * t61;
+    let t92 = t5 * t90;
     let t93 = t91 + t92;
-    let t94 = t54 + t93;
-    let t95 = t8 * t82;
-    let t96 = t94 + t95;
-    let t97 = t22 + t58;
-    let t98 = t4 * t78;
-    let t99 = t5 * t79;
-    let t100 = t99 - t98;
-    let t101 = t58 + t100;
-    let t102 = t8 * t78;
-    let t103 = t101 - t102;
-    let t104 = t66 + t68;
-    let t105 = t4 * t86;
-    let t106 = t5 * t87;
-    let t107 = t106 - t105;
-    let t108 = t68 + t107;
-    let t109 = t8 * t86;
-    let t110 = t108 - t109;
-    let t111 = t96 - t103;
-    let t112 = t111 - t110;
-    let t113 = 0.5 * t112;
-    let t114 = t30 + t113;
-    let t115 = t90 - t97;
-    let t116 = t115 - t104;
-    let t117 = 0.5 * t116;
-    let t118 = t30 + t117;
-    let t119 = t48 - t47;
-    let t120 = t119 - t53;
-    let t121 = t81 - t80;
-    let t122 = t4 * t85;
-    let t123 = t5 * t121;
-    let t124 = t122 + t123;
-    let t125 = t53 + t124;
-    let t126 = t8 * t85;
-    let t127 = t125 + t126;
-    let t128 = t57 - t21;
-    let t129 = t4 * t79;
-    let t130 = t5 * t78;
-    let t131 = t129 + t130;
-    let t132 = t57 - t131;
-    let t133 = t8 * t79;
-    let t134 = t132 - t133;
-    let t135 = t67 - t65;
-    let t136 = t4 * t87;
-    let t137 = t5 * t86;
-    let t138 = t136 + t137;
-    let t139 = t67 - t138;
-    let t140 = t8 * t87;
-    let t141 = t139 - t140;
-    let t142 = t127 + t134;
-    let t143 = t141 + t142;
-    let t144 = 0.5 * t143;
-    let t145 = t27 + t144;
-    let t146 = -t145;
-    let t147 = t120 - t128;
-    let t148 = t147 - t135;
-    let t149 = 0.5 * t148;
-    let t150 = t149 - t27;
-    let t151 = t3 * t54;
-    let t152 = t1 * t53;
-    let t153 = t151 + t152;
-    let t154 = t1 * t54;
-    let t155 = t3 * t53;
-    let t156 = t155 - t154;
-    let t157 = t3 * t58;
-    let t158 = t1 * t57;
-    let t159 = t1 * t58;
-    let t160 = t3 * t57;
-    let t161 = t159 + t160;
-    let t162 = t3 * t68;
-    let t163 = t1 * t67;
-    let t164 = t1 * t68;
-    let t165 = t3 * t67;
-    let t166 = t164 + t165;
-    let t167 = t3 * t30;
-    let t168 = t1 * t27;
-    let t169 = t167 + t168;
-    let t170 = t1 * t30;
-    let t171 = t3 * t27;
-    let t172 = t171 - t170;
-    let t173 = t11 * t54;
-    let t174 = t14 * t53;
-    let t175 = t173 - t174;
-    let t176 = t4 * t153;
-    let t177 = t5 * t156;
-    let t178 = t176 - t177;
-    let t179 = t8 * t153;
-    let t180 = t178 + t179;
-    let t181 = t11 * t58;
-    let t182 = t14 * t57;
-    let t183 = t181 + t182;
-    let t184 = t157 - t158;
-    let t185 = t4 * t184;
-    let t186 = t5 * t161;
-    let t187 = t185 + t186;
-    let t188 = t8 * t184;
-    let t189 = t187 + t188;
-    let t190 = t11 * t68;
-    let t191 = t14 * t67;
-    let t192 = t190 + t191;
-    let t193 = t162 - t163;
-    let t194 = t4 * t193;
-    let t195 = t5 * t166;
-    let t196 = t194 + t195;
-    let t197 = t8 * t193;
-    let t198 = t196 + t197;
-    let t199 = t11 * t30;
-    let t200 = t14 * t27;
-    let t201 = t199 - t200;
-    let t202 = t4 * t169;
-    let t203 = t5 * t172;
-    let t204 = t202 - t203;
-    let t205 = t8 * t169;
-    let t206 = t204 + t205;
-    let t207 = t180 - t189;
-    let t208 = t207 - t198;
-    let t209 = 0.5 * t208;
-    let t210 = t206 + t209;
-    let t211 = t175 - t183;
-    let t212 = t211 - t192;
-    let t213 = 0.5 * t212;
-    let t214 = t201 + t213;
-    let t215 = 0.5 * t34;
+    let t94 = t36 + t93;
+    let t95 = t61 + t94;
+    let t96 = t40 - t11;
+    let t97 = t4 * t55;
+    let t98 = t5 * t54;
+    let t99 = t97 + t98;
+    let t100 = t40 - t99;
+    let t101 = t100 - t55;
+    let t102 = t47 - t46;
+    let t103 = t4 * t63;
+    let t104 = t5 * t62;
+    let t105 = t103 + t104;
+    let t106 = t47 - t105;
+    let t107 = t106 - t63;
+    let t108 = t95 + t101;
+    let t109 = t107 + t108;
+    let t110 = 0.5 * t109;
+    let t111 = t16 + t110;
+    let t112 = -t111;
+    let t113 = t89 + t96;
+    let t114 = t102 + t113;
+    let t115 = 0.5 * t114;
+    let t116 = t16 + t115;
+    let t117 = -t116;
+    let t118 = t3 * t37;
+    let t119 = t1 * t36;
+    let t120 = t118 + t119;
+    let t121 = t1 * t37;
+    let t122 = t3 * t36;
+    let t123 = t122 - t121;
+    let t124 = t3 * t39;
+    let t125 = t1 * t40;
+    let t126 = t1 * t39;
+    let t127 = t3 * t40;
+    let t128 = t126 + t127;
+    let t129 = t3 * t43;
+    let t130 = t1 * t47;
+    let t131 = t1 * t43;
+    let t132 = t3 * t47;
+    let t133 = t131 + t132;
+    let t134 = t3 * t19;
+    let t135 = t1 * t16;
+    let t136 = t134 + t135;
+    let t137 = t1 * t19;
+    let t138 = t3 * t16;
+    let t139 = t138 - t137;
+    let t140 = 0.8 * t37;
+    let t141 = t4 * t120;
+    let t142 = t5 * t123;
+    let t143 = t141 - t142;
+    let t144 = t120 + t143;
+    let t145 = 0.8 * t39;
+    let t146 = t124 - t125;
+    let t147 = t4 * t146;
+    let t148 = t5 * t128;
+    let t149 = t147 + t148;
+    let t150 = t146 + t149;
+    let t151 = 0.8 * t43;
+    let t152 = t129 - t130;
+    let t153 = t4 * t152;
+    let t154 = t5 * t133;
+    let t155 = t153 + t154;
+    let t156 = t152 + t155;
+    let t157 = 0.8 * t19;
+    let t158 = t4 * t136;
+    let t159 = t5 * t139;
+    let t160 = t158 - t159;
+    let t161 = t136 + t160;
+    let t162 = t144 - t150;
+    let t163 = t162 - t156;
+    let t164 = 0.5 * t163;
+    let t165 = t161 + t164;
+    let t166 = t140 - t145;
+    let t167 = t166 - t151;
+    let t168 = 0.5 * t167;
+    let t169 = t157 + t168;
+    let t170 = 0.5 * t23;
     [
         [
             0.0,
@@ -1007,24 +874,24 @@ pub fn regressor_slotine_li(
             0.0,
             0.0,
             0.0,
-            t69,
-            t72,
-            t73,
+            t48,
+            t51,
+            t52,
             0.0,
-            t77,
-            t69,
+            t53,
+            t48,
             qd[0],
-            t23,
+            t12,
             0.0,
             0.0,
             0.0,
             0.0,
             0.0,
-            t88,
-            t114,
-            t146,
+            t64,
+            t84,
+            t112,
             0.0,
-            t210,
+            t165,
             0.0,
             0.0,
             0.0,
@@ -1048,14 +915,14 @@ pub fn regressor_slotine_li(
             0.0,
             0.0,
             0.0,
+            t64,
             t88,
-            t118,
-            t150,
+            t117,
             0.0,
-            t214,
-            t215,
+            t169,
+            t170,
             qd[1],
-            t24,
+            t13,
         ],
     ]
 }
@@ -1063,29 +930,26 @@ pub fn regressor_slotine_li(
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 7 add, 5 mul (12 temporaries).
+/// Cost: 7 add, 2 mul (9 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn base_params(p: &[f64; NUM_PARAMS]) -> [f64; NUM_BASE_PARAMS] {
-    let t0 = p[9] * 1.0000000000000002;
-    let t1 = p[5] - t0;
-    let t2 = p[10] + t1;
-    let t3 = t2 - p[22];
-    let t4 = p[9] * 0.9999999999999999;
-    let t5 = p[22] * 0.9999999999999999;
-    let t6 = p[6] + t4;
-    let t7 = t5 + t6;
-    let t8 = p[22] * 0.6399999999999999;
-    let t9 = p[18] - t8;
-    let t10 = 0.8 * p[22];
-    let t11 = p[19] + t10;
-    [t3, t7, p[7], p[11], p[12], t9, t11, p[20], p[23], p[24], p[25]]
+    let t0 = 0.8 * p[22];
+    let t1 = p[19] + t0;
+    let t2 = p[5] - p[9];
+    let t3 = p[10] + t2;
+    let t4 = t3 - p[22];
+    let t5 = p[6] + p[9];
+    let t6 = p[22] + t5;
+    let t7 = p[22] * 0.6400000000000002;
+    let t8 = p[18] - t7;
+    [t4, t6, p[7], p[11], p[12], t8, t1, p[20], p[23], p[24], p[25]]
 }
 /// The base regressor: `base_regressor(q, qd, qdd) · base_params(p) = inverse_dynamics(q, qd, qdd, p)`.
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 28 add, 32 mul, 2 neg, 2 sin, 2 cos, 2 sign (65 temporaries).
+/// Cost: 21 add, 20 mul, 3 neg, 2 sin, 2 cos, 2 sign (47 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn base_regressor(
@@ -1096,110 +960,80 @@ pub fn base_regressor(
     let ([t0, t1], [t2, t3]) = sin_cos_joints([q[0], q[1]]);
     let t4 = t3 * 0.8;
     let t5 = t1 * 0.8;
-    let t6 = t2 * t2;
-    let t7 = t0 * t0;
-    let t8 = t6 + t7;
-    let t9 = t3 * t4;
-    let t10 = t1 * t5;
-    let t11 = t9 + t10;
-    let t12 = t1 * t4;
-    let t13 = t3 * t5;
-    let t14 = t13 - t12;
-    let t15 = t0 * 9.81;
-    let t16 = t2 * 9.81;
-    let t17 = qd[0] * qd[0];
-    let t18 = t8 * t17;
-    let t19 = qdd[0] * t8;
-    let t20 = t15 - t18;
-    let t21 = t16 + t19;
-    let t22 = t3 * t20;
-    let t23 = t1 * t21;
-    let t24 = t22 + t23;
-    let t25 = t1 * t20;
-    let t26 = t3 * t21;
-    let t27 = t26 - t25;
-    let t28 = qd[0] + qd[1];
-    let t29 = qdd[0] + qdd[1];
-    let t30 = t28 * t28;
-    let t31 = t11 * t30;
-    let t32 = t14 * t29;
-    let t33 = t31 + t32;
-    let t34 = t11 * t29;
-    let t35 = t14 * t30;
-    let t36 = t34 - t35;
-    let t37 = t24 - t33;
-    let t38 = t27 + t36;
-    let t39 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
-    let t40 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
-    let t41 = t19 + t21;
-    let t42 = t18 + t20;
-    let t43 = -t42;
-    let t44 = t3 * t29;
-    let t45 = t1 * t30;
-    let t46 = t44 - t45;
-    let t47 = t1 * t29;
-    let t48 = t3 * t30;
-    let t49 = t47 + t48;
-    let t50 = t34 + t35;
-    let t51 = t38 + t50;
-    let t52 = t4 * t46;
-    let t53 = t5 * t49;
-    let t54 = t52 + t53;
-    let t55 = t38 + t54;
-    let t56 = t8 * t46;
-    let t57 = t55 + t56;
-    let t58 = t32 - t31;
-    let t59 = t58 - t37;
-    let t60 = t45 - t44;
-    let t61 = t4 * t49;
-    let t62 = t5 * t60;
-    let t63 = t61 + t62;
-    let t64 = t37 + t63;
-    let t65 = t8 * t49;
-    let t66 = t64 + t65;
-    let t67 = -t66;
+    let t6 = t0 * 9.81;
+    let t7 = t2 * 9.81;
+    let t8 = qd[0] * qd[0];
+    let t9 = t6 - t8;
+    let t10 = qdd[0] + t7;
+    let t11 = t3 * t9;
+    let t12 = t1 * t10;
+    let t13 = t11 + t12;
+    let t14 = t1 * t9;
+    let t15 = t3 * t10;
+    let t16 = t15 - t14;
+    let t17 = qd[0] + qd[1];
+    let t18 = qdd[0] + qdd[1];
+    let t19 = t17 * t17;
+    let t20 = 0.8 * t19;
+    let t21 = 0.8 * t18;
+    let t22 = t13 - t20;
+    let t23 = t16 + t21;
+    let t24 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
+    let t25 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
+    let t26 = qdd[0] + t10;
+    let t27 = t8 + t9;
+    let t28 = -t27;
+    let t29 = t3 * t18;
+    let t30 = t1 * t19;
+    let t31 = t29 - t30;
+    let t32 = t1 * t18;
+    let t33 = t3 * t19;
+    let t34 = t32 + t33;
+    let t35 = t21 + t23;
+    let t36 = t4 * t31;
+    let t37 = t5 * t34;
+    let t38 = t36 + t37;
+    let t39 = t23 + t38;
+    let t40 = t31 + t39;
+    let t41 = t20 + t22;
+    let t42 = -t41;
+    let t43 = t30 - t29;
+    let t44 = t4 * t34;
+    let t45 = t5 * t43;
+    let t46 = t44 + t45;
+    let t47 = t22 + t46;
+    let t48 = t34 + t47;
+    let t49 = -t48;
     [
-        [qdd[0], t41, t43, qd[0], t39, t29, t57, t67, 0.0, 0.0, 0.0],
-        [0.0, 0.0, 0.0, 0.0, 0.0, t29, t51, t59, qdd[1], qd[1], t40],
+        [qdd[0], t26, t28, qd[0], t24, t18, t40, t49, 0.0, 0.0, 0.0],
+        [0.0, 0.0, 0.0, 0.0, 0.0, t18, t35, t42, qdd[1], qd[1], t25],
     ]
 }
 /// `mass_matrix(q, &PARAMS)` with the description's parameters folded into the code.
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 14 add, 13 mul, 2 sin, 2 cos (28 temporaries).
+/// Cost: 9 add, 6 mul, 1 sin, 1 cos (16 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn mass_matrix_nominal(q: &[f64; DOF]) -> [[f64; DOF]; DOF] {
-    let ([t0, t1], [t2, t3]) = sin_cos_joints([q[0], q[1]]);
-    let t4 = t3 * 0.8;
-    let t5 = t1 * 0.8;
-    let t6 = t2 * t2;
-    let t7 = t0 * t0;
+    let ([t0, _], [t1, _]) = sin_cos_joints([q[1], 0.0]);
+    let t2 = t1 * 0.8;
+    let t3 = t0 * 0.8;
+    let t4 = t1 * 0.4;
+    let t5 = t0 * 0.4;
+    let t6 = t2 * t4;
+    let t7 = t3 * t5;
     let t8 = t6 + t7;
-    let t9 = t3 * t4;
-    let t10 = t1 * t5;
-    let t11 = t9 + t10;
-    let t12 = t3 * 0.4;
-    let t13 = t1 * 0.4;
-    let t14 = t4 * t12;
-    let t15 = t5 * t13;
-    let t16 = t14 + t15;
-    let t17 = t16 + t16;
-    let t18 = t17 - 0.46999999999999986;
-    let t19 = 1.9999999999999996 + t12;
-    let t20 = t18 - 2.4300000000000006;
-    let t21 = t8 * t19;
-    let t22 = t20 + t21;
-    let t23 = t21 + t22;
-    let t24 = t11 * 0.4;
-    let t25 = t24 - 0.46999999999999986;
-    let t26 = t24 + t25;
-    let t27 = 0.03 + t26;
-    let t28 = t16 + t25;
-    let t29 = t8 * t12;
-    let t30 = t28 + t29;
-    [[t23, t30], [t30, t27]]
+    let t9 = t8 + t8;
+    let t10 = t9 - 0.4700000000000002;
+    let t11 = 2.0 + t4;
+    let t12 = t10 - 2.4299999999999997;
+    let t13 = t11 + t12;
+    let t14 = t11 + t13;
+    let t15 = t8 - 0.15000000000000013;
+    let t16 = t4 + t15;
+    [[t14, t16], [t16, 0.19999999999999993]]
 }
 /// `gravity_torques(q, &PARAMS)` with the description's parameters folded into the code.
 ///
@@ -1215,7 +1049,7 @@ pub fn gravity_torques_nominal(q: &[f64; DOF]) -> [f64; DOF] {
     let t6 = t1 * t4;
     let t7 = t3 * t5;
     let t8 = t7 - t6;
-    let t9 = t5 * 1.9999999999999996;
+    let t9 = t5 * 2.0;
     let t10 = t8 * 0.4;
     let t11 = t9 + t10;
     [t11, t10]
@@ -1224,7 +1058,7 @@ pub fn gravity_torques_nominal(q: &[f64; DOF]) -> [f64; DOF] {
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 26 add, 39 mul, 2 sin, 2 cos, 2 sign (68 temporaries).
+/// Cost: 21 add, 28 mul, 2 sin, 2 cos, 2 sign (52 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn inverse_dynamics_nominal(
@@ -1235,78 +1069,62 @@ pub fn inverse_dynamics_nominal(
     let ([t0, t1], [t2, t3]) = sin_cos_joints([q[0], q[1]]);
     let t4 = t3 * 0.8;
     let t5 = t1 * 0.8;
-    let t6 = t2 * t2;
-    let t7 = t0 * t0;
-    let t8 = t6 + t7;
-    let t9 = t3 * t4;
-    let t10 = t1 * t5;
-    let t11 = t9 + t10;
-    let t12 = t1 * t4;
-    let t13 = t3 * t5;
-    let t14 = t13 - t12;
-    let t15 = t0 * 9.81;
-    let t16 = t2 * 9.81;
-    let t17 = qd[0] * qd[0];
-    let t18 = t8 * t17;
-    let t19 = qdd[0] * t8;
-    let t20 = t15 - t18;
-    let t21 = t16 + t19;
-    let t22 = t1 * t20;
-    let t23 = t3 * t21;
+    let t6 = t0 * 9.81;
+    let t7 = t2 * 9.81;
+    let t8 = qd[0] * qd[0];
+    let t9 = t6 - t8;
+    let t10 = qdd[0] + t7;
+    let t11 = t1 * t9;
+    let t12 = t3 * t10;
+    let t13 = t12 - t11;
+    let t14 = qd[0] + qd[1];
+    let t15 = qdd[0] + qdd[1];
+    let t16 = t14 * t14;
+    let t17 = 0.8 * t15;
+    let t18 = t13 + t17;
+    let t19 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
+    let t20 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
+    let t21 = qdd[0] * 2.0;
+    let t22 = qdd[0] * 2.4299999999999997;
+    let t23 = t10 * 2.0;
     let t24 = t23 - t22;
-    let t25 = qd[0] + qd[1];
-    let t26 = qdd[0] + qdd[1];
-    let t27 = t25 * t25;
-    let t28 = t11 * t26;
-    let t29 = t14 * t27;
-    let t30 = t28 - t29;
-    let t31 = t24 + t30;
-    let t32 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
-    let t33 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
-    let t34 = qdd[0] * 1.9999999999999996;
-    let t35 = qdd[0] * 2.4300000000000006;
-    let t36 = t21 * 1.9999999999999996;
+    let t25 = t16 * 0.4;
+    let t26 = t15 * 0.4;
+    let t27 = t15 * 0.4700000000000002;
+    let t28 = t18 * 0.4;
+    let t29 = t28 - t27;
+    let t30 = 0.8 * t26;
+    let t31 = t29 + t30;
+    let t32 = t3 * t25;
+    let t33 = t1 * t26;
+    let t34 = t32 + t33;
+    let t35 = t1 * t25;
+    let t36 = t3 * t26;
     let t37 = t36 - t35;
-    let t38 = t27 * 0.4;
-    let t39 = t26 * 0.4;
-    let t40 = t26 * 0.46999999999999986;
-    let t41 = t31 * 0.4;
-    let t42 = t41 - t40;
-    let t43 = t11 * t39;
-    let t44 = t14 * t38;
-    let t45 = t43 + t44;
-    let t46 = t42 + t45;
-    let t47 = t3 * t38;
-    let t48 = t1 * t39;
-    let t49 = t47 + t48;
-    let t50 = t1 * t38;
-    let t51 = t3 * t39;
-    let t52 = t51 - t50;
-    let t53 = t4 * t52;
-    let t54 = t5 * t49;
-    let t55 = t53 + t54;
-    let t56 = t42 + t55;
-    let t57 = t34 + t52;
-    let t58 = t37 + t56;
-    let t59 = t8 * t57;
-    let t60 = t58 + t59;
-    let t61 = qd[0] * 0.5;
-    let t62 = t32 * 0.2;
-    let t63 = t61 + t62;
-    let t64 = t60 + t63;
-    let t65 = qdd[1] * 0.03;
-    let t66 = t46 + t65;
-    let t67 = qd[1] * 0.3;
-    let t68 = t33 * 0.1;
-    let t69 = t67 + t68;
-    let t70 = t66 + t69;
-    [t64, t70]
+    let t38 = t4 * t37;
+    let t39 = t5 * t34;
+    let t40 = t38 + t39;
+    let t41 = t29 + t40;
+    let t42 = t21 + t37;
+    let t43 = t24 + t41;
+    let t44 = t42 + t43;
+    let t45 = qd[0] * 0.5;
+    let t46 = t19 * 0.2;
+    let t47 = t45 + t46;
+    let t48 = t44 + t47;
+    let t49 = qdd[1] * 0.03;
+    let t50 = t31 + t49;
+    let t51 = qd[1] * 0.3;
+    let t52 = t20 * 0.1;
+    let t53 = t51 + t52;
+    let t54 = t50 + t53;
+    [t48, t54]
 }
 /// Forward dynamics qdd = D^-1 (tau - C qd - G - F), by LDL^T of D in generated code; all NaN when D is not positive definite (non-physical p).
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 59 add, 75 mul, 2 div, 2 sin, 2 cos, 2 sign (139 temporaries).
+/// Cost: 51 add, 56 mul, 2 div, 2 sin, 2 cos, 2 sign (112 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn forward_dynamics(
@@ -1318,149 +1136,122 @@ pub fn forward_dynamics(
     let ([t0, t1], [t2, t3]) = sin_cos_joints([q[0], q[1]]);
     let t4 = t3 * 0.8;
     let t5 = t1 * 0.8;
-    let t6 = t2 * t2;
-    let t7 = t0 * t0;
-    let t8 = t6 + t7;
-    let t9 = t3 * t4;
-    let t10 = t1 * t5;
-    let t11 = t9 + t10;
-    let t12 = t1 * t4;
-    let t13 = t3 * t5;
-    let t14 = t13 - t12;
-    let t15 = t0 * 9.81;
-    let t16 = t2 * 9.81;
-    let t17 = qd[0] * qd[0];
-    let t18 = t8 * t17;
-    let t19 = t15 - t18;
-    let t20 = p[7] * t17;
-    let t21 = p[7] * t19;
-    let t22 = t3 * t19;
-    let t23 = t1 * t19;
-    let t24 = qd[0] + qd[1];
-    let t25 = t24 * t24;
-    let t26 = t11 * t25;
-    let t27 = t14 * t25;
-    let t28 = p[19] * t25;
-    let t29 = p[20] * t25;
-    let t30 = qd[0] * p[11];
-    let t31 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
-    let t32 = p[12] * t31;
-    let t33 = t30 + t32;
-    let t34 = qd[1] * p[24];
-    let t35 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
-    let t36 = p[25] * t35;
-    let t37 = t34 + t36;
-    let t38 = p[9] * t16;
-    let t39 = p[6] * t16;
-    let t40 = t1 * t16;
-    let t41 = t3 * t16;
-    let t42 = t3 * p[19];
-    let t43 = t1 * p[20];
-    let t44 = t42 - t43;
-    let t45 = t1 * p[19];
-    let t46 = t3 * p[20];
-    let t47 = t45 + t46;
-    let t48 = t4 * p[22];
-    let t49 = t5 * p[22];
-    let t50 = t44 + t48;
-    let t51 = t48 * 0.5;
-    let t52 = t49 * 0.5;
-    let t53 = t44 + t51;
-    let t54 = t47 + t52;
-    let t55 = t4 * t53;
-    let t56 = t5 * t54;
-    let t57 = t55 + t56;
-    let t58 = t57 + t57;
-    let t59 = p[18] + t58;
-    let t60 = p[9] + p[22];
-    let t61 = p[6] + t50;
-    let t62 = p[5] + t59;
-    let t63 = t8 * t60;
-    let t64 = t8 * t61;
-    let t65 = t61 + t63;
-    let t66 = t62 + t64;
-    let t67 = t8 * t65;
-    let t68 = t66 + t67;
-    let t69 = p[10] + t68;
-    let t70 = p[22] * t14;
-    let t71 = p[22] * t11;
-    let t72 = p[19] * t11;
-    let t73 = p[20] * t14;
-    let t74 = t72 + t73;
-    let t75 = p[20] + t70;
-    let t76 = p[19] + t71;
-    let t77 = p[18] + t74;
-    let t78 = t11 * t76;
-    let t79 = t14 * t75;
-    let t80 = t78 + t79;
-    let t81 = t77 + t80;
-    let t82 = p[23] + t81;
-    let t83 = t3 * t75;
-    let t84 = t1 * t76;
+    let t6 = t0 * 9.81;
+    let t7 = t2 * 9.81;
+    let t8 = qd[0] * qd[0];
+    let t9 = t6 - t8;
+    let t10 = p[7] * t8;
+    let t11 = p[7] * t9;
+    let t12 = t3 * t9;
+    let t13 = t1 * t9;
+    let t14 = qd[0] + qd[1];
+    let t15 = t14 * t14;
+    let t16 = 0.8 * t15;
+    let t17 = p[19] * t15;
+    let t18 = p[20] * t15;
+    let t19 = qd[0] * p[11];
+    let t20 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
+    let t21 = p[12] * t20;
+    let t22 = t19 + t21;
+    let t23 = qd[1] * p[24];
+    let t24 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
+    let t25 = p[25] * t24;
+    let t26 = t23 + t25;
+    let t27 = p[9] * t7;
+    let t28 = p[6] * t7;
+    let t29 = t1 * t7;
+    let t30 = t3 * t7;
+    let t31 = t3 * p[19];
+    let t32 = t1 * p[20];
+    let t33 = t31 - t32;
+    let t34 = t1 * p[19];
+    let t35 = t3 * p[20];
+    let t36 = t34 + t35;
+    let t37 = t4 * p[22];
+    let t38 = t5 * p[22];
+    let t39 = t33 + t37;
+    let t40 = t37 * 0.5;
+    let t41 = t38 * 0.5;
+    let t42 = t33 + t40;
+    let t43 = t36 + t41;
+    let t44 = t4 * t42;
+    let t45 = t5 * t43;
+    let t46 = t44 + t45;
+    let t47 = t46 + t46;
+    let t48 = p[18] + t47;
+    let t49 = p[9] + p[22];
+    let t50 = p[6] + t39;
+    let t51 = p[5] + t48;
+    let t52 = t49 + t50;
+    let t53 = t50 + t51;
+    let t54 = t52 + t53;
+    let t55 = p[10] + t54;
+    let t56 = 0.8 * p[22];
+    let t57 = 0.8 * p[19];
+    let t58 = p[19] + t56;
+    let t59 = p[18] + t57;
+    let t60 = 0.8 * t58;
+    let t61 = t59 + t60;
+    let t62 = p[23] + t61;
+    let t63 = t1 * t58;
+    let t64 = t35 + t63;
+    let t65 = t3 * t58;
+    let t66 = t65 - t32;
+    let t67 = t4 * t66;
+    let t68 = t5 * t64;
+    let t69 = t67 + t68;
+    let t70 = t59 + t69;
+    let t71 = t66 + t70;
+    let t72 = t27 - t10;
+    let t73 = t28 - t11;
+    let t74 = t12 + t29;
+    let t75 = t30 - t13;
+    let t76 = t74 - t16;
+    let t77 = p[22] * t76;
+    let t78 = p[22] * t75;
+    let t79 = t77 - t17;
+    let t80 = t78 - t18;
+    let t81 = p[19] * t75;
+    let t82 = p[20] * t76;
+    let t83 = t81 - t82;
+    let t84 = 0.8 * t80;
     let t85 = t83 + t84;
-    let t86 = t1 * t75;
-    let t87 = t3 * t76;
-    let t88 = t87 - t86;
-    let t89 = t4 * t88;
-    let t90 = t5 * t85;
+    let t86 = t3 * t79;
+    let t87 = t1 * t80;
+    let t88 = t86 - t87;
+    let t89 = t1 * t79;
+    let t90 = t3 * t80;
     let t91 = t89 + t90;
-    let t92 = t77 + t91;
-    let t93 = t8 * t88;
-    let t94 = t92 + t93;
-    let t95 = t38 - t20;
-    let t96 = t39 - t21;
-    let t97 = t22 + t40;
-    let t98 = t41 - t23;
-    let t99 = t97 - t26;
-    let t100 = t98 - t27;
-    let t101 = p[22] * t99;
-    let t102 = p[22] * t100;
-    let t103 = t101 - t28;
-    let t104 = t102 - t29;
-    let t105 = p[19] * t100;
-    let t106 = p[20] * t99;
-    let t107 = t105 - t106;
-    let t108 = t11 * t104;
-    let t109 = t14 * t103;
-    let t110 = t108 - t109;
-    let t111 = t107 + t110;
-    let t112 = t3 * t103;
-    let t113 = t1 * t104;
+    let t92 = t4 * t91;
+    let t93 = t5 * t88;
+    let t94 = t92 - t93;
+    let t95 = t83 + t94;
+    let t96 = t72 + t91;
+    let t97 = t73 + t95;
+    let t98 = t96 + t97;
+    let t99 = t22 + t98;
+    let t100 = t26 + t85;
+    let t101 = tau[0] - t99;
+    let t102 = tau[1] - t100;
+    let t103 = 1.0 / t55;
+    let t104 = t71 * t103;
+    let t105 = t104 * t104;
+    let t106 = t55 * t105;
+    let t107 = t62 - t106;
+    let t108 = 1.0 / t107;
+    let t109 = t101 * t104;
+    let t110 = t102 - t109;
+    let t111 = t108 * t110;
+    let t112 = t101 * t103;
+    let t113 = t104 * t111;
     let t114 = t112 - t113;
-    let t115 = t1 * t103;
-    let t116 = t3 * t104;
-    let t117 = t115 + t116;
-    let t118 = t4 * t117;
-    let t119 = t5 * t114;
-    let t120 = t118 - t119;
-    let t121 = t107 + t120;
-    let t122 = t95 + t117;
-    let t123 = t96 + t121;
-    let t124 = t8 * t122;
-    let t125 = t123 + t124;
-    let t126 = t33 + t125;
-    let t127 = t37 + t111;
-    let t128 = tau[0] - t126;
-    let t129 = tau[1] - t127;
-    let t130 = 1.0 / t69;
-    let t131 = t94 * t130;
-    let t132 = t131 * t131;
-    let t133 = t69 * t132;
-    let t134 = t82 - t133;
-    let t135 = 1.0 / t134;
-    let t136 = t128 * t131;
-    let t137 = t129 - t136;
-    let t138 = t135 * t137;
-    let t139 = t128 * t130;
-    let t140 = t131 * t138;
-    let t141 = t139 - t140;
-    if t69 > 0.0 && t134 > 0.0 { [t141, t138] } else { [f64::NAN; DOF] }
+    if t55 > 0.0 && t107 > 0.0 { [t114, t111] } else { [f64::NAN; DOF] }
 }
 /// `forward_dynamics(q, qd, tau, &PARAMS)` with the description's parameters folded into the code.
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 33 add, 43 mul, 2 div, 2 sin, 2 cos, 2 sign (81 temporaries).
+/// Cost: 25 add, 30 mul, 2 div, 2 sin, 2 cos, 2 sign (60 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn forward_dynamics_nominal(
@@ -1471,85 +1262,64 @@ pub fn forward_dynamics_nominal(
     let ([t0, t1], [t2, t3]) = sin_cos_joints([q[0], q[1]]);
     let t4 = t3 * 0.8;
     let t5 = t1 * 0.8;
-    let t6 = t2 * t2;
-    let t7 = t0 * t0;
-    let t8 = t6 + t7;
-    let t9 = t3 * t4;
-    let t10 = t1 * t5;
-    let t11 = t9 + t10;
-    let t12 = t1 * t4;
-    let t13 = t3 * t5;
-    let t14 = t13 - t12;
-    let t15 = t0 * 9.81;
-    let t16 = t2 * 9.81;
-    let t17 = qd[0] * qd[0];
-    let t18 = t8 * t17;
-    let t19 = t15 - t18;
-    let t20 = t1 * t19;
-    let t21 = qd[0] + qd[1];
-    let t22 = t21 * t21;
-    let t23 = t14 * t22;
-    let t24 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
-    let t25 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
-    let t26 = t3 * t16;
-    let t27 = t26 - t20;
-    let t28 = t27 - t23;
-    let t29 = t3 * 0.4;
-    let t30 = t1 * 0.4;
-    let t31 = t4 * t29;
-    let t32 = t5 * t30;
-    let t33 = t31 + t32;
-    let t34 = t33 + t33;
-    let t35 = t34 - 0.46999999999999986;
-    let t36 = 1.9999999999999996 + t29;
-    let t37 = t35 - 2.4300000000000006;
-    let t38 = t8 * t36;
+    let t6 = t0 * 9.81;
+    let t7 = t2 * 9.81;
+    let t8 = qd[0] * qd[0];
+    let t9 = t6 - t8;
+    let t10 = t1 * t9;
+    let t11 = qd[0] + qd[1];
+    let t12 = t11 * t11;
+    let t13 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
+    let t14 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
+    let t15 = t3 * t7;
+    let t16 = t15 - t10;
+    let t17 = t3 * 0.4;
+    let t18 = t1 * 0.4;
+    let t19 = t4 * t17;
+    let t20 = t5 * t18;
+    let t21 = t19 + t20;
+    let t22 = t21 + t21;
+    let t23 = t22 - 0.4700000000000002;
+    let t24 = 2.0 + t17;
+    let t25 = t23 - 2.4299999999999997;
+    let t26 = t24 + t25;
+    let t27 = t24 + t26;
+    let t28 = t21 - 0.15000000000000013;
+    let t29 = t17 + t28;
+    let t30 = t7 * 2.0;
+    let t31 = t12 * 0.4;
+    let t32 = t3 * t31;
+    let t33 = t1 * t31;
+    let t34 = qd[0] * 0.5;
+    let t35 = t13 * 0.2;
+    let t36 = t34 + t35;
+    let t37 = qd[1] * 0.3;
+    let t38 = t14 * 0.1;
     let t39 = t37 + t38;
-    let t40 = t38 + t39;
-    let t41 = t11 * 0.4;
-    let t42 = t41 - 0.46999999999999986;
-    let t43 = t41 + t42;
-    let t44 = 0.03 + t43;
-    let t45 = t33 + t42;
-    let t46 = t8 * t29;
-    let t47 = t45 + t46;
-    let t48 = t16 * 1.9999999999999996;
-    let t49 = t22 * 0.4;
-    let t50 = t14 * t49;
-    let t51 = t3 * t49;
-    let t52 = t1 * t49;
-    let t53 = qd[0] * 0.5;
-    let t54 = t24 * 0.2;
-    let t55 = t53 + t54;
-    let t56 = qd[1] * 0.3;
-    let t57 = t25 * 0.1;
-    let t58 = t56 + t57;
-    let t59 = t28 * 0.4;
-    let t60 = t50 + t59;
-    let t61 = t4 * t52;
-    let t62 = t5 * t51;
-    let t63 = t62 - t61;
-    let t64 = t59 + t63;
-    let t65 = t48 + t64;
-    let t66 = t8 * t52;
-    let t67 = t65 - t66;
-    let t68 = t55 + t67;
-    let t69 = t58 + t60;
-    let t70 = tau[0] - t68;
-    let t71 = tau[1] - t69;
-    let t72 = 1.0 / t40;
-    let t73 = t47 * t72;
-    let t74 = t73 * t73;
-    let t75 = t40 * t74;
-    let t76 = t44 - t75;
-    let t77 = 1.0 / t76;
-    let t78 = t70 * t73;
-    let t79 = t71 - t78;
-    let t80 = t77 * t79;
-    let t81 = t70 * t72;
-    let t82 = t73 * t80;
-    let t83 = t81 - t82;
-    if t40 > 0.0 && t76 > 0.0 { [t83, t80] } else { [f64::NAN; DOF] }
+    let t40 = t16 * 0.4;
+    let t41 = t4 * t33;
+    let t42 = t5 * t32;
+    let t43 = t42 - t41;
+    let t44 = t40 + t43;
+    let t45 = t30 + t44;
+    let t46 = t45 - t33;
+    let t47 = t36 + t46;
+    let t48 = t39 + t40;
+    let t49 = tau[0] - t47;
+    let t50 = tau[1] - t48;
+    let t51 = 1.0 / t27;
+    let t52 = t29 * t51;
+    let t53 = t52 * t52;
+    let t54 = t27 * t53;
+    let t55 = 0.19999999999999993 - t54;
+    let t56 = 1.0 / t55;
+    let t57 = t49 * t52;
+    let t58 = t50 - t57;
+    let t59 = t56 * t58;
+    let t60 = t49 * t51;
+    let t61 = t52 * t59;
+    let t62 = t60 - t61;
+    if t27 > 0.0 && t55 > 0.0 { [t62, t59] } else { [f64::NAN; DOF] }
 }
 /// The partial derivatives of the inverse dynamics, (d tau / d q, d tau / d qd): element [i][j] is d tau_i / d q_j. Friction included: d(FV qd + FC sign qd)/d qd = diag(FV), the sign's derivative taken as 0.
 ///
@@ -1677,87 +1447,66 @@ pub fn inverse_dynamics_derivatives(
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 32 add, 39 mul, 2 div, 1 neg, 2 sin, 2 cos (75 temporaries).
+/// Cost: 26 add, 24 mul, 2 div, 1 neg, 1 sin, 1 cos (54 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn mass_matrix_inverse(q: &[f64; DOF], p: &[f64; NUM_PARAMS]) -> [[f64; DOF]; DOF] {
-    let ([t0, t1], [t2, t3]) = sin_cos_joints([q[0], q[1]]);
-    let t4 = t3 * 0.8;
-    let t5 = t1 * 0.8;
-    let t6 = t2 * t2;
-    let t7 = t0 * t0;
-    let t8 = t6 + t7;
-    let t9 = t3 * t4;
-    let t10 = t1 * t5;
-    let t11 = t9 + t10;
-    let t12 = t1 * t4;
-    let t13 = t3 * t5;
-    let t14 = t13 - t12;
-    let t15 = t3 * p[19];
-    let t16 = t1 * p[20];
-    let t17 = t15 - t16;
-    let t18 = t1 * p[19];
-    let t19 = t3 * p[20];
-    let t20 = t18 + t19;
-    let t21 = t4 * p[22];
-    let t22 = t5 * p[22];
-    let t23 = t17 + t21;
-    let t24 = t21 * 0.5;
-    let t25 = t22 * 0.5;
-    let t26 = t17 + t24;
-    let t27 = t20 + t25;
-    let t28 = t4 * t26;
-    let t29 = t5 * t27;
-    let t30 = t28 + t29;
-    let t31 = t30 + t30;
-    let t32 = p[18] + t31;
-    let t33 = p[9] + p[22];
-    let t34 = p[6] + t23;
-    let t35 = p[5] + t32;
-    let t36 = t8 * t33;
-    let t37 = t8 * t34;
-    let t38 = t34 + t36;
-    let t39 = t35 + t37;
-    let t40 = t8 * t38;
-    let t41 = t39 + t40;
-    let t42 = p[10] + t41;
-    let t43 = p[22] * t14;
-    let t44 = p[22] * t11;
-    let t45 = p[19] * t11;
-    let t46 = p[20] * t14;
-    let t47 = t45 + t46;
-    let t48 = p[20] + t43;
-    let t49 = p[19] + t44;
-    let t50 = p[18] + t47;
-    let t51 = t11 * t49;
-    let t52 = t14 * t48;
-    let t53 = t51 + t52;
-    let t54 = t50 + t53;
-    let t55 = p[23] + t54;
-    let t56 = t3 * t48;
-    let t57 = t1 * t49;
-    let t58 = t56 + t57;
-    let t59 = t1 * t48;
-    let t60 = t3 * t49;
-    let t61 = t60 - t59;
-    let t62 = t4 * t61;
-    let t63 = t5 * t58;
-    let t64 = t62 + t63;
-    let t65 = t50 + t64;
-    let t66 = t8 * t61;
-    let t67 = t65 + t66;
-    let t68 = 1.0 / t42;
-    let t69 = t67 * t68;
-    let t70 = t69 * t69;
-    let t71 = t42 * t70;
-    let t72 = t55 - t71;
-    let t73 = 1.0 / t72;
-    let t74 = t70 * t73;
-    let t75 = t68 + t74;
-    let t76 = t69 * t73;
-    let t77 = -t76;
-    if t42 > 0.0 && t72 > 0.0 {
-        [[t75, t77], [t77, t73]]
+    let ([t0, _], [t1, _]) = sin_cos_joints([q[1], 0.0]);
+    let t2 = t1 * 0.8;
+    let t3 = t0 * 0.8;
+    let t4 = t1 * p[19];
+    let t5 = t0 * p[20];
+    let t6 = t4 - t5;
+    let t7 = t0 * p[19];
+    let t8 = t1 * p[20];
+    let t9 = t7 + t8;
+    let t10 = t2 * p[22];
+    let t11 = t3 * p[22];
+    let t12 = t6 + t10;
+    let t13 = t10 * 0.5;
+    let t14 = t11 * 0.5;
+    let t15 = t6 + t13;
+    let t16 = t9 + t14;
+    let t17 = t2 * t15;
+    let t18 = t3 * t16;
+    let t19 = t17 + t18;
+    let t20 = t19 + t19;
+    let t21 = p[18] + t20;
+    let t22 = p[9] + p[22];
+    let t23 = p[6] + t12;
+    let t24 = p[5] + t21;
+    let t25 = t22 + t23;
+    let t26 = t23 + t24;
+    let t27 = t25 + t26;
+    let t28 = p[10] + t27;
+    let t29 = 0.8 * p[22];
+    let t30 = 0.8 * p[19];
+    let t31 = p[19] + t29;
+    let t32 = p[18] + t30;
+    let t33 = 0.8 * t31;
+    let t34 = t32 + t33;
+    let t35 = p[23] + t34;
+    let t36 = t0 * t31;
+    let t37 = t8 + t36;
+    let t38 = t1 * t31;
+    let t39 = t38 - t5;
+    let t40 = t2 * t39;
+    let t41 = t3 * t37;
+    let t42 = t40 + t41;
+    let t43 = t32 + t42;
+    let t44 = t39 + t43;
+    let t45 = 1.0 / t28;
+    let t46 = t44 * t45;
+    let t47 = t46 * t46;
+    let t48 = t28 * t47;
+    let t49 = t35 - t48;
+    let t50 = 1.0 / t49;
+    let t51 = t47 * t50;
+    let t52 = t45 + t51;
+    let t53 = t46 * t50;
+    let t54 = -t53;
+    if t28 > 0.0 && t49 > 0.0 {
+        [[t52, t54], [t54, t50]]
     } else {
         [[f64::NAN; DOF]; DOF]
     }
@@ -1766,7 +1515,7 @@ pub fn mass_matrix_inverse(q: &[f64; DOF], p: &[f64; NUM_PARAMS]) -> [[f64; DOF]
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 110 add, 153 mul, 2 div, 8 neg, 2 sin, 2 cos, 2 sign (276 temporaries).
+/// Cost: 104 add, 127 mul, 2 div, 6 neg, 2 sin, 2 cos, 2 sign (242 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn forward_dynamics_derivatives(
@@ -1778,284 +1527,250 @@ pub fn forward_dynamics_derivatives(
     let ([t0, t1], [t2, t3]) = sin_cos_joints([q[0], q[1]]);
     let t4 = t3 * 0.8;
     let t5 = t1 * 0.8;
-    let t6 = t2 * t3;
-    let t7 = t0 * t1;
-    let t8 = t6 - t7;
-    let t9 = t2 * t1;
-    let t10 = t0 * t3;
-    let t11 = t9 + t10;
-    let t12 = t2 * t4;
-    let t13 = t0 * t5;
-    let t14 = t12 - t13;
-    let t15 = t2 + t14;
-    let t16 = t0 * t4;
-    let t17 = t2 * t5;
-    let t18 = t16 + t17;
-    let t19 = t0 + t18;
-    let t20 = t2 * t2;
-    let t21 = t0 * t0;
-    let t22 = t20 + t21;
-    let t23 = t3 * t4;
-    let t24 = t1 * t5;
-    let t25 = t23 + t24;
-    let t26 = t1 * t4;
-    let t27 = t3 * t5;
-    let t28 = t27 - t26;
-    let t29 = t0 * 9.81;
-    let t30 = t2 * 9.81;
-    let t31 = qd[0] * qd[0];
-    let t32 = t22 * t31;
-    let t33 = t29 - t32;
-    let t34 = p[7] * t31;
-    let t35 = p[7] * t33;
-    let t36 = t3 * t33;
-    let t37 = t1 * t33;
-    let t38 = qd[0] + qd[1];
-    let t39 = t38 * t38;
-    let t40 = t25 * t39;
-    let t41 = t28 * t39;
-    let t42 = p[19] * t39;
-    let t43 = p[20] * t39;
-    let t44 = qd[0] * p[11];
-    let t45 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
-    let t46 = p[12] * t45;
-    let t47 = t44 + t46;
-    let t48 = qd[1] * p[24];
-    let t49 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
-    let t50 = p[25] * t49;
-    let t51 = t48 + t50;
-    let t52 = p[9] * t30;
-    let t53 = p[6] * t30;
-    let t54 = t1 * t30;
-    let t55 = t3 * t30;
-    let t56 = t3 * p[19];
-    let t57 = t1 * p[20];
-    let t58 = t56 - t57;
-    let t59 = t1 * p[19];
-    let t60 = t3 * p[20];
+    let t6 = t0 * 9.81;
+    let t7 = t2 * 9.81;
+    let t8 = qd[0] * qd[0];
+    let t9 = t6 - t8;
+    let t10 = p[7] * t8;
+    let t11 = p[7] * t9;
+    let t12 = t3 * t9;
+    let t13 = t1 * t9;
+    let t14 = qd[0] + qd[1];
+    let t15 = t14 * t14;
+    let t16 = 0.8 * t15;
+    let t17 = p[19] * t15;
+    let t18 = p[20] * t15;
+    let t19 = qd[0] * p[11];
+    let t20 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
+    let t21 = p[12] * t20;
+    let t22 = t19 + t21;
+    let t23 = qd[1] * p[24];
+    let t24 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
+    let t25 = p[25] * t24;
+    let t26 = t23 + t25;
+    let t27 = p[9] * t7;
+    let t28 = p[6] * t7;
+    let t29 = t1 * t7;
+    let t30 = t3 * t7;
+    let t31 = t3 * p[19];
+    let t32 = t1 * p[20];
+    let t33 = t31 - t32;
+    let t34 = t1 * p[19];
+    let t35 = t3 * p[20];
+    let t36 = t34 + t35;
+    let t37 = t4 * p[22];
+    let t38 = t5 * p[22];
+    let t39 = t33 + t37;
+    let t40 = t37 * 0.5;
+    let t41 = t38 * 0.5;
+    let t42 = t33 + t40;
+    let t43 = t36 + t41;
+    let t44 = t4 * t42;
+    let t45 = t5 * t43;
+    let t46 = t44 + t45;
+    let t47 = t46 + t46;
+    let t48 = p[18] + t47;
+    let t49 = p[9] + p[22];
+    let t50 = p[6] + t39;
+    let t51 = p[5] + t48;
+    let t52 = t49 + t50;
+    let t53 = t50 + t51;
+    let t54 = t52 + t53;
+    let t55 = p[10] + t54;
+    let t56 = 0.8 * p[22];
+    let t57 = 0.8 * p[19];
+    let t58 = p[19] + t56;
+    let t59 = p[18] + t57;
+    let t60 = 0.8 * t58;
     let t61 = t59 + t60;
-    let t62 = t4 * p[22];
-    let t63 = t5 * p[22];
-    let t64 = t58 + t62;
-    let t65 = t62 * 0.5;
-    let t66 = t63 * 0.5;
-    let t67 = t58 + t65;
-    let t68 = t61 + t66;
-    let t69 = t4 * t67;
-    let t70 = t5 * t68;
-    let t71 = t69 + t70;
-    let t72 = t71 + t71;
-    let t73 = p[18] + t72;
-    let t74 = p[9] + p[22];
-    let t75 = p[6] + t64;
-    let t76 = p[5] + t73;
-    let t77 = t22 * t74;
-    let t78 = t22 * t75;
-    let t79 = t75 + t77;
-    let t80 = t76 + t78;
-    let t81 = t22 * t79;
-    let t82 = t80 + t81;
-    let t83 = p[10] + t82;
-    let t84 = p[22] * t28;
-    let t85 = p[22] * t25;
-    let t86 = p[19] * t25;
-    let t87 = p[20] * t28;
-    let t88 = t86 + t87;
-    let t89 = p[20] + t84;
-    let t90 = p[19] + t85;
-    let t91 = p[18] + t88;
-    let t92 = t25 * t90;
-    let t93 = t28 * t89;
-    let t94 = t92 + t93;
-    let t95 = t91 + t94;
-    let t96 = p[23] + t95;
-    let t97 = t3 * t89;
-    let t98 = t1 * t90;
-    let t99 = t97 + t98;
-    let t100 = t1 * t89;
-    let t101 = t3 * t90;
-    let t102 = t101 - t100;
-    let t103 = t4 * t102;
-    let t104 = t5 * t99;
-    let t105 = t103 + t104;
-    let t106 = t91 + t105;
-    let t107 = t22 * t102;
-    let t108 = t106 + t107;
-    let t109 = t52 - t34;
-    let t110 = t53 - t35;
-    let t111 = t36 + t54;
-    let t112 = t55 - t37;
-    let t113 = t111 - t40;
-    let t114 = t112 - t41;
-    let t115 = p[22] * t113;
-    let t116 = p[22] * t114;
-    let t117 = t115 - t42;
-    let t118 = t116 - t43;
-    let t119 = p[19] * t114;
-    let t120 = p[20] * t113;
-    let t121 = t119 - t120;
-    let t122 = t25 * t118;
-    let t123 = t28 * t117;
-    let t124 = t122 - t123;
-    let t125 = t121 + t124;
-    let t126 = t3 * t117;
-    let t127 = t1 * t118;
-    let t128 = t126 - t127;
-    let t129 = t1 * t117;
-    let t130 = t3 * t118;
-    let t131 = t129 + t130;
-    let t132 = t4 * t131;
-    let t133 = t5 * t128;
-    let t134 = t132 - t133;
-    let t135 = t121 + t134;
-    let t136 = t109 + t131;
-    let t137 = t110 + t135;
-    let t138 = t22 * t136;
-    let t139 = t137 + t138;
-    let t140 = t47 + t139;
-    let t141 = t51 + t125;
-    let t142 = tau[0] - t140;
-    let t143 = tau[1] - t141;
-    let t144 = 1.0 / t83;
-    let t145 = t108 * t144;
-    let t146 = t145 * t145;
-    let t147 = t83 * t146;
-    let t148 = t96 - t147;
-    let t149 = 1.0 / t148;
-    let t150 = t142 * t145;
-    let t151 = t143 - t150;
-    let t152 = t149 * t151;
-    let t153 = t142 * t144;
-    let t154 = t145 * t152;
-    let t155 = t153 - t154;
-    let t156 = t0 * p[6];
-    let t157 = t2 * p[7];
-    let t158 = t156 + t157;
-    let t159 = t0 * p[9];
-    let t160 = t158 + t159;
-    let t161 = t2 * qd[0];
-    let t162 = t0 * qd[0];
-    let t163 = qd[0] * t162;
-    let t164 = qd[0] * t161;
-    let t165 = t0 * qd[1];
-    let t166 = t2 * qd[1];
-    let t167 = qd[1] * t161;
-    let t168 = qd[1] * t162;
-    let t169 = t8 * p[19];
-    let t170 = t11 * p[20];
-    let t171 = t169 - t170;
-    let t172 = t11 * p[19];
-    let t173 = t8 * p[20];
-    let t174 = t172 + t173;
-    let t175 = t15 * p[22];
-    let t176 = t19 * p[22];
-    let t177 = t171 + t175;
-    let t178 = t174 + t176;
-    let t179 = p[22] * t165;
-    let t180 = p[22] * t166;
-    let t181 = t38 * t178;
-    let t182 = t38 * t177;
-    let t183 = t179 - t181;
-    let t184 = t182 - t180;
-    let t185 = t38 * t184;
-    let t186 = t38 * t183;
-    let t187 = t165 * t177;
-    let t188 = t166 * t178;
-    let t189 = t187 - t188;
-    let t190 = t189 + t189;
-    let t191 = t160 + t178;
-    let t192 = t0 * p[22];
-    let t193 = t2 * p[22];
-    let t194 = t192 - t178;
-    let t195 = t177 - t193;
-    let t196 = t2 * t183;
-    let t197 = t0 * t184;
-    let t198 = t196 + t197;
-    let t199 = 2.0 * t198;
-    let t200 = t190 - t199;
-    let t201 = 9.81 * t191;
-    let t202 = 9.81 * t194;
-    let t203 = 2.0 * t161;
-    let t204 = 2.0 * t162;
-    let t205 = t194 * t203;
-    let t206 = t195 * t204;
-    let t207 = t205 + t206;
-    let t208 = t200 + t207;
-    let t209 = t177 * t204;
-    let t210 = t178 * t203;
-    let t211 = t209 - t210;
-    let t212 = t190 + t211;
-    let t213 = p[11] + t190;
-    let t214 = p[24] + t208;
-    let t215 = t146 * t149;
-    let t216 = t144 + t215;
-    let t217 = t145 * t149;
-    let t218 = -t217;
-    let t219 = t152 + t155;
-    let t220 = t2 * t155;
-    let t221 = t0 * t155;
-    let t222 = 9.81 + t220;
-    let t223 = t222 - t163;
-    let t224 = t164 + t221;
-    let t225 = t0 * t152;
-    let t226 = t2 * t152;
-    let t227 = 9.81 - t226;
-    let t228 = t167 + t225;
-    let t229 = t168 + t227;
-    let t230 = p[22] * t228;
-    let t231 = p[22] * t229;
-    let t232 = t178 * t219;
-    let t233 = t177 * t219;
-    let t234 = t230 - t232;
-    let t235 = t231 + t233;
-    let t236 = t234 - t185;
-    let t237 = t186 + t235;
-    let t238 = t194 * t223;
-    let t239 = t195 * t224;
-    let t240 = t238 + t239;
-    let t241 = t177 * t224;
-    let t242 = t178 * t223;
-    let t243 = t241 - t242;
-    let t244 = t0 * t237;
-    let t245 = t2 * t236;
-    let t246 = t244 + t245;
-    let t247 = t243 + t246;
-    let t248 = t201 * t216;
-    let t249 = t202 * t217;
-    let t250 = t248 + t249;
-    let t251 = t216 * t247;
-    let t252 = t217 * t240;
-    let t253 = t251 - t252;
-    let t254 = -t253;
-    let t255 = t201 * t217;
-    let t256 = t149 * t202;
-    let t257 = t255 + t256;
-    let t258 = -t257;
-    let t259 = t217 * t247;
-    let t260 = t149 * t240;
-    let t261 = t260 - t259;
-    let t262 = -t261;
-    let t263 = t213 * t216;
-    let t264 = t200 * t217;
-    let t265 = t263 - t264;
-    let t266 = -t265;
-    let t267 = t212 * t216;
-    let t268 = t214 * t217;
-    let t269 = t267 - t268;
-    let t270 = -t269;
-    let t271 = t213 * t217;
-    let t272 = t149 * t200;
-    let t273 = t272 - t271;
-    let t274 = -t273;
-    let t275 = t212 * t217;
-    let t276 = t149 * t214;
-    let t277 = t276 - t275;
-    let t278 = -t277;
-    if t83 > 0.0 && t148 > 0.0 {
+    let t62 = p[23] + t61;
+    let t63 = t1 * t58;
+    let t64 = t35 + t63;
+    let t65 = t3 * t58;
+    let t66 = t65 - t32;
+    let t67 = t4 * t66;
+    let t68 = t5 * t64;
+    let t69 = t67 + t68;
+    let t70 = t59 + t69;
+    let t71 = t66 + t70;
+    let t72 = t27 - t10;
+    let t73 = t28 - t11;
+    let t74 = t12 + t29;
+    let t75 = t30 - t13;
+    let t76 = t74 - t16;
+    let t77 = p[22] * t76;
+    let t78 = p[22] * t75;
+    let t79 = t77 - t17;
+    let t80 = t78 - t18;
+    let t81 = p[19] * t75;
+    let t82 = p[20] * t76;
+    let t83 = t81 - t82;
+    let t84 = 0.8 * t80;
+    let t85 = t83 + t84;
+    let t86 = t3 * t79;
+    let t87 = t1 * t80;
+    let t88 = t86 - t87;
+    let t89 = t1 * t79;
+    let t90 = t3 * t80;
+    let t91 = t89 + t90;
+    let t92 = t4 * t91;
+    let t93 = t5 * t88;
+    let t94 = t92 - t93;
+    let t95 = t83 + t94;
+    let t96 = t72 + t91;
+    let t97 = t73 + t95;
+    let t98 = t96 + t97;
+    let t99 = t22 + t98;
+    let t100 = t26 + t85;
+    let t101 = tau[0] - t99;
+    let t102 = tau[1] - t100;
+    let t103 = 1.0 / t55;
+    let t104 = t71 * t103;
+    let t105 = t104 * t104;
+    let t106 = t55 * t105;
+    let t107 = t62 - t106;
+    let t108 = 1.0 / t107;
+    let t109 = t101 * t104;
+    let t110 = t102 - t109;
+    let t111 = t108 * t110;
+    let t112 = t101 * t103;
+    let t113 = t104 * t111;
+    let t114 = t112 - t113;
+    let t115 = 1.0 + t4;
+    let t116 = t3 * t115;
+    let t117 = t1 * t115;
+    let t118 = t1 * t5;
+    let t119 = t116 + t118;
+    let t120 = t3 * t5;
+    let t121 = t117 - t120;
+    let t122 = p[20] * t119;
+    let t123 = p[19] * t121;
+    let t124 = t122 + t123;
+    let t125 = p[22] * t119;
+    let t126 = p[19] + t125;
+    let t127 = p[22] * t121;
+    let t128 = t127 - p[20];
+    let t129 = 0.8 * t128;
+    let t130 = t124 + t129;
+    let t131 = t14 * t130;
+    let t132 = t131 + t131;
+    let t133 = p[11] - t132;
+    let t134 = t3 * t126;
+    let t135 = t9 * t126;
+    let t136 = t1 * t126;
+    let t137 = t1 * t128;
+    let t138 = t134 + t137;
+    let t139 = t9 * t128;
+    let t140 = t3 * t128;
+    let t141 = t140 - t136;
+    let t142 = t141 - p[7];
+    let t143 = p[6] + t138;
+    let t144 = p[9] + t143;
+    let t145 = p[7] + t142;
+    let t146 = qd[0] * t145;
+    let t147 = t133 - t146;
+    let t148 = t147 - t146;
+    let t149 = 9.81 * t144;
+    let t150 = 9.81 * t142;
+    let t151 = t0 * t149;
+    let t152 = t2 * t150;
+    let t153 = t152 - t151;
+    let t154 = t9 * t58;
+    let t155 = p[20] * t9;
+    let t156 = qd[0] * t64;
+    let t157 = t156 + t156;
+    let t158 = 9.81 * t66;
+    let t159 = 9.81 * t64;
+    let t160 = t0 * t158;
+    let t161 = t2 * t159;
+    let t162 = t160 + t161;
+    let t163 = t105 * t108;
+    let t164 = t103 + t163;
+    let t165 = t104 * t108;
+    let t166 = -t165;
+    let t167 = t7 + t114;
+    let t168 = t1 * t167;
+    let t169 = t12 + t168;
+    let t170 = t3 * t167;
+    let t171 = t170 - t13;
+    let t172 = t111 + t114;
+    let t173 = 0.8 * t172;
+    let t174 = t169 - t16;
+    let t175 = t171 + t173;
+    let t176 = p[22] * t174;
+    let t177 = p[22] * t175;
+    let t178 = p[20] * t172;
+    let t179 = t17 + t178;
+    let t180 = p[19] * t172;
+    let t181 = t180 - t18;
+    let t182 = t176 - t179;
+    let t183 = t177 + t181;
+    let t184 = t3 * t182;
+    let t185 = t1 * t183;
+    let t186 = t184 - t185;
+    let t187 = t1 * t182;
+    let t188 = t3 * t183;
+    let t189 = t187 + t188;
+    let t190 = t115 * t183;
+    let t191 = t115 * t182;
+    let t192 = t5 * t183;
+    let t193 = t191 + t192;
+    let t194 = t5 * t182;
+    let t195 = t190 - t194;
+    let t196 = t126 * t167;
+    let t197 = t195 + t196;
+    let t198 = t193 - t135;
+    let t199 = t128 * t167;
+    let t200 = t198 + t199;
+    let t201 = t139 + t197;
+    let t202 = 0.8 * t186;
+    let t203 = t200 - t202;
+    let t204 = 0.8 * t189;
+    let t205 = t201 + t204;
+    let t206 = t1 * t205;
+    let t207 = t3 * t203;
+    let t208 = t207 - t206;
+    let t209 = t58 * t167;
+    let t210 = p[20] * t167;
+    let t211 = t154 + t210;
+    let t212 = t209 - t155;
+    let t213 = t1 * t212;
+    let t214 = t3 * t211;
+    let t215 = t213 + t214;
+    let t216 = t153 * t164;
+    let t217 = t162 * t165;
+    let t218 = t216 + t217;
+    let t219 = -t218;
+    let t220 = t164 * t208;
+    let t221 = t165 * t215;
+    let t222 = t220 + t221;
+    let t223 = -t222;
+    let t224 = t153 * t165;
+    let t225 = t108 * t162;
+    let t226 = t224 + t225;
+    let t227 = t165 * t208;
+    let t228 = t108 * t215;
+    let t229 = t227 + t228;
+    let t230 = t148 * t164;
+    let t231 = t157 * t165;
+    let t232 = t230 - t231;
+    let t233 = -t232;
+    let t234 = t132 * t164;
+    let t235 = p[24] * t165;
+    let t236 = t234 + t235;
+    let t237 = t148 * t165;
+    let t238 = t108 * t157;
+    let t239 = t238 - t237;
+    let t240 = -t239;
+    let t241 = t132 * t165;
+    let t242 = p[24] * t108;
+    let t243 = t241 + t242;
+    let t244 = -t243;
+    if t55 > 0.0 && t107 > 0.0 {
         (
-            [[t250, t254], [t258, t262]],
-            [[t266, t270], [t274, t278]],
-            [[t216, t218], [t218, t149]],
+            [[t219, t223], [t226, t229]],
+            [[t233, t236], [t240, t244]],
+            [[t164, t166], [t166, t108]],
         )
     } else {
         ([[f64::NAN; DOF]; DOF], [[f64::NAN; DOF]; DOF], [[f64::NAN; DOF]; DOF])
@@ -2065,7 +1780,7 @@ pub fn forward_dynamics_derivatives(
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 22 add, 36 mul, 2 neg, 2 sin, 2 cos (61 temporaries).
+/// Cost: 23 add, 29 mul, 5 neg, 2 sin, 2 cos (58 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn inverse_dynamics_derivatives_nominal(
@@ -2074,116 +1789,101 @@ pub fn inverse_dynamics_derivatives_nominal(
     qdd: &[f64; DOF],
 ) -> (JointMatrix, JointMatrix) {
     let ([t0, t1], [t2, t3]) = sin_cos_joints([q[0], q[1]]);
-    let t4 = t2 * t3;
-    let t5 = t0 * t1;
-    let t6 = t4 - t5;
-    let t7 = t2 * t1;
-    let t8 = t0 * t3;
-    let t9 = t7 + t8;
-    let t10 = qd[0] + qd[1];
-    let t11 = qdd[0] + qdd[1];
-    let t12 = t2 * qd[0];
-    let t13 = t0 * qd[0];
-    let t14 = t2 * qdd[0];
-    let t15 = t0 * qdd[0];
-    let t16 = 9.81 + t14;
-    let t17 = qd[0] * t13;
-    let t18 = qd[0] * t12;
-    let t19 = t16 - t17;
-    let t20 = t15 + t18;
-    let t21 = t0 * qd[1];
-    let t22 = t2 * qd[1];
-    let t23 = 2.0 * t12;
-    let t24 = 2.0 * t13;
-    let t25 = t0 * 1.9999999999999996;
-    let t26 = t6 * 0.4;
-    let t27 = t9 * 0.4;
-    let t28 = t10 * t27;
-    let t29 = t10 * t26;
-    let t30 = t11 * t27;
-    let t31 = t11 * t26;
-    let t32 = t10 * t29;
-    let t33 = t10 * t28;
-    let t34 = t30 + t32;
-    let t35 = t31 - t33;
-    let t36 = t25 + t27;
-    let t37 = 9.81 * t36;
-    let t38 = -t37;
-    let t39 = 9.81 * t27;
-    let t40 = -t39;
-    let t41 = t19 * t27;
-    let t42 = t20 * t26;
-    let t43 = t42 - t41;
-    let t44 = t0 * t35;
-    let t45 = t2 * t34;
-    let t46 = t44 - t45;
-    let t47 = t43 + t46;
-    let t48 = t21 * t26;
-    let t49 = t22 * t27;
-    let t50 = t48 - t49;
-    let t51 = t50 + t50;
-    let t52 = t2 * t28;
-    let t53 = t0 * t29;
+    let t4 = t3 * 0.8;
+    let t5 = t1 * 0.8;
+    let t6 = t0 * 9.81;
+    let t7 = t2 * 9.81;
+    let t8 = qd[0] * qd[0];
+    let t9 = t6 - t8;
+    let t10 = qdd[0] + t7;
+    let t11 = t3 * t9;
+    let t12 = t1 * t10;
+    let t13 = t11 + t12;
+    let t14 = qd[0] + qd[1];
+    let t15 = qdd[0] + qdd[1];
+    let t16 = t14 * t14;
+    let t17 = t3 * t6;
+    let t18 = t1 * t7;
+    let t19 = t17 + t18;
+    let t20 = t16 * 0.4;
+    let t21 = t15 * 0.4;
+    let t22 = t3 * t20;
+    let t23 = t1 * t21;
+    let t24 = t22 + t23;
+    let t25 = t1 * t20;
+    let t26 = t3 * t21;
+    let t27 = t26 - t25;
+    let t28 = qd[0] + qd[0];
+    let t29 = t1 * t28;
+    let t30 = t14 + t14;
+    let t31 = t6 * 2.0;
+    let t32 = t19 * 0.4;
+    let t33 = -t32;
+    let t34 = t31 + t32;
+    let t35 = -t34;
+    let t36 = t13 * 0.4;
+    let t37 = -t36;
+    let t38 = t25 - t26;
+    let t39 = t5 * t27;
+    let t40 = t4 * t24;
+    let t41 = t39 + t40;
+    let t42 = t5 * t38;
+    let t43 = t42 - t40;
+    let t44 = t41 + t43;
+    let t45 = t36 + t44;
+    let t46 = t24 + t45;
+    let t47 = -t46;
+    let t48 = 0.4 * t30;
+    let t49 = 0.4 * t29;
+    let t50 = t3 * t48;
+    let t51 = t1 * t48;
+    let t52 = t4 * t51;
+    let t53 = t5 * t50;
     let t54 = t53 - t52;
-    let t55 = 2.0 * t54;
-    let t56 = t51 - t55;
-    let t57 = t23 * t27;
-    let t58 = t24 * t26;
-    let t59 = t58 - t57;
-    let t60 = t56 + t59;
-    let t61 = t51 + t59;
-    let t62 = 0.5 + t51;
-    let t63 = 0.3 + t60;
-    ([[t38, t47], [t40, t43]], [[t62, t61], [t56, t63]])
+    let t55 = t49 + t54;
+    let t56 = t55 - t51;
+    let t57 = 0.5 + t56;
+    let t58 = t52 - t53;
+    let t59 = t51 + t58;
+    let t60 = -t59;
+    ([[t35, t47], [t33, t37]], [[t57, t60], [t49, 0.3]])
 }
 /// `mass_matrix_inverse(q, &PARAMS)` with the description's parameters folded into the code.
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 16 add, 18 mul, 2 div, 1 neg, 2 sin, 2 cos (38 temporaries).
+/// Cost: 11 add, 11 mul, 2 div, 1 neg, 1 sin, 1 cos (26 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn mass_matrix_inverse_nominal(q: &[f64; DOF]) -> [[f64; DOF]; DOF] {
-    let ([t0, t1], [t2, t3]) = sin_cos_joints([q[0], q[1]]);
-    let t4 = t3 * 0.8;
-    let t5 = t1 * 0.8;
-    let t6 = t2 * t2;
-    let t7 = t0 * t0;
+    let ([t0, _], [t1, _]) = sin_cos_joints([q[1], 0.0]);
+    let t2 = t1 * 0.8;
+    let t3 = t0 * 0.8;
+    let t4 = t1 * 0.4;
+    let t5 = t0 * 0.4;
+    let t6 = t2 * t4;
+    let t7 = t3 * t5;
     let t8 = t6 + t7;
-    let t9 = t3 * t4;
-    let t10 = t1 * t5;
-    let t11 = t9 + t10;
-    let t12 = t3 * 0.4;
-    let t13 = t1 * 0.4;
-    let t14 = t4 * t12;
-    let t15 = t5 * t13;
-    let t16 = t14 + t15;
-    let t17 = t16 + t16;
-    let t18 = t17 - 0.46999999999999986;
-    let t19 = 1.9999999999999996 + t12;
-    let t20 = t18 - 2.4300000000000006;
-    let t21 = t8 * t19;
-    let t22 = t20 + t21;
-    let t23 = t21 + t22;
-    let t24 = t11 * 0.4;
-    let t25 = t24 - 0.46999999999999986;
-    let t26 = t24 + t25;
-    let t27 = 0.03 + t26;
-    let t28 = t16 + t25;
-    let t29 = t8 * t12;
-    let t30 = t28 + t29;
-    let t31 = 1.0 / t23;
-    let t32 = t30 * t31;
-    let t33 = t32 * t32;
-    let t34 = t23 * t33;
-    let t35 = t27 - t34;
-    let t36 = 1.0 / t35;
-    let t37 = t33 * t36;
-    let t38 = t31 + t37;
-    let t39 = t32 * t36;
-    let t40 = -t39;
-    if t23 > 0.0 && t35 > 0.0 {
-        [[t38, t40], [t40, t36]]
+    let t9 = t8 + t8;
+    let t10 = t9 - 0.4700000000000002;
+    let t11 = 2.0 + t4;
+    let t12 = t10 - 2.4299999999999997;
+    let t13 = t11 + t12;
+    let t14 = t11 + t13;
+    let t15 = t8 - 0.15000000000000013;
+    let t16 = t4 + t15;
+    let t17 = 1.0 / t14;
+    let t18 = t16 * t17;
+    let t19 = t18 * t18;
+    let t20 = t14 * t19;
+    let t21 = 0.19999999999999993 - t20;
+    let t22 = 1.0 / t21;
+    let t23 = t19 * t22;
+    let t24 = t17 + t23;
+    let t25 = t18 * t22;
+    let t26 = -t25;
+    if t14 > 0.0 && t21 > 0.0 {
+        [[t24, t26], [t26, t22]]
     } else {
         [[f64::NAN; DOF]; DOF]
     }
@@ -2192,7 +1892,7 @@ pub fn mass_matrix_inverse_nominal(q: &[f64; DOF]) -> [[f64; DOF]; DOF] {
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 68 add, 88 mul, 2 div, 6 neg, 2 sin, 2 cos, 2 sign (167 temporaries).
+/// Cost: 55 add, 68 mul, 2 div, 6 neg, 2 sin, 2 cos, 2 sign (134 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn forward_dynamics_derivatives_nominal(
@@ -2203,175 +1903,142 @@ pub fn forward_dynamics_derivatives_nominal(
     let ([t0, t1], [t2, t3]) = sin_cos_joints([q[0], q[1]]);
     let t4 = t3 * 0.8;
     let t5 = t1 * 0.8;
-    let t6 = t2 * t2;
-    let t7 = t0 * t0;
-    let t8 = t6 + t7;
-    let t9 = t3 * t4;
-    let t10 = t1 * t5;
-    let t11 = t9 + t10;
-    let t12 = t1 * t4;
-    let t13 = t3 * t5;
-    let t14 = t13 - t12;
-    let t15 = t0 * 9.81;
-    let t16 = t2 * 9.81;
-    let t17 = qd[0] * qd[0];
-    let t18 = t8 * t17;
-    let t19 = t15 - t18;
-    let t20 = t3 * t19;
-    let t21 = t1 * t19;
-    let t22 = qd[0] + qd[1];
-    let t23 = t22 * t22;
-    let t24 = t14 * t23;
-    let t25 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
-    let t26 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
-    let t27 = t3 * t15;
-    let t28 = t1 * t16;
-    let t29 = t27 + t28;
-    let t30 = t3 * t16;
-    let t31 = t30 - t21;
-    let t32 = t31 - t24;
-    let t33 = t3 * 0.4;
-    let t34 = t1 * 0.4;
-    let t35 = t4 * t33;
-    let t36 = t5 * t34;
-    let t37 = t35 + t36;
-    let t38 = t37 + t37;
-    let t39 = t38 - 0.46999999999999986;
-    let t40 = 1.9999999999999996 + t33;
-    let t41 = t39 - 2.4300000000000006;
-    let t42 = t8 * t40;
+    let t6 = t0 * 9.81;
+    let t7 = t2 * 9.81;
+    let t8 = qd[0] * qd[0];
+    let t9 = t6 - t8;
+    let t10 = t3 * t9;
+    let t11 = t1 * t9;
+    let t12 = qd[0] + qd[1];
+    let t13 = t12 * t12;
+    let t14 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
+    let t15 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
+    let t16 = t3 * t6;
+    let t17 = t1 * t7;
+    let t18 = t16 + t17;
+    let t19 = t3 * t7;
+    let t20 = t19 - t11;
+    let t21 = t3 * 0.4;
+    let t22 = t1 * 0.4;
+    let t23 = t4 * t21;
+    let t24 = t5 * t22;
+    let t25 = t23 + t24;
+    let t26 = t25 + t25;
+    let t27 = t26 - 0.4700000000000002;
+    let t28 = 2.0 + t21;
+    let t29 = t27 - 2.4299999999999997;
+    let t30 = t28 + t29;
+    let t31 = t28 + t30;
+    let t32 = t25 - 0.15000000000000013;
+    let t33 = t21 + t32;
+    let t34 = t7 * 2.0;
+    let t35 = t13 * 0.4;
+    let t36 = t3 * t35;
+    let t37 = t1 * t35;
+    let t38 = qd[0] * 0.5;
+    let t39 = t14 * 0.2;
+    let t40 = t38 + t39;
+    let t41 = qd[1] * 0.3;
+    let t42 = t15 * 0.1;
     let t43 = t41 + t42;
-    let t44 = t42 + t43;
-    let t45 = t11 * 0.4;
-    let t46 = t45 - 0.46999999999999986;
-    let t47 = t45 + t46;
-    let t48 = 0.03 + t47;
-    let t49 = t37 + t46;
-    let t50 = t8 * t33;
-    let t51 = t49 + t50;
-    let t52 = t16 * 1.9999999999999996;
-    let t53 = t23 * 0.4;
-    let t54 = t14 * t53;
-    let t55 = t3 * t53;
-    let t56 = t1 * t53;
-    let t57 = qd[0] * 0.5;
-    let t58 = t25 * 0.2;
-    let t59 = t57 + t58;
-    let t60 = qd[1] * 0.3;
-    let t61 = t26 * 0.1;
-    let t62 = t60 + t61;
-    let t63 = t32 * 0.4;
-    let t64 = t54 + t63;
-    let t65 = t4 * t56;
-    let t66 = t5 * t55;
-    let t67 = t66 - t65;
-    let t68 = t63 + t67;
-    let t69 = t52 + t68;
-    let t70 = t8 * t56;
-    let t71 = t69 - t70;
-    let t72 = t59 + t71;
-    let t73 = t62 + t64;
-    let t74 = tau[0] - t72;
-    let t75 = tau[1] - t73;
-    let t76 = 1.0 / t44;
-    let t77 = t51 * t76;
-    let t78 = t77 * t77;
-    let t79 = t44 * t78;
-    let t80 = t48 - t79;
-    let t81 = 1.0 / t80;
-    let t82 = t74 * t77;
-    let t83 = t75 - t82;
-    let t84 = t81 * t83;
-    let t85 = t74 * t76;
-    let t86 = t77 * t84;
-    let t87 = t85 - t86;
-    let t88 = qd[0] + qd[0];
-    let t89 = t8 * t88;
+    let t44 = t20 * 0.4;
+    let t45 = t4 * t37;
+    let t46 = t5 * t36;
+    let t47 = t46 - t45;
+    let t48 = t44 + t47;
+    let t49 = t34 + t48;
+    let t50 = t49 - t37;
+    let t51 = t40 + t50;
+    let t52 = t43 + t44;
+    let t53 = tau[0] - t51;
+    let t54 = tau[1] - t52;
+    let t55 = 1.0 / t31;
+    let t56 = t33 * t55;
+    let t57 = t56 * t56;
+    let t58 = t31 * t57;
+    let t59 = 0.19999999999999993 - t58;
+    let t60 = 1.0 / t59;
+    let t61 = t53 * t56;
+    let t62 = t54 - t61;
+    let t63 = t60 * t62;
+    let t64 = t53 * t55;
+    let t65 = t56 * t63;
+    let t66 = t64 - t65;
+    let t67 = qd[0] + qd[0];
+    let t68 = t1 * t67;
+    let t69 = t12 + t12;
+    let t70 = t6 * 2.0;
+    let t71 = t18 * 0.4;
+    let t72 = t70 + t71;
+    let t73 = 0.4 * t69;
+    let t74 = 0.4 * t68;
+    let t75 = t3 * t73;
+    let t76 = t1 * t73;
+    let t77 = t4 * t76;
+    let t78 = t5 * t75;
+    let t79 = t78 - t77;
+    let t80 = t74 + t79;
+    let t81 = t80 - t76;
+    let t82 = 0.5 + t81;
+    let t83 = t77 - t78;
+    let t84 = t76 + t83;
+    let t85 = t57 * t60;
+    let t86 = t55 + t85;
+    let t87 = t56 * t60;
+    let t88 = -t87;
+    let t89 = t7 + t66;
     let t90 = t1 * t89;
-    let t91 = t22 + t22;
-    let t92 = t14 * t91;
-    let t93 = t90 - t92;
-    let t94 = t15 * 1.9999999999999996;
-    let t95 = t29 * 0.4;
-    let t96 = t94 + t95;
-    let t97 = 0.4 * t91;
-    let t98 = 0.4 * t93;
-    let t99 = t14 * t97;
-    let t100 = t98 + t99;
-    let t101 = t3 * t97;
-    let t102 = t1 * t97;
-    let t103 = t4 * t102;
-    let t104 = t5 * t101;
-    let t105 = t104 - t103;
+    let t91 = t10 + t90;
+    let t92 = t63 + t66;
+    let t93 = 0.4 * t92;
+    let t94 = t1 * t93;
+    let t95 = t36 + t94;
+    let t96 = t3 * t93;
+    let t97 = t96 - t37;
+    let t98 = 0.4 * t91;
+    let t99 = t37 - t96;
+    let t100 = t5 * t97;
+    let t101 = t4 * t95;
+    let t102 = t100 + t101;
+    let t103 = t5 * t99;
+    let t104 = t103 - t101;
+    let t105 = t102 + t104;
     let t106 = t98 + t105;
-    let t107 = t8 * t102;
-    let t108 = t106 - t107;
-    let t109 = 0.5 + t108;
-    let t110 = 0.4 * t92;
-    let t111 = t99 - t110;
-    let t112 = t103 - t104;
-    let t113 = t110 + t112;
-    let t114 = t107 + t113;
-    let t115 = 0.3 + t111;
-    let t116 = t78 * t81;
-    let t117 = t76 + t116;
-    let t118 = t77 * t81;
-    let t119 = -t118;
-    let t120 = t8 * t87;
-    let t121 = t16 + t120;
-    let t122 = t1 * t121;
-    let t123 = t20 + t122;
-    let t124 = t84 + t87;
-    let t125 = 0.4 * t124;
-    let t126 = t1 * t125;
-    let t127 = t55 + t126;
-    let t128 = t3 * t125;
-    let t129 = t128 - t56;
-    let t130 = 0.4 * t123;
-    let t131 = t56 - t128;
-    let t132 = t5 * t129;
-    let t133 = t4 * t127;
-    let t134 = t132 + t133;
-    let t135 = t5 * t131;
-    let t136 = t135 - t133;
-    let t137 = t134 + t136;
-    let t138 = t130 + t137;
-    let t139 = t8 * t127;
-    let t140 = t138 + t139;
-    let t141 = t96 * t117;
-    let t142 = t95 * t118;
-    let t143 = t142 - t141;
-    let t144 = -t143;
-    let t145 = t117 * t140;
-    let t146 = t118 * t130;
-    let t147 = t146 - t145;
-    let t148 = -t147;
-    let t149 = t96 * t118;
-    let t150 = t81 * t95;
-    let t151 = t150 - t149;
-    let t152 = t118 * t140;
-    let t153 = t81 * t130;
-    let t154 = t153 - t152;
-    let t155 = t109 * t117;
-    let t156 = t100 * t118;
-    let t157 = t155 - t156;
-    let t158 = -t157;
-    let t159 = t114 * t117;
-    let t160 = t115 * t118;
-    let t161 = t159 + t160;
-    let t162 = t109 * t118;
-    let t163 = t81 * t100;
-    let t164 = t163 - t162;
-    let t165 = -t164;
-    let t166 = t114 * t118;
-    let t167 = t81 * t115;
-    let t168 = t166 + t167;
-    let t169 = -t168;
-    if t44 > 0.0 && t80 > 0.0 {
+    let t107 = t95 + t106;
+    let t108 = t72 * t86;
+    let t109 = t71 * t87;
+    let t110 = t109 - t108;
+    let t111 = -t110;
+    let t112 = t86 * t107;
+    let t113 = t87 * t98;
+    let t114 = t113 - t112;
+    let t115 = -t114;
+    let t116 = t72 * t87;
+    let t117 = t60 * t71;
+    let t118 = t117 - t116;
+    let t119 = t87 * t107;
+    let t120 = t60 * t98;
+    let t121 = t120 - t119;
+    let t122 = t82 * t86;
+    let t123 = t74 * t87;
+    let t124 = t122 - t123;
+    let t125 = -t124;
+    let t126 = t84 * t86;
+    let t127 = 0.3 * t87;
+    let t128 = t126 + t127;
+    let t129 = t82 * t87;
+    let t130 = t60 * t74;
+    let t131 = t130 - t129;
+    let t132 = -t131;
+    let t133 = t84 * t87;
+    let t134 = 0.3 * t60;
+    let t135 = t133 + t134;
+    let t136 = -t135;
+    if t31 > 0.0 && t59 > 0.0 {
         (
-            [[t144, t148], [t151, t154]],
-            [[t158, t161], [t165, t169]],
-            [[t117, t119], [t119, t81]],
+            [[t111, t115], [t118, t121]],
+            [[t125, t128], [t132, t136]],
+            [[t86, t88], [t88, t60]],
         )
     } else {
         ([[f64::NAN; DOF]; DOF], [[f64::NAN; DOF]; DOF], [[f64::NAN; DOF]; DOF])
