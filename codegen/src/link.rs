@@ -73,6 +73,8 @@ pub(crate) struct LinkGeometry {
     pub axis: V3,
     /// The position of `o_i` in frame i-1.
     pub origin_in_parent: V3,
+    /// Whether `offset` is written in frame i (standard DH), not in frame i-1.
+    pub offset_in_child: bool,
 }
 
 /// Per link: the rotation from frame i-1, the origin offset and the joint
@@ -99,6 +101,7 @@ pub(crate) fn link_geometry(g: &mut Graph, robot: &Robot, q: &[Id]) -> Vec<LinkG
                     offset: [a, g.mul(d, sa), g.mul(d, ca)],
                     axis: f.r[2],
                     origin_in_parent: f.p,
+                    offset_in_child: true,
                 }
             } else {
                 LinkGeometry {
@@ -106,6 +109,7 @@ pub(crate) fn link_geometry(g: &mut Graph, robot: &Robot, q: &[Id]) -> Vec<LinkG
                     offset: f.p,
                     axis: [z0, z0, one],
                     origin_in_parent: f.p,
+                    offset_in_child: false,
                 }
             }
         })
@@ -115,8 +119,16 @@ pub(crate) fn link_geometry(g: &mut Graph, robot: &Robot, q: &[Id]) -> Vec<LinkG
 /// A force `f` and moment `n` about `o_{i+1}` in frame i+1, as force and
 /// moment about `o_i` in frame i: `R f` and `R n + p x (R f)`, with `(R, p)`
 /// the pose of frame i+1 in frame i (the backward pass of Newton-Euler).
+/// Where the offset is written in frame i+1 (standard DH, `offset = R^T p`)
+/// the moment is `R (n + offset x f)`: the cross product on the short offset
+/// `(a, d sin alpha, d cos alpha)`, not on `p`, which holds the joint angle.
 pub(crate) fn to_parent(g: &mut Graph, next: &LinkGeometry, f: V3, n: V3) -> (V3, V3) {
     let rf = rot(g, &next.r, f);
+    if next.offset_in_child {
+        let oxf = cross3(g, next.offset, f);
+        let m = add3(g, n, oxf);
+        return (rf, rot(g, &next.r, m));
+    }
     let rn = rot(g, &next.r, n);
     let pxf = cross3(g, next.origin_in_parent, rf);
     (rf, add3(g, rn, pxf))

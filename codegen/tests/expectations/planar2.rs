@@ -318,7 +318,7 @@ pub type JointMatrix = [[f64; DOF]; DOF];
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 24 add, 19 mul, 1 sin, 1 cos (44 temporaries).
+/// Cost: 21 add, 16 mul, 1 sin, 1 cos (38 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn mass_matrix(q: &[f64; DOF], p: &[f64; NUM_PARAMS]) -> [[f64; DOF]; DOF] {
@@ -357,16 +357,10 @@ pub fn mass_matrix(q: &[f64; DOF], p: &[f64; NUM_PARAMS]) -> [[f64; DOF]; DOF] {
     let t33 = 0.8 * t31;
     let t34 = t32 + t33;
     let t35 = p[23] + t34;
-    let t36 = t0 * t31;
-    let t37 = t8 + t36;
-    let t38 = t1 * t31;
-    let t39 = t38 - t5;
-    let t40 = t2 * t39;
-    let t41 = t3 * t37;
-    let t42 = t40 + t41;
-    let t43 = t32 + t42;
-    let t44 = t39 + t43;
-    [[t28, t44], [t44, t35]]
+    let t36 = t1 * t31;
+    let t37 = t36 - t5;
+    let t38 = t34 + t37;
+    [[t28, t38], [t38, t35]]
 }
 /// The Christoffel-symbol Coriolis matrix C(q, qd): dD/dt - 2C is skew-symmetric.
 ///
@@ -408,46 +402,37 @@ pub fn coriolis_matrix(
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 12 add, 22 mul, 2 sin, 2 cos (35 temporaries).
+/// Cost: 9 add, 16 mul, 2 sin, 2 cos (26 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn gravity_torques(q: &[f64; DOF], p: &[f64; NUM_PARAMS]) -> [f64; DOF] {
     let ([t0, t1], [t2, t3]) = sin_cos_joints([q[0], q[1]]);
-    let t4 = t3 * 0.8;
-    let t5 = t1 * 0.8;
-    let t6 = t0 * 9.81;
-    let t7 = t2 * 9.81;
-    let t8 = p[9] * t7;
-    let t9 = p[6] * t7;
-    let t10 = p[7] * t6;
-    let t11 = t9 - t10;
-    let t12 = t3 * t6;
-    let t13 = t1 * t7;
-    let t14 = t12 + t13;
-    let t15 = t1 * t6;
-    let t16 = t3 * t7;
-    let t17 = t16 - t15;
-    let t18 = p[22] * t14;
-    let t19 = p[22] * t17;
-    let t20 = p[19] * t17;
-    let t21 = p[20] * t14;
-    let t22 = t20 - t21;
-    let t23 = 0.8 * t19;
-    let t24 = t22 + t23;
-    let t25 = t3 * t18;
-    let t26 = t1 * t19;
-    let t27 = t25 - t26;
-    let t28 = t1 * t18;
-    let t29 = t3 * t19;
-    let t30 = t28 + t29;
-    let t31 = t4 * t30;
-    let t32 = t5 * t27;
-    let t33 = t31 - t32;
-    let t34 = t22 + t33;
-    let t35 = t8 + t30;
-    let t36 = t11 + t34;
-    let t37 = t35 + t36;
-    [t37, t24]
+    let t4 = t0 * 9.81;
+    let t5 = t2 * 9.81;
+    let t6 = p[9] * t5;
+    let t7 = p[6] * t5;
+    let t8 = p[7] * t4;
+    let t9 = t7 - t8;
+    let t10 = t3 * t4;
+    let t11 = t1 * t5;
+    let t12 = t10 + t11;
+    let t13 = t1 * t4;
+    let t14 = t3 * t5;
+    let t15 = t14 - t13;
+    let t16 = p[22] * t12;
+    let t17 = p[22] * t15;
+    let t18 = p[19] * t15;
+    let t19 = p[20] * t12;
+    let t20 = t18 - t19;
+    let t21 = 0.8 * t17;
+    let t22 = t20 + t21;
+    let t23 = t1 * t16;
+    let t24 = t3 * t17;
+    let t25 = t23 + t24;
+    let t26 = t6 + t25;
+    let t27 = t9 + t22;
+    let t28 = t26 + t27;
+    [t28, t22]
 }
 /// Friction `FV qd + FC sign(qd)`, sign(0) = 0.
 ///
@@ -471,7 +456,7 @@ pub fn friction_torques(qd: &[f64; DOF], p: &[f64; NUM_PARAMS]) -> [f64; DOF] {
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 32 add, 40 mul, 2 sin, 2 cos, 2 sign (75 temporaries).
+/// Cost: 29 add, 34 mul, 2 sin, 2 cos, 2 sign (66 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn inverse_dynamics(
@@ -481,87 +466,78 @@ pub fn inverse_dynamics(
     p: &[f64; NUM_PARAMS],
 ) -> [f64; DOF] {
     let ([t0, t1], [t2, t3]) = sin_cos_joints([q[0], q[1]]);
-    let t4 = t3 * 0.8;
-    let t5 = t1 * 0.8;
-    let t6 = t0 * 9.81;
-    let t7 = t2 * 9.81;
-    let t8 = qd[0] * qd[0];
-    let t9 = t6 - t8;
-    let t10 = qdd[0] + t7;
-    let t11 = p[9] * t10;
-    let t12 = qdd[0] * p[6];
-    let t13 = p[7] * t8;
-    let t14 = t12 - t13;
-    let t15 = t11 + t14;
-    let t16 = qdd[0] * p[5];
-    let t17 = p[6] * t10;
-    let t18 = p[7] * t9;
-    let t19 = t17 - t18;
-    let t20 = t16 + t19;
-    let t21 = t3 * t9;
-    let t22 = t1 * t10;
-    let t23 = t21 + t22;
-    let t24 = t1 * t9;
-    let t25 = t3 * t10;
-    let t26 = t25 - t24;
-    let t27 = qd[0] + qd[1];
-    let t28 = qdd[0] + qdd[1];
-    let t29 = t27 * t27;
-    let t30 = 0.8 * t29;
-    let t31 = 0.8 * t28;
-    let t32 = t23 - t30;
-    let t33 = t26 + t31;
-    let t34 = p[22] * t32;
-    let t35 = p[22] * t33;
-    let t36 = p[19] * t29;
-    let t37 = p[20] * t28;
-    let t38 = t36 + t37;
-    let t39 = p[19] * t28;
-    let t40 = p[20] * t29;
-    let t41 = t39 - t40;
-    let t42 = t34 - t38;
-    let t43 = t35 + t41;
-    let t44 = p[18] * t28;
-    let t45 = p[19] * t33;
-    let t46 = p[20] * t32;
-    let t47 = t45 - t46;
-    let t48 = t44 + t47;
-    let t49 = 0.8 * t43;
-    let t50 = t48 + t49;
-    let t51 = t3 * t42;
-    let t52 = t1 * t43;
-    let t53 = t51 - t52;
-    let t54 = t1 * t42;
-    let t55 = t3 * t43;
+    let t4 = t0 * 9.81;
+    let t5 = t2 * 9.81;
+    let t6 = qd[0] * qd[0];
+    let t7 = t4 - t6;
+    let t8 = qdd[0] + t5;
+    let t9 = p[9] * t8;
+    let t10 = qdd[0] * p[6];
+    let t11 = p[7] * t6;
+    let t12 = t10 - t11;
+    let t13 = t9 + t12;
+    let t14 = qdd[0] * p[5];
+    let t15 = p[6] * t8;
+    let t16 = p[7] * t7;
+    let t17 = t15 - t16;
+    let t18 = t14 + t17;
+    let t19 = t3 * t7;
+    let t20 = t1 * t8;
+    let t21 = t19 + t20;
+    let t22 = t1 * t7;
+    let t23 = t3 * t8;
+    let t24 = t23 - t22;
+    let t25 = qd[0] + qd[1];
+    let t26 = qdd[0] + qdd[1];
+    let t27 = t25 * t25;
+    let t28 = 0.8 * t27;
+    let t29 = 0.8 * t26;
+    let t30 = t21 - t28;
+    let t31 = t24 + t29;
+    let t32 = p[22] * t30;
+    let t33 = p[22] * t31;
+    let t34 = p[19] * t27;
+    let t35 = p[20] * t26;
+    let t36 = t34 + t35;
+    let t37 = p[19] * t26;
+    let t38 = p[20] * t27;
+    let t39 = t37 - t38;
+    let t40 = t32 - t36;
+    let t41 = t33 + t39;
+    let t42 = p[18] * t26;
+    let t43 = p[19] * t31;
+    let t44 = p[20] * t30;
+    let t45 = t43 - t44;
+    let t46 = t42 + t45;
+    let t47 = 0.8 * t41;
+    let t48 = t46 + t47;
+    let t49 = t1 * t40;
+    let t50 = t3 * t41;
+    let t51 = t49 + t50;
+    let t52 = t13 + t51;
+    let t53 = t18 + t48;
+    let t54 = t52 + t53;
+    let t55 = qdd[0] * p[10];
     let t56 = t54 + t55;
-    let t57 = t4 * t56;
-    let t58 = t5 * t53;
-    let t59 = t57 - t58;
-    let t60 = t48 + t59;
-    let t61 = t15 + t56;
-    let t62 = t20 + t60;
-    let t63 = t61 + t62;
-    let t64 = qdd[0] * p[10];
-    let t65 = t63 + t64;
-    let t66 = qd[0] * p[11];
-    let t67 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
-    let t68 = p[12] * t67;
-    let t69 = t66 + t68;
-    let t70 = t65 + t69;
-    let t71 = qdd[1] * p[23];
-    let t72 = t50 + t71;
-    let t73 = qd[1] * p[24];
-    let t74 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
-    let t75 = p[25] * t74;
-    let t76 = t73 + t75;
-    let t77 = t72 + t76;
-    [t70, t77]
+    let t57 = qd[0] * p[11];
+    let t58 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
+    let t59 = p[12] * t58;
+    let t60 = t57 + t59;
+    let t61 = t56 + t60;
+    let t62 = qdd[1] * p[23];
+    let t63 = t48 + t62;
+    let t64 = qd[1] * p[24];
+    let t65 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
+    let t66 = p[25] * t65;
+    let t67 = t64 + t66;
+    let t68 = t63 + t67;
+    [t61, t68]
 }
 /// The regressor Y(q, qd, qdd): `Y p = inverse_dynamics(q, qd, qdd, p)`.
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 25 add, 27 mul, 3 neg, 2 sin, 2 cos, 2 sign (58 temporaries).
+/// Cost: 18 add, 17 mul, 3 neg, 2 sin, 2 cos, 2 sign (41 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn regressor(
@@ -570,63 +546,46 @@ pub fn regressor(
     qdd: &[f64; DOF],
 ) -> [[f64; NUM_PARAMS]; DOF] {
     let ([t0, t1], [t2, t3]) = sin_cos_joints([q[0], q[1]]);
-    let t4 = t3 * 0.8;
-    let t5 = t1 * 0.8;
-    let t6 = t0 * 9.81;
-    let t7 = t2 * 9.81;
-    let t8 = qd[0] * qd[0];
-    let t9 = t6 - t8;
-    let t10 = qdd[0] + t7;
-    let t11 = t3 * t9;
-    let t12 = t1 * t10;
-    let t13 = t11 + t12;
-    let t14 = t1 * t9;
-    let t15 = t3 * t10;
-    let t16 = t15 - t14;
-    let t17 = qd[0] + qd[1];
-    let t18 = qdd[0] + qdd[1];
-    let t19 = t17 * t17;
-    let t20 = 0.8 * t19;
-    let t21 = 0.8 * t18;
-    let t22 = t13 - t20;
-    let t23 = t16 + t21;
-    let t24 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
-    let t25 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
-    let t26 = qdd[0] + t10;
-    let t27 = t8 + t9;
-    let t28 = -t27;
-    let t29 = t3 * t18;
-    let t30 = t1 * t19;
-    let t31 = t29 - t30;
-    let t32 = t1 * t18;
-    let t33 = t3 * t19;
-    let t34 = t32 + t33;
-    let t35 = t21 + t23;
-    let t36 = t4 * t31;
-    let t37 = t5 * t34;
-    let t38 = t36 + t37;
-    let t39 = t23 + t38;
-    let t40 = t31 + t39;
-    let t41 = t20 + t22;
-    let t42 = -t41;
-    let t43 = t30 - t29;
-    let t44 = t4 * t34;
-    let t45 = t5 * t43;
-    let t46 = t44 + t45;
-    let t47 = t22 + t46;
-    let t48 = t34 + t47;
-    let t49 = -t48;
-    let t50 = t3 * t23;
-    let t51 = t1 * t22;
-    let t52 = t50 + t51;
-    let t53 = t1 * t23;
-    let t54 = t3 * t22;
-    let t55 = t54 - t53;
-    let t56 = 0.8 * t23;
-    let t57 = t4 * t52;
-    let t58 = t5 * t55;
-    let t59 = t57 - t58;
-    let t60 = t52 + t59;
+    let t4 = t0 * 9.81;
+    let t5 = t2 * 9.81;
+    let t6 = qd[0] * qd[0];
+    let t7 = t4 - t6;
+    let t8 = qdd[0] + t5;
+    let t9 = t3 * t7;
+    let t10 = t1 * t8;
+    let t11 = t9 + t10;
+    let t12 = t1 * t7;
+    let t13 = t3 * t8;
+    let t14 = t13 - t12;
+    let t15 = qd[0] + qd[1];
+    let t16 = qdd[0] + qdd[1];
+    let t17 = t15 * t15;
+    let t18 = 0.8 * t17;
+    let t19 = 0.8 * t16;
+    let t20 = t11 - t18;
+    let t21 = t14 + t19;
+    let t22 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
+    let t23 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
+    let t24 = qdd[0] + t8;
+    let t25 = t6 + t7;
+    let t26 = -t25;
+    let t27 = t3 * t16;
+    let t28 = t1 * t17;
+    let t29 = t27 - t28;
+    let t30 = t1 * t16;
+    let t31 = t3 * t17;
+    let t32 = t30 + t31;
+    let t33 = t19 + t21;
+    let t34 = t29 + t33;
+    let t35 = t18 + t20;
+    let t36 = -t35;
+    let t37 = t32 + t35;
+    let t38 = -t37;
+    let t39 = t3 * t21;
+    let t40 = t1 * t20;
+    let t41 = t39 + t40;
+    let t42 = 0.8 * t21;
+    let t43 = t41 + t42;
     [
         [
             0.0,
@@ -635,23 +594,23 @@ pub fn regressor(
             0.0,
             0.0,
             qdd[0],
+            t24,
             t26,
-            t28,
             0.0,
-            t10,
+            t8,
             qdd[0],
             qd[0],
-            t24,
+            t22,
             0.0,
             0.0,
             0.0,
             0.0,
             0.0,
-            t18,
-            t40,
-            t49,
+            t16,
+            t34,
+            t38,
             0.0,
-            t60,
+            t43,
             0.0,
             0.0,
             0.0,
@@ -675,14 +634,14 @@ pub fn regressor(
             0.0,
             0.0,
             0.0,
-            t18,
-            t35,
-            t42,
+            t16,
+            t33,
+            t36,
             0.0,
-            t56,
+            t42,
             qdd[1],
             qd[1],
-            t25,
+            t23,
         ],
     ]
 }
@@ -690,7 +649,7 @@ pub fn regressor(
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 76 add, 86 mul, 3 neg, 2 sin, 2 cos, 2 sign (168 temporaries).
+/// Cost: 55 add, 56 mul, 3 neg, 2 sin, 2 cos, 2 sign (117 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn regressor_slotine_li(
@@ -700,173 +659,122 @@ pub fn regressor_slotine_li(
     a: &[f64; DOF],
 ) -> [[f64; NUM_PARAMS]; DOF] {
     let ([t0, t1], [t2, t3]) = sin_cos_joints([q[0], q[1]]);
-    let t4 = t3 * 0.8;
-    let t5 = t1 * 0.8;
-    let t6 = t0 * 9.81;
-    let t7 = t2 * 9.81;
-    let t8 = qd[0] * qd[0];
-    let t9 = qd[0] + qd[1];
-    let t10 = t9 * t9;
-    let t11 = 0.8 * t10;
-    let t12 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
-    let t13 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
-    let t14 = t3 * t6;
-    let t15 = t1 * t7;
-    let t16 = t14 + t15;
-    let t17 = t1 * t6;
-    let t18 = t3 * t7;
-    let t19 = t18 - t17;
-    let t20 = qd[0] + v[0];
-    let t21 = qd[1] + v[1];
-    let t22 = a[0] * 2.0;
-    let t23 = a[1] * 2.0;
-    let t24 = t20 * t20;
-    let t25 = t3 * t24;
+    let t4 = t0 * 9.81;
+    let t5 = t2 * 9.81;
+    let t6 = qd[0] * qd[0];
+    let t7 = qd[0] + qd[1];
+    let t8 = t7 * t7;
+    let t9 = 0.8 * t8;
+    let t10 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
+    let t11 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
+    let t12 = t3 * t4;
+    let t13 = t1 * t5;
+    let t14 = t12 + t13;
+    let t15 = t1 * t4;
+    let t16 = t3 * t5;
+    let t17 = t16 - t15;
+    let t18 = qd[0] + v[0];
+    let t19 = qd[1] + v[1];
+    let t20 = a[0] * 2.0;
+    let t21 = a[1] * 2.0;
+    let t22 = t18 * t18;
+    let t23 = t3 * t22;
+    let t24 = t1 * t20;
+    let t25 = t24 - t23;
     let t26 = t1 * t22;
-    let t27 = t26 - t25;
-    let t28 = t1 * t24;
-    let t29 = t3 * t22;
-    let t30 = t28 + t29;
-    let t31 = t20 + t21;
-    let t32 = t22 + t23;
-    let t33 = t31 * t31;
-    let t34 = 0.8 * t33;
-    let t35 = 0.8 * t32;
-    let t36 = t27 - t34;
-    let t37 = t30 + t35;
-    let t38 = t3 * t8;
-    let t39 = t1 * t8;
-    let t40 = t11 + t38;
-    let t41 = v[0] * v[0];
-    let t42 = t3 * t41;
-    let t43 = t1 * t41;
-    let t44 = v[0] + v[1];
-    let t45 = t44 * t44;
-    let t46 = 0.8 * t45;
-    let t47 = t42 + t46;
-    let t48 = 0.5 * t22;
-    let t49 = t22 + t22;
-    let t50 = 0.5 * t49;
-    let t51 = t7 + t50;
-    let t52 = -t6;
-    let t53 = t7 + t48;
-    let t54 = t1 * t10;
-    let t55 = t3 * t10;
-    let t56 = t3 * t32;
-    let t57 = t1 * t33;
-    let t58 = t56 - t57;
-    let t59 = t1 * t32;
-    let t60 = t3 * t33;
-    let t61 = t59 + t60;
-    let t62 = t1 * t45;
-    let t63 = t3 * t45;
-    let t64 = 0.5 * t32;
-    let t65 = t35 + t37;
-    let t66 = t4 * t58;
-    let t67 = t5 * t61;
-    let t68 = t66 + t67;
-    let t69 = t37 + t68;
-    let t70 = t58 + t69;
-    let t71 = t4 * t54;
-    let t72 = t5 * t55;
-    let t73 = t72 - t71;
-    let t74 = t39 + t73;
-    let t75 = t74 - t54;
-    let t76 = t4 * t62;
-    let t77 = t5 * t63;
-    let t78 = t77 - t76;
-    let t79 = t43 + t78;
-    let t80 = t79 - t62;
-    let t81 = t70 - t75;
-    let t82 = t81 - t80;
+    let t27 = t3 * t20;
+    let t28 = t26 + t27;
+    let t29 = t18 + t19;
+    let t30 = t20 + t21;
+    let t31 = t29 * t29;
+    let t32 = 0.8 * t31;
+    let t33 = 0.8 * t30;
+    let t34 = t25 - t32;
+    let t35 = t28 + t33;
+    let t36 = t3 * t6;
+    let t37 = t1 * t6;
+    let t38 = t9 + t36;
+    let t39 = v[0] * v[0];
+    let t40 = t3 * t39;
+    let t41 = t1 * t39;
+    let t42 = v[0] + v[1];
+    let t43 = t42 * t42;
+    let t44 = 0.8 * t43;
+    let t45 = t40 + t44;
+    let t46 = 0.5 * t20;
+    let t47 = t20 + t20;
+    let t48 = 0.5 * t47;
+    let t49 = t5 + t48;
+    let t50 = -t4;
+    let t51 = t5 + t46;
+    let t52 = t1 * t8;
+    let t53 = t3 * t8;
+    let t54 = t3 * t30;
+    let t55 = t1 * t31;
+    let t56 = t54 - t55;
+    let t57 = t1 * t30;
+    let t58 = t3 * t31;
+    let t59 = t57 + t58;
+    let t60 = t1 * t43;
+    let t61 = t3 * t43;
+    let t62 = 0.5 * t30;
+    let t63 = t33 + t35;
+    let t64 = t56 + t63;
+    let t65 = t37 - t52;
+    let t66 = t41 - t60;
+    let t67 = t64 - t65;
+    let t68 = t67 - t66;
+    let t69 = 0.5 * t68;
+    let t70 = t17 + t69;
+    let t71 = t63 - t37;
+    let t72 = t71 - t41;
+    let t73 = 0.5 * t72;
+    let t74 = t17 + t73;
+    let t75 = t32 + t34;
+    let t76 = t59 + t75;
+    let t77 = t38 - t9;
+    let t78 = t77 - t53;
+    let t79 = t45 - t44;
+    let t80 = t79 - t61;
+    let t81 = t76 + t78;
+    let t82 = t80 + t81;
     let t83 = 0.5 * t82;
-    let t84 = t19 + t83;
-    let t85 = t65 - t39;
-    let t86 = t85 - t43;
-    let t87 = 0.5 * t86;
-    let t88 = t19 + t87;
-    let t89 = t34 + t36;
-    let t90 = t57 - t56;
-    let t91 = t4 * t61;
-    let t92 = t5 * t90;
+    let t84 = t14 + t83;
+    let t85 = -t84;
+    let t86 = t75 + t77;
+    let t87 = t79 + t86;
+    let t88 = 0.5 * t87;
+    let t89 = t14 + t88;
+    let t90 = -t89;
+    let t91 = t3 * t35;
+    let t92 = t1 * t34;
     let t93 = t91 + t92;
-    let t94 = t36 + t93;
-    let t95 = t61 + t94;
-    let t96 = t40 - t11;
-    let t97 = t4 * t55;
-    let t98 = t5 * t54;
-    let t99 = t97 + t98;
-    let t100 = t40 - t99;
-    let t101 = t100 - t55;
-    let t102 = t47 - t46;
-    let t103 = t4 * t63;
-    let t104 = t5 * t62;
+    let t94 = t3 * t37;
+    let t95 = t1 * t38;
+    let t96 = t3 * t41;
+    let t97 = t1 * t45;
+    let t98 = t3 * t17;
+    let t99 = t1 * t14;
+    let t100 = t98 + t99;
+    let t101 = 0.8 * t35;
+    let t102 = t93 + t101;
+    let t103 = 0.8 * t37;
+    let t104 = t94 - t95;
     let t105 = t103 + t104;
-    let t106 = t47 - t105;
-    let t107 = t106 - t63;
-    let t108 = t95 + t101;
-    let t109 = t107 + t108;
-    let t110 = 0.5 * t109;
-    let t111 = t16 + t110;
-    let t112 = -t111;
-    let t113 = t89 + t96;
-    let t114 = t102 + t113;
-    let t115 = 0.5 * t114;
-    let t116 = t16 + t115;
-    let t117 = -t116;
-    let t118 = t3 * t37;
-    let t119 = t1 * t36;
-    let t120 = t118 + t119;
-    let t121 = t1 * t37;
-    let t122 = t3 * t36;
-    let t123 = t122 - t121;
-    let t124 = t3 * t39;
-    let t125 = t1 * t40;
-    let t126 = t1 * t39;
-    let t127 = t3 * t40;
-    let t128 = t126 + t127;
-    let t129 = t3 * t43;
-    let t130 = t1 * t47;
-    let t131 = t1 * t43;
-    let t132 = t3 * t47;
-    let t133 = t131 + t132;
-    let t134 = t3 * t19;
-    let t135 = t1 * t16;
-    let t136 = t134 + t135;
-    let t137 = t1 * t19;
-    let t138 = t3 * t16;
-    let t139 = t138 - t137;
-    let t140 = 0.8 * t37;
-    let t141 = t4 * t120;
-    let t142 = t5 * t123;
-    let t143 = t141 - t142;
-    let t144 = t120 + t143;
-    let t145 = 0.8 * t39;
-    let t146 = t124 - t125;
-    let t147 = t4 * t146;
-    let t148 = t5 * t128;
-    let t149 = t147 + t148;
-    let t150 = t146 + t149;
-    let t151 = 0.8 * t43;
-    let t152 = t129 - t130;
-    let t153 = t4 * t152;
-    let t154 = t5 * t133;
-    let t155 = t153 + t154;
-    let t156 = t152 + t155;
-    let t157 = 0.8 * t19;
-    let t158 = t4 * t136;
-    let t159 = t5 * t139;
-    let t160 = t158 - t159;
-    let t161 = t136 + t160;
-    let t162 = t144 - t150;
-    let t163 = t162 - t156;
-    let t164 = 0.5 * t163;
-    let t165 = t161 + t164;
-    let t166 = t140 - t145;
-    let t167 = t166 - t151;
-    let t168 = 0.5 * t167;
-    let t169 = t157 + t168;
-    let t170 = 0.5 * t23;
+    let t106 = 0.8 * t41;
+    let t107 = t96 - t97;
+    let t108 = t106 + t107;
+    let t109 = 0.8 * t17;
+    let t110 = t100 + t109;
+    let t111 = t102 - t105;
+    let t112 = t111 - t108;
+    let t113 = 0.5 * t112;
+    let t114 = t110 + t113;
+    let t115 = t101 - t103;
+    let t116 = t115 - t106;
+    let t117 = 0.5 * t116;
+    let t118 = t109 + t117;
+    let t119 = 0.5 * t21;
     [
         [
             0.0,
@@ -874,24 +782,24 @@ pub fn regressor_slotine_li(
             0.0,
             0.0,
             0.0,
-            t48,
+            t46,
+            t49,
+            t50,
+            0.0,
             t51,
-            t52,
-            0.0,
-            t53,
-            t48,
+            t46,
             qd[0],
-            t12,
+            t10,
             0.0,
             0.0,
             0.0,
             0.0,
             0.0,
-            t64,
-            t84,
-            t112,
+            t62,
+            t70,
+            t85,
             0.0,
-            t165,
+            t114,
             0.0,
             0.0,
             0.0,
@@ -915,14 +823,14 @@ pub fn regressor_slotine_li(
             0.0,
             0.0,
             0.0,
-            t64,
-            t88,
-            t117,
+            t62,
+            t74,
+            t90,
             0.0,
-            t169,
-            t170,
+            t118,
+            t119,
             qd[1],
-            t13,
+            t11,
         ],
     ]
 }
@@ -930,26 +838,27 @@ pub fn regressor_slotine_li(
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 7 add, 2 mul (9 temporaries).
+/// Cost: 7 add, 3 mul (10 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn base_params(p: &[f64; NUM_PARAMS]) -> [f64; NUM_BASE_PARAMS] {
     let t0 = 0.8 * p[22];
     let t1 = p[19] + t0;
-    let t2 = p[5] - p[9];
-    let t3 = p[10] + t2;
-    let t4 = t3 - p[22];
-    let t5 = p[6] + p[9];
-    let t6 = p[22] + t5;
-    let t7 = p[22] * 0.6400000000000002;
-    let t8 = p[18] - t7;
-    [t4, t6, p[7], p[11], p[12], t8, t1, p[20], p[23], p[24], p[25]]
+    let t2 = p[22] * 0.9999999999999997;
+    let t3 = p[5] - p[9];
+    let t4 = p[10] + t3;
+    let t5 = t4 - t2;
+    let t6 = p[6] + p[9];
+    let t7 = p[22] + t6;
+    let t8 = p[22] * 0.6400000000000001;
+    let t9 = p[18] - t8;
+    [t5, t7, p[7], p[11], p[12], t9, t1, p[20], p[23], p[24], p[25]]
 }
 /// The base regressor: `base_regressor(q, qd, qdd) · base_params(p) = inverse_dynamics(q, qd, qdd, p)`.
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 21 add, 20 mul, 3 neg, 2 sin, 2 cos, 2 sign (47 temporaries).
+/// Cost: 16 add, 14 mul, 3 neg, 2 sin, 2 cos, 2 sign (36 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn base_regressor(
@@ -958,62 +867,51 @@ pub fn base_regressor(
     qdd: &[f64; DOF],
 ) -> [[f64; NUM_BASE_PARAMS]; DOF] {
     let ([t0, t1], [t2, t3]) = sin_cos_joints([q[0], q[1]]);
-    let t4 = t3 * 0.8;
-    let t5 = t1 * 0.8;
-    let t6 = t0 * 9.81;
-    let t7 = t2 * 9.81;
-    let t8 = qd[0] * qd[0];
-    let t9 = t6 - t8;
-    let t10 = qdd[0] + t7;
-    let t11 = t3 * t9;
-    let t12 = t1 * t10;
-    let t13 = t11 + t12;
-    let t14 = t1 * t9;
-    let t15 = t3 * t10;
-    let t16 = t15 - t14;
-    let t17 = qd[0] + qd[1];
-    let t18 = qdd[0] + qdd[1];
-    let t19 = t17 * t17;
-    let t20 = 0.8 * t19;
-    let t21 = 0.8 * t18;
-    let t22 = t13 - t20;
-    let t23 = t16 + t21;
-    let t24 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
-    let t25 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
-    let t26 = qdd[0] + t10;
-    let t27 = t8 + t9;
-    let t28 = -t27;
-    let t29 = t3 * t18;
-    let t30 = t1 * t19;
-    let t31 = t29 - t30;
-    let t32 = t1 * t18;
-    let t33 = t3 * t19;
-    let t34 = t32 + t33;
-    let t35 = t21 + t23;
-    let t36 = t4 * t31;
-    let t37 = t5 * t34;
-    let t38 = t36 + t37;
-    let t39 = t23 + t38;
-    let t40 = t31 + t39;
-    let t41 = t20 + t22;
-    let t42 = -t41;
-    let t43 = t30 - t29;
-    let t44 = t4 * t34;
-    let t45 = t5 * t43;
-    let t46 = t44 + t45;
-    let t47 = t22 + t46;
-    let t48 = t34 + t47;
-    let t49 = -t48;
+    let t4 = t0 * 9.81;
+    let t5 = t2 * 9.81;
+    let t6 = qd[0] * qd[0];
+    let t7 = t4 - t6;
+    let t8 = qdd[0] + t5;
+    let t9 = t3 * t7;
+    let t10 = t1 * t8;
+    let t11 = t9 + t10;
+    let t12 = t1 * t7;
+    let t13 = t3 * t8;
+    let t14 = t13 - t12;
+    let t15 = qd[0] + qd[1];
+    let t16 = qdd[0] + qdd[1];
+    let t17 = t15 * t15;
+    let t18 = 0.8 * t17;
+    let t19 = 0.8 * t16;
+    let t20 = t11 - t18;
+    let t21 = t14 + t19;
+    let t22 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
+    let t23 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
+    let t24 = qdd[0] + t8;
+    let t25 = t6 + t7;
+    let t26 = -t25;
+    let t27 = t3 * t16;
+    let t28 = t1 * t17;
+    let t29 = t27 - t28;
+    let t30 = t1 * t16;
+    let t31 = t3 * t17;
+    let t32 = t30 + t31;
+    let t33 = t19 + t21;
+    let t34 = t29 + t33;
+    let t35 = t18 + t20;
+    let t36 = -t35;
+    let t37 = t32 + t35;
+    let t38 = -t37;
     [
-        [qdd[0], t26, t28, qd[0], t24, t18, t40, t49, 0.0, 0.0, 0.0],
-        [0.0, 0.0, 0.0, 0.0, 0.0, t18, t35, t42, qdd[1], qd[1], t25],
+        [qdd[0], t24, t26, qd[0], t22, t16, t34, t38, 0.0, 0.0, 0.0],
+        [0.0, 0.0, 0.0, 0.0, 0.0, t16, t33, t36, qdd[1], qd[1], t23],
     ]
 }
 /// `mass_matrix(q, &PARAMS)` with the description's parameters folded into the code.
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 9 add, 6 mul, 1 sin, 1 cos (16 temporaries).
+/// Cost: 8 add, 6 mul, 1 sin, 1 cos (15 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn mass_matrix_nominal(q: &[f64; DOF]) -> [[f64; DOF]; DOF] {
@@ -1026,14 +924,13 @@ pub fn mass_matrix_nominal(q: &[f64; DOF]) -> [[f64; DOF]; DOF] {
     let t7 = t3 * t5;
     let t8 = t6 + t7;
     let t9 = t8 + t8;
-    let t10 = t9 - 0.4700000000000002;
+    let t10 = t9 - 0.4700000000000001;
     let t11 = 2.0 + t4;
     let t12 = t10 - 2.4299999999999997;
     let t13 = t11 + t12;
     let t14 = t11 + t13;
-    let t15 = t8 - 0.15000000000000013;
-    let t16 = t4 + t15;
-    [[t14, t16], [t16, 0.19999999999999993]]
+    let t15 = t4 + 0.17000000000000004;
+    [[t14, t15], [t15, 0.20000000000000004]]
 }
 /// `gravity_torques(q, &PARAMS)` with the description's parameters folded into the code.
 ///
@@ -1058,7 +955,7 @@ pub fn gravity_torques_nominal(q: &[f64; DOF]) -> [f64; DOF] {
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 21 add, 28 mul, 2 sin, 2 cos, 2 sign (52 temporaries).
+/// Cost: 18 add, 22 mul, 2 sin, 2 cos, 2 sign (43 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn inverse_dynamics_nominal(
@@ -1067,64 +964,55 @@ pub fn inverse_dynamics_nominal(
     qdd: &[f64; DOF],
 ) -> [f64; DOF] {
     let ([t0, t1], [t2, t3]) = sin_cos_joints([q[0], q[1]]);
-    let t4 = t3 * 0.8;
-    let t5 = t1 * 0.8;
-    let t6 = t0 * 9.81;
-    let t7 = t2 * 9.81;
-    let t8 = qd[0] * qd[0];
-    let t9 = t6 - t8;
-    let t10 = qdd[0] + t7;
-    let t11 = t1 * t9;
-    let t12 = t3 * t10;
-    let t13 = t12 - t11;
-    let t14 = qd[0] + qd[1];
-    let t15 = qdd[0] + qdd[1];
-    let t16 = t14 * t14;
-    let t17 = 0.8 * t15;
-    let t18 = t13 + t17;
-    let t19 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
-    let t20 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
-    let t21 = qdd[0] * 2.0;
-    let t22 = qdd[0] * 2.4299999999999997;
-    let t23 = t10 * 2.0;
-    let t24 = t23 - t22;
-    let t25 = t16 * 0.4;
-    let t26 = t15 * 0.4;
-    let t27 = t15 * 0.4700000000000002;
-    let t28 = t18 * 0.4;
-    let t29 = t28 - t27;
-    let t30 = 0.8 * t26;
-    let t31 = t29 + t30;
-    let t32 = t3 * t25;
-    let t33 = t1 * t26;
-    let t34 = t32 + t33;
-    let t35 = t1 * t25;
-    let t36 = t3 * t26;
-    let t37 = t36 - t35;
-    let t38 = t4 * t37;
-    let t39 = t5 * t34;
-    let t40 = t38 + t39;
+    let t4 = t0 * 9.81;
+    let t5 = t2 * 9.81;
+    let t6 = qd[0] * qd[0];
+    let t7 = t4 - t6;
+    let t8 = qdd[0] + t5;
+    let t9 = t1 * t7;
+    let t10 = t3 * t8;
+    let t11 = t10 - t9;
+    let t12 = qd[0] + qd[1];
+    let t13 = qdd[0] + qdd[1];
+    let t14 = t12 * t12;
+    let t15 = 0.8 * t13;
+    let t16 = t11 + t15;
+    let t17 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
+    let t18 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
+    let t19 = qdd[0] * 2.0;
+    let t20 = qdd[0] * 2.4299999999999997;
+    let t21 = t8 * 2.0;
+    let t22 = t21 - t20;
+    let t23 = t14 * 0.4;
+    let t24 = t13 * 0.4;
+    let t25 = t13 * 0.4700000000000001;
+    let t26 = t16 * 0.4;
+    let t27 = t26 - t25;
+    let t28 = 0.8 * t24;
+    let t29 = t27 + t28;
+    let t30 = t1 * t23;
+    let t31 = t3 * t24;
+    let t32 = t31 - t30;
+    let t33 = t19 + t32;
+    let t34 = t22 + t29;
+    let t35 = t33 + t34;
+    let t36 = qd[0] * 0.5;
+    let t37 = t17 * 0.2;
+    let t38 = t36 + t37;
+    let t39 = t35 + t38;
+    let t40 = qdd[1] * 0.03;
     let t41 = t29 + t40;
-    let t42 = t21 + t37;
-    let t43 = t24 + t41;
+    let t42 = qd[1] * 0.3;
+    let t43 = t18 * 0.1;
     let t44 = t42 + t43;
-    let t45 = qd[0] * 0.5;
-    let t46 = t19 * 0.2;
-    let t47 = t45 + t46;
-    let t48 = t44 + t47;
-    let t49 = qdd[1] * 0.03;
-    let t50 = t31 + t49;
-    let t51 = qd[1] * 0.3;
-    let t52 = t20 * 0.1;
-    let t53 = t51 + t52;
-    let t54 = t50 + t53;
-    [t48, t54]
+    let t45 = t41 + t44;
+    [t39, t45]
 }
 /// Forward dynamics qdd = D^-1 (tau - C qd - G - F), by LDL^T of D in generated code; all NaN when D is not positive definite (non-physical p).
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 51 add, 56 mul, 2 div, 2 sin, 2 cos, 2 sign (112 temporaries).
+/// Cost: 45 add, 49 mul, 2 div, 2 sin, 2 cos, 2 sign (99 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn forward_dynamics(
@@ -1193,65 +1081,52 @@ pub fn forward_dynamics(
     let t60 = 0.8 * t58;
     let t61 = t59 + t60;
     let t62 = p[23] + t61;
-    let t63 = t1 * t58;
-    let t64 = t35 + t63;
-    let t65 = t3 * t58;
-    let t66 = t65 - t32;
-    let t67 = t4 * t66;
-    let t68 = t5 * t64;
-    let t69 = t67 + t68;
-    let t70 = t59 + t69;
-    let t71 = t66 + t70;
-    let t72 = t27 - t10;
-    let t73 = t28 - t11;
-    let t74 = t12 + t29;
-    let t75 = t30 - t13;
-    let t76 = t74 - t16;
-    let t77 = p[22] * t76;
-    let t78 = p[22] * t75;
-    let t79 = t77 - t17;
-    let t80 = t78 - t18;
-    let t81 = p[19] * t75;
-    let t82 = p[20] * t76;
-    let t83 = t81 - t82;
-    let t84 = 0.8 * t80;
+    let t63 = t3 * t58;
+    let t64 = t63 - t32;
+    let t65 = t61 + t64;
+    let t66 = t27 - t10;
+    let t67 = t28 - t11;
+    let t68 = t12 + t29;
+    let t69 = t30 - t13;
+    let t70 = t68 - t16;
+    let t71 = p[22] * t70;
+    let t72 = p[22] * t69;
+    let t73 = t71 - t17;
+    let t74 = t72 - t18;
+    let t75 = p[19] * t69;
+    let t76 = p[20] * t70;
+    let t77 = t75 - t76;
+    let t78 = 0.8 * t74;
+    let t79 = t77 + t78;
+    let t80 = t1 * t73;
+    let t81 = t3 * t74;
+    let t82 = t80 + t81;
+    let t83 = t66 + t82;
+    let t84 = t67 + t79;
     let t85 = t83 + t84;
-    let t86 = t3 * t79;
-    let t87 = t1 * t80;
-    let t88 = t86 - t87;
-    let t89 = t1 * t79;
-    let t90 = t3 * t80;
-    let t91 = t89 + t90;
-    let t92 = t4 * t91;
-    let t93 = t5 * t88;
-    let t94 = t92 - t93;
-    let t95 = t83 + t94;
-    let t96 = t72 + t91;
-    let t97 = t73 + t95;
-    let t98 = t96 + t97;
-    let t99 = t22 + t98;
-    let t100 = t26 + t85;
-    let t101 = tau[0] - t99;
-    let t102 = tau[1] - t100;
-    let t103 = 1.0 / t55;
-    let t104 = t71 * t103;
-    let t105 = t104 * t104;
-    let t106 = t55 * t105;
-    let t107 = t62 - t106;
-    let t108 = 1.0 / t107;
-    let t109 = t101 * t104;
-    let t110 = t102 - t109;
-    let t111 = t108 * t110;
-    let t112 = t101 * t103;
-    let t113 = t104 * t111;
-    let t114 = t112 - t113;
-    if t55 > 0.0 && t107 > 0.0 { [t114, t111] } else { [f64::NAN; DOF] }
+    let t86 = t22 + t85;
+    let t87 = t26 + t79;
+    let t88 = tau[0] - t86;
+    let t89 = tau[1] - t87;
+    let t90 = 1.0 / t55;
+    let t91 = t65 * t90;
+    let t92 = t91 * t91;
+    let t93 = t55 * t92;
+    let t94 = t62 - t93;
+    let t95 = 1.0 / t94;
+    let t96 = t88 * t91;
+    let t97 = t89 - t96;
+    let t98 = t95 * t97;
+    let t99 = t88 * t90;
+    let t100 = t91 * t98;
+    let t101 = t99 - t100;
+    if t55 > 0.0 && t94 > 0.0 { [t101, t98] } else { [f64::NAN; DOF] }
 }
 /// `forward_dynamics(q, qd, tau, &PARAMS)` with the description's parameters folded into the code.
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 25 add, 30 mul, 2 div, 2 sin, 2 cos, 2 sign (60 temporaries).
+/// Cost: 22 add, 27 mul, 2 div, 2 sin, 2 cos, 2 sign (54 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn forward_dynamics_nominal(
@@ -1279,53 +1154,47 @@ pub fn forward_dynamics_nominal(
     let t20 = t5 * t18;
     let t21 = t19 + t20;
     let t22 = t21 + t21;
-    let t23 = t22 - 0.4700000000000002;
+    let t23 = t22 - 0.4700000000000001;
     let t24 = 2.0 + t17;
     let t25 = t23 - 2.4299999999999997;
     let t26 = t24 + t25;
     let t27 = t24 + t26;
-    let t28 = t21 - 0.15000000000000013;
-    let t29 = t17 + t28;
-    let t30 = t7 * 2.0;
-    let t31 = t12 * 0.4;
-    let t32 = t3 * t31;
-    let t33 = t1 * t31;
-    let t34 = qd[0] * 0.5;
-    let t35 = t13 * 0.2;
-    let t36 = t34 + t35;
-    let t37 = qd[1] * 0.3;
-    let t38 = t14 * 0.1;
-    let t39 = t37 + t38;
-    let t40 = t16 * 0.4;
-    let t41 = t4 * t33;
-    let t42 = t5 * t32;
-    let t43 = t42 - t41;
-    let t44 = t40 + t43;
-    let t45 = t30 + t44;
-    let t46 = t45 - t33;
-    let t47 = t36 + t46;
-    let t48 = t39 + t40;
-    let t49 = tau[0] - t47;
-    let t50 = tau[1] - t48;
-    let t51 = 1.0 / t27;
-    let t52 = t29 * t51;
-    let t53 = t52 * t52;
-    let t54 = t27 * t53;
-    let t55 = 0.19999999999999993 - t54;
-    let t56 = 1.0 / t55;
-    let t57 = t49 * t52;
-    let t58 = t50 - t57;
-    let t59 = t56 * t58;
-    let t60 = t49 * t51;
-    let t61 = t52 * t59;
-    let t62 = t60 - t61;
-    if t27 > 0.0 && t55 > 0.0 { [t62, t59] } else { [f64::NAN; DOF] }
+    let t28 = t17 + 0.17000000000000004;
+    let t29 = t7 * 2.0;
+    let t30 = t12 * 0.4;
+    let t31 = t1 * t30;
+    let t32 = qd[0] * 0.5;
+    let t33 = t13 * 0.2;
+    let t34 = t32 + t33;
+    let t35 = qd[1] * 0.3;
+    let t36 = t14 * 0.1;
+    let t37 = t35 + t36;
+    let t38 = t16 * 0.4;
+    let t39 = t29 + t38;
+    let t40 = t39 - t31;
+    let t41 = t34 + t40;
+    let t42 = t37 + t38;
+    let t43 = tau[0] - t41;
+    let t44 = tau[1] - t42;
+    let t45 = 1.0 / t27;
+    let t46 = t28 * t45;
+    let t47 = t46 * t46;
+    let t48 = t27 * t47;
+    let t49 = 0.20000000000000004 - t48;
+    let t50 = 1.0 / t49;
+    let t51 = t43 * t46;
+    let t52 = t44 - t51;
+    let t53 = t50 * t52;
+    let t54 = t43 * t45;
+    let t55 = t46 * t53;
+    let t56 = t54 - t55;
+    if t27 > 0.0 && t49 > 0.0 { [t56, t53] } else { [f64::NAN; DOF] }
 }
 /// The partial derivatives of the inverse dynamics, (d tau / d q, d tau / d qd): element [i][j] is d tau_i / d q_j. Friction included: d(FV qd + FC sign qd)/d qd = diag(FV), the sign's derivative taken as 0.
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 43 add, 62 mul, 1 neg, 2 sin, 2 cos (107 temporaries).
+/// Cost: 41 add, 53 mul, 3 neg, 2 sin, 2 cos (98 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn inverse_dynamics_derivatives(
@@ -1335,119 +1204,110 @@ pub fn inverse_dynamics_derivatives(
     p: &[f64; NUM_PARAMS],
 ) -> (JointMatrix, JointMatrix) {
     let ([t0, t1], [t2, t3]) = sin_cos_joints([q[0], q[1]]);
-    let t4 = t3 * 0.8;
-    let t5 = t1 * 0.8;
-    let t6 = t2 * t3;
-    let t7 = t0 * t1;
-    let t8 = t6 - t7;
-    let t9 = t2 * t1;
-    let t10 = t0 * t3;
+    let t4 = t0 * 9.81;
+    let t5 = t2 * 9.81;
+    let t6 = qd[0] * qd[0];
+    let t7 = t4 - t6;
+    let t8 = qdd[0] + t5;
+    let t9 = t3 * t7;
+    let t10 = t1 * t8;
     let t11 = t9 + t10;
-    let t12 = t2 * t4;
-    let t13 = t0 * t5;
-    let t14 = t12 - t13;
-    let t15 = t2 + t14;
-    let t16 = t0 * t4;
-    let t17 = t2 * t5;
-    let t18 = t16 + t17;
-    let t19 = t0 + t18;
-    let t20 = qd[0] + qd[1];
-    let t21 = qdd[0] + qdd[1];
-    let t22 = t0 * p[6];
-    let t23 = t2 * p[7];
-    let t24 = t22 + t23;
-    let t25 = t0 * p[9];
+    let t12 = t1 * t7;
+    let t13 = t3 * t8;
+    let t14 = t13 - t12;
+    let t15 = qd[0] + qd[1];
+    let t16 = qdd[0] + qdd[1];
+    let t17 = t15 * t15;
+    let t18 = 0.8 * t17;
+    let t19 = 0.8 * t16;
+    let t20 = t11 - t18;
+    let t21 = t14 + t19;
+    let t22 = p[22] * t20;
+    let t23 = p[22] * t21;
+    let t24 = p[19] * t17;
+    let t25 = p[20] * t16;
     let t26 = t24 + t25;
-    let t27 = t2 * qd[0];
-    let t28 = t0 * qd[0];
-    let t29 = t2 * qdd[0];
-    let t30 = t0 * qdd[0];
-    let t31 = 9.81 + t29;
-    let t32 = qd[0] * t28;
-    let t33 = qd[0] * t27;
-    let t34 = t31 - t32;
-    let t35 = t30 + t33;
-    let t36 = t0 * qd[1];
-    let t37 = t2 * qd[1];
-    let t38 = t0 * qdd[1];
-    let t39 = t2 * qdd[1];
-    let t40 = qd[1] * t27;
-    let t41 = qd[1] * t28;
-    let t42 = 9.81 - t39;
-    let t43 = t38 + t40;
-    let t44 = t41 + t42;
-    let t45 = t8 * p[19];
-    let t46 = t11 * p[20];
-    let t47 = t45 - t46;
-    let t48 = t11 * p[19];
-    let t49 = t8 * p[20];
-    let t50 = t48 + t49;
-    let t51 = t15 * p[22];
-    let t52 = t19 * p[22];
-    let t53 = t47 + t51;
-    let t54 = t50 + t52;
-    let t55 = p[22] * t36;
-    let t56 = p[22] * t37;
-    let t57 = t20 * t54;
-    let t58 = t20 * t53;
-    let t59 = t55 - t57;
-    let t60 = t58 - t56;
-    let t61 = p[22] * t43;
-    let t62 = p[22] * t44;
-    let t63 = t21 * t54;
-    let t64 = t21 * t53;
-    let t65 = t61 - t63;
-    let t66 = t62 + t64;
-    let t67 = t20 * t60;
-    let t68 = t20 * t59;
-    let t69 = t65 - t67;
-    let t70 = t66 + t68;
-    let t71 = t36 * t53;
-    let t72 = t37 * t54;
-    let t73 = t71 - t72;
-    let t74 = t73 + t73;
-    let t75 = t26 + t54;
-    let t76 = t0 * p[22];
-    let t77 = t2 * p[22];
-    let t78 = t76 - t54;
-    let t79 = t53 - t77;
-    let t80 = t2 * t59;
-    let t81 = t0 * t60;
-    let t82 = t80 + t81;
-    let t83 = 2.0 * t82;
-    let t84 = t74 - t83;
-    let t85 = 9.81 * t75;
-    let t86 = -t85;
-    let t87 = 9.81 * t78;
-    let t88 = 2.0 * t27;
-    let t89 = 2.0 * t28;
-    let t90 = t34 * t78;
-    let t91 = t35 * t79;
-    let t92 = t90 + t91;
-    let t93 = t78 * t88;
-    let t94 = t79 * t89;
+    let t27 = p[19] * t16;
+    let t28 = p[20] * t17;
+    let t29 = t27 - t28;
+    let t30 = t22 - t26;
+    let t31 = t23 + t29;
+    let t32 = t1 * p[20];
+    let t33 = t1 * p[19];
+    let t34 = t3 * p[20];
+    let t35 = 0.8 * p[22];
+    let t36 = p[19] + t35;
+    let t37 = t1 * t36;
+    let t38 = t34 + t37;
+    let t39 = t3 * t36;
+    let t40 = t39 - t32;
+    let t41 = t3 + 0.8;
+    let t42 = p[20] * t41;
+    let t43 = t33 + t42;
+    let t44 = p[22] * t41;
+    let t45 = p[19] + t44;
+    let t46 = t1 * p[22];
+    let t47 = t46 - p[20];
+    let t48 = 0.8 * t47;
+    let t49 = t43 + t48;
+    let t50 = t15 * t49;
+    let t51 = t50 + t50;
+    let t52 = -t51;
+    let t53 = p[11] + t52;
+    let t54 = t8 * t45;
+    let t55 = t31 + t54;
+    let t56 = t3 * t45;
+    let t57 = t7 * t45;
+    let t58 = t30 - t57;
+    let t59 = t1 * t45;
+    let t60 = t8 * t47;
+    let t61 = t58 + t60;
+    let t62 = t1 * t47;
+    let t63 = t56 + t62;
+    let t64 = t7 * t47;
+    let t65 = t55 + t64;
+    let t66 = t3 * t47;
+    let t67 = t66 - t59;
+    let t68 = t67 - p[7];
+    let t69 = p[6] + t63;
+    let t70 = p[9] + t69;
+    let t71 = p[7] + t68;
+    let t72 = qd[0] * t71;
+    let t73 = t53 - t72;
+    let t74 = t73 - t72;
+    let t75 = 9.81 * t70;
+    let t76 = 9.81 * t68;
+    let t77 = t1 * t65;
+    let t78 = t3 * t61;
+    let t79 = t78 - t77;
+    let t80 = t0 * t75;
+    let t81 = t2 * t76;
+    let t82 = t81 - t80;
+    let t83 = t8 * t36;
+    let t84 = t7 * t36;
+    let t85 = p[20] * t8;
+    let t86 = t84 + t85;
+    let t87 = p[20] * t7;
+    let t88 = t83 - t87;
+    let t89 = qd[0] * t38;
+    let t90 = t89 + t89;
+    let t91 = 9.81 * t40;
+    let t92 = 9.81 * t38;
+    let t93 = t1 * t88;
+    let t94 = t3 * t86;
     let t95 = t93 + t94;
-    let t96 = t84 + t95;
-    let t97 = t35 * t53;
-    let t98 = t34 * t54;
-    let t99 = t97 - t98;
-    let t100 = t0 * t70;
-    let t101 = t2 * t69;
-    let t102 = t100 + t101;
-    let t103 = t99 + t102;
-    let t104 = t53 * t89;
-    let t105 = t54 * t88;
-    let t106 = t104 - t105;
-    let t107 = t74 + t106;
-    let t108 = p[11] + t74;
-    let t109 = p[24] + t96;
-    ([[t86, t103], [t87, t92]], [[t108, t107], [t84, t109]])
+    let t96 = -t95;
+    let t97 = t0 * t91;
+    let t98 = t2 * t92;
+    let t99 = t97 + t98;
+    let t100 = -t99;
+    ([[t82, t79], [t100, t96]], [[t74, t52], [t90, p[24]]])
 }
 /// D(q)^-1, from the LDL^T factors of D in generated code; all NaN when D is not positive definite (non-physical p).
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 26 add, 24 mul, 2 div, 1 neg, 1 sin, 1 cos (54 temporaries).
+/// Cost: 23 add, 21 mul, 2 div, 1 neg, 1 sin, 1 cos (48 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn mass_matrix_inverse(q: &[f64; DOF], p: &[f64; NUM_PARAMS]) -> [[f64; DOF]; DOF] {
@@ -1486,27 +1346,21 @@ pub fn mass_matrix_inverse(q: &[f64; DOF], p: &[f64; NUM_PARAMS]) -> [[f64; DOF]
     let t33 = 0.8 * t31;
     let t34 = t32 + t33;
     let t35 = p[23] + t34;
-    let t36 = t0 * t31;
-    let t37 = t8 + t36;
-    let t38 = t1 * t31;
-    let t39 = t38 - t5;
-    let t40 = t2 * t39;
-    let t41 = t3 * t37;
-    let t42 = t40 + t41;
-    let t43 = t32 + t42;
-    let t44 = t39 + t43;
-    let t45 = 1.0 / t28;
-    let t46 = t44 * t45;
-    let t47 = t46 * t46;
-    let t48 = t28 * t47;
-    let t49 = t35 - t48;
-    let t50 = 1.0 / t49;
-    let t51 = t47 * t50;
-    let t52 = t45 + t51;
-    let t53 = t46 * t50;
-    let t54 = -t53;
-    if t28 > 0.0 && t49 > 0.0 {
-        [[t52, t54], [t54, t50]]
+    let t36 = t1 * t31;
+    let t37 = t36 - t5;
+    let t38 = t34 + t37;
+    let t39 = 1.0 / t28;
+    let t40 = t38 * t39;
+    let t41 = t40 * t40;
+    let t42 = t28 * t41;
+    let t43 = t35 - t42;
+    let t44 = 1.0 / t43;
+    let t45 = t41 * t44;
+    let t46 = t39 + t45;
+    let t47 = t40 * t44;
+    let t48 = -t47;
+    if t28 > 0.0 && t43 > 0.0 {
+        [[t46, t48], [t48, t44]]
     } else {
         [[f64::NAN; DOF]; DOF]
     }
@@ -1515,7 +1369,7 @@ pub fn mass_matrix_inverse(q: &[f64; DOF], p: &[f64; NUM_PARAMS]) -> [[f64; DOF]
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 104 add, 127 mul, 2 div, 6 neg, 2 sin, 2 cos, 2 sign (242 temporaries).
+/// Cost: 91 add, 106 mul, 2 div, 6 neg, 2 sin, 2 cos, 2 sign (208 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn forward_dynamics_derivatives(
@@ -1588,189 +1442,155 @@ pub fn forward_dynamics_derivatives(
     let t64 = t35 + t63;
     let t65 = t3 * t58;
     let t66 = t65 - t32;
-    let t67 = t4 * t66;
-    let t68 = t5 * t64;
-    let t69 = t67 + t68;
-    let t70 = t59 + t69;
-    let t71 = t66 + t70;
-    let t72 = t27 - t10;
-    let t73 = t28 - t11;
-    let t74 = t12 + t29;
-    let t75 = t30 - t13;
-    let t76 = t74 - t16;
-    let t77 = p[22] * t76;
-    let t78 = p[22] * t75;
-    let t79 = t77 - t17;
-    let t80 = t78 - t18;
-    let t81 = p[19] * t75;
-    let t82 = p[20] * t76;
-    let t83 = t81 - t82;
-    let t84 = 0.8 * t80;
-    let t85 = t83 + t84;
-    let t86 = t3 * t79;
-    let t87 = t1 * t80;
-    let t88 = t86 - t87;
-    let t89 = t1 * t79;
-    let t90 = t3 * t80;
-    let t91 = t89 + t90;
-    let t92 = t4 * t91;
-    let t93 = t5 * t88;
-    let t94 = t92 - t93;
-    let t95 = t83 + t94;
-    let t96 = t72 + t91;
-    let t97 = t73 + t95;
-    let t98 = t96 + t97;
-    let t99 = t22 + t98;
-    let t100 = t26 + t85;
-    let t101 = tau[0] - t99;
-    let t102 = tau[1] - t100;
-    let t103 = 1.0 / t55;
-    let t104 = t71 * t103;
-    let t105 = t104 * t104;
-    let t106 = t55 * t105;
-    let t107 = t62 - t106;
-    let t108 = 1.0 / t107;
-    let t109 = t101 * t104;
-    let t110 = t102 - t109;
-    let t111 = t108 * t110;
-    let t112 = t101 * t103;
-    let t113 = t104 * t111;
-    let t114 = t112 - t113;
-    let t115 = 1.0 + t4;
-    let t116 = t3 * t115;
-    let t117 = t1 * t115;
-    let t118 = t1 * t5;
-    let t119 = t116 + t118;
-    let t120 = t3 * t5;
-    let t121 = t117 - t120;
-    let t122 = p[20] * t119;
-    let t123 = p[19] * t121;
-    let t124 = t122 + t123;
-    let t125 = p[22] * t119;
-    let t126 = p[19] + t125;
-    let t127 = p[22] * t121;
-    let t128 = t127 - p[20];
-    let t129 = 0.8 * t128;
-    let t130 = t124 + t129;
-    let t131 = t14 * t130;
-    let t132 = t131 + t131;
-    let t133 = p[11] - t132;
-    let t134 = t3 * t126;
-    let t135 = t9 * t126;
-    let t136 = t1 * t126;
-    let t137 = t1 * t128;
-    let t138 = t134 + t137;
-    let t139 = t9 * t128;
-    let t140 = t3 * t128;
-    let t141 = t140 - t136;
-    let t142 = t141 - p[7];
-    let t143 = p[6] + t138;
-    let t144 = p[9] + t143;
-    let t145 = p[7] + t142;
-    let t146 = qd[0] * t145;
-    let t147 = t133 - t146;
-    let t148 = t147 - t146;
-    let t149 = 9.81 * t144;
-    let t150 = 9.81 * t142;
-    let t151 = t0 * t149;
-    let t152 = t2 * t150;
-    let t153 = t152 - t151;
-    let t154 = t9 * t58;
-    let t155 = p[20] * t9;
-    let t156 = qd[0] * t64;
-    let t157 = t156 + t156;
-    let t158 = 9.81 * t66;
-    let t159 = 9.81 * t64;
-    let t160 = t0 * t158;
-    let t161 = t2 * t159;
-    let t162 = t160 + t161;
-    let t163 = t105 * t108;
-    let t164 = t103 + t163;
-    let t165 = t104 * t108;
-    let t166 = -t165;
-    let t167 = t7 + t114;
-    let t168 = t1 * t167;
-    let t169 = t12 + t168;
-    let t170 = t3 * t167;
-    let t171 = t170 - t13;
-    let t172 = t111 + t114;
-    let t173 = 0.8 * t172;
-    let t174 = t169 - t16;
-    let t175 = t171 + t173;
-    let t176 = p[22] * t174;
-    let t177 = p[22] * t175;
-    let t178 = p[20] * t172;
-    let t179 = t17 + t178;
-    let t180 = p[19] * t172;
-    let t181 = t180 - t18;
-    let t182 = t176 - t179;
-    let t183 = t177 + t181;
-    let t184 = t3 * t182;
-    let t185 = t1 * t183;
-    let t186 = t184 - t185;
-    let t187 = t1 * t182;
-    let t188 = t3 * t183;
-    let t189 = t187 + t188;
-    let t190 = t115 * t183;
-    let t191 = t115 * t182;
-    let t192 = t5 * t183;
-    let t193 = t191 + t192;
-    let t194 = t5 * t182;
-    let t195 = t190 - t194;
-    let t196 = t126 * t167;
-    let t197 = t195 + t196;
-    let t198 = t193 - t135;
-    let t199 = t128 * t167;
-    let t200 = t198 + t199;
-    let t201 = t139 + t197;
-    let t202 = 0.8 * t186;
-    let t203 = t200 - t202;
-    let t204 = 0.8 * t189;
-    let t205 = t201 + t204;
-    let t206 = t1 * t205;
-    let t207 = t3 * t203;
-    let t208 = t207 - t206;
-    let t209 = t58 * t167;
-    let t210 = p[20] * t167;
-    let t211 = t154 + t210;
-    let t212 = t209 - t155;
-    let t213 = t1 * t212;
-    let t214 = t3 * t211;
-    let t215 = t213 + t214;
-    let t216 = t153 * t164;
-    let t217 = t162 * t165;
-    let t218 = t216 + t217;
-    let t219 = -t218;
-    let t220 = t164 * t208;
-    let t221 = t165 * t215;
-    let t222 = t220 + t221;
-    let t223 = -t222;
-    let t224 = t153 * t165;
-    let t225 = t108 * t162;
-    let t226 = t224 + t225;
-    let t227 = t165 * t208;
-    let t228 = t108 * t215;
-    let t229 = t227 + t228;
-    let t230 = t148 * t164;
-    let t231 = t157 * t165;
-    let t232 = t230 - t231;
-    let t233 = -t232;
-    let t234 = t132 * t164;
-    let t235 = p[24] * t165;
-    let t236 = t234 + t235;
-    let t237 = t148 * t165;
-    let t238 = t108 * t157;
-    let t239 = t238 - t237;
-    let t240 = -t239;
-    let t241 = t132 * t165;
-    let t242 = p[24] * t108;
-    let t243 = t241 + t242;
-    let t244 = -t243;
-    if t55 > 0.0 && t107 > 0.0 {
+    let t67 = t61 + t66;
+    let t68 = t27 - t10;
+    let t69 = t28 - t11;
+    let t70 = t12 + t29;
+    let t71 = t30 - t13;
+    let t72 = t70 - t16;
+    let t73 = p[22] * t72;
+    let t74 = p[22] * t71;
+    let t75 = t73 - t17;
+    let t76 = t74 - t18;
+    let t77 = p[19] * t71;
+    let t78 = p[20] * t72;
+    let t79 = t77 - t78;
+    let t80 = 0.8 * t76;
+    let t81 = t79 + t80;
+    let t82 = t1 * t75;
+    let t83 = t3 * t76;
+    let t84 = t82 + t83;
+    let t85 = t68 + t84;
+    let t86 = t69 + t81;
+    let t87 = t85 + t86;
+    let t88 = t22 + t87;
+    let t89 = t26 + t81;
+    let t90 = tau[0] - t88;
+    let t91 = tau[1] - t89;
+    let t92 = 1.0 / t55;
+    let t93 = t67 * t92;
+    let t94 = t93 * t93;
+    let t95 = t55 * t94;
+    let t96 = t62 - t95;
+    let t97 = 1.0 / t96;
+    let t98 = t90 * t93;
+    let t99 = t91 - t98;
+    let t100 = t97 * t99;
+    let t101 = t90 * t92;
+    let t102 = t93 * t100;
+    let t103 = t101 - t102;
+    let t104 = t3 + 0.8;
+    let t105 = p[20] * t104;
+    let t106 = t34 + t105;
+    let t107 = p[22] * t104;
+    let t108 = p[19] + t107;
+    let t109 = t1 * p[22];
+    let t110 = t109 - p[20];
+    let t111 = 0.8 * t110;
+    let t112 = t106 + t111;
+    let t113 = t14 * t112;
+    let t114 = t113 + t113;
+    let t115 = p[11] - t114;
+    let t116 = t3 * t108;
+    let t117 = t9 * t108;
+    let t118 = t1 * t108;
+    let t119 = t1 * t110;
+    let t120 = t116 + t119;
+    let t121 = t9 * t110;
+    let t122 = t3 * t110;
+    let t123 = t122 - t118;
+    let t124 = t123 - p[7];
+    let t125 = p[6] + t120;
+    let t126 = p[9] + t125;
+    let t127 = p[7] + t124;
+    let t128 = qd[0] * t127;
+    let t129 = t115 - t128;
+    let t130 = t129 - t128;
+    let t131 = 9.81 * t126;
+    let t132 = 9.81 * t124;
+    let t133 = t0 * t131;
+    let t134 = t2 * t132;
+    let t135 = t134 - t133;
+    let t136 = t9 * t58;
+    let t137 = p[20] * t9;
+    let t138 = qd[0] * t64;
+    let t139 = t138 + t138;
+    let t140 = 9.81 * t66;
+    let t141 = 9.81 * t64;
+    let t142 = t0 * t140;
+    let t143 = t2 * t141;
+    let t144 = t142 + t143;
+    let t145 = t94 * t97;
+    let t146 = t92 + t145;
+    let t147 = t93 * t97;
+    let t148 = -t147;
+    let t149 = t7 + t103;
+    let t150 = t1 * t149;
+    let t151 = t12 + t150;
+    let t152 = t3 * t149;
+    let t153 = t152 - t13;
+    let t154 = t100 + t103;
+    let t155 = 0.8 * t154;
+    let t156 = t151 - t16;
+    let t157 = t153 + t155;
+    let t158 = p[22] * t156;
+    let t159 = p[22] * t157;
+    let t160 = p[20] * t154;
+    let t161 = t17 + t160;
+    let t162 = p[19] * t154;
+    let t163 = t162 - t18;
+    let t164 = t158 - t161;
+    let t165 = t159 + t163;
+    let t166 = t108 * t149;
+    let t167 = t165 + t166;
+    let t168 = t164 - t117;
+    let t169 = t110 * t149;
+    let t170 = t168 + t169;
+    let t171 = t121 + t167;
+    let t172 = t1 * t171;
+    let t173 = t3 * t170;
+    let t174 = t173 - t172;
+    let t175 = t58 * t149;
+    let t176 = p[20] * t149;
+    let t177 = t136 + t176;
+    let t178 = t175 - t137;
+    let t179 = t1 * t178;
+    let t180 = t3 * t177;
+    let t181 = t179 + t180;
+    let t182 = t135 * t146;
+    let t183 = t144 * t147;
+    let t184 = t182 + t183;
+    let t185 = -t184;
+    let t186 = t146 * t174;
+    let t187 = t147 * t181;
+    let t188 = t186 + t187;
+    let t189 = -t188;
+    let t190 = t135 * t147;
+    let t191 = t97 * t144;
+    let t192 = t190 + t191;
+    let t193 = t147 * t174;
+    let t194 = t97 * t181;
+    let t195 = t193 + t194;
+    let t196 = t130 * t146;
+    let t197 = t139 * t147;
+    let t198 = t196 - t197;
+    let t199 = -t198;
+    let t200 = t114 * t146;
+    let t201 = p[24] * t147;
+    let t202 = t200 + t201;
+    let t203 = t130 * t147;
+    let t204 = t97 * t139;
+    let t205 = t204 - t203;
+    let t206 = -t205;
+    let t207 = t114 * t147;
+    let t208 = p[24] * t97;
+    let t209 = t207 + t208;
+    let t210 = -t209;
+    if t55 > 0.0 && t96 > 0.0 {
         (
-            [[t219, t223], [t226, t229]],
-            [[t233, t236], [t240, t244]],
-            [[t164, t166], [t166, t108]],
+            [[t185, t189], [t192, t195]],
+            [[t199, t202], [t206, t210]],
+            [[t146, t148], [t148, t97]],
         )
     } else {
         ([[f64::NAN; DOF]; DOF], [[f64::NAN; DOF]; DOF], [[f64::NAN; DOF]; DOF])
@@ -1780,7 +1600,7 @@ pub fn forward_dynamics_derivatives(
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 23 add, 29 mul, 5 neg, 2 sin, 2 cos (58 temporaries).
+/// Cost: 13 add, 19 mul, 5 neg, 2 sin, 2 cos (38 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn inverse_dynamics_derivatives_nominal(
@@ -1789,70 +1609,50 @@ pub fn inverse_dynamics_derivatives_nominal(
     qdd: &[f64; DOF],
 ) -> (JointMatrix, JointMatrix) {
     let ([t0, t1], [t2, t3]) = sin_cos_joints([q[0], q[1]]);
-    let t4 = t3 * 0.8;
-    let t5 = t1 * 0.8;
-    let t6 = t0 * 9.81;
-    let t7 = t2 * 9.81;
-    let t8 = qd[0] * qd[0];
-    let t9 = t6 - t8;
-    let t10 = qdd[0] + t7;
-    let t11 = t3 * t9;
-    let t12 = t1 * t10;
-    let t13 = t11 + t12;
-    let t14 = qd[0] + qd[1];
-    let t15 = qdd[0] + qdd[1];
-    let t16 = t14 * t14;
-    let t17 = t3 * t6;
-    let t18 = t1 * t7;
-    let t19 = t17 + t18;
-    let t20 = t16 * 0.4;
-    let t21 = t15 * 0.4;
-    let t22 = t3 * t20;
-    let t23 = t1 * t21;
-    let t24 = t22 + t23;
-    let t25 = t1 * t20;
-    let t26 = t3 * t21;
-    let t27 = t26 - t25;
-    let t28 = qd[0] + qd[0];
-    let t29 = t1 * t28;
-    let t30 = t14 + t14;
-    let t31 = t6 * 2.0;
-    let t32 = t19 * 0.4;
-    let t33 = -t32;
-    let t34 = t31 + t32;
-    let t35 = -t34;
-    let t36 = t13 * 0.4;
-    let t37 = -t36;
-    let t38 = t25 - t26;
-    let t39 = t5 * t27;
-    let t40 = t4 * t24;
-    let t41 = t39 + t40;
-    let t42 = t5 * t38;
-    let t43 = t42 - t40;
-    let t44 = t41 + t43;
-    let t45 = t36 + t44;
-    let t46 = t24 + t45;
-    let t47 = -t46;
-    let t48 = 0.4 * t30;
-    let t49 = 0.4 * t29;
-    let t50 = t3 * t48;
-    let t51 = t1 * t48;
-    let t52 = t4 * t51;
-    let t53 = t5 * t50;
-    let t54 = t53 - t52;
-    let t55 = t49 + t54;
-    let t56 = t55 - t51;
-    let t57 = 0.5 + t56;
-    let t58 = t52 - t53;
-    let t59 = t51 + t58;
-    let t60 = -t59;
-    ([[t35, t47], [t33, t37]], [[t57, t60], [t49, 0.3]])
+    let t4 = t0 * 9.81;
+    let t5 = t2 * 9.81;
+    let t6 = qd[0] * qd[0];
+    let t7 = t4 - t6;
+    let t8 = qdd[0] + t5;
+    let t9 = t3 * t7;
+    let t10 = t1 * t8;
+    let t11 = t9 + t10;
+    let t12 = qd[0] + qd[1];
+    let t13 = qdd[0] + qdd[1];
+    let t14 = t12 * t12;
+    let t15 = t3 * t4;
+    let t16 = t1 * t5;
+    let t17 = t15 + t16;
+    let t18 = t14 * 0.4;
+    let t19 = t13 * 0.4;
+    let t20 = qd[0] + qd[0];
+    let t21 = t1 * t20;
+    let t22 = t12 + t12;
+    let t23 = t3 * t18;
+    let t24 = t1 * t19;
+    let t25 = t4 * 2.0;
+    let t26 = t17 * 0.4;
+    let t27 = -t26;
+    let t28 = t25 + t26;
+    let t29 = -t28;
+    let t30 = t11 * 0.4;
+    let t31 = -t30;
+    let t32 = t23 + t24;
+    let t33 = t30 + t32;
+    let t34 = -t33;
+    let t35 = 0.4 * t22;
+    let t36 = 0.4 * t21;
+    let t37 = t1 * t35;
+    let t38 = -t37;
+    let t39 = t36 + t38;
+    let t40 = 0.5 + t39;
+    ([[t29, t34], [t27, t31]], [[t40, t38], [t36, 0.3]])
 }
 /// `mass_matrix_inverse(q, &PARAMS)` with the description's parameters folded into the code.
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 11 add, 11 mul, 2 div, 1 neg, 1 sin, 1 cos (26 temporaries).
+/// Cost: 10 add, 11 mul, 2 div, 1 neg, 1 sin, 1 cos (25 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn mass_matrix_inverse_nominal(q: &[f64; DOF]) -> [[f64; DOF]; DOF] {
@@ -1865,25 +1665,24 @@ pub fn mass_matrix_inverse_nominal(q: &[f64; DOF]) -> [[f64; DOF]; DOF] {
     let t7 = t3 * t5;
     let t8 = t6 + t7;
     let t9 = t8 + t8;
-    let t10 = t9 - 0.4700000000000002;
+    let t10 = t9 - 0.4700000000000001;
     let t11 = 2.0 + t4;
     let t12 = t10 - 2.4299999999999997;
     let t13 = t11 + t12;
     let t14 = t11 + t13;
-    let t15 = t8 - 0.15000000000000013;
-    let t16 = t4 + t15;
-    let t17 = 1.0 / t14;
-    let t18 = t16 * t17;
-    let t19 = t18 * t18;
-    let t20 = t14 * t19;
-    let t21 = 0.19999999999999993 - t20;
-    let t22 = 1.0 / t21;
-    let t23 = t19 * t22;
-    let t24 = t17 + t23;
-    let t25 = t18 * t22;
-    let t26 = -t25;
-    if t14 > 0.0 && t21 > 0.0 {
-        [[t24, t26], [t26, t22]]
+    let t15 = t4 + 0.17000000000000004;
+    let t16 = 1.0 / t14;
+    let t17 = t15 * t16;
+    let t18 = t17 * t17;
+    let t19 = t14 * t18;
+    let t20 = 0.20000000000000004 - t19;
+    let t21 = 1.0 / t20;
+    let t22 = t18 * t21;
+    let t23 = t16 + t22;
+    let t24 = t17 * t21;
+    let t25 = -t24;
+    if t14 > 0.0 && t20 > 0.0 {
+        [[t23, t25], [t25, t21]]
     } else {
         [[f64::NAN; DOF]; DOF]
     }
@@ -1892,7 +1691,7 @@ pub fn mass_matrix_inverse_nominal(q: &[f64; DOF]) -> [[f64; DOF]; DOF] {
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 55 add, 68 mul, 2 div, 6 neg, 2 sin, 2 cos, 2 sign (134 temporaries).
+/// Cost: 42 add, 59 mul, 2 div, 6 neg, 2 sin, 2 cos, 2 sign (112 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn forward_dynamics_derivatives_nominal(
@@ -1924,121 +1723,99 @@ pub fn forward_dynamics_derivatives_nominal(
     let t24 = t5 * t22;
     let t25 = t23 + t24;
     let t26 = t25 + t25;
-    let t27 = t26 - 0.4700000000000002;
+    let t27 = t26 - 0.4700000000000001;
     let t28 = 2.0 + t21;
     let t29 = t27 - 2.4299999999999997;
     let t30 = t28 + t29;
     let t31 = t28 + t30;
-    let t32 = t25 - 0.15000000000000013;
-    let t33 = t21 + t32;
-    let t34 = t7 * 2.0;
-    let t35 = t13 * 0.4;
-    let t36 = t3 * t35;
-    let t37 = t1 * t35;
-    let t38 = qd[0] * 0.5;
-    let t39 = t14 * 0.2;
-    let t40 = t38 + t39;
-    let t41 = qd[1] * 0.3;
-    let t42 = t15 * 0.1;
-    let t43 = t41 + t42;
-    let t44 = t20 * 0.4;
-    let t45 = t4 * t37;
-    let t46 = t5 * t36;
-    let t47 = t46 - t45;
-    let t48 = t44 + t47;
-    let t49 = t34 + t48;
-    let t50 = t49 - t37;
-    let t51 = t40 + t50;
-    let t52 = t43 + t44;
-    let t53 = tau[0] - t51;
-    let t54 = tau[1] - t52;
-    let t55 = 1.0 / t31;
-    let t56 = t33 * t55;
-    let t57 = t56 * t56;
-    let t58 = t31 * t57;
-    let t59 = 0.19999999999999993 - t58;
-    let t60 = 1.0 / t59;
-    let t61 = t53 * t56;
-    let t62 = t54 - t61;
-    let t63 = t60 * t62;
-    let t64 = t53 * t55;
-    let t65 = t56 * t63;
-    let t66 = t64 - t65;
-    let t67 = qd[0] + qd[0];
-    let t68 = t1 * t67;
-    let t69 = t12 + t12;
-    let t70 = t6 * 2.0;
-    let t71 = t18 * 0.4;
-    let t72 = t70 + t71;
-    let t73 = 0.4 * t69;
-    let t74 = 0.4 * t68;
-    let t75 = t3 * t73;
-    let t76 = t1 * t73;
-    let t77 = t4 * t76;
-    let t78 = t5 * t75;
-    let t79 = t78 - t77;
-    let t80 = t74 + t79;
-    let t81 = t80 - t76;
-    let t82 = 0.5 + t81;
-    let t83 = t77 - t78;
-    let t84 = t76 + t83;
-    let t85 = t57 * t60;
-    let t86 = t55 + t85;
-    let t87 = t56 * t60;
-    let t88 = -t87;
-    let t89 = t7 + t66;
-    let t90 = t1 * t89;
-    let t91 = t10 + t90;
-    let t92 = t63 + t66;
-    let t93 = 0.4 * t92;
-    let t94 = t1 * t93;
-    let t95 = t36 + t94;
-    let t96 = t3 * t93;
-    let t97 = t96 - t37;
-    let t98 = 0.4 * t91;
-    let t99 = t37 - t96;
-    let t100 = t5 * t97;
-    let t101 = t4 * t95;
-    let t102 = t100 + t101;
-    let t103 = t5 * t99;
-    let t104 = t103 - t101;
-    let t105 = t102 + t104;
-    let t106 = t98 + t105;
-    let t107 = t95 + t106;
-    let t108 = t72 * t86;
-    let t109 = t71 * t87;
-    let t110 = t109 - t108;
-    let t111 = -t110;
-    let t112 = t86 * t107;
-    let t113 = t87 * t98;
-    let t114 = t113 - t112;
-    let t115 = -t114;
-    let t116 = t72 * t87;
-    let t117 = t60 * t71;
-    let t118 = t117 - t116;
-    let t119 = t87 * t107;
-    let t120 = t60 * t98;
-    let t121 = t120 - t119;
-    let t122 = t82 * t86;
-    let t123 = t74 * t87;
-    let t124 = t122 - t123;
-    let t125 = -t124;
-    let t126 = t84 * t86;
-    let t127 = 0.3 * t87;
-    let t128 = t126 + t127;
-    let t129 = t82 * t87;
-    let t130 = t60 * t74;
-    let t131 = t130 - t129;
-    let t132 = -t131;
-    let t133 = t84 * t87;
-    let t134 = 0.3 * t60;
-    let t135 = t133 + t134;
-    let t136 = -t135;
-    if t31 > 0.0 && t59 > 0.0 {
+    let t32 = t21 + 0.17000000000000004;
+    let t33 = t7 * 2.0;
+    let t34 = t13 * 0.4;
+    let t35 = t1 * t34;
+    let t36 = qd[0] * 0.5;
+    let t37 = t14 * 0.2;
+    let t38 = t36 + t37;
+    let t39 = qd[1] * 0.3;
+    let t40 = t15 * 0.1;
+    let t41 = t39 + t40;
+    let t42 = t20 * 0.4;
+    let t43 = t33 + t42;
+    let t44 = t43 - t35;
+    let t45 = t38 + t44;
+    let t46 = t41 + t42;
+    let t47 = tau[0] - t45;
+    let t48 = tau[1] - t46;
+    let t49 = 1.0 / t31;
+    let t50 = t32 * t49;
+    let t51 = t50 * t50;
+    let t52 = t31 * t51;
+    let t53 = 0.20000000000000004 - t52;
+    let t54 = 1.0 / t53;
+    let t55 = t47 * t50;
+    let t56 = t48 - t55;
+    let t57 = t54 * t56;
+    let t58 = t47 * t49;
+    let t59 = t50 * t57;
+    let t60 = t58 - t59;
+    let t61 = qd[0] + qd[0];
+    let t62 = t1 * t61;
+    let t63 = t12 + t12;
+    let t64 = t3 * t34;
+    let t65 = t6 * 2.0;
+    let t66 = t18 * 0.4;
+    let t67 = t65 + t66;
+    let t68 = 0.4 * t63;
+    let t69 = 0.4 * t62;
+    let t70 = t1 * t68;
+    let t71 = t69 - t70;
+    let t72 = 0.5 + t71;
+    let t73 = t51 * t54;
+    let t74 = t49 + t73;
+    let t75 = t50 * t54;
+    let t76 = -t75;
+    let t77 = t7 + t60;
+    let t78 = t1 * t77;
+    let t79 = t10 + t78;
+    let t80 = t57 + t60;
+    let t81 = 0.4 * t80;
+    let t82 = t1 * t81;
+    let t83 = 0.4 * t79;
+    let t84 = t64 + t82;
+    let t85 = t83 + t84;
+    let t86 = t67 * t74;
+    let t87 = t66 * t75;
+    let t88 = t87 - t86;
+    let t89 = -t88;
+    let t90 = t74 * t85;
+    let t91 = t75 * t83;
+    let t92 = t91 - t90;
+    let t93 = -t92;
+    let t94 = t67 * t75;
+    let t95 = t54 * t66;
+    let t96 = t95 - t94;
+    let t97 = t75 * t85;
+    let t98 = t54 * t83;
+    let t99 = t98 - t97;
+    let t100 = t72 * t74;
+    let t101 = t69 * t75;
+    let t102 = t100 - t101;
+    let t103 = -t102;
+    let t104 = t70 * t74;
+    let t105 = 0.3 * t75;
+    let t106 = t104 + t105;
+    let t107 = t72 * t75;
+    let t108 = t54 * t69;
+    let t109 = t108 - t107;
+    let t110 = -t109;
+    let t111 = t70 * t75;
+    let t112 = 0.3 * t54;
+    let t113 = t111 + t112;
+    let t114 = -t113;
+    if t31 > 0.0 && t53 > 0.0 {
         (
-            [[t111, t115], [t118, t121]],
-            [[t125, t128], [t132, t136]],
-            [[t86, t88], [t88, t60]],
+            [[t89, t93], [t96, t99]],
+            [[t103, t106], [t110, t114]],
+            [[t74, t76], [t76, t54]],
         )
     } else {
         ([[f64::NAN; DOF]; DOF], [[f64::NAN; DOF]; DOF], [[f64::NAN; DOF]; DOF])
