@@ -89,11 +89,13 @@ fn derivative_report(out: &mut String, model: &Model, costs: &Costs) {
         "derivatives (operations by forward mode / reverse mode / the analytical \
          recursion of Carpentier-Mansard; parameters symbolic, then folded in):\n  \
          d tau/d(q, qd): {}; nominal {}\n  \
-         d qdd/d(q, qd, tau) = -D^-1 d tau at qdd = FD, with D^-1: {}; nominal {}",
+         d qdd/d(q, qd, tau) = -D^-1 d tau at qdd = FD: D^-1 and d tau at qdd = FD: {}; \
+         nominal {} (then the product in a loop, {} multiply-adds)",
         cell(&costs.id),
         cell(&costs.id_nominal),
         cell(&costs.fd),
-        cell(&costs.fd_nominal)
+        cell(&costs.fd_nominal),
+        2 * model.robot.dof().pow(3)
     );
     let dynamics = model.dynamics.as_ref().expect("the module has dynamics");
     let through = forward_mode_through_ldlt(&model.graph, &dynamics.terms);

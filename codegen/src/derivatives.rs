@@ -92,7 +92,11 @@ pub struct Derivatives {
     pub id_dqd: Vec<Vec<Id>>,
     /// `D(q)^-1`.
     pub mass_matrix_inverse: Vec<Vec<Id>>,
-    /// `d qdd_i / d q_j` of the forward dynamics.
+    /// `d tau_i / d q_j` at `qdd = forward_dynamics(q, qd, tau)`.
+    pub id_dq_at_fd: Vec<Vec<Id>>,
+    /// `d tau_i / d qd_j` at `qdd = forward_dynamics(q, qd, tau)`.
+    pub id_dqd_at_fd: Vec<Vec<Id>>,
+    /// `d qdd_i / d q_j` of the forward dynamics: `-(D^-1 id_dq_at_fd)_ij`.
     pub fd_dq: Vec<Vec<Id>>,
     /// `d qdd_i / d qd_j`.
     pub fd_dqd: Vec<Vec<Id>>,
@@ -182,9 +186,11 @@ fn assemble(
         .copied()
         .zip(dy.forward_dynamics.iter().copied())
         .collect();
-    let minus_product = |g: &mut Graph, m: &[Vec<Id>]| -> Vec<Vec<Id>> {
+    let at_forward = |g: &mut Graph, m: &[Vec<Id>]| -> Vec<Vec<Id>> {
         let flat = g.compose(&m.concat(), &at_fd);
-        let m: Vec<&[Id]> = flat.chunks(n).collect();
+        flat.chunks(n).map(<[Id]>::to_vec).collect()
+    };
+    let minus_product = |g: &mut Graph, m: &[Vec<Id>]| -> Vec<Vec<Id>> {
         (0..n)
             .map(|i| {
                 (0..n)
@@ -198,12 +204,16 @@ fn assemble(
             })
             .collect()
     };
-    let fd_dq = minus_product(g, &id_dq);
-    let fd_dqd = minus_product(g, &id_dqd);
+    let id_dq_at_fd = at_forward(g, &id_dq);
+    let id_dqd_at_fd = at_forward(g, &id_dqd);
+    let fd_dq = minus_product(g, &id_dq_at_fd);
+    let fd_dqd = minus_product(g, &id_dqd_at_fd);
     Derivatives {
         id_dq,
         id_dqd,
         mass_matrix_inverse: inverse.to_vec(),
+        id_dq_at_fd,
+        id_dqd_at_fd,
         fd_dq,
         fd_dqd,
         pivots: pivots.to_vec(),
@@ -217,12 +227,18 @@ impl Derivatives {
         [self.id_dq.concat(), self.id_dqd.concat()].concat()
     }
 
-    /// What `forward_dynamics_derivatives` returns, with the pivots it checks.
+    /// What `forward_dynamics_derivatives` computes in expressions, with the
+    /// pivots it checks: `D^-1`, then `d tau / d q` and `d tau / d qd` at
+    /// `qdd = FD`. The product `-D^-1 (d tau)` that gives `d qdd` is not
+    /// among them: the emitted function forms it in a loop
+    /// (`dhgen_kernels::dense::neg_product`), 2 n^3 multiply-adds whose
+    /// code, expanded, would be a quarter of the function's and push it out
+    /// of the instruction cache.
     pub fn fd_outputs(&self) -> Vec<Id> {
         [
-            self.fd_dq.concat(),
-            self.fd_dqd.concat(),
             self.mass_matrix_inverse.concat(),
+            self.id_dq_at_fd.concat(),
+            self.id_dqd_at_fd.concat(),
             self.pivots.clone(),
         ]
         .concat()
@@ -240,6 +256,8 @@ impl Derivatives {
             id_dq: matrix(&self.id_dq),
             id_dqd: matrix(&self.id_dqd),
             mass_matrix_inverse: matrix(&self.mass_matrix_inverse),
+            id_dq_at_fd: matrix(&self.id_dq_at_fd),
+            id_dqd_at_fd: matrix(&self.id_dqd_at_fd),
             fd_dq: matrix(&self.fd_dq),
             fd_dqd: matrix(&self.fd_dqd),
             pivots: g.substitute(&self.pivots, values),

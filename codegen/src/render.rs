@@ -748,13 +748,18 @@ fn dynamics_items(
         let (m, piv) = o.split_at(n * n);
         pivot_guard(piv, square(m), nan.clone())
     };
+    // D^-1 and d tau at qdd = FD; d qdd = -D^-1 (d tau) by the kernel's loop.
     let guarded_triple = |o: &[TokenStream]| {
-        let [a, b, c] = <[TokenStream; 3]>::try_from(squares(o, 3)).expect("three matrices");
-        pivot_guard(
-            &o[3 * n * n..],
-            quote!((#a, #b, #c)),
-            quote!((#nan, #nan, #nan)),
-        )
+        let [inv, dq, dqd] = <[TokenStream; 3]>::try_from(squares(o, 3)).expect("three matrices");
+        let value = quote! {{
+            let inv: JointMatrix = #inv;
+            (
+                kernels::dense::neg_product(&inv, &#dq),
+                kernels::dense::neg_product(&inv, &#dqd),
+                inv,
+            )
+        }};
+        pivot_guard(&o[3 * n * n..], value, quote!((#nan, #nan, #nan)))
     };
     let square_pair = quote!((JointMatrix, JointMatrix));
     let square_triple = quote!((JointMatrix, JointMatrix, JointMatrix));
@@ -905,7 +910,7 @@ fn dynamics_items(
         },
         Function {
             name: "forward_dynamics_derivatives",
-            doc: "The partial derivatives of the forward dynamics at qdd = forward_dynamics(q, qd, tau, p): (d qdd / d q, d qdd / d qd, d qdd / d tau = D^-1), from d qdd = -D^-1 d(inverse dynamics) at fixed tau; all NaN when D is not positive definite.",
+            doc: "The partial derivatives of the forward dynamics at qdd = forward_dynamics(q, qd, tau, p): (d qdd / d q, d qdd / d qd, d qdd / d tau = D^-1), from d qdd = -D^-1 d(inverse dynamics) at fixed tau; all NaN when D is not positive definite. The product -D^-1 d(inverse dynamics) is formed by `dhgen_kernels::dense::neg_product` (a loop, 2 DOF^3 multiply-adds, not counted in the cost below).",
             args: quote!(#q, #qd, tau: &[f64; DOF], #p),
             ret: square_triple.clone(),
             outputs: &fd_d,

@@ -3,9 +3,33 @@
 //! steps of `polish`, determinants of `raghavan_roth`), the null vector of a
 //! singular matrix by complete pivoting, and the Householder QR
 //! factorisation (least squares and a left null space). Golub & Van Loan,
-//! "Matrix Computations", 4th ed., sections 3.2, 3.4 and 5.2.
+//! "Matrix Computations", 4th ed., sections 3.2, 3.4 and 5.2. And the
+//! product that ends the generated forward dynamics' derivatives.
 
 use super::math::Math;
+
+/// `-(a b)` for square `N x N` matrices: the generated
+/// `forward_dynamics_derivatives` forms `d qdd = -D^-1 (d tau)` with it, one
+/// loop shared by every call in place of `2 N^3` expanded operations. Each
+/// row of the result is built from the rows of `b` (contiguous, so the
+/// innermost loop vectorises); entry `[i][j]` is `a[i][k] b[k][j]`
+/// subtracted from 0 for k = 0, 1, ..., N-1, which rounds exactly as the
+/// negated sum taken in that order (a zero result is +0).
+#[inline(never)]
+#[must_use]
+#[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
+pub fn neg_product<const N: usize>(a: &[[f64; N]; N], b: &[[f64; N]; N]) -> [[f64; N]; N] {
+    let mut out = [[0.0; N]; N];
+    for i in 0..N {
+        for k in 0..N {
+            let x = a[i][k];
+            for j in 0..N {
+                out[i][j] -= x * b[k][j];
+            }
+        }
+    }
+    out
+}
 
 /// The LU factors of a square matrix with partial pivoting: `L` (unit
 /// diagonal, below it) and `U` in one array, and the row permutation.

@@ -744,3 +744,41 @@ fn dense_helpers_on_constructed_matrices() {
         }
     }
 }
+
+/// `neg_product` against the negated sum of products taken entry by entry
+/// (the order its documentation names, so to the last bit), on random matrices
+/// of sizes 1 to 7; a NaN entry of `b` reaches only its column.
+#[test]
+fn negated_product_is_the_negated_sum_entry_by_entry() {
+    fn check<const N: usize>(rng: &mut SplitMix64) {
+        for _ in 0..50 {
+            let a: [[f64; N]; N] =
+                core::array::from_fn(|_| core::array::from_fn(|_| rng.uniform(-3.0, 3.0)));
+            let b: [[f64; N]; N] =
+                core::array::from_fn(|_| core::array::from_fn(|_| rng.uniform(-3.0, 3.0)));
+            let got = crate::dense::neg_product(&a, &b);
+            for i in 0..N {
+                for j in 0..N {
+                    let mut s = 0.0;
+                    for k in 0..N {
+                        s += a[i][k] * b[k][j];
+                    }
+                    assert_eq!(got[i][j], -s, "N = {N}, [{i}][{j}]");
+                }
+            }
+            let mut bad = b;
+            bad[N - 1][0] = f64::NAN;
+            let got = crate::dense::neg_product(&a, &bad);
+            for row in &got {
+                assert!(row[0].is_nan());
+                assert!(row[1..].iter().all(|x| x.is_finite()));
+            }
+        }
+    }
+    let mut rng = SplitMix64::new(7);
+    check::<1>(&mut rng);
+    check::<2>(&mut rng);
+    check::<5>(&mut rng);
+    check::<6>(&mut rng);
+    check::<7>(&mut rng);
+}

@@ -1365,11 +1365,11 @@ pub fn mass_matrix_inverse(q: &[f64; DOF], p: &[f64; NUM_PARAMS]) -> [[f64; DOF]
         [[f64::NAN; DOF]; DOF]
     }
 }
-/// The partial derivatives of the forward dynamics at qdd = forward_dynamics(q, qd, tau, p): (d qdd / d q, d qdd / d qd, d qdd / d tau = D^-1), from d qdd = -D^-1 d(inverse dynamics) at fixed tau; all NaN when D is not positive definite.
+/// The partial derivatives of the forward dynamics at qdd = forward_dynamics(q, qd, tau, p): (d qdd / d q, d qdd / d qd, d qdd / d tau = D^-1), from d qdd = -D^-1 d(inverse dynamics) at fixed tau; all NaN when D is not positive definite. The product -D^-1 d(inverse dynamics) is formed by `dhgen_kernels::dense::neg_product` (a loop, 2 DOF^3 multiply-adds, not counted in the cost below).
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 91 add, 106 mul, 2 div, 6 neg, 2 sin, 2 cos, 2 sign (208 temporaries).
+/// Cost: 83 add, 90 mul, 2 div, 4 neg, 2 sin, 2 cos, 2 sign (182 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn forward_dynamics_derivatives(
@@ -1490,108 +1490,85 @@ pub fn forward_dynamics_derivatives(
     let t112 = t106 + t111;
     let t113 = t14 * t112;
     let t114 = t113 + t113;
-    let t115 = p[11] - t114;
-    let t116 = t3 * t108;
-    let t117 = t9 * t108;
-    let t118 = t1 * t108;
-    let t119 = t1 * t110;
-    let t120 = t116 + t119;
-    let t121 = t9 * t110;
-    let t122 = t3 * t110;
-    let t123 = t122 - t118;
-    let t124 = t123 - p[7];
-    let t125 = p[6] + t120;
-    let t126 = p[9] + t125;
-    let t127 = p[7] + t124;
-    let t128 = qd[0] * t127;
-    let t129 = t115 - t128;
-    let t130 = t129 - t128;
-    let t131 = 9.81 * t126;
-    let t132 = 9.81 * t124;
-    let t133 = t0 * t131;
-    let t134 = t2 * t132;
-    let t135 = t134 - t133;
-    let t136 = t9 * t58;
-    let t137 = p[20] * t9;
-    let t138 = qd[0] * t64;
-    let t139 = t138 + t138;
-    let t140 = 9.81 * t66;
-    let t141 = 9.81 * t64;
-    let t142 = t0 * t140;
-    let t143 = t2 * t141;
-    let t144 = t142 + t143;
-    let t145 = t94 * t97;
-    let t146 = t92 + t145;
-    let t147 = t93 * t97;
-    let t148 = -t147;
-    let t149 = t7 + t103;
-    let t150 = t1 * t149;
-    let t151 = t12 + t150;
-    let t152 = t3 * t149;
-    let t153 = t152 - t13;
-    let t154 = t100 + t103;
-    let t155 = 0.8 * t154;
-    let t156 = t151 - t16;
-    let t157 = t153 + t155;
-    let t158 = p[22] * t156;
-    let t159 = p[22] * t157;
-    let t160 = p[20] * t154;
-    let t161 = t17 + t160;
-    let t162 = p[19] * t154;
-    let t163 = t162 - t18;
-    let t164 = t158 - t161;
-    let t165 = t159 + t163;
-    let t166 = t108 * t149;
-    let t167 = t165 + t166;
-    let t168 = t164 - t117;
-    let t169 = t110 * t149;
-    let t170 = t168 + t169;
-    let t171 = t121 + t167;
-    let t172 = t1 * t171;
-    let t173 = t3 * t170;
-    let t174 = t173 - t172;
-    let t175 = t58 * t149;
-    let t176 = p[20] * t149;
-    let t177 = t136 + t176;
-    let t178 = t175 - t137;
-    let t179 = t1 * t178;
-    let t180 = t3 * t177;
-    let t181 = t179 + t180;
-    let t182 = t135 * t146;
-    let t183 = t144 * t147;
-    let t184 = t182 + t183;
-    let t185 = -t184;
-    let t186 = t146 * t174;
-    let t187 = t147 * t181;
-    let t188 = t186 + t187;
-    let t189 = -t188;
-    let t190 = t135 * t147;
-    let t191 = t97 * t144;
-    let t192 = t190 + t191;
-    let t193 = t147 * t174;
-    let t194 = t97 * t181;
-    let t195 = t193 + t194;
-    let t196 = t130 * t146;
-    let t197 = t139 * t147;
-    let t198 = t196 - t197;
-    let t199 = -t198;
-    let t200 = t114 * t146;
-    let t201 = p[24] * t147;
-    let t202 = t200 + t201;
-    let t203 = t130 * t147;
-    let t204 = t97 * t139;
-    let t205 = t204 - t203;
-    let t206 = -t205;
-    let t207 = t114 * t147;
-    let t208 = p[24] * t97;
-    let t209 = t207 + t208;
-    let t210 = -t209;
+    let t115 = -t114;
+    let t116 = p[11] + t115;
+    let t117 = t3 * t108;
+    let t118 = t9 * t108;
+    let t119 = t1 * t108;
+    let t120 = t1 * t110;
+    let t121 = t117 + t120;
+    let t122 = t9 * t110;
+    let t123 = t3 * t110;
+    let t124 = t123 - t119;
+    let t125 = t124 - p[7];
+    let t126 = p[6] + t121;
+    let t127 = p[9] + t126;
+    let t128 = p[7] + t125;
+    let t129 = qd[0] * t128;
+    let t130 = t116 - t129;
+    let t131 = t130 - t129;
+    let t132 = 9.81 * t127;
+    let t133 = 9.81 * t125;
+    let t134 = t0 * t132;
+    let t135 = t2 * t133;
+    let t136 = t135 - t134;
+    let t137 = t9 * t58;
+    let t138 = p[20] * t9;
+    let t139 = qd[0] * t64;
+    let t140 = t139 + t139;
+    let t141 = 9.81 * t66;
+    let t142 = 9.81 * t64;
+    let t143 = t0 * t141;
+    let t144 = t2 * t142;
+    let t145 = t143 + t144;
+    let t146 = -t145;
+    let t147 = t94 * t97;
+    let t148 = t92 + t147;
+    let t149 = t93 * t97;
+    let t150 = -t149;
+    let t151 = t7 + t103;
+    let t152 = t1 * t151;
+    let t153 = t12 + t152;
+    let t154 = t3 * t151;
+    let t155 = t154 - t13;
+    let t156 = t100 + t103;
+    let t157 = 0.8 * t156;
+    let t158 = t153 - t16;
+    let t159 = t155 + t157;
+    let t160 = p[22] * t158;
+    let t161 = p[22] * t159;
+    let t162 = p[20] * t156;
+    let t163 = t17 + t162;
+    let t164 = p[19] * t156;
+    let t165 = t164 - t18;
+    let t166 = t160 - t163;
+    let t167 = t161 + t165;
+    let t168 = t108 * t151;
+    let t169 = t167 + t168;
+    let t170 = t166 - t118;
+    let t171 = t110 * t151;
+    let t172 = t170 + t171;
+    let t173 = t122 + t169;
+    let t174 = t1 * t173;
+    let t175 = t3 * t172;
+    let t176 = t175 - t174;
+    let t177 = t58 * t151;
+    let t178 = p[20] * t151;
+    let t179 = t137 + t178;
+    let t180 = t177 - t138;
+    let t181 = t1 * t180;
+    let t182 = t3 * t179;
+    let t183 = t181 + t182;
+    let t184 = -t183;
     if t55 > 0.0 && t96 > 0.0 {
-        (
-            [[t185, t189], [t192, t195]],
-            [[t199, t202], [t206, t210]],
-            [[t146, t148], [t148, t97]],
-        )
+        {
+            let inv: JointMatrix = [[t148, t150], [t150, t97]];
+            (
+                kernels::dense::neg_product(&inv, &[[t136, t176], [t146, t184]]),
+                kernels::dense::neg_product(&inv, &[[t131, t115], [t140, p[24]]]),
+                inv,
+            )
+        }
     } else {
         ([[f64::NAN; DOF]; DOF], [[f64::NAN; DOF]; DOF], [[f64::NAN; DOF]; DOF])
     }
@@ -1691,7 +1668,7 @@ pub fn mass_matrix_inverse_nominal(q: &[f64; DOF]) -> [[f64; DOF]; DOF] {
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 42 add, 59 mul, 2 div, 6 neg, 2 sin, 2 cos, 2 sign (112 temporaries).
+/// Cost: 34 add, 43 mul, 2 div, 6 neg, 2 sin, 2 cos, 2 sign (88 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn forward_dynamics_derivatives_nominal(
@@ -1763,60 +1740,39 @@ pub fn forward_dynamics_derivatives_nominal(
     let t64 = t3 * t34;
     let t65 = t6 * 2.0;
     let t66 = t18 * 0.4;
-    let t67 = t65 + t66;
-    let t68 = 0.4 * t63;
-    let t69 = 0.4 * t62;
-    let t70 = t1 * t68;
-    let t71 = t69 - t70;
-    let t72 = 0.5 + t71;
-    let t73 = t51 * t54;
-    let t74 = t49 + t73;
-    let t75 = t50 * t54;
-    let t76 = -t75;
-    let t77 = t7 + t60;
-    let t78 = t1 * t77;
-    let t79 = t10 + t78;
-    let t80 = t57 + t60;
-    let t81 = 0.4 * t80;
-    let t82 = t1 * t81;
-    let t83 = 0.4 * t79;
-    let t84 = t64 + t82;
-    let t85 = t83 + t84;
-    let t86 = t67 * t74;
-    let t87 = t66 * t75;
-    let t88 = t87 - t86;
-    let t89 = -t88;
-    let t90 = t74 * t85;
-    let t91 = t75 * t83;
-    let t92 = t91 - t90;
-    let t93 = -t92;
-    let t94 = t67 * t75;
-    let t95 = t54 * t66;
-    let t96 = t95 - t94;
-    let t97 = t75 * t85;
-    let t98 = t54 * t83;
-    let t99 = t98 - t97;
-    let t100 = t72 * t74;
-    let t101 = t69 * t75;
-    let t102 = t100 - t101;
-    let t103 = -t102;
-    let t104 = t70 * t74;
-    let t105 = 0.3 * t75;
-    let t106 = t104 + t105;
-    let t107 = t72 * t75;
-    let t108 = t54 * t69;
-    let t109 = t108 - t107;
-    let t110 = -t109;
-    let t111 = t70 * t75;
-    let t112 = 0.3 * t54;
-    let t113 = t111 + t112;
-    let t114 = -t113;
+    let t67 = -t66;
+    let t68 = t65 + t66;
+    let t69 = -t68;
+    let t70 = 0.4 * t63;
+    let t71 = 0.4 * t62;
+    let t72 = t1 * t70;
+    let t73 = -t72;
+    let t74 = t71 + t73;
+    let t75 = 0.5 + t74;
+    let t76 = t51 * t54;
+    let t77 = t49 + t76;
+    let t78 = t50 * t54;
+    let t79 = -t78;
+    let t80 = t7 + t60;
+    let t81 = t1 * t80;
+    let t82 = t10 + t81;
+    let t83 = t57 + t60;
+    let t84 = 0.4 * t83;
+    let t85 = t1 * t84;
+    let t86 = 0.4 * t82;
+    let t87 = -t86;
+    let t88 = t64 + t85;
+    let t89 = t86 + t88;
+    let t90 = -t89;
     if t31 > 0.0 && t53 > 0.0 {
-        (
-            [[t89, t93], [t96, t99]],
-            [[t103, t106], [t110, t114]],
-            [[t74, t76], [t76, t54]],
-        )
+        {
+            let inv: JointMatrix = [[t77, t79], [t79, t54]];
+            (
+                kernels::dense::neg_product(&inv, &[[t69, t90], [t67, t87]]),
+                kernels::dense::neg_product(&inv, &[[t75, t73], [t71, 0.3]]),
+                inv,
+            )
+        }
     } else {
         ([[f64::NAN; DOF]; DOF], [[f64::NAN; DOF]; DOF], [[f64::NAN; DOF]; DOF])
     }
