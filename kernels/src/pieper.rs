@@ -19,7 +19,7 @@ use super::math::Math;
 use super::numeric_ik::ik_is_rigid;
 use super::polish::{ik_polish_padded, ik_refine};
 use super::rotations::{IkAngles, ik_apply, ik_chain_target};
-use super::solutions::{IkBranch, IkSolutionSet, ik_wrap};
+use super::solutions::{IK_ROUGH_SAME, IK_SAME, IkBranch, IkSolutionSet, ik_wrap};
 use super::subproblems::{
     IkNotes, IkTrig, IkV3, ik_axpy, ik_cross, ik_dot, ik_ellipses_noted, ik_neg, ik_norm, ik_rot,
     ik_rot_t, ik_sp1, ik_sp1_scaled, ik_sp2_noted, ik_sp3_noted, ik_sp4_noted, ik_sub,
@@ -305,7 +305,15 @@ pub fn ik_pieper<M: Math>(
             wrist: i == 1,
             elbow: arm.elbow,
         };
-        out.push_chain(q, c.reversed, prismatic3.then_some(2), limits, Some(branch));
+        let same = if notes.rough { IK_ROUGH_SAME } else { IK_SAME };
+        out.push_chain(
+            q,
+            c.reversed,
+            prismatic3.then_some(2),
+            limits,
+            Some(branch),
+            same,
+        );
     }
     out
 }

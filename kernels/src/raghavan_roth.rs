@@ -39,7 +39,7 @@ use super::math::Math;
 use super::numeric_ik::ik_is_rigid;
 use super::polynomial::ik_real_roots_between;
 use super::rotations::{ik_apply, ik_chain_target};
-use super::solutions::IkSolutionSet;
+use super::solutions::{IK_SAME, IkSolutionSet};
 use super::subproblems::{
     IkTrig, IkV3, ik_cmul, ik_cross, ik_dot, ik_rot, ik_rot_t, ik_sp1_scaled, ik_sub, ik_unit,
 };
@@ -641,7 +641,7 @@ pub fn ik_general<M: Math>(
             }
             taken[nt] = q;
             nt += 1;
-            out.push_chain(q, c.reversed, None, limits, None);
+            out.push_chain(q, c.reversed, None, limits, None, IK_SAME);
         }
     }
     out

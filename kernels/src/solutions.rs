@@ -3,6 +3,18 @@
 //! flags, limit status and (five-joint arms) roll error, and the wrapping of
 //! angles into the joint limits.
 
+/// Solutions closer than this (rad, or m) in every joint are one: branches
+/// that meet at a boundary are merged.
+pub const IK_SAME: f64 = 1e-9;
+
+/// As `IK_SAME`, for solutions refined near a singular configuration of the
+/// structure (`subproblems::IK_ROUGH`): there the arm moves along a singular
+/// direction without moving the tool to first order, and branches that meet
+/// come out of the refinement up to about the square root of rounding apart
+/// (4.6e-9 seen on a spherical shoulder with joint 2 at 0). Within it they
+/// are one solution.
+pub const IK_ROUGH_SAME: f64 = 1e-6;
+
 /// Most solutions the structured closed-form solvers return (2 x 2 x 2
 /// branches); the general six-joint solver returns up to
 /// `raghavan_roth::IK_GENERAL_SOLUTIONS`.
@@ -118,11 +130,11 @@ impl<const N: usize, const M: usize> IkSolutionSet<N, M> {
             .min_by(|a, b| dist(a).total_cmp(&dist(b)))
     }
 
-    /// Whether a solution equal to `q` (to 1e-9, angles also up to one turn)
-    /// is there.
+    /// Whether a solution equal to `q` (to `IK_SAME`, angles also up to one
+    /// turn) is there.
     #[inline]
     pub(crate) fn contains(&self, q: &[f64; N]) -> bool {
-        self.contains_near(q, 1e-9)
+        self.contains_near(q, IK_SAME)
     }
 
     /// Whether a solution within `tol` of `q` in every joint (angles also up
@@ -144,7 +156,20 @@ impl<const N: usize, const M: usize> IkSolutionSet<N, M> {
     /// that meet at a boundary are merged.
     #[inline]
     pub(crate) fn push(&mut self, q: [f64; N], branch: Option<IkBranch>, roll: f64, within: bool) {
-        if self.len == M || !q.iter().all(|x| x.is_finite()) || self.contains(&q) {
+        self.push_unless_near(q, branch, roll, within, IK_SAME);
+    }
+
+    /// `push`, merging with a solution within `same` in every joint.
+    #[inline]
+    pub(crate) fn push_unless_near(
+        &mut self,
+        q: [f64; N],
+        branch: Option<IkBranch>,
+        roll: f64,
+        within: bool,
+        same: f64,
+    ) {
+        if self.len == M || !q.iter().all(|x| x.is_finite()) || self.contains_near(&q, same) {
             return;
         }
         self.q[self.len] = q;
@@ -159,7 +184,10 @@ impl<const M: usize> IkSolutionSet<6, M> {
     /// Adds a solution of a six-joint table's chain, `q` in the table's
     /// order (the robot's backwards when `reversed`): revolute angles wrapped
     /// into the limits, the joint `prismatic` (if any, table order) kept as
-    /// it is, the limit status worked out.
+    /// it is, the limit status worked out; merged with a solution within
+    /// `same` (`IK_SAME`, or `IK_ROUGH_SAME` where refined near a singular
+    /// configuration).
+    #[allow(clippy::too_many_arguments)]
     #[inline(always)]
     pub(crate) fn push_chain(
         &mut self,
@@ -168,6 +196,7 @@ impl<const M: usize> IkSolutionSet<6, M> {
         prismatic: Option<usize>,
         limits: &[[f64; 2]; 6],
         branch: Option<IkBranch>,
+        same: f64,
     ) {
         let mut out = [0.0; 6];
         let mut within = true;
@@ -182,7 +211,7 @@ impl<const M: usize> IkSolutionSet<6, M> {
             within &= v >= lo && v <= hi;
             out[robot_j] = v;
         }
-        self.push(out, branch, 0.0, within);
+        self.push_unless_near(out, branch, 0.0, within, same);
     }
 }
 

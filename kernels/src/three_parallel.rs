@@ -17,7 +17,7 @@ use super::math::Math;
 use super::numeric_ik::ik_is_rigid;
 use super::polish::ik_refine;
 use super::rotations::{IkAngles, ik_apply, ik_apply_t, ik_chain_target};
-use super::solutions::{IkBranch, IkSolutionSet};
+use super::solutions::{IK_ROUGH_SAME, IK_SAME, IkBranch, IkSolutionSet};
 use super::subproblems::{
     IkNotes, IkV3, ik_axpy, ik_cmul, ik_cross, ik_dot, ik_ellipses_noted, ik_neg, ik_rot, ik_rot_t,
     ik_sp1, ik_sp3_noted, ik_sp4_noted, ik_sub,
@@ -155,7 +155,8 @@ pub fn ik_three_parallel<M: Math>(
         if notes.rough {
             q = ik_refine::<M>(c, &[false; 6], q, &r06, p);
         }
-        out.push_chain(q, c.reversed, None, limits, Some(branch));
+        let same = if notes.rough { IK_ROUGH_SAME } else { IK_SAME };
+        out.push_chain(q, c.reversed, None, limits, Some(branch), same);
     }
     out
 }
