@@ -1,7 +1,8 @@
 //! Generates every `robots/*.yaml` (feature `all-robots`, the default): a file
 //! dropped there is picked up with no other edit. Without the feature only
 //! `excavator5`, the main job's robot. Writes one module per robot and
-//! `robots.rs`, which declares them.
+//! `robots.rs`, which declares them. Where the target has hardware FMA the
+//! modules use it (`Builder::fma_for_target`).
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -16,9 +17,13 @@ fn main() {
     } else {
         vec![robots.join("excavator5.yaml")]
     };
+    // Fused multiply-adds where the target has them (a build for the host
+    // CPU), plain products and sums on baseline x86-64.
     let builder = files
         .iter()
-        .fold(dhgen_codegen::Builder::new(), |b, f| b.robot(f));
+        .fold(dhgen_codegen::Builder::new().fma_for_target(), |b, f| {
+            b.robot(f)
+        });
     let generated = match builder.generate() {
         Ok(g) => g,
         Err(e) => {

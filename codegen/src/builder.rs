@@ -111,6 +111,21 @@ impl Builder {
         self
     }
 
+    /// In a build script: fused multiply-adds (`fma(true)`) exactly when the
+    /// target being compiled for has them in hardware, as cargo tells a build
+    /// script (`CARGO_CFG_TARGET_FEATURE` lists `fma`, as with `-C
+    /// target-cpu=native` on a recent x86-64; `CARGO_CFG_TARGET_ARCH` is
+    /// `aarch64`, where they are part of the base instruction set). Outside a
+    /// build script (neither variable set) the option is left as it is.
+    pub fn fma_for_target(self) -> Self {
+        let arch = std::env::var("CARGO_CFG_TARGET_ARCH").ok();
+        let features = std::env::var("CARGO_CFG_TARGET_FEATURE").ok();
+        match hardware_fma(arch.as_deref(), features.as_deref()) {
+            Some(yes) => self.fma(yes),
+            None => self,
+        }
+    }
+
     /// Carries the kernels' source in each module instead of calling the
     /// `dhgen-kernels` crate: a module that needs nothing but `core` (and
     /// `libm` with `no_std`). Without it, the crate that includes the module
@@ -239,4 +254,37 @@ pub fn emit_derived(loaded: &Loaded, model: &model::Model, options: EmitOptions)
         },
         options,
     )
+}
+
+/// Whether a target has hardware fused multiply-adds, from cargo's
+/// `CARGO_CFG_TARGET_ARCH` and `CARGO_CFG_TARGET_FEATURE` (comma-separated);
+/// `None` when neither is known (not in a build script).
+fn hardware_fma(arch: Option<&str>, features: Option<&str>) -> Option<bool> {
+    if arch.is_none() && features.is_none() {
+        return None;
+    }
+    let listed = features.is_some_and(|f| f.split(',').any(|x| x == "fma"));
+    Some(listed || arch == Some("aarch64"))
+}
+
+#[cfg(test)]
+mod tests {
+    /// FMA where cargo lists it or the architecture has it by definition;
+    /// baseline x86-64 (sse2 only) has none; outside a build script nothing
+    /// is known.
+    #[test]
+    fn hardware_fma_follows_the_target() {
+        use super::hardware_fma;
+        assert_eq!(
+            hardware_fma(Some("x86_64"), Some("fxsr,sse,sse2")),
+            Some(false)
+        );
+        assert_eq!(
+            hardware_fma(Some("x86_64"), Some("avx,avx2,fma,sse2")),
+            Some(true)
+        );
+        assert_eq!(hardware_fma(Some("x86_64"), Some("fma4,sse2")), Some(false));
+        assert_eq!(hardware_fma(Some("aarch64"), Some("neon")), Some(true));
+        assert_eq!(hardware_fma(None, None), None);
+    }
 }
