@@ -292,3 +292,293 @@ fn ik_isolate<M: Math, const D: usize>(
         }
     }
 }
+
+/// The degree of the polynomials `ik_real_roots_unit` and
+/// `ik_real_roots_line` take: the general six-joint arm's eliminant.
+pub const IK_ELIMINANT_DEGREE: usize = 16;
+
+/// Intervals narrower than this (in `x`) with two or more sign variations
+/// are a cluster of roots (a double root, or a complex pair nearer the axis
+/// than this), not divided further.
+const CLUSTER_WIDTH: f64 = 1e-9;
+
+/// `binomial(n, k)` as a float (exact for the degrees used here).
+const fn binomial(n: usize, k: usize) -> f64 {
+    let mut b = 1.0;
+    let mut i = 0;
+    while i < k {
+        b = b * (n - i) as f64 / (i + 1) as f64;
+        i += 1;
+    }
+    b
+}
+
+/// Row `k`: the Bernstein coefficients on `[-1, 1]` of `x^k` at degree 16.
+/// With `x = (1 - u) (-1) + u`, `x^k = sum_j C(k, j) (-1)^(k-j) u^j (1 -
+/// u)^(k-j)`, each term raised to degree `n` (Farouki & Rajan 1988):
+/// `b_i = sum_j (-1)^(k-j) C(k, j) C(n - k, i - j) / C(n, i)`; every entry
+/// lies in `[-1, 1]` (Vandermonde's identity), so the change of basis is a
+/// well-conditioned product.
+const MONOMIAL_TO_BERNSTEIN: [[f64; IK_ELIMINANT_DEGREE + 1]; IK_ELIMINANT_DEGREE + 1] = {
+    const N: usize = IK_ELIMINANT_DEGREE;
+    let mut m = [[0.0; N + 1]; N + 1];
+    let mut k = 0;
+    while k <= N {
+        let mut i = 0;
+        while i <= N {
+            let mut s = 0.0;
+            let mut j = 0;
+            while j <= k && j <= i {
+                if i - j <= N - k {
+                    let sign = if (k - j) % 2 == 0 { 1.0 } else { -1.0 };
+                    s += sign * binomial(k, j) * binomial(N - k, i - j);
+                }
+                j += 1;
+            }
+            m[k][i] = s / binomial(N, i);
+            i += 1;
+        }
+        k += 1;
+    }
+    m
+};
+
+/// Real roots found by `ik_real_roots_unit` / `ik_real_roots_line`, at most
+/// the degree.
+#[derive(Clone, Copy, Debug)]
+pub struct IkRoots {
+    roots: [f64; IK_ELIMINANT_DEGREE],
+    len: usize,
+}
+
+impl IkRoots {
+    /// The roots found, in the order found (ascending within one call of
+    /// `ik_real_roots_unit`).
+    pub fn as_slice(&self) -> &[f64] {
+        &self.roots[..self.len]
+    }
+
+    /// Adds `x` unless the set is full (a degree-16 polynomial has at most
+    /// 16 real roots; a cluster reported beyond that is dropped).
+    fn push(&mut self, x: f64) {
+        if self.len < IK_ELIMINANT_DEGREE {
+            self.roots[self.len] = x;
+            self.len += 1;
+        }
+    }
+}
+
+/// `c[0] + ... + c[16] x^16` and its derivative at `x` (Horner's rule).
+#[inline(always)]
+fn horner_with_slope(c: &[f64; IK_ELIMINANT_DEGREE + 1], x: f64) -> (f64, f64) {
+    let (mut p, mut d) = (c[IK_ELIMINANT_DEGREE], 0.0);
+    for &ci in c[..IK_ELIMINANT_DEGREE].iter().rev() {
+        d = d * x + p;
+        p = p * x + ci;
+    }
+    (p, d)
+}
+
+/// Sign changes along `b`, zeros skipped: by Descartes' rule in the
+/// Bernstein basis, at least the number of roots in the open interval, and
+/// of the same parity.
+#[inline(always)]
+fn sign_variations(b: &[f64; IK_ELIMINANT_DEGREE + 1]) -> usize {
+    let mut last = 0.0f64;
+    let mut v = 0;
+    for &x in b {
+        if x != 0.0 {
+            v += usize::from(last != 0.0 && (x < 0.0) != (last < 0.0));
+            last = x;
+        }
+    }
+    v
+}
+
+/// The Bernstein coefficients of the two halves of the interval (de
+/// Casteljau's algorithm at `u = 1/2`).
+#[inline(always)]
+fn halves(b: &[f64; IK_ELIMINANT_DEGREE + 1]) -> [[f64; IK_ELIMINANT_DEGREE + 1]; 2] {
+    const N: usize = IK_ELIMINANT_DEGREE;
+    let mut w = *b;
+    let (mut left, mut right) = ([0.0; N + 1], [0.0; N + 1]);
+    left[0] = b[0];
+    right[N] = b[N];
+    for k in 1..=N {
+        for i in 0..=N - k {
+            w[i] = 0.5 * (w[i] + w[i + 1]);
+        }
+        left[k] = w[0];
+        right[N - k] = w[N - k];
+    }
+    [left, right]
+}
+
+/// The root of `c` in `[lo, hi]`, where `c` changes sign once (`flo`,
+/// `fhi` its values at the ends): Newton's method kept in the shrinking
+/// bracket, bisection where a step would leave it.
+fn refine_bracketed(c: &[f64; IK_ELIMINANT_DEGREE + 1], mut lo: f64, mut hi: f64, flo: f64) -> f64 {
+    let rising = flo < 0.0;
+    let mut x = 0.5 * (lo + hi);
+    for _ in 0..80 {
+        let (f, d) = horner_with_slope(c, x);
+        if f == 0.0 {
+            return x;
+        }
+        if (f < 0.0) == rising {
+            lo = x;
+        } else {
+            hi = x;
+        }
+        let newton = x - f / d;
+        let next = if newton > lo && newton < hi {
+            newton
+        } else {
+            0.5 * (lo + hi)
+        };
+        if (next - x).abs() <= 4.0 * f64::EPSILON * x.abs().max(1e-300) {
+            return next;
+        }
+        x = next;
+    }
+    x
+}
+
+/// A polynomial for `isolate_bernstein`: its monomial coefficients (for the
+/// refinement), its derivative's, and its largest Bernstein coefficient on
+/// `[-1, 1]`.
+struct Eliminant {
+    c: [f64; IK_ELIMINANT_DEGREE + 1],
+    slope: [f64; IK_ELIMINANT_DEGREE + 1],
+    size: f64,
+}
+
+impl Eliminant {
+    /// Whether `p` vanishes to rounding at `x`: below 1e-13 of the size of
+    /// its terms, `|c[0]| + |c[1] x| + ...`, or of its largest Bernstein
+    /// coefficient (the rounding error of a value by Horner's rule is a few
+    /// ulps of the first, that of the halved Bernstein coefficients a few
+    /// ulps of the second).
+    fn vanishes_at(&self, x: f64) -> bool {
+        let (p, _) = horner_with_slope(&self.c, x);
+        p.abs() <= 1e-13 * ik_horner_abs(&self.c, IK_ELIMINANT_DEGREE, x).max(self.size)
+    }
+}
+
+/// Descartes' rule on one interval `[lo, hi]` with Bernstein coefficients
+/// `b`, dividing it until each piece holds no root or exactly one (Collins
+/// & Akritas 1976 in the Bernstein form, Lane & Riesenfeld 1981). A piece
+/// with two sign variations on which the derivative's coefficients (the
+/// differences of `b`) have one is unimodal: its critical point `x*` (the
+/// derivative's root) decides between two roots (p(x*) of the other sign),
+/// a double root (p of the same sign but vanishing to rounding there:
+/// rounding alone can turn a double root into a complex pair, which the
+/// halving would lose) and none. A piece
+/// below `CLUSTER_WIDTH` with more variations is a cluster, reported once
+/// at its midpoint if p vanishes to rounding there.
+fn isolate_bernstein(
+    p: &Eliminant,
+    b: &[f64; IK_ELIMINANT_DEGREE + 1],
+    (lo, hi): (f64, f64),
+    out: &mut IkRoots,
+) {
+    const N: usize = IK_ELIMINANT_DEGREE;
+    let ends = b[0] != 0.0 && b[N] != 0.0;
+    let v = sign_variations(b);
+    if v == 0 {
+        return;
+    }
+    if v == 1 && ends {
+        out.push(refine_bracketed(&p.c, lo, hi, b[0]));
+        return;
+    }
+    if v == 2 && ends {
+        let mut d = [0.0; N + 1];
+        for i in 0..N {
+            d[i] = b[i + 1] - b[i];
+        }
+        d[N] = d[N - 1];
+        if sign_variations(&d) == 1 && d[0] != 0.0 {
+            let x = refine_bracketed(&p.slope, lo, hi, d[0]);
+            let (fx, _) = horner_with_slope(&p.c, x);
+            if (fx < 0.0) != (b[0] < 0.0) && fx != 0.0 {
+                out.push(refine_bracketed(&p.c, lo, x, b[0]));
+                out.push(refine_bracketed(&p.c, x, hi, fx));
+            } else if p.vanishes_at(x) {
+                out.push(x);
+            }
+            return;
+        }
+    }
+    if hi - lo < CLUSTER_WIDTH {
+        let mid = 0.5 * (lo + hi);
+        if p.vanishes_at(mid) {
+            out.push(mid);
+        }
+        return;
+    }
+    let [left, right] = halves(b);
+    let mid = 0.5 * (lo + hi);
+    isolate_bernstein(p, &left, (lo, mid), out);
+    // A root exactly at the midpoint ends both halves; reported once, here
+    // (the halves' sign rule skips zeros).
+    if right[0] == 0.0 {
+        out.push(mid);
+    }
+    isolate_bernstein(p, &right, (mid, hi), out);
+}
+
+/// The real roots in `[-1, 1]` of `c[0] + c[1] x + ... + c[16] x^16`,
+/// ascending, by Descartes' rule of signs on its Bernstein coefficients and
+/// halving (`isolate_bernstein`), each isolated root refined by Newton's
+/// method in its bracket. A double root comes out once (where the
+/// polynomial vanishes to rounding at a critical point) or, where rounding
+/// split it into two real ones, as two within about sqrt(eps) of it. A zero or non-finite
+/// polynomial gives none. `with_ends`: roots exactly at `-1` or `1` count.
+pub fn ik_real_roots_unit(c: &[f64; IK_ELIMINANT_DEGREE + 1], with_ends: bool) -> IkRoots {
+    const N: usize = IK_ELIMINANT_DEGREE;
+    let mut out = IkRoots {
+        roots: [0.0; N],
+        len: 0,
+    };
+    let mut b = [0.0; N + 1];
+    for (k, row) in MONOMIAL_TO_BERNSTEIN.iter().enumerate() {
+        for i in 0..=N {
+            b[i] += c[k] * row[i];
+        }
+    }
+    let size = b.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    if !(size > 0.0 && size.is_finite()) {
+        return out;
+    }
+    let mut slope = [0.0; N + 1];
+    for i in 1..=N {
+        slope[i - 1] = c[i] * i as f64;
+    }
+    if with_ends && b[0] == 0.0 {
+        out.push(-1.0);
+    }
+    isolate_bernstein(&Eliminant { c: *c, slope, size }, &b, (-1.0, 1.0), &mut out);
+    if with_ends && b[N] == 0.0 {
+        out.push(1.0);
+    }
+    out
+}
+
+/// Every real root of `c[0] + c[1] x + ... + c[16] x^16`: those in `[-1,
+/// 1]` by `ik_real_roots_unit`, the others as `1 / y` for the roots `y` in
+/// `(-1, 1)` of the reversed polynomial `y^16 p(1 / y)`; both searches are
+/// on the unit interval, where the Bernstein form is well conditioned. A
+/// vanishing leading coefficient is a root at `y = 0` (`x` infinite),
+/// which is not returned.
+pub fn ik_real_roots_line(c: &[f64; IK_ELIMINANT_DEGREE + 1]) -> IkRoots {
+    let mut out = ik_real_roots_unit(c, true);
+    let mut reversed = *c;
+    reversed.reverse();
+    for &y in ik_real_roots_unit(&reversed, false).as_slice() {
+        if y != 0.0 {
+            out.push(1.0 / y);
+        }
+    }
+    out
+}

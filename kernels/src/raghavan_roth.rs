@@ -37,7 +37,7 @@
 use super::dense::{IkQr, ik_det_steps, ik_det_times, ik_null_space, ik_null_vector, ik_qr};
 use super::math::Math;
 use super::numeric_ik::ik_is_rigid;
-use super::polynomial::ik_real_roots_between;
+use super::polynomial::{ik_real_roots_line, ik_real_roots_unit};
 use super::rotations::{ik_apply, ik_chain_target};
 use super::solutions::{IK_SAME, IkSolutionSet};
 use super::subproblems::{
@@ -538,7 +538,7 @@ pub fn ik_general<M: Math>(
     // No root lies within 0.045 rad of the largest sample (Bernstein: |f'| is
     // at most 8 times f's largest value, itself at most 2.8 times the largest
     // sample, the Lebesgue constant of 17 points): |x| < cot(0.0225) < 64.
-    let (global, ng) = ik_real_roots_between::<M, 17>(&poly, 16, -64.0, 64.0);
+    let global = ik_real_roots_line(&poly);
     let at = |x: f64| {
         let d = 1.0 / (1.0 + x * x);
         ik_cmul(centre, ((1.0 - x * x) * d, 2.0 * x * d))
@@ -573,7 +573,10 @@ pub fn ik_general<M: Math>(
     };
     // The global roots outside the valleys' windows (|t - t_m| < 2 pi / 17).
     const COS_STEP: f64 = 0.9324722294043558;
-    for &x in &global[..ng] {
+    for &x in global.as_slice() {
+        if x.abs() >= 64.0 {
+            continue;
+        }
         let th = at(x);
         let inside = valleys[..nv].iter().any(|&m| {
             let (cm, sm) = unit17(m);
@@ -607,8 +610,7 @@ pub fn ik_general<M: Math>(
                 mono[d] += a * CHEBYSHEV[k][d];
             }
         }
-        let (vs, nvr) = ik_real_roots_between::<M, 17>(&mono, 16, -1.0, 1.0);
-        for &v in &vs[..nvr] {
+        for &v in ik_real_roots_unit(&mono, true).as_slice() {
             if nx < xs.len() {
                 xs[nx] = global_x(m, WINDOW_TAN * v);
                 nx += 1;

@@ -428,6 +428,143 @@ fn real_roots_of_quartics_built_from_their_roots() {
     }
 }
 
+/// Every real root of degree-16 polynomials built from their roots: real
+/// ones anywhere on the line (inside and outside `[-1, 1]`, up to 60 away),
+/// complex pairs (which must give none, some close to the axis), double
+/// roots; found to 1e-9 relative (or as well as their condition allows), a
+/// double root to 1e-5, once or as a pair within 1e-6.
+#[test]
+fn real_roots_of_eliminants_built_from_their_roots() {
+    use crate::polynomial::{IK_ELIMINANT_DEGREE, ik_real_roots_line};
+    const N: usize = IK_ELIMINANT_DEGREE;
+    let mut rng = SplitMix64::new(0x16);
+    // p times (x^2 + b x + c) (or times (x - r) with `quad = [-r, 1, 0]`).
+    let times = |p: &[f64; N + 1], quad: [f64; 3]| {
+        let mut q = [0.0; N + 1];
+        for i in 0..=N {
+            for (j, &f) in quad.iter().enumerate() {
+                if i + j <= N {
+                    q[i + j] += p[i] * f;
+                }
+            }
+        }
+        q
+    };
+    let (mut found, mut complex_pairs, mut counted) = (0, 0, 0);
+    for case in 0..20_000 {
+        let pairs = case % 9; // complex pairs; the rest real roots
+        let mut p = [0.0; N + 1];
+        p[0] = 1.0;
+        let mut want = Vec::new();
+        for _ in 0..pairs {
+            let u = rng.uniform(-3.0, 3.0);
+            // Some pairs close to the real axis.
+            let v = if rng.uniform(0.0, 1.0) < 0.2 {
+                rng.uniform(1e-3, 1e-2)
+            } else {
+                rng.uniform(0.05, 2.0)
+            };
+            p = times(&p, [u * u + v * v, -2.0 * u, 1.0]);
+            complex_pairs += 1;
+        }
+        let mut k = 2 * pairs;
+        while k < N {
+            let r = match rng.uniform(0.0, 1.0) {
+                w if w < 0.6 => rng.uniform(-1.0, 1.0),
+                w if w < 0.9 => rng.uniform(-5.0, 5.0),
+                _ => rng.uniform(-60.0, 60.0),
+            };
+            p = times(&p, [-r, 1.0, 0.0]);
+            want.push(r);
+            k += 1;
+            if case % 5 == 0 && k < N {
+                // A double root.
+                p = times(&p, [-r, 1.0, 0.0]);
+                k += 1;
+            }
+        }
+        let scale = rng.uniform(0.1, 10.0);
+        let p = p.map(|c| c * scale);
+        let roots = ik_real_roots_line(&p);
+        let mut got = roots.as_slice().to_vec();
+        got.sort_by(f64::total_cmp);
+        want.sort_by(f64::total_cmp);
+        want.dedup_by(|a, b| (*a - *b).abs() < 1e-6 * (1.0 + a.abs()));
+        // A root's condition: the size of the terms over |r p'(r)| (a
+        // complex pair near the axis or a close real root makes it large);
+        // the coefficients are rounded, so a root is found to about 1e-16
+        // of it.
+        // p, p', p''/2 and the size of its rounding error at r: that of the
+        // coefficients' sum on [-1, 1] (the search's basis there), times
+        // r^16 beyond (the reversed polynomial's).
+        let sum = p.iter().fold(0.0, |s, c| s + c.abs());
+        let horner = |r: f64| {
+            let (mut v, mut d, mut h) = (0.0, 0.0, 0.0);
+            for &c in p.iter().rev() {
+                h = h * r + d;
+                d = d * r + v;
+                v = v * r + c;
+            }
+            (v, d, h, sum * r.abs().max(1.0).powi(N as i32))
+        };
+        let double = case % 5 == 0;
+        // The error rounding alone causes, relative: eps times the size of
+        // the terms over |r p'(r)| at a simple root, sqrt(eps size / |p''/2|)
+        // at a double one.
+        let expected = |r: f64| {
+            let (_, d, h, size) = horner(r);
+            let scale = 1.0 + r.abs();
+            if double {
+                (1e-16 * size / h.abs()).sqrt() / scale
+            } else {
+                1e-16 * size / (scale * d.abs())
+            }
+        };
+        // Where p vanishes to rounding (a complex pair so near the axis that
+        // it cannot be told from a double root, or a stretch of such pairs)
+        // a root found counts.
+        let vanishes = |x: f64| {
+            let (v, _, _, size) = horner(x);
+            v.abs() <= 1e-13 * size
+        };
+        let tol = |r: f64| if double { 1e-5 } else { 1e-9 } + 100.0 * expected(r);
+        // Ill-conditioned roots (rounding alone moves them by more than
+        // 1e-7, or two closer than 1e-3: a pair that close, with p vanishing
+        // to rounding between them, is one double root): their count may
+        // differ, each root found must still be near a true one.
+        let ill = want.iter().any(|&r| expected(r) > 1e-7)
+            || want
+                .windows(2)
+                .any(|w| w[1] - w[0] < 1e-3 * (1.0 + w[1].abs()));
+        let mut pseudo = false;
+        for &x in &got {
+            let near = want.iter().any(|&w| {
+                (x - w).abs() < tol(w).max(if ill { 1e-2 } else { 0.0 }) * (1.0 + w.abs())
+            });
+            pseudo |= !near;
+            assert!(
+                near || vanishes(x),
+                "case {case}: root {x} not among {want:?} ({got:?})"
+            );
+        }
+        // A double root comes out once, or twice within about sqrt(eps).
+        got.dedup_by(|a, b| (*a - *b).abs() < 1e-6 * (1.0 + a.abs()));
+        if !ill && !pseudo {
+            assert_eq!(
+                got.len(),
+                want.len(),
+                "case {case}: {got:?} against {want:?}"
+            );
+            counted += 1;
+        }
+        found += got.len();
+    }
+    eprintln!(
+        "degree 16: {found} real roots found, {complex_pairs} complex pairs, the count checked in {counted} of 20000 cases"
+    );
+    assert!(counted > 15_000, "{counted}");
+}
+
 /// The pose of a product-of-exponentials chain at `q` (an independent
 /// forward kinematics: rotation matrices by Rodrigues' formula).
 fn chain_fk(c: &crate::tables::IkChain, q: &[f64; 6]) -> [[f64; 4]; 4] {
