@@ -622,7 +622,7 @@ pub fn ik_general<M: Math>(
     let mut taken = [[0.0; 6]; IK_GENERAL_CANDIDATES];
     let mut nt = 0;
     for &x0 in &xs[..nx] {
-        let th = at(ik_rr_refine(&sys, &at, &poly, x0));
+        let th = at(ik_rr_refine(&sys, &at, &poly, big, x0));
         let (vectors, count) = ik_rr_monomials::<M>(&sys.sigma(th));
         for v in &vectors[..count] {
             let Some(ang) = ik_rr_back_substitute::<M>(t, &sys, th, v) else {
@@ -651,23 +651,36 @@ pub fn ik_general<M: Math>(
 
 /// The root `x0` of the polynomial refined on `det S` itself. The
 /// polynomial's roots are as good as its coefficients, whose absolute error
-/// (the transform's, ~1e-16 of the largest sample) is large where det S is
-/// small over a stretch; det S is accurate to its relative rounding near a
-/// simple root. A Newton step with the polynomial's slope (`det S = p(x) /
+/// (the transform's, ~1e-16 of `big`, the largest sample) is large where det
+/// S is small over a stretch; det S is accurate to its relative rounding near a
+/// simple root. Where the polynomial is steep at the root (its slope in `t`
+/// above 1e-6 `big`) the root is already within ~1e-9 rad and is kept: the
+/// polish on the exact arm finishes it for less than an evaluation of det S
+/// costs. Else a Newton step with the polynomial's slope (`det S = p(x) /
 /// (1 + x^2)^8`, so `p'(x) / (1 + x^2)^8` at a root) is usually the last;
 /// else secant steps follow. A step that would leave the root's
 /// neighbourhood (a double root, a root of the noise) is not taken.
 #[inline(always)]
-fn ik_rr_refine(sys: &IkRrSystem, at: &impl Fn(f64) -> IkTrig, poly: &[f64; 17], x0: f64) -> f64 {
+fn ik_rr_refine(
+    sys: &IkRrSystem,
+    at: &impl Fn(f64) -> IkTrig,
+    poly: &[f64; 17],
+    big: f64,
+    x0: f64,
+) -> f64 {
     let det = |x: f64| sys.det(at(x));
     let far = |x: f64| (x - x0).abs().is_nan() || (x - x0).abs() > 1e-3 * (1.0 + x0.abs());
-    let f0 = det(x0);
     let mut slope = 0.0;
     for d in (1..17).rev() {
         slope = slope * x0 + d as f64 * poly[d];
     }
     let w2 = (1.0 + x0 * x0) * (1.0 + x0 * x0);
     slope /= (w2 * w2) * (w2 * w2);
+    // d det / dt = (d det / dx) (1 + x^2) / 2.
+    if (slope * (1.0 + x0 * x0)).abs() > 2e-6 * big {
+        return x0;
+    }
+    let f0 = det(x0);
     let x1 = x0 - f0 / slope;
     if far(x1) || f0 == 0.0 {
         return x0;
