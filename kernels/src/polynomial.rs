@@ -368,17 +368,6 @@ impl IkRoots {
     }
 }
 
-/// `c[0] + ... + c[16] x^16` and its derivative at `x` (Horner's rule).
-#[inline(always)]
-fn horner_with_slope(c: &[f64; IK_ELIMINANT_DEGREE + 1], x: f64) -> (f64, f64) {
-    let (mut p, mut d) = (c[IK_ELIMINANT_DEGREE], 0.0);
-    for &ci in c[..IK_ELIMINANT_DEGREE].iter().rev() {
-        d = d * x + p;
-        p = p * x + ci;
-    }
-    (p, d)
-}
-
 /// Sign changes along `b`, zeros skipped: by Descartes' rule in the
 /// Bernstein basis, at least the number of roots in the open interval, and
 /// of the same parity.
@@ -414,14 +403,28 @@ fn halves(b: &[f64; IK_ELIMINANT_DEGREE + 1]) -> [[f64; IK_ELIMINANT_DEGREE + 1]
     [left, right]
 }
 
-/// The root of `c` in `[lo, hi]`, where `c` changes sign once (`flo`,
-/// `fhi` its values at the ends): Newton's method kept in the shrinking
-/// bracket, bisection where a step would leave it.
-fn refine_bracketed(c: &[f64; IK_ELIMINANT_DEGREE + 1], mut lo: f64, mut hi: f64, flo: f64) -> f64 {
+/// The root of `p` in `[lo, hi]`, where it changes sign once (`flo`, `fhi`
+/// its values at the ends, of opposite signs), by Newton's method kept in
+/// the shrinking bracket (Press et al.'s `rtsafe`): started at the chord's
+/// zero, a step taken where it stays inside and at least halves the one
+/// before, a bisection where not. Value and slope by Estrin's scheme (two
+/// short chains of dependent operations instead of Horner's 16).
+fn refine_bracketed(
+    p: &[f64; IK_ELIMINANT_DEGREE + 1],
+    slope: &[f64; IK_ELIMINANT_DEGREE + 1],
+    (mut lo, mut hi): (f64, f64),
+    (flo, fhi): (f64, f64),
+) -> f64 {
     let rising = flo < 0.0;
-    let mut x = 0.5 * (lo + hi);
-    for _ in 0..80 {
-        let (f, d) = horner_with_slope(c, x);
+    let chord = lo - flo * (hi - lo) / (fhi - flo);
+    let mut x = if chord > lo && chord < hi {
+        chord
+    } else {
+        0.5 * (lo + hi)
+    };
+    let (mut step, mut before) = (hi - lo, hi - lo);
+    for _ in 0..100 {
+        let f = ik_estrin(p, x);
         if f == 0.0 {
             return x;
         }
@@ -430,37 +433,45 @@ fn refine_bracketed(c: &[f64; IK_ELIMINANT_DEGREE + 1], mut lo: f64, mut hi: f64
         } else {
             hi = x;
         }
-        let newton = x - f / d;
-        let next = if newton > lo && newton < hi {
-            newton
-        } else {
-            0.5 * (lo + hi)
-        };
-        if (next - x).abs() <= 4.0 * f64::EPSILON * x.abs().max(1e-300) {
+        let newton = f / ik_estrin(slope, x);
+        let next = x - newton;
+        // At the root to rounding: the step is noise, not to be halved again.
+        if newton.abs() <= 4.0 * f64::EPSILON * x.abs().max(1e-300) {
             return next;
         }
-        x = next;
+        before = core::mem::replace(&mut step, newton.abs());
+        let x_next = if next > lo && next < hi && newton.abs() <= 0.5 * before {
+            next
+        } else {
+            step = 0.5 * (hi - lo);
+            lo + step
+        };
+        if step <= 4.0 * f64::EPSILON * x_next.abs().max(1e-300) {
+            return x_next;
+        }
+        x = x_next;
     }
     x
 }
 
 /// A polynomial for `isolate_bernstein`: its monomial coefficients (for the
-/// refinement), its derivative's, and its largest Bernstein coefficient on
-/// `[-1, 1]`.
+/// refinement), its first and second derivatives', and its largest
+/// Bernstein coefficient on `[-1, 1]`.
 struct Eliminant {
     c: [f64; IK_ELIMINANT_DEGREE + 1],
     slope: [f64; IK_ELIMINANT_DEGREE + 1],
+    curvature: [f64; IK_ELIMINANT_DEGREE + 1],
     size: f64,
 }
 
 impl Eliminant {
     /// Whether `p` vanishes to rounding at `x`: below 1e-13 of the size of
     /// its terms, `|c[0]| + |c[1] x| + ...`, or of its largest Bernstein
-    /// coefficient (the rounding error of a value by Horner's rule is a few
-    /// ulps of the first, that of the halved Bernstein coefficients a few
+    /// coefficient (the rounding error of a value by Estrin's scheme is a
+    /// few ulps of the first, that of the halved Bernstein coefficients a few
     /// ulps of the second).
     fn vanishes_at(&self, x: f64) -> bool {
-        let (p, _) = horner_with_slope(&self.c, x);
+        let p = ik_estrin(&self.c, x);
         p.abs() <= 1e-13 * ik_horner_abs(&self.c, IK_ELIMINANT_DEGREE, x).max(self.size)
     }
 }
@@ -489,7 +500,7 @@ fn isolate_bernstein(
         return;
     }
     if v == 1 && ends {
-        out.push(refine_bracketed(&p.c, lo, hi, b[0]));
+        out.push(refine_bracketed(&p.c, &p.slope, (lo, hi), (b[0], b[N])));
         return;
     }
     if v == 2 && ends {
@@ -498,12 +509,20 @@ fn isolate_bernstein(
             d[i] = b[i + 1] - b[i];
         }
         d[N] = d[N - 1];
-        if sign_variations(&d) == 1 && d[0] != 0.0 {
-            let x = refine_bracketed(&p.slope, lo, hi, d[0]);
-            let (fx, _) = horner_with_slope(&p.c, x);
+        // The slope at either end near zero to rounding (a critical point
+        // there, as at x = 0 of an even polynomial, which a symmetric arm's
+        // eliminant nearly is) leaves its sign, and so the count, in doubt:
+        // such a piece is halved instead.
+        let steepest = d.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        let clear = |x: f64| x.abs() > 1e-9 * steepest;
+        if sign_variations(&d) == 1 && clear(d[0]) && clear(d[N - 1]) {
+            // p' at the ends: N (b[1] - b[0]) / (hi - lo), and likewise.
+            let w = N as f64 / (hi - lo);
+            let x = refine_bracketed(&p.slope, &p.curvature, (lo, hi), (w * d[0], w * d[N - 1]));
+            let fx = ik_estrin(&p.c, x);
             if (fx < 0.0) != (b[0] < 0.0) && fx != 0.0 {
-                out.push(refine_bracketed(&p.c, lo, x, b[0]));
-                out.push(refine_bracketed(&p.c, x, hi, fx));
+                out.push(refine_bracketed(&p.c, &p.slope, (lo, x), (b[0], fx)));
+                out.push(refine_bracketed(&p.c, &p.slope, (x, hi), (fx, b[N])));
             } else if p.vanishes_at(x) {
                 out.push(x);
             }
@@ -551,14 +570,27 @@ pub fn ik_real_roots_unit(c: &[f64; IK_ELIMINANT_DEGREE + 1], with_ends: bool) -
     if !(size > 0.0 && size.is_finite()) {
         return out;
     }
-    let mut slope = [0.0; N + 1];
+    let (mut slope, mut curvature) = ([0.0; N + 1], [0.0; N + 1]);
     for i in 1..=N {
         slope[i - 1] = c[i] * i as f64;
+    }
+    for i in 1..N {
+        curvature[i - 1] = slope[i] * i as f64;
     }
     if with_ends && b[0] == 0.0 {
         out.push(-1.0);
     }
-    isolate_bernstein(&Eliminant { c: *c, slope, size }, &b, (-1.0, 1.0), &mut out);
+    isolate_bernstein(
+        &Eliminant {
+            c: *c,
+            slope,
+            curvature,
+            size,
+        },
+        &b,
+        (-1.0, 1.0),
+        &mut out,
+    );
     if with_ends && b[N] == 0.0 {
         out.push(1.0);
     }

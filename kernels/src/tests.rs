@@ -431,7 +431,7 @@ fn real_roots_of_quartics_built_from_their_roots() {
 /// Every real root of degree-16 polynomials built from their roots: real
 /// ones anywhere on the line (inside and outside `[-1, 1]`, up to 60 away),
 /// complex pairs (which must give none, some close to the axis), double
-/// roots; found to 1e-9 relative (or as well as their condition allows), a
+/// roots, nearly even polynomials (roots in pairs r, -r); found to 1e-9 relative (or as well as their condition allows), a
 /// double root to 1e-5, once or as a pair within 1e-6.
 #[test]
 fn real_roots_of_eliminants_built_from_their_roots() {
@@ -456,7 +456,11 @@ fn real_roots_of_eliminants_built_from_their_roots() {
         let mut p = [0.0; N + 1];
         p[0] = 1.0;
         let mut want = Vec::new();
-        for _ in 0..pairs {
+        // Every seventh polynomial nearly even (its roots in pairs r, -r, as
+        // a symmetric arm's eliminant has them), p'(0) zero to rounding.
+        let even = case % 7 == 3;
+        let mut k = 0;
+        for _ in 0..if even { pairs / 2 } else { pairs } {
             let u = rng.uniform(-3.0, 3.0);
             // Some pairs close to the real axis.
             let v = if rng.uniform(0.0, 1.0) < 0.2 {
@@ -466,14 +470,25 @@ fn real_roots_of_eliminants_built_from_their_roots() {
             };
             p = times(&p, [u * u + v * v, -2.0 * u, 1.0]);
             complex_pairs += 1;
+            k += 2;
+            if even {
+                p = times(&p, [u * u + v * v, 2.0 * u, 1.0]);
+                complex_pairs += 1;
+                k += 2;
+            }
         }
-        let mut k = 2 * pairs;
         while k < N {
             let r = match rng.uniform(0.0, 1.0) {
                 w if w < 0.6 => rng.uniform(-1.0, 1.0),
                 w if w < 0.9 => rng.uniform(-5.0, 5.0),
                 _ => rng.uniform(-60.0, 60.0),
             };
+            if even {
+                p = times(&p, [-r * r, 0.0, 1.0]);
+                want.extend([r, -r]);
+                k += 2;
+                continue;
+            }
             p = times(&p, [-r, 1.0, 0.0]);
             want.push(r);
             k += 1;
@@ -481,6 +496,12 @@ fn real_roots_of_eliminants_built_from_their_roots() {
                 // A double root.
                 p = times(&p, [-r, 1.0, 0.0]);
                 k += 1;
+            }
+        }
+        if even {
+            let big = p.iter().fold(0.0f64, |m, c| m.max(c.abs()));
+            for c in p.iter_mut().skip(1).step_by(2) {
+                *c = 1e-16 * big * rng.uniform(-1.0, 1.0);
             }
         }
         let scale = rng.uniform(0.1, 10.0);
@@ -507,7 +528,7 @@ fn real_roots_of_eliminants_built_from_their_roots() {
             }
             (v, d, h, sum * r.abs().max(1.0).powi(N as i32))
         };
-        let double = case % 5 == 0;
+        let double = case % 5 == 0 && !even;
         // The error rounding alone causes, relative: eps times the size of
         // the terms over |r p'(r)| at a simple root, sqrt(eps size / |p''/2|)
         // at a double one.
