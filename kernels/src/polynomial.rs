@@ -422,7 +422,7 @@ fn refine_bracketed(
     } else {
         0.5 * (lo + hi)
     };
-    let (mut step, mut before) = (hi - lo, hi - lo);
+    let mut step = hi - lo;
     for _ in 0..100 {
         let f = ik_estrin(p, x);
         if f == 0.0 {
@@ -439,7 +439,7 @@ fn refine_bracketed(
         if newton.abs() <= 4.0 * f64::EPSILON * x.abs().max(1e-300) {
             return next;
         }
-        before = core::mem::replace(&mut step, newton.abs());
+        let before = core::mem::replace(&mut step, newton.abs());
         let x_next = if next > lo && next < hi && newton.abs() <= 0.5 * before {
             next
         } else {
