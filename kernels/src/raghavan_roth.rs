@@ -396,6 +396,64 @@ impl IkRrSystem {
     }
 }
 
+impl IkRrSystem {
+    /// The null vector of `S(t)` and `ik_null_vector`'s estimate of the
+    /// second-smallest singular value, on the structure `det` uses: three
+    /// steps of partial pivoting on the top rows' first three columns (the
+    /// only nonzero ones there), the null vector of the remaining 9 x 9
+    /// block (`ik_null_vector`, its estimate that block's), then the first
+    /// three monomials by back-substitution on the pivot rows. About half the
+    /// operations of `ik_null_vector` on the whole 12 x 12 matrix; the whole
+    /// matrix is used where a pivot of the first three columns vanishes.
+    #[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
+    #[inline(always)]
+    pub(crate) fn null_vector(&self, th: IkTrig) -> Option<([f64; 12], f64)> {
+        let e = self.equations(th);
+        let mut top = e;
+        for k in 0..3 {
+            let mut p = k;
+            for i in k + 1..6 {
+                if top[i][k].abs() > top[p][k].abs() {
+                    p = i;
+                }
+            }
+            top.swap(k, p);
+            if top[k][k] == 0.0 {
+                return ik_null_vector(&self.sigma(th));
+            }
+            let inv = 1.0 / top[k][k];
+            for i in k + 1..6 {
+                let f = top[i][k] * inv;
+                for j in 0..9 {
+                    top[i][j] -= f * top[k][j];
+                }
+            }
+        }
+        // Columns 3.. of the rows below the pivots: the top rows' remainder
+        // (zero in the last three columns), then the bottom rows [0 E].
+        let mut rest = [[0.0; 9]; 9];
+        for i in 0..3 {
+            rest[i][..6].copy_from_slice(&top[3 + i][3..]);
+        }
+        rest[3..].copy_from_slice(&e);
+        let (y, gap) = ik_null_vector(&rest)?;
+        let mut m = [0.0; 12];
+        m[3..].copy_from_slice(&y);
+        for k in (0..3).rev() {
+            let mut acc = 0.0;
+            for j in k + 1..9 {
+                acc += top[k][j] * m[j];
+            }
+            m[k] = -acc / top[k][k];
+        }
+        let size = m.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+        if !(size > 0.0 && size.is_finite()) {
+            return None;
+        }
+        Some((m.map(|x| x / size), gap))
+    }
+}
+
 /// The system for `target`, or `None` for an invalid or absurdly far one.
 #[allow(clippy::needless_range_loop)] // index loops over small fixed arrays
 #[inline(always)]
@@ -623,7 +681,7 @@ pub fn ik_general<M: Math>(
     let mut nt = 0;
     for &x0 in &xs[..nx] {
         let th = at(ik_rr_refine(&sys, &at, &poly, big, x0));
-        let (vectors, count) = ik_rr_monomials::<M>(&sys.sigma(th));
+        let (vectors, count) = ik_rr_monomials::<M>(&sys, th);
         for v in &vectors[..count] {
             let Some(ang) = ik_rr_back_substitute::<M>(t, &sys, th, v) else {
                 continue;
@@ -723,16 +781,16 @@ fn ik_rr_refine(
 /// The shift in `u` is used unless the two share `x_u` too; then the one in
 /// `v`.
 #[inline(always)]
-fn ik_rr_monomials<M: Math>(s: &[[f64; 12]; 12]) -> ([[f64; 12]; 3], usize) {
+fn ik_rr_monomials<M: Math>(sys: &IkRrSystem, th: IkTrig) -> ([[f64; 12]; 3], usize) {
     // The quick null vector first; complete pivoting only where a second
     // singular value may be small.
-    let Some((quick, estimate)) = ik_null_vector(s) else {
+    let Some((quick, estimate)) = sys.null_vector(th) else {
         return ([[0.0; 12]; 3], 0);
     };
     if estimate > 1e-4 {
         return ([quick; 3], 1);
     }
-    let Some((basis, gap)) = ik_null_space(*s) else {
+    let Some((basis, gap)) = ik_null_space(sys.sigma(th)) else {
         return ([quick; 3], 1);
     };
     if gap > 1e-5 {

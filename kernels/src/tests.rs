@@ -749,10 +749,12 @@ fn general_six_joint_chains_round_trip() {
 /// (`IkRrSystem::det`) is the plain elimination of the whole 12 x 12 matrix
 /// (`ik_det(sigma(t))`) to the last bit, on random chains and targets, at
 /// the 17 sample angles and at the hidden joint's own angle (a root, where
-/// the determinant is rounding-sized and its sign depends on every pivot).
+/// the determinant is rounding-sized and its sign depends on every pivot);
+/// at that root the null vector by the same structure
+/// (`IkRrSystem::null_vector`) is the whole matrix's (`ik_null_vector`).
 #[test]
 fn structured_determinant_is_the_whole_elimination() {
-    use crate::dense::ik_det;
+    use crate::dense::{ik_det, ik_null_vector};
     use crate::raghavan_roth::{ik_rr_left_table, ik_rr_system};
     use crate::tables::IkGeneralTable;
     let mut rng = SplitMix64::new(0x67);
@@ -783,12 +785,29 @@ fn structured_determinant_is_the_whole_elimination() {
                     "arm {arm}, t = {t}: {fast:e} against {full:e}"
                 );
                 compared += 1;
-                // The configuration's own angle (last) is a root.
+                // The configuration's own angle (last) is a root; there the
+                // structured null vector is the whole matrix's (up to sign)
+                // and S annihilates it.
                 if i == 17 {
                     assert!(
                         fast.abs() <= 1e-9 * largest,
                         "arm {arm}: det {fast:e} at the root, samples up to {largest:e}"
                     );
+                    let s = sys.sigma(th);
+                    let (m, _) = sys.null_vector(th).expect("a null vector");
+                    let (w, _) = ik_null_vector(&s).expect("a null vector");
+                    let dot: f64 = m.iter().zip(&w).map(|(a, b)| a * b).sum();
+                    let norms = m.iter().map(|a| a * a).sum::<f64>().sqrt()
+                        * w.iter().map(|b| b * b).sum::<f64>().sqrt();
+                    assert!(
+                        1.0 - dot.abs() / norms < 1e-10,
+                        "arm {arm}: {m:?} against {w:?}"
+                    );
+                    let scale = s.iter().flatten().fold(0.0f64, |a, x| a.max(x.abs()));
+                    for row in &s {
+                        let r: f64 = row.iter().zip(&m).map(|(a, b)| a * b).sum();
+                        assert!(r.abs() <= 1e-9 * scale, "arm {arm}: S m = {r:e}");
+                    }
                 }
                 largest = largest.max(fast.abs());
             }
