@@ -38,7 +38,7 @@ use super::dense::{IkQr, ik_det_steps, ik_det_times, ik_null_space, ik_null_vect
 use super::math::Math;
 use super::numeric_ik::ik_is_rigid;
 use super::polynomial::{ik_real_roots_line, ik_real_roots_unit};
-use super::rotations::{ik_apply, ik_chain_target};
+use super::rotations::{IkAngles, ik_apply, ik_chain_target};
 use super::solutions::{IK_SAME, IkSolutionSet};
 use super::subproblems::{
     IkTrig, IkV3, ik_cmul, ik_cross, ik_dot, ik_rot, ik_rot_t, ik_sp1_scaled, ik_sub, ik_unit,
@@ -492,24 +492,21 @@ pub(crate) fn ik_rr_system<M: Math>(
     }
     // The six equations in the monomials x_u^i x_v^j (i, j <= 2) of the
     // half-angle tangents, u the multiplied joint: (1 + x^2) (1, cos, sin) =
-    // (1 + x^2, 1 - x^2, 2x).
-    const MONO: [[f64; 3]; 3] = [[1.0, 0.0, 1.0], [1.0, 0.0, -1.0], [0.0, 2.0, 0.0]];
+    // (1 + x^2, 1 - x^2, 2x), so coefficients (a, b, c) on (1, cos, sin) are
+    // (a + b, 2 c, a - b) on (1, x, x^2); applied to both joints' indices.
+    let to_monomials = |[a, b, c]: [f64; 3]| [a + b, 2.0 * c, a - b];
     let mut s = [[[0.0; 9]; 6]; 3];
     for e in 0..6 {
         for k in 0..3 {
-            for im in 0..3 {
-                for il in 0..3 {
-                    let coef = hp[8 + e][9 * k + 3 * im + il];
-                    if coef == 0.0 {
-                        continue;
-                    }
-                    for mm in 0..3 {
-                        for ml in 0..3 {
-                            let v = coef * MONO[im][mm] * MONO[il][ml];
-                            let (mu, nu) = if t.multiply_last { (ml, mm) } else { (mm, ml) };
-                            s[k][e][3 * mu + nu] += v;
-                        }
-                    }
+            let row = &hp[8 + e][9 * k..9 * k + 9];
+            // Middle joint's index first: [im][il] -> [mm][il] -> [mm][ml].
+            let by_middle: [[f64; 3]; 3] =
+                core::array::from_fn(|il| to_monomials([row[il], row[3 + il], row[6 + il]]));
+            for mm in 0..3 {
+                let ml = to_monomials([by_middle[0][mm], by_middle[1][mm], by_middle[2][mm]]);
+                for (l, &v) in ml.iter().enumerate() {
+                    let (mu, nu) = if t.multiply_last { (l, mm) } else { (mm, l) };
+                    s[k][e][3 * mu + nu] = v;
                 }
             }
         }
@@ -689,7 +686,12 @@ pub fn ik_general<M: Math>(
             if ik_rr_residual(c, &sys.r06, sys.o6, &ang) > 1e-2 {
                 continue;
             }
-            let q = ang.map(|(cq, sq)| M::atan2(sq, cq));
+            let mut angles = IkAngles::new();
+            for &(cq, sq) in &ang {
+                angles.add(sq, cq);
+            }
+            let atan = angles.solve::<M>();
+            let q: [f64; 6] = core::array::from_fn(|j| atan[j]);
             let repeat = taken[..nt].iter().any(|s| {
                 s.iter().zip(&q).all(|(a, b)| {
                     let d = (a - b).abs();
