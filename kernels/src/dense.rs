@@ -443,6 +443,34 @@ impl<const R: usize, const C: usize> IkQr<R, C> {
         }
     }
 
+    /// `H^T A` for an `R x W` matrix `A`, in place: each reflection applied to
+    /// every column at once (`w = beta v^T A`, then `A -= v w`), the inner
+    /// loops along the rows' `W` contiguous entries, where `apply_t` column by
+    /// column would be a chain of dependent dot products. The same operations
+    /// in the same order as `apply_t` on each column (the same bits).
+    #[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
+    #[inline(always)]
+    pub fn apply_t_columns<const W: usize>(&self, a: &mut [[f64; W]; R]) {
+        for k in 0..C {
+            let mut w = [0.0; W];
+            for i in k..R {
+                let vi = self.v[k][i];
+                for j in 0..W {
+                    w[j] += vi * a[i][j];
+                }
+            }
+            for j in 0..W {
+                w[j] *= self.beta[k];
+            }
+            for i in k..R {
+                let vi = self.v[k][i];
+                for j in 0..W {
+                    a[i][j] -= vi * w[j];
+                }
+            }
+        }
+    }
+
     /// The solution of `U x = b` (the least-squares solution of `A x = y`
     /// for `b` the first `C` entries of `H^T y`); `None` when a diagonal
     /// entry of `U` is below `1e-13` of the largest.

@@ -481,15 +481,9 @@ pub(crate) fn ik_rr_system<M: Math>(
         pl[r][0] -= rc[r][0];
     }
     let qr = ik_qr::<M, 14, 8>(q);
-    // H^T P, column by column: rows 8.. are the six equations free of Y.
-    let mut hp = [[0.0; 27]; 14];
-    for col in 0..27 {
-        let mut x: [f64; 14] = core::array::from_fn(|r| pl[r][col]);
-        qr.apply_t(&mut x);
-        for r in 0..14 {
-            hp[r][col] = x[r];
-        }
-    }
+    // H^T P: rows 8.. are the six equations free of Y.
+    let mut hp = pl;
+    qr.apply_t_columns(&mut hp);
     // The six equations in the monomials x_u^i x_v^j (i, j <= 2) of the
     // half-angle tangents, u the multiplied joint: (1 + x^2) (1, cos, sin) =
     // (1 + x^2, 1 - x^2, 2x), so coefficients (a, b, c) on (1, cos, sin) are

@@ -919,6 +919,18 @@ fn dense_helpers_on_constructed_matrices() {
         for (a, b) in y.iter().zip(&y0) {
             assert!((a - b).abs() < 1e-10, "{a} vs {b}");
         }
+        // H^T on a whole 14 x 27 matrix: each column as apply_t gives it.
+        let p: [[f64; 27]; 14] =
+            core::array::from_fn(|_| core::array::from_fn(|_| rng.uniform(-1.0, 1.0)));
+        let mut all = p;
+        qr.apply_t_columns(&mut all);
+        for col in 0..27 {
+            let mut x: [f64; 14] = core::array::from_fn(|r| p[r][col]);
+            qr.apply_t(&mut x);
+            for r in 0..14 {
+                assert_eq!(all[r][col].to_bits(), x[r].to_bits(), "({r}, {col})");
+            }
+        }
     }
 }
 
