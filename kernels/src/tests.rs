@@ -823,7 +823,8 @@ fn structured_determinant_is_the_whole_elimination() {
 /// singular value well away from 0; rank 10: two, and a small gap); a QR
 /// least-squares solution of a consistent system is its solution, and so is
 /// the LU solution of a square one (pivoting needed: a zero leading entry;
-/// a rank-deficient matrix has none).
+/// a rank-deficient matrix has none); `H^T` on a whole matrix is `H^T` on
+/// each of its columns.
 #[test]
 fn dense_helpers_on_constructed_matrices() {
     use crate::dense::{ik_det, ik_lu, ik_null_space, ik_null_vector, ik_qr};
