@@ -27,8 +27,9 @@
 //! solvable only where `det S(t_h) = 0`: a trigonometric polynomial of
 //! degree 8 (16 roots), found from 17 samples by a discrete Fourier
 //! transform and a half-angle substitution whose infinity is put at the
-//! largest sample, each root refined by secant steps on the determinant
-//! itself. Each real root gives the middle and last joints from the
+//! largest sample; its real roots isolated by Descartes' rule on the
+//! Bernstein form (`polynomial::ik_real_roots_line`), a root where the
+//! polynomial is flat refined by secant steps on the determinant itself. Each real root gives the middle and last joints from the
 //! null vector of `S`, `a` and `b` from the least-squares solution of `Q Y
 //! = P X`, and the sixth joint by subproblem 1. The solutions are accurate
 //! to about 1e-10; the generated module's `ik` ends with Newton steps on the
