@@ -35,7 +35,9 @@
 //! to about 1e-10; the generated module's `ik` ends with Newton steps on the
 //! exact arm (`polish::ik_polish`).
 
-use super::dense::{IkQr, ik_det_steps, ik_det_times, ik_null_space, ik_null_vector, ik_qr};
+use super::dense::{
+    IkQr, ik_det_step, ik_det_steps, ik_det_times, ik_null_space, ik_null_vector, ik_qr,
+};
 use super::math::Math;
 use super::numeric_ik::ik_is_rigid;
 use super::polynomial::{ik_real_roots_line, ik_real_roots_unit};
@@ -455,6 +457,60 @@ impl IkRrSystem {
     }
 }
 
+impl IkRrSystem {
+    /// `det` at two angles, the two eliminations step by step side by side:
+    /// the same operations on each as `det` (the same values to the last
+    /// bit), but two independent chains of dependent steps for the
+    /// processor to overlap, where one elimination alone waits on each
+    /// pivot's search and division.
+    #[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
+    #[inline(always)]
+    pub(crate) fn det_pair(&self, a: IkTrig, b: IkTrig) -> (f64, f64) {
+        let (ea, eb) = (self.equations(a), self.equations(b));
+        let (mut ta, mut tb) = (ea, eb);
+        let (mut da, mut db) = (Some(1.0), Some(1.0));
+        for k in 0..3 {
+            if let Some(d) = da {
+                da = ik_det_step(&mut ta, k, d);
+            }
+            if let Some(d) = db {
+                db = ik_det_step(&mut tb, k, d);
+            }
+        }
+        let (mut ra, mut rb) = ([[0.0; 9]; 9], [[0.0; 9]; 9]);
+        for i in 0..3 {
+            ra[i][..6].copy_from_slice(&ta[3 + i][3..]);
+            rb[i][..6].copy_from_slice(&tb[3 + i][3..]);
+        }
+        ra[3..].copy_from_slice(&ea);
+        rb[3..].copy_from_slice(&eb);
+        for k in 0..9 {
+            if let Some(d) = da {
+                da = ik_det_step(&mut ra, k, d);
+            }
+            if let Some(d) = db {
+                db = ik_det_step(&mut rb, k, d);
+            }
+        }
+        (da.unwrap_or(0.0), db.unwrap_or(0.0))
+    }
+
+    /// `det` at every angle of `th`, in pairs (`det_pair`).
+    #[inline(always)]
+    pub(crate) fn dets<const N: usize>(&self, th: &[IkTrig; N]) -> [f64; N] {
+        let mut out = [0.0; N];
+        let mut m = 0;
+        while m + 1 < N {
+            (out[m], out[m + 1]) = self.det_pair(th[m], th[m + 1]);
+            m += 2;
+        }
+        if m < N {
+            out[m] = self.det(th[m]);
+        }
+        out
+    }
+}
+
 /// The system for `target`, or `None` for an invalid or absurdly far one.
 #[allow(clippy::needless_range_loop)] // index loops over small fixed arrays
 #[inline(always)]
@@ -527,7 +583,7 @@ pub fn ik_rr_conditioning<M: Math>(
     hidden: IkTrig,
 ) -> Option<([f64; 17], f64)> {
     let sys = ik_rr_system::<M>(t, target)?;
-    let samples = core::array::from_fn(|m| sys.det(unit17(m)));
+    let samples = sys.dets(&core::array::from_fn::<_, 17, _>(unit17));
     let (_, gap) = ik_null_space(sys.sigma(hidden))?;
     Some((samples, gap))
 }
@@ -551,7 +607,7 @@ pub fn ik_general<M: Math>(
     };
     let c = &t.chain;
     // det S(t) at t_m = 2 pi m / 17, its Fourier coefficients c_k, k <= 8.
-    let f: [f64; SAMPLES] = core::array::from_fn(|m| sys.det(unit17(m)));
+    let f: [f64; SAMPLES] = sys.dets(&core::array::from_fn(unit17));
     let big = f.iter().fold(0.0f64, |m, x| m.max(x.abs()));
     if !(big > 0.0 && big.is_finite()) {
         return out;
@@ -638,14 +694,17 @@ pub fn ik_general<M: Math>(
         }
     }
     for &m in &valleys[..nv] {
-        let mut g = [0.0; 17];
-        for j in 0..17 {
+        let angles: [IkTrig; 17] = core::array::from_fn(|j| {
             let y = WINDOW_TAN * NODES[j];
             let d = 1.0 / (1.0 + y * y);
-            let th = ik_cmul(unit17(m), ((1.0 - y * y) * d, 2.0 * y * d));
+            ik_cmul(unit17(m), ((1.0 - y * y) * d, 2.0 * y * d))
+        });
+        let mut g = sys.dets(&angles);
+        for j in 0..17 {
             // (1 + y^2)^8 det S.
+            let y = WINDOW_TAN * NODES[j];
             let w2 = (1.0 + y * y) * (1.0 + y * y);
-            g[j] = sys.det(th) * (w2 * w2) * (w2 * w2);
+            g[j] *= (w2 * w2) * (w2 * w2);
         }
         // Chebyshev coefficients of the interpolant in v = y / tan(pi / 17),
         // then its monomials.

@@ -749,7 +749,8 @@ fn general_six_joint_chains_round_trip() {
 /// (`IkRrSystem::det`) is the plain elimination of the whole 12 x 12 matrix
 /// (`ik_det(sigma(t))`) to the last bit, on random chains and targets, at
 /// the 17 sample angles and at the hidden joint's own angle (a root, where
-/// the determinant is rounding-sized and its sign depends on every pivot);
+/// the determinant is rounding-sized and its sign depends on every pivot),
+/// alone and beside another angle's (`IkRrSystem::det_pair`);
 /// at that root the null vector by the same structure
 /// (`IkRrSystem::null_vector`) is the whole matrix's (`ik_null_vector`).
 #[test]
@@ -783,6 +784,13 @@ fn structured_determinant_is_the_whole_elimination() {
                     fast.to_bits(),
                     full.to_bits(),
                     "arm {arm}, t = {t}: {fast:e} against {full:e}"
+                );
+                // And in a pair, beside another angle's.
+                let (paired, _) = sys.det_pair(th, (1.0, 0.0));
+                assert_eq!(
+                    paired.to_bits(),
+                    full.to_bits(),
+                    "arm {arm}, t = {t}: in a pair"
                 );
                 compared += 1;
                 // The configuration's own angle (last) is a root; there the
