@@ -2,11 +2,19 @@
 //! eliminant: quartics (the general position problem of `pieper`, the
 //! ellipses of `subproblems`) and the degree-16 polynomial of the general
 //! six-joint arm (`raghavan_roth`).
-//! Roots are isolated between the real roots of the derivative (found the
-//! same way, down to degree two), then refined by Newton's method kept
-//! inside its bracket (bisection where a step would leave it). A double
-//! root shows as a critical point where the polynomial vanishes to rounding;
-//! it is returned once, and a pair split by rounding is merged.
+//!
+//! A quartic's roots (`ik_real_roots`) are isolated between the real roots
+//! of its derivative (found the same way, down to degree two), then refined
+//! by Newton's method kept inside its bracket (bisection where a step would
+//! leave it). A double root shows as a critical point where the polynomial
+//! vanishes to rounding; it is returned once, and a pair split by rounding
+//! is merged.
+//!
+//! The degree-16 eliminant's (`ik_real_roots_unit`, `ik_real_roots_line`)
+//! are isolated by Descartes' rule of signs on its Bernstein coefficients,
+//! halving the interval (a unimodal piece settled at its critical point),
+//! then refined the same way: at that degree the derivative cascade spends
+//! most of its time on the derivatives' roots.
 
 use super::math::Math;
 
@@ -484,9 +492,9 @@ impl Eliminant {
 /// derivative's root) decides between two roots (p(x*) of the other sign),
 /// a double root (p of the same sign but vanishing to rounding there:
 /// rounding alone can turn a double root into a complex pair, which the
-/// halving would lose) and none. A piece
-/// below `CLUSTER_WIDTH` with more variations is a cluster, reported once
-/// at its midpoint if p vanishes to rounding there.
+/// halving would lose) and none. A piece below `CLUSTER_WIDTH` with more
+/// variations is a cluster, reported once at its midpoint if p vanishes to
+/// rounding there.
 fn isolate_bernstein(
     p: &Eliminant,
     b: &[f64; IK_ELIMINANT_DEGREE + 1],
