@@ -66,7 +66,7 @@ pub fn ik_lu<const N: usize>(a: [[f64; N]; N]) -> Option<IkLu<N>> {
 /// comparison would be mispredicted half the time.
 #[allow(clippy::needless_range_loop)] // the loop the factorisations had
 #[inline(always)]
-fn ik_pivot_row<const R: usize, const C: usize>(a: &[[f64; C]; R], k: usize) -> usize {
+pub(crate) fn ik_pivot_row<const R: usize, const C: usize>(a: &[[f64; C]; R], k: usize) -> usize {
     let (mut p, mut best) = (k, a[k][k].abs());
     for i in k + 1..R {
         let v = a[i][k].abs();

@@ -36,7 +36,8 @@
 //! exact arm (`polish::ik_polish`).
 
 use super::dense::{
-    IkQr, ik_det_step, ik_det_steps, ik_det_times, ik_null_space, ik_null_vector, ik_qr,
+    IkQr, ik_det_step, ik_det_steps, ik_det_times, ik_null_space, ik_null_vector, ik_pivot_row,
+    ik_qr,
 };
 use super::math::Math;
 use super::numeric_ik::ik_is_rigid;
@@ -414,12 +415,8 @@ impl IkRrSystem {
         let e = self.equations(th);
         let mut top = e;
         for k in 0..3 {
-            let mut p = k;
-            for i in k + 1..6 {
-                if top[i][k].abs() > top[p][k].abs() {
-                    p = i;
-                }
-            }
+            // The pivot as `det`'s steps choose it; the pivot rows are kept.
+            let p = ik_pivot_row(&top, k);
             top.swap(k, p);
             if top[k][k] == 0.0 {
                 return ik_null_vector(&self.sigma(th));
