@@ -32,11 +32,14 @@ pub fn neg_product<const N: usize>(a: &[[f64; N]; N], b: &[[f64; N]; N]) -> [[f6
 }
 
 /// The LU factors of a square matrix with partial pivoting: `L` (unit
-/// diagonal, below it) and `U` in one array, and the row permutation.
+/// diagonal, below it) and `U` in one array, the row permutation, and the
+/// reciprocals of `U`'s diagonal (the back substitution multiplies by
+/// them: a division per unknown would be the longest link of its chain).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct IkLu<const N: usize> {
     lu: [[f64; N]; N],
     perm: [usize; N],
+    inv: [f64; N],
 }
 
 /// The LU factorisation of `a`, or `None` when a pivot falls below `1e-14`
@@ -79,31 +82,33 @@ pub(crate) fn ik_pivot_row<const R: usize, const C: usize>(a: &[[f64; C]; R], k:
 
 /// The LU factors of `a` with partial pivoting, whatever its rank: an exactly
 /// zero pivot is taken as `1e-300` (as inverse iteration wants).
+#[allow(clippy::needless_range_loop)] // the rows, permutation and pivots move together
 #[inline(always)]
 fn ik_factor<const N: usize>(mut a: [[f64; N]; N]) -> IkLu<N> {
     let mut perm: [usize; N] = core::array::from_fn(|i| i);
+    let mut inv = [0.0; N];
     if N <= 8 {
         // One elimination step per column with the column a constant, so
         // that every loop in it has constant bounds and unrolls: the
         // matrix stays in registers.
-        ik_eliminate_at::<N, 0>(&mut a, &mut perm);
-        ik_eliminate_at::<N, 1>(&mut a, &mut perm);
-        ik_eliminate_at::<N, 2>(&mut a, &mut perm);
-        ik_eliminate_at::<N, 3>(&mut a, &mut perm);
-        ik_eliminate_at::<N, 4>(&mut a, &mut perm);
-        ik_eliminate_at::<N, 5>(&mut a, &mut perm);
-        ik_eliminate_at::<N, 6>(&mut a, &mut perm);
-        ik_eliminate_at::<N, 7>(&mut a, &mut perm);
+        ik_eliminate_at::<N, 0>(&mut a, &mut perm, &mut inv);
+        ik_eliminate_at::<N, 1>(&mut a, &mut perm, &mut inv);
+        ik_eliminate_at::<N, 2>(&mut a, &mut perm, &mut inv);
+        ik_eliminate_at::<N, 3>(&mut a, &mut perm, &mut inv);
+        ik_eliminate_at::<N, 4>(&mut a, &mut perm, &mut inv);
+        ik_eliminate_at::<N, 5>(&mut a, &mut perm, &mut inv);
+        ik_eliminate_at::<N, 6>(&mut a, &mut perm, &mut inv);
+        ik_eliminate_at::<N, 7>(&mut a, &mut perm, &mut inv);
     } else {
         for k in 0..N {
             // A larger matrix lives in memory anyway: exchange two rows.
             let p = ik_pivot_row(&a, k);
             a.swap(k, p);
             perm.swap(k, p);
-            ik_eliminate(&mut a, k);
+            inv[k] = ik_eliminate(&mut a, k);
         }
     }
-    IkLu { lu: a, perm }
+    IkLu { lu: a, perm, inv }
 }
 
 /// Column `K`'s step of `ik_factor` in a small matrix (none for `K >= N`):
@@ -112,7 +117,11 @@ fn ik_factor<const N: usize>(mut a: [[f64; N]; N]) -> IkLu<N> {
 /// by a computed index would go through memory).
 #[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
 #[inline(always)]
-fn ik_eliminate_at<const N: usize, const K: usize>(a: &mut [[f64; N]; N], perm: &mut [usize; N]) {
+fn ik_eliminate_at<const N: usize, const K: usize>(
+    a: &mut [[f64; N]; N],
+    perm: &mut [usize; N],
+    inv: &mut [f64; N],
+) {
     if K >= N {
         return;
     }
@@ -128,14 +137,14 @@ fn ik_eliminate_at<const N: usize, const K: usize>(a: &mut [[f64; N]; N], perm: 
         perm[K] = if here { y } else { x };
         perm[i] = if here { x } else { y };
     }
-    ik_eliminate(a, K);
+    inv[K] = ik_eliminate(a, K);
 }
 
 /// The elimination below pivot `k` (rows exchanged already), the
-/// multipliers stored in its place.
+/// multipliers stored in its place; the pivot's reciprocal.
 #[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
 #[inline(always)]
-fn ik_eliminate<const N: usize>(a: &mut [[f64; N]; N], k: usize) {
+fn ik_eliminate<const N: usize>(a: &mut [[f64; N]; N], k: usize) -> f64 {
     if a[k][k] == 0.0 {
         a[k][k] = 1e-300;
     }
@@ -147,6 +156,7 @@ fn ik_eliminate<const N: usize>(a: &mut [[f64; N]; N], k: usize) {
             a[i][j] -= f * a[k][j];
         }
     }
+    inv
 }
 
 impl<const N: usize> IkLu<N> {
@@ -165,14 +175,16 @@ impl<const N: usize> IkLu<N> {
             }
             x[i] = s;
         }
+        // The unknown found last is subtracted last: each unknown waits
+        // on the one before it by a product, a subtraction and a product.
         for i in (0..N).rev() {
             let mut s = x[i];
-            for j in 0..N {
+            for j in (0..N).rev() {
                 if j > i {
                     s -= a[i][j] * x[j];
                 }
             }
-            x[i] = s / a[i][i];
+            x[i] = s * self.inv[i];
         }
         x
     }

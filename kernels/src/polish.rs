@@ -22,31 +22,39 @@ pub const IK_POLISH_ITERATIONS: usize = 24;
 pub const IK_POLISH_STEP: f64 = 0.5;
 
 /// The pose error below which a branch has converged: the largest entry of
-/// the difference of the two poses' top three rows (m for the position,
-/// dimensionless for the rotation).
+/// `ik_error`'s vector (m for the position, rad for the rotation).
 pub const IK_POLISH_TOLERANCE: f64 = 1e-12;
 
 /// The error of pose `c` from target `t`: the position difference and half
 /// the skew part of `R_t R_c^T` (the rotation vector to first order; the
-/// iteration's fixed point is exact all the same), and the largest entry of
-/// `t - c`.
+/// iteration's fixed point is exact all the same), and its largest entry
+/// (infinite for a non-finite pose, which makes the vector NaN or
+/// infinite). The skew part vanishes at a half turn as well as at the
+/// target: an error below `IK_POLISH_TOLERANCE` counts only where the trace
+/// of `R_t R_c^T` also says the rotations agree (it is 3 there, -1 at a
+/// half turn).
 #[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
 #[inline(always)]
-fn ik_error(c: &[[f64; 4]; 4], t: &[[f64; 4]; 4]) -> ([f64; 6], f64) {
+pub(crate) fn ik_error(c: &[[f64; 4]; 4], t: &[[f64; 4]; 4]) -> ([f64; 6], f64) {
     let mut e = [0.0; 6];
-    let mut worst = 0.0f64;
     for i in 0..3 {
         e[i] = t[i][3] - c[i][3];
-        for j in 0..4 {
-            worst = worst.max((t[i][j] - c[i][j]).abs());
-        }
     }
     let r = |i: usize, j: usize| t[i][0] * c[j][0] + t[i][1] * c[j][1] + t[i][2] * c[j][2];
     e[3] = 0.5 * (r(2, 1) - r(1, 2));
     e[4] = 0.5 * (r(0, 2) - r(2, 0));
     e[5] = 0.5 * (r(1, 0) - r(0, 1));
-    // NaN never compares below the tolerance.
-    if !worst.is_finite() {
+    // A comparison per entry (`f64::max` spends several on NaN), and the
+    // sum for NaN or an infinity anywhere.
+    let mut worst = 0.0f64;
+    for x in e {
+        let a = x.abs();
+        worst = if a > worst { a } else { worst };
+    }
+    if !e.iter().sum::<f64>().is_finite() {
+        worst = f64::INFINITY;
+    }
+    if worst < IK_POLISH_TOLERANCE && r(0, 0) + r(1, 1) + r(2, 2) < 1.0 {
         worst = f64::INFINITY;
     }
     (e, worst)
@@ -152,10 +160,12 @@ fn ik_newton(
             q[j] += dq[j];
         }
         // A step on a kept Jacobian multiplies the error by about the last
-        // one's contraction (linear convergence at a rate that shrinks with
-        // the steps): predicted a hundred times below the tolerance, the
-        // pose need not be evaluated to know it.
-        if scale == 1.0 && rate * worst < 1e-2 * IK_POLISH_TOLERANCE {
+        // one's contraction (linear convergence, the rate about the
+        // distance from the Jacobian's point, and within a factor of 3
+        // from one step to the next on the calibrated arms): predicted ten
+        // times below the tolerance, the pose need not be evaluated to know
+        // it.
+        if scale == 1.0 && rate * worst < 1e-1 * IK_POLISH_TOLERANCE {
             return Some(q);
         }
         last = worst;

@@ -640,6 +640,62 @@ fn random_chain(rng: &mut SplitMix64) -> crate::tables::IkChain {
     }
 }
 
+/// The polish's error of a pose from a target: a pose moved from the target
+/// by a small translation `d` and a small rotation `w` (`R_c = rot(w) R_t`,
+/// Rodrigues' matrix) has the error `(d, -w)` to second order (the error is
+/// what moves the pose back), with its largest entry; at the target itself
+/// 0; a half turn from it (where the skew part vanishes too) and a NaN pose
+/// never count as converged.
+#[test]
+fn polish_error_is_the_small_motion_back_to_the_target() {
+    use crate::polish::{IK_POLISH_TOLERANCE, ik_error};
+    let mut rng = SplitMix64::new(0xe7);
+    for _ in 0..200 {
+        let chain = random_chain(&mut rng);
+        let q: [f64; 6] = core::array::from_fn(|_| rng.uniform(-3.0, 3.0));
+        let t = chain_fk(&chain, &q);
+        assert!(ik_error(&t, &t).1 < IK_POLISH_TOLERANCE);
+        let size = rng.uniform(1e-7, 1e-4);
+        let axis = unit(&mut rng);
+        let w: [f64; 3] = core::array::from_fn(|i| size * axis[i]);
+        let d: [f64; 3] = core::array::from_fn(|_| rng.uniform(-size, size));
+        let turn = |angle: f64, d: [f64; 3]| -> [[f64; 4]; 4] {
+            let (c, s) = trig(angle);
+            let k = [
+                [0.0, -axis[2], axis[1]],
+                [axis[2], 0.0, -axis[0]],
+                [-axis[1], axis[0], 0.0],
+            ];
+            let rot: [[f64; 3]; 3] = core::array::from_fn(|i| {
+                core::array::from_fn(|j| {
+                    let k2: f64 = (0..3).map(|m| k[i][m] * k[m][j]).sum();
+                    f64::from(u8::from(i == j)) + s * k[i][j] + (1.0 - c) * k2
+                })
+            });
+            core::array::from_fn(|i| {
+                core::array::from_fn(|j| match (i, j) {
+                    (3, _) => t[3][j],
+                    (_, 3) => t[i][3] + d[i],
+                    _ => (0..3).map(|m| rot[i][m] * t[m][j]).sum(),
+                })
+            })
+        };
+        let (e, worst) = ik_error(&turn(size, d), &t);
+        let want = [-d[0], -d[1], -d[2], -w[0], -w[1], -w[2]];
+        for (got, want) in e.iter().zip(want) {
+            assert!((got - want).abs() < 1e-3 * size, "{e:?} against {want:?}");
+        }
+        let big = want.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        assert!((worst - big).abs() < 1e-3 * size, "{worst} against {big}");
+        // The half turn exactly at the target's position.
+        let flipped = turn(core::f64::consts::PI, [0.0; 3]);
+        assert!(ik_error(&flipped, &t).1 > 1.0, "a half turn converged");
+        let mut nan = t;
+        nan[1][2] = f64::NAN;
+        assert!(ik_error(&nan, &t).1 > 1.0, "a NaN pose converged");
+    }
+}
+
 /// The polish's pose of a chain (`R_06`, `p_0T`) is `chain_fk`'s (Rodrigues'
 /// matrices multiplied out) before the tool rotation, and its Jacobian is
 /// the central difference of `chain_fk` (velocity of the tool origin, and
