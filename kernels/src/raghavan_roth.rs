@@ -641,7 +641,7 @@ pub fn ik_general<M: Math>(
     // No root lies within 0.045 rad of the largest sample (Bernstein: |f'| is
     // at most 8 times f's largest value, itself at most 2.8 times the largest
     // sample, the Lebesgue constant of 17 points): |x| < cot(0.0225) < 64.
-    let global = ik_real_roots_line(&poly);
+    let global = ik_real_roots_line::<M, _>(&poly);
     let at = |x: f64| {
         let d = 1.0 / (1.0 + x * x);
         ik_cmul(centre, ((1.0 - x * x) * d, 2.0 * x * d))
@@ -716,7 +716,7 @@ pub fn ik_general<M: Math>(
                 mono[d] += a * CHEBYSHEV[k][d];
             }
         }
-        for &v in ik_real_roots_unit(&mono, true).as_slice() {
+        for &v in ik_real_roots_unit::<M, _>(&mono, true).as_slice() {
             if nx < xs.len() {
                 xs[nx] = global_x(m, WINDOW_TAN * v);
                 nx += 1;

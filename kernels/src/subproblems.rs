@@ -18,7 +18,7 @@
 //! `(1, 0)`; one without a solution gives none.
 
 use super::math::Math;
-use super::polynomial::{IK_MAX_ROOTS, ik_real_roots};
+use super::polynomial::{IK_MAX_ROOTS, ik_real_roots_quartic};
 
 /// A vector in R^3.
 pub type IkV3 = [f64; 3];
@@ -442,7 +442,7 @@ pub fn ik_ellipses<M: Math>(
         2.0 * (ga - ep),
         al - be + de,
     ];
-    let (ts, nt) = ik_real_roots::<M, 5>(&poly, 4);
+    let (ts, nt) = ik_real_roots_quartic::<M>(&poly);
     let mut t1s = [(1.0, 0.0); IK_MAX_ROOTS + 1];
     let mut n1 = 0;
     for &t in &ts[..nt] {

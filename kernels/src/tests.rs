@@ -352,7 +352,7 @@ fn subproblems_note_doubt_near_singular_configurations() {
 /// 1e-9 relative.
 #[test]
 fn real_roots_of_quartics_built_from_their_roots() {
-    use crate::polynomial::ik_real_roots;
+    use crate::polynomial::ik_real_roots_quartic;
     let mut rng = SplitMix64::new(0x4);
     // (x - r) times a polynomial of degree k, coefficients ascending.
     let times = |p: [f64; 5], r: f64| {
@@ -392,7 +392,7 @@ fn real_roots_of_quartics_built_from_their_roots() {
         };
         let scale = rng.uniform(0.1, 10.0);
         let p = p.map(|c| c * scale);
-        let (roots, n) = ik_real_roots::<Libm, 5>(&p, 4);
+        let (roots, n) = ik_real_roots_quartic::<Libm>(&p);
         let mut want = wanted.clone();
         want.sort_by(f64::total_cmp);
         want.dedup_by(|a, b| (*a - *b).abs() < 1e-6 * (1.0 + a.abs()));
@@ -506,7 +506,7 @@ fn real_roots_of_eliminants_built_from_their_roots() {
         }
         let scale = rng.uniform(0.1, 10.0);
         let p = p.map(|c| c * scale);
-        let roots = ik_real_roots_line(&p);
+        let roots = ik_real_roots_line::<Libm, { N + 1 }>(&p);
         let mut got = roots.as_slice().to_vec();
         got.sort_by(f64::total_cmp);
         want.sort_by(f64::total_cmp);
