@@ -240,6 +240,8 @@ fn refine_bracketed<const D: usize>(
         0.5 * (lo + hi)
     };
     let mut step = hi - lo;
+    // The last step was Newton's (not a bisection, not the first).
+    let mut converging = false;
     for _ in 0..100 {
         let f = ik_estrin(p, x);
         if f == 0.0 {
@@ -252,12 +254,22 @@ fn refine_bracketed<const D: usize>(
         }
         let newton = f / ik_estrin(slope, x);
         let next = x - newton;
+        let rounding = 4.0 * f64::EPSILON * x.abs().max(1e-300);
         // At the root to rounding: the step is noise, not to be halved again.
-        if newton.abs() <= 4.0 * f64::EPSILON * x.abs().max(1e-300) {
+        if newton.abs() <= rounding {
             return next;
         }
         let before = core::mem::replace(&mut step, newton.abs());
-        let x_next = if next > lo && next < hi && newton.abs() <= 0.5 * before {
+        let inside = next > lo && next < hi && newton.abs() <= 0.5 * before;
+        // Converging quadratically, the error after this step is about
+        // K newton^2 with K = newton / before^2 (the last step's error
+        // squared into this one): below rounding, the value at `next`
+        // need not be computed to know it.
+        if inside && converging && newton * newton * newton.abs() <= rounding * before * before {
+            return next;
+        }
+        converging = inside;
+        let x_next = if inside {
             next
         } else {
             step = 0.5 * (hi - lo);
