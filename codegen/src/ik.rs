@@ -635,8 +635,9 @@ pub fn recognise_with(
 
 /// The table with every twist within `CALIBRATION_ANGLE` of a multiple of 90
 /// degrees set to it and every length (`a`, and `d` of a revolute joint)
-/// within `CALIBRATION_LENGTH` of 0 set to 0, with the largest length and
-/// twist moved; `None` when nothing moves.
+/// within `CALIBRATION_LENGTH` of 0 set to 0 (a `d` along an axis parallel
+/// to the next carried to the next joint's offset, which moves nothing),
+/// with the largest length and twist moved; `None` when nothing changes.
 ///
 /// Entries that do not place a joint axis relative to another are left as
 /// they are: the tool row, the offset along the first axis and along the
@@ -648,37 +649,65 @@ pub fn recognise_with(
 fn snapped(robot: &Robot) -> Option<(Robot, f64, f64)> {
     let quarter = std::f64::consts::FRAC_PI_2;
     let (mut length, mut angle) = (0.0f64, 0.0f64);
-    let mut snap_row = |r: &mut DhRow, twist_and_length: bool, offset: bool| {
-        if twist_and_length {
-            let k = (r.alpha / quarter).round() * quarter;
-            let da = (r.alpha - k).abs();
-            if da > 0.0 && da < CALIBRATION_ANGLE {
-                r.alpha = k;
-                angle = angle.max(da);
-            }
+    // A row's twist and length snapped: the amounts moved.
+    let snap_row = |r: &mut DhRow| -> (f64, f64) {
+        let k = (r.alpha / quarter).round() * quarter;
+        let da = (r.alpha - k).abs();
+        let mut moved = (0.0, 0.0);
+        if da > 0.0 && da < CALIBRATION_ANGLE {
+            r.alpha = k;
+            moved.1 = da;
         }
-        let lengths = [
-            twist_and_length.then_some(&mut r.a),
-            offset.then_some(&mut r.d),
-        ];
-        for x in lengths.into_iter().flatten() {
-            if x.abs() > 0.0 && x.abs() < CALIBRATION_LENGTH {
-                length = length.max(x.abs());
-                *x = 0.0;
-            }
+        if r.a.abs() > 0.0 && r.a.abs() < CALIBRATION_LENGTH {
+            moved.0 = r.a.abs();
+            r.a = 0.0;
         }
+        moved
     };
     let mut nominal = robot.clone();
     let n = nominal.joints.len();
     let modified = nominal.convention == Convention::Modified;
-    for (i, j) in nominal.joints.iter_mut().enumerate() {
-        let revolute = j.kind == JointKind::Revolute;
+    // The nominal twist between axes i and i + 1: row i's (standard, snapped
+    // by then) or row i + 1's (modified, snapped as it will be).
+    let twist_after = |nominal: &Robot, i: usize| -> Option<f64> {
+        let alpha = nominal
+            .joints
+            .get(if modified { i + 1 } else { i })?
+            .dh
+            .alpha;
+        let k = (alpha / quarter).round() * quarter;
+        ((alpha - k).abs() < CALIBRATION_ANGLE).then_some(k)
+    };
+    // A small offset along an axis parallel to the next one (nominal twist
+    // 0 or pi) slides along both: it is carried to the next joint's offset,
+    // times the twist's cosine, which moves nothing (a translation along an
+    // axis commutes with a rotation about a parallel one). Only offsets
+    // that cannot be carried count as moved.
+    let (mut carry, mut carried) = (0.0, false);
+    for i in 0..n {
+        let revolute = nominal.joints[i].kind == JointKind::Revolute;
         // Standard rows place axis i + 1 from axis i by (a_i, alpha_i);
         // modified rows place axis i from axis i - 1.
         let placing = if modified { i > 0 } else { i + 1 < n };
-        snap_row(&mut j.dh, placing, revolute && i > 0 && i + 1 < n);
+        if placing {
+            let (dl, da) = snap_row(&mut nominal.joints[i].dh);
+            (length, angle) = (length.max(dl), angle.max(da));
+        }
+        nominal.joints[i].dh.d += carry;
+        carry = 0.0;
+        let d = nominal.joints[i].dh.d;
+        if revolute && i > 0 && i + 1 < n && d != 0.0 && d.abs() < CALIBRATION_LENGTH {
+            nominal.joints[i].dh.d = 0.0;
+            let parallel = twist_after(&nominal, i)
+                .map(f64::cos)
+                .filter(|c| c.abs() > 0.5 && nominal.joints[i + 1].kind == JointKind::Revolute);
+            match parallel {
+                Some(c) => (carry, carried) = (c.round() * d, true),
+                None => length = length.max(d.abs()),
+            }
+        }
     }
-    (length > 0.0 || angle > 0.0).then_some((nominal, length, angle))
+    (length > 0.0 || angle > 0.0 || carried).then_some((nominal, length, angle))
 }
 
 /// The six-joint closed forms in order: the UR family (`ur`, already
@@ -867,4 +896,63 @@ fn planar(chain: &StandardChain) -> Result<(Family, Solver), String> {
             tool: [tool.alpha, tool.a, tool.d, tool.theta],
         }),
     ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The same arm in the modified convention: row `i` takes the standard
+    /// row `i - 1`'s twist and length (the last ones become the tool row).
+    fn to_modified(r: &Robot) -> Robot {
+        let mut m = r.clone();
+        m.convention = Convention::Modified;
+        for i in 0..r.dof() {
+            let before = i.checked_sub(1).map(|k| r.joints[k].dh);
+            m.joints[i].dh.alpha = before.map_or(0.0, |b| b.alpha);
+            m.joints[i].dh.a = before.map_or(0.0, |b| b.a);
+        }
+        let last = r.joints[r.dof() - 1].dh;
+        m.tool = Some(DhRow {
+            alpha: last.alpha,
+            a: last.a,
+            d: 0.0,
+            theta: 0.0,
+        });
+        m
+    }
+
+    /// A UR5 whose `d2`, `d3` are calibration-sized while its axes 2-4 stay
+    /// exactly parallel is the same arm as the one with both carried to `d4`:
+    /// the snapped table has them 0, reports nothing moved, and has the real
+    /// table's forward kinematics (product of exponentials of each, at random
+    /// configurations); with a twist also off by 1e-4 only that twist counts
+    /// as moved. Both conventions; and the nominal table is the UR type's.
+    #[test]
+    fn offsets_along_parallel_axes_are_carried_not_dropped() {
+        let mut r = crate::description::load("../robots/ur5.yaml")
+            .expect("ur5 loads")
+            .robot;
+        r.joints[1].dh.d = 3e-4;
+        r.joints[2].dh.d = -2e-4;
+        for real in [r.clone(), to_modified(&r)] {
+            let (nominal, length, angle) = snapped(&real).expect("the offsets change");
+            assert_eq!((length, angle), (0.0, 0.0), "{:?}", real.convention);
+            assert!(nominal.joints[1..3].iter().all(|j| j.dh.d == 0.0));
+            assert!(ur(&standard_chain(&nominal)).is_ok());
+            let (a, b) = (standard_chain(&real).poe(), standard_chain(&nominal).poe());
+            for k in 0..20 {
+                let q: Vec<f64> = (0..6)
+                    .map(|j| ((7 * k + 3 * j) as f64 * 0.37).sin() * 3.0)
+                    .collect();
+                let d = (a.fk(&q) - b.fk(&q)).abs().max();
+                assert!(d < 1e-12, "{:?}: {d:e} at {q:?}", real.convention);
+            }
+        }
+        let mut tilted = r.clone();
+        tilted.joints[1].dh.alpha += 1e-4;
+        let (_, length, angle) = snapped(&tilted).expect("the twist moves");
+        assert_eq!(length, 0.0);
+        assert!((angle - 1e-4).abs() < 1e-12, "{angle}");
+    }
 }
