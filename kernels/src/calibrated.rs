@@ -12,7 +12,7 @@
 
 use super::math::Math;
 use super::polish::ik_polish_deflating;
-use super::raghavan_roth::ik_general;
+use super::raghavan_roth::{IK_GENERAL_CANDIDATES, ik_general};
 use super::solutions::IkSolutionSet;
 use super::tables::IkGeneralTable;
 
@@ -48,20 +48,31 @@ pub fn ik_calibrated<M: Math, const MI: usize, const MO: usize>(
     if !nominal.is_doubtful() && out.len() >= nominal.len() {
         return out;
     }
-    let raw = ik_general::<M>(general, limits, target);
-    let more: IkSolutionSet<6, MO> =
-        ik_polish_deflating(&fk, &fk_jacobian, limits, prismatic, &raw, target, false);
-    for k in 0..more.len() {
-        let q = more.as_slice()[k];
-        let known = out.as_slice().iter().any(|s| {
+    let known = |out: &IkSolutionSet<6, MO>, q: &[f64; 6]| {
+        out.as_slice().iter().any(|s| {
             (0..6).all(|j| {
                 let d = (s[j] - q[j]).abs();
                 d < IK_CALIBRATED_SAME
                     || (!prismatic[j]
                         && (d - 2.0 * core::f64::consts::PI).abs() < IK_CALIBRATED_SAME)
             })
-        });
-        if !known {
+        })
+    };
+    // The general solver's candidates, less those the polished set holds
+    // already (each would cost a polish to be merged after it).
+    let raw = ik_general::<M>(general, limits, target);
+    let mut fresh: IkSolutionSet<6, IK_GENERAL_CANDIDATES> = IkSolutionSet::empty();
+    for k in 0..raw.len() {
+        let q = raw.as_slice()[k];
+        if !known(&out, &q) {
+            fresh.push(q, raw.branch(k), 0.0, raw.is_within_limits(k));
+        }
+    }
+    let more: IkSolutionSet<6, MO> =
+        ik_polish_deflating(&fk, &fk_jacobian, limits, prismatic, &fresh, target, false);
+    for k in 0..more.len() {
+        let q = more.as_slice()[k];
+        if !known(&out, &q) {
             out.push(q, more.branch(k), 0.0, more.is_within_limits(k));
         }
     }
