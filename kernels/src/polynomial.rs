@@ -393,13 +393,13 @@ fn isolate_bernstein<M: Math, const D: usize>(
     isolate_bernstein::<M, D>(p, &right, (mid, hi), out);
 }
 
-/// The real roots in `[-1, 1]` of `c[0] + c[1] x + ... + c[n] x^n` (`n = D
-/// - 1`: the degree-16 eliminant, or a quartic),
-/// ascending, by Descartes' rule of signs on its Bernstein coefficients and
-/// halving (`isolate_bernstein`), each isolated root refined by Newton's
-/// method in its bracket. A double root comes out once (where the
-/// polynomial vanishes to rounding at a critical point) or, where rounding
-/// split it into two real ones, as two within about sqrt(eps) of it. A zero or non-finite
+/// The real roots in `[-1, 1]` of `c[0] + c[1] x + ... + c[n] x^n`, where
+/// `n = D - 1` (the degree-16 eliminant, or a quartic), ascending, by
+/// Descartes' rule of signs on its Bernstein coefficients and halving
+/// (`isolate_bernstein`), each isolated root refined by Newton's method in
+/// its bracket. A double root comes out once (where the polynomial vanishes
+/// to rounding at a critical point) or, where rounding split it into two
+/// real ones, as two within about sqrt(eps) of it. A zero or non-finite
 /// polynomial gives none. `with_ends`: roots exactly at `-1` or `1` count.
 pub fn ik_real_roots_unit<M: Math, const D: usize>(c: &[f64; D], with_ends: bool) -> IkRoots<D> {
     let n = D - 1;
