@@ -77,14 +77,7 @@ pub fn ik_real_roots_quartic<M: Math>(c: &[f64; IK_MAX_ROOTS + 1]) -> ([f64; IK_
             n += 1;
         }
     }
-    // Insertion sort: four at most.
-    for i in 1..n {
-        let mut j = i;
-        while j > 0 && all[j - 1] > all[j] {
-            all.swap(j - 1, j);
-            j -= 1;
-        }
-    }
+    all[..n].sort_unstable_by(f64::total_cmp);
     let mut out = [0.0; IK_MAX_ROOTS];
     let mut len = 0;
     for &r in &all[..n] {
