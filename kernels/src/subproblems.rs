@@ -271,30 +271,35 @@ pub const IK_CALIBRATED_REACH: f64 = 3.0;
 
 /// For a calibrated arm's nominal table (`slack > 0`; always `false` at 0):
 /// whether SP4 `h . rot(k, t) p = d` is near a singular configuration, where
-/// its roots are poor starting points on the real arm: its left side nearly
-/// independent of `t` (an axis alignment, as the wrist's sin q5 = 0; within
-/// `IK_CALIBRATED_DOUBT`), its two roots nearly one (a tangency, as the
-/// stretched elbow; the sine of their half-difference within
-/// `IK_CALIBRATED_DOUBT`), or no root with the equation beyond its range by
-/// less than `IK_CALIBRATED_REACH` slacks.
+/// its roots are poor starting points on the real arm (`ik_calibrated_doubtful`
+/// with the scale `|h|^2 |p|^2`).
 #[inline(always)]
 fn ik_sp4_doubtful(h: IkV3, k: IkV3, p: IkV3, d: f64, slack: f64) -> bool {
     if slack <= 0.0 {
         return false;
     }
     let (_, _, b, n, scale) = ik_sp4_equation(h, k, p, d);
-    n < IK_CALIBRATED_DOUBT * IK_CALIBRATED_DOUBT * scale || ik_calibrated_tangency(n, b * b, slack)
+    ik_calibrated_doubtful(n, b * b, scale, slack)
 }
 
 /// For a calibrated nominal table (`slack` its slack): whether the equation
-/// `a_c cos t + a_s sin t = b` (`n = a_c^2 + a_s^2`, `b2 = b^2`) has its two
-/// roots nearly one (`n - b^2 = n sin^2` of their half-difference, within
-/// `IK_CALIBRATED_DOUBT`) or none but misses its range by less than
-/// `IK_CALIBRATED_REACH` slacks.
+/// `a_c cos t + a_s sin t = b` (`n = a_c^2 + a_s^2`, `b2 = b^2`; `scale` the
+/// square of the size its terms are made of, as `|h|^2 |p|^2` of SP4) is
+/// near a singular configuration of the structure, where the real arm's
+/// roots may lie far from the nominal ones:
+/// - its left side nearly independent of `t` (an axis alignment, as the
+///   wrist's sin q5 = 0): `n` within `IK_CALIBRATED_DOUBT^2` of `scale`;
+/// - its roots sensitive to the equation: an error `db` of `b` (calibration
+///   offsets make it a small fraction of `sqrt(scale)`) moves them by
+///   `db / sqrt(n - b^2)`, so `n - b^2` within `IK_CALIBRATED_DOUBT^2` of
+///   `scale` (two roots nearly one, the stretched elbow, or a short lever
+///   `sqrt(n)` and roots not far apart);
+/// - no root, but the range missed by less than `IK_CALIBRATED_REACH` slacks.
 #[inline(always)]
-pub fn ik_calibrated_tangency(n: f64, b2: f64, slack: f64) -> bool {
+pub fn ik_calibrated_doubtful(n: f64, b2: f64, scale: f64, slack: f64) -> bool {
+    let near = IK_CALIBRATED_DOUBT * IK_CALIBRATED_DOUBT * scale;
     let far = (1.0 + IK_CALIBRATED_REACH * slack) * (1.0 + IK_CALIBRATED_REACH * slack);
-    n - b2 < IK_CALIBRATED_DOUBT * IK_CALIBRATED_DOUBT * n && b2 < far * n
+    n < near || (n - b2 < near && b2 < far * n)
 }
 
 /// SP3: every `t` with `|rot(k, t) p1 - p2| = d` (`slack` as for SP4). It

@@ -288,7 +288,8 @@ fn subproblems_recover_the_angles_they_were_built_from() {
 /// The doubt of a calibrated arm's nominal table: SP4 `h . rot(k, t) p = d`
 /// is `|h_perp| |p_perp| cos(t - t0) = d - (h.k)(k.p)`, so with the right
 /// side `|h_perp| |p_perp| cos(delta)` its two roots lie `2 delta` apart.
-/// Doubt where `sin delta` is small (a tangency), the range missed by less
+/// Doubt where `|h_perp| |p_perp| sin delta` is small against `|h| |p|` (a
+/// tangency, or a short lever and roots not far apart), the range missed by less
 /// than three slacks, or `p` nearly on `k` (also through SP2); none
 /// elsewhere, and never with no slack. Rough roots (`IK_ROUGH`, exact tables)
 /// within 1e-5 of a tangency or of the axis, and not at 1e-3.
@@ -317,9 +318,14 @@ fn subproblems_note_doubt_near_singular_configurations() {
         checked += 1;
         let base = ik_dot(h, k) * ik_dot(k, p);
         let at = |c: f64| base + amp * c;
+        // The roots move by db / (amp sin delta) under an error db of the
+        // right side: doubt where amp sin delta is within 0.02 of |h| |p|.
+        let sensitive = |lever: f64| libm::cos(libm::asin(lever * libm::sqrt(ik_dot(p, p)) / amp));
         for (cos_delta, doubtful) in [
             (libm::cos(0.01), true),
-            (libm::cos(0.1), false),
+            (sensitive(0.015), true),
+            (sensitive(0.03), false),
+            (libm::cos(0.5), false),
             (1.0 + 1.5 * slack, true),
             (1.0 + 5.0 * slack, false),
             (-(1.0 + 1.5 * slack), true),

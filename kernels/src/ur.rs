@@ -14,7 +14,7 @@ use super::rotations::{
     ik_wrist_angles,
 };
 use super::solutions::{IkBranch, IkSolutionSet, ik_wrap};
-use super::subproblems::{IK_CALIBRATED_DOUBT, IK_CALIBRATED_REACH, ik_calibrated_tangency};
+use super::subproblems::{IK_CALIBRATED_DOUBT, IK_CALIBRATED_REACH, ik_calibrated_doubtful};
 use super::tables::IkUrTable;
 
 /// The closed-form solutions for a target pose (row-major, base to tool).
@@ -51,13 +51,16 @@ pub fn ik_ur<M: Math, const N: usize>(
     // above the arm plane: s1 (sin th1 x - cos th1 y) = d2 + d3 + d4.
     let h = t.d[1] + t.d[2] + t.d[3];
     let (th1s, n1) = ik_trig::<M>(-c[1], c[0], h / t.s1, t.slack);
-    // A calibrated arm's nominal table within IK_CALIBRATED_DOUBT of its
-    // shoulder singularity (the wrist point on the cylinder of radius h about
-    // axis 1: sin delta of `ik_trig` small).
-    // Or beyond its reach there by less than IK_CALIBRATED_REACH slacks,
-    // which the real arm may still reach.
-    if t.slack > 0.0 && ik_calibrated_tangency(c[0] * c[0] + c[1] * c[1], h * h, t.slack) {
-        out.doubt();
+    // A calibrated arm's nominal table near its shoulder singularity (the
+    // wrist point near the cylinder of radius h about axis 1, relative to its
+    // distance from the shoulder), or beyond its reach there by less than
+    // IK_CALIBRATED_REACH slacks, which the real arm may still reach.
+    if t.slack > 0.0 {
+        let n = c[0] * c[0] + c[1] * c[1];
+        let up = c[2] - t.d[0];
+        if ik_calibrated_doubtful(n, h * h, n + up * up, t.slack) {
+            out.doubt();
+        }
     }
     // Five joints: no joint 6, and the roll stays free (c of the wrist is the roll error).
     let c_singular = if N == 6 { -t.theta[5] } else { 0.0 };
