@@ -55,11 +55,22 @@ pub fn ik_ur<M: Math, const N: usize>(
     // wrist point near the cylinder of radius h about axis 1, relative to its
     // distance from the shoulder), or beyond its reach there by less than
     // IK_CALIBRATED_REACH slacks, which the real arm may still reach.
+    // `lever`: how far the real arm's wrist point may sit from the nominal one
+    // across the arm plane (frame 1's x, +-sqrt(n - h^2) for the two roots):
+    // an error dh of h moves it by h dh / sqrt(n - h^2), far more than dh
+    // near the singularity. dh is taken as 0.4 slack sqrt(n): twice the
+    // calibration's relative size (the slack is at least five times it),
+    // since the offsets of several joints add up in h.
+    let mut lever = 0.0;
     if t.slack > 0.0 {
         let n = c[0] * c[0] + c[1] * c[1];
         let up = c[2] - t.d[0];
         if ik_calibrated_doubtful(n, h * h, n + up * up, t.slack) {
             out.doubt();
+        }
+        let gap = n - h * h;
+        if gap > 0.0 {
+            lever = 0.4 * t.slack * M::sqrt(n) * h.abs() / M::sqrt(gap);
         }
     }
     // Five joints: no joint 6, and the roll stays free (c of the wrist is the roll error).
@@ -92,6 +103,17 @@ pub fn ik_ur<M: Math, const N: usize>(
             let x = w1[0] - t.d[4] * t.s4 * wr.sa;
             let y = w1[1] + t.d[4] * t.s4 * wr.ca;
             let c3 = (x * x + y * y - t.a2 * t.a2 - t.a3 * t.a3) / (2.0 * t.a2 * t.a3);
+            // The wrist point's uncertainty `lever` moves c3 by up to
+            // |(x, y)| lever / |a2 a3|: within that of +-1 the real elbow may
+            // have its two roots where the nominal has none, or none, or one.
+            let spread = if t.slack > 0.0 {
+                M::sqrt(x * x + y * y) * lever / (t.a2 * t.a3).abs()
+            } else {
+                0.0
+            };
+            if t.slack > 0.0 && (c3.abs() - 1.0).abs() < spread {
+                out.doubt();
+            }
             if c3.abs() > 1.0 + 1e-12 + t.slack || c3.is_nan() {
                 // Beyond the nominal elbow's reach, perhaps not the real one's.
                 if t.slack > 0.0 && c3.abs() < 1.0 + IK_CALIBRATED_REACH * t.slack {
