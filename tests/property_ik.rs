@@ -795,6 +795,24 @@ fn calibrated<const MI: usize>(
     sols.as_slice().to_vec()
 }
 
+/// The reference model's fk and Jacobian of `chain` as arrays.
+fn reference_fk_jacobian(
+    chain: &DhChain<6>,
+) -> (
+    impl Fn(&[f64; 6]) -> [[f64; 4]; 4] + '_,
+    impl Fn(&[f64; 6]) -> [[f64; 6]; 6] + '_,
+) {
+    let fk = |q: &[f64; 6]| -> [[f64; 4]; 4] {
+        let m = chain.fk(&SVector::from(*q));
+        std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)]))
+    };
+    let jacobian = |q: &[f64; 6]| -> [[f64; 6]; 6] {
+        let j = chain.jacobian(&SVector::from(*q));
+        std::array::from_fn(|i| std::array::from_fn(|c| j[(i, c)]))
+    };
+    (fk, jacobian)
+}
+
 /// The closed form `solve` picks from `r`'s recognised solver (`None`: not
 /// the solver expected), given the reference model's fk and Jacobian, on
 /// each configuration of `qs`: every solution exact, q found in at least
@@ -812,14 +830,7 @@ fn polished_round_trip(
 ) -> Result<(), String> {
     let (family, solver) = recognise(r).map_err(|e| format!("not recognised: {e}"))?;
     let chain = chain_of::<6>(r);
-    let fk = |q: &[f64; 6]| -> [[f64; 4]; 4] {
-        let m = chain.fk(&SVector::from(*q));
-        std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)]))
-    };
-    let jacobian = |q: &[f64; 6]| -> [[f64; 6]; 6] {
-        let j = chain.jacobian(&SVector::from(*q));
-        std::array::from_fn(|i| std::array::from_fn(|c| j[(i, c)]))
-    };
+    let (fk, jacobian) = reference_fk_jacobian(&chain);
     let mut hits = 0;
     for q in qs {
         let qa: [f64; 6] = std::array::from_fn(|i| q[i]);
@@ -1235,4 +1246,146 @@ proptest! {
             prop_assert!(res.is_ok(), "kind {kind}, prismatic {prismatic:?}: {}", res.unwrap_err());
         }
     }
+}
+
+/// Each of `qs` found by the calibrated solver on `r` (reference model).
+fn calibrated_finds(r: &Robot, qs: &[[f64; 6]]) {
+    let res = calibrated_round_trip(r, &qs.iter().map(|q| q.to_vec()).collect::<Vec<_>>());
+    assert!(res.is_ok(), "{}", res.unwrap_err());
+    let (_, solver) = recognise(r).unwrap();
+    let chain = chain_of::<6>(r);
+    let (fk, jacobian) = reference_fk_jacobian(&chain);
+    let Solver::Calibrated(nominal, general) = &solver else {
+        panic!("not calibrated: {solver:?}");
+    };
+    for q in qs {
+        let target = fk(q);
+        let sols = match nominal.as_ref() {
+            Solver::Ur(t) => calibrated(
+                &fk,
+                &jacobian,
+                &ik_ur::<6>(t, &FREE, &target),
+                general.as_deref(),
+                &target,
+            ),
+            Solver::Parallel(t) => calibrated(
+                &fk,
+                &jacobian,
+                &ik_three_parallel(t, &FREE, &target),
+                general.as_deref(),
+                &target,
+            ),
+            other => panic!("unexpected nominal {other:?}"),
+        };
+        assert!(contains(r, &sols, q), "{q:?} not among {sols:?}");
+    }
+}
+
+/// A calibrated three-parallel arm (axes 3-5, solved reversed) where the
+/// nominal q1 has a short lever: a 1.8e-4 rad tilt of axis 5 moves it by
+/// 0.015 rad, and the nominal elbow misses by 15 %; the set must be doubted
+/// and the general solver find both configurations.
+#[test]
+fn calibrated_three_parallel_arm_with_a_sensitive_first_joint() {
+    let alpha = [0.3, -0.784284672104296, 0.0, 0.0, 0.3, 0.3];
+    let a = [
+        0.0,
+        0.428623222194429,
+        -0.588109026771916,
+        -0.069207502588355,
+        0.409905599797180,
+        0.05,
+    ];
+    let d = [
+        -0.588109026771916,
+        -0.069207502588355,
+        0.409905599797180,
+        0.05,
+        0.371009376224146,
+        0.05,
+    ];
+    let theta = [
+        0.0,
+        0.0,
+        0.27586293491962,
+        1.520226796179733,
+        -0.705387039179957,
+        0.0,
+    ];
+    let mut r = dh_robot(&alpha, &a, &d, &theta, 0.05);
+    let mut cal = [1e-5; 18];
+    (cal[1], cal[9]) = (-2.8479242052849243e-5, -1.8428006050003043e-4);
+    calibrate(&mut r, &cal);
+    calibrated_finds(
+        &r,
+        &[
+            [
+                0.0,
+                1.5252815696006368,
+                0.7147632519161372,
+                1.5419094418820642,
+                -1.7653001184439705,
+                0.0,
+            ],
+            [
+                0.0,
+                -0.5344039261105465,
+                -2.163691488171779,
+                -1.599620508730657,
+                -0.8081104516012263,
+                0.0,
+            ],
+        ],
+    );
+}
+
+/// A calibrated UR-type arm near its shoulder tangency: the wrist point's
+/// coordinate across the arm plane is uncertain by far more than the
+/// offsets, the nominal elbow misses (c3 -1.05 and -1.12) where the real arm
+/// has two solutions each; the set must be doubted.
+#[test]
+fn calibrated_ur_arm_near_its_shoulder_tangency() {
+    let lengths = [
+        -0.05,
+        0.3131902266207167,
+        0.2459175583387647,
+        0.05,
+        0.39505426574221597,
+        0.05,
+        0.5132716496364336,
+        0.05,
+    ];
+    let offsets = [
+        0.0,
+        -0.4339645056533608,
+        -1.891515417092348,
+        2.6782039092634236,
+        -1.8618852716340342,
+        0.0,
+    ];
+    let mut r = robot(6, &lengths, [false, true, false], &offsets, lengths[7]);
+    let mut cal = [1e-5; 18];
+    (cal[3], cal[9], cal[13]) = (-1.9105308444112068e-4, -1e-5, 1.0521153930862016e-4);
+    calibrate(&mut r, &cal);
+    calibrated_finds(
+        &r,
+        &[
+            [
+                0.0,
+                0.6505374330038196,
+                -1.190847890967927,
+                2.604580995496832,
+                -2.8507370027655163,
+                0.0,
+            ],
+            [
+                0.0,
+                3.0089868875258716,
+                -1.380763675625792,
+                -2.4776690210405317,
+                1.7165641568640377,
+                0.0,
+            ],
+        ],
+    );
 }
