@@ -795,22 +795,20 @@ fn calibrated<const MI: usize>(
     sols.as_slice().to_vec()
 }
 
-/// The reference model's fk and Jacobian of `chain` as arrays.
-fn reference_fk_jacobian(
-    chain: &DhChain<6>,
-) -> (
-    impl Fn(&[f64; 6]) -> [[f64; 4]; 4] + '_,
-    impl Fn(&[f64; 6]) -> [[f64; 6]; 6] + '_,
-) {
-    let fk = |q: &[f64; 6]| -> [[f64; 4]; 4] {
+/// The reference model's fk of `chain` as an array.
+fn reference_fk(chain: &DhChain<6>) -> impl Fn(&[f64; 6]) -> [[f64; 4]; 4] + '_ {
+    |q: &[f64; 6]| {
         let m = chain.fk(&SVector::from(*q));
         std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)]))
-    };
-    let jacobian = |q: &[f64; 6]| -> [[f64; 6]; 6] {
+    }
+}
+
+/// The reference model's Jacobian of `chain` as an array.
+fn reference_jacobian(chain: &DhChain<6>) -> impl Fn(&[f64; 6]) -> [[f64; 6]; 6] + '_ {
+    |q: &[f64; 6]| {
         let j = chain.jacobian(&SVector::from(*q));
         std::array::from_fn(|i| std::array::from_fn(|c| j[(i, c)]))
-    };
-    (fk, jacobian)
+    }
 }
 
 /// The closed form `solve` picks from `r`'s recognised solver (`None`: not
@@ -830,7 +828,7 @@ fn polished_round_trip(
 ) -> Result<(), String> {
     let (family, solver) = recognise(r).map_err(|e| format!("not recognised: {e}"))?;
     let chain = chain_of::<6>(r);
-    let (fk, jacobian) = reference_fk_jacobian(&chain);
+    let (fk, jacobian) = (reference_fk(&chain), reference_jacobian(&chain));
     let mut hits = 0;
     for q in qs {
         let qa: [f64; 6] = std::array::from_fn(|i| q[i]);
@@ -1254,7 +1252,7 @@ fn calibrated_finds(r: &Robot, qs: &[[f64; 6]]) {
     assert!(res.is_ok(), "{}", res.unwrap_err());
     let (_, solver) = recognise(r).unwrap();
     let chain = chain_of::<6>(r);
-    let (fk, jacobian) = reference_fk_jacobian(&chain);
+    let (fk, jacobian) = (reference_fk(&chain), reference_jacobian(&chain));
     let Solver::Calibrated(nominal, general) = &solver else {
         panic!("not calibrated: {solver:?}");
     };
