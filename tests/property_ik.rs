@@ -751,27 +751,34 @@ fn calibrate(r: &mut Robot, cal: &[f64]) {
 /// Every solution returned is exact; q is found in at least 19 of every 20
 /// configurations.
 fn calibrated_round_trip(r: &Robot, qs: &[Vec<f64>]) -> Result<(), String> {
-    polished_round_trip(r, qs, 19, |solver, fk, jacobian, target| {
-        let Solver::Calibrated(nominal, general) = solver else {
-            return None;
-        };
-        let general = general.as_deref();
-        Some(match nominal.as_ref() {
-            Solver::Ur(t) => {
-                calibrated(fk, jacobian, &ik_ur::<6>(t, &FREE, target), general, target)
-            }
-            Solver::Pieper(t) => {
-                calibrated(fk, jacobian, &ik_pieper(t, &FREE, target), general, target)
-            }
-            Solver::Parallel(t) => calibrated(
-                fk,
-                jacobian,
-                &ik_three_parallel(t, &FREE, target),
-                general,
-                target,
-            ),
-            _ => return None,
-        })
+    polished_round_trip(r, qs, 19, calibrated_solutions)
+}
+
+/// The calibrated solver's solutions for `target` (`None`: `solver` is not a
+/// calibrated arm with a nominal structure it polishes).
+fn calibrated_solutions(
+    solver: &Solver,
+    fk: &dyn Fn(&[f64; 6]) -> [[f64; 4]; 4],
+    jacobian: &dyn Fn(&[f64; 6]) -> [[f64; 6]; 6],
+    target: &[[f64; 4]; 4],
+) -> Option<Vec<[f64; 6]>> {
+    let Solver::Calibrated(nominal, general) = solver else {
+        return None;
+    };
+    let general = general.as_deref();
+    Some(match nominal.as_ref() {
+        Solver::Ur(t) => calibrated(fk, jacobian, &ik_ur::<6>(t, &FREE, target), general, target),
+        Solver::Pieper(t) => {
+            calibrated(fk, jacobian, &ik_pieper(t, &FREE, target), general, target)
+        }
+        Solver::Parallel(t) => calibrated(
+            fk,
+            jacobian,
+            &ik_three_parallel(t, &FREE, target),
+            general,
+            target,
+        ),
+        _ => return None,
     })
 }
 
@@ -1253,28 +1260,9 @@ fn calibrated_finds(r: &Robot, qs: &[[f64; 6]]) {
     let (_, solver) = recognise(r).unwrap();
     let chain = chain_of::<6>(r);
     let (fk, jacobian) = (reference_fk(&chain), reference_jacobian(&chain));
-    let Solver::Calibrated(nominal, general) = &solver else {
-        panic!("not calibrated: {solver:?}");
-    };
     for q in qs {
-        let target = fk(q);
-        let sols = match nominal.as_ref() {
-            Solver::Ur(t) => calibrated(
-                &fk,
-                &jacobian,
-                &ik_ur::<6>(t, &FREE, &target),
-                general.as_deref(),
-                &target,
-            ),
-            Solver::Parallel(t) => calibrated(
-                &fk,
-                &jacobian,
-                &ik_three_parallel(t, &FREE, &target),
-                general.as_deref(),
-                &target,
-            ),
-            other => panic!("unexpected nominal {other:?}"),
-        };
+        let sols = calibrated_solutions(&solver, &fk, &jacobian, &fk(q))
+            .unwrap_or_else(|| panic!("not a calibrated arm: {solver:?}"));
         assert!(contains(r, &sols, q), "{q:?} not among {sols:?}");
     }
 }

@@ -106,12 +106,9 @@ pub fn ik_ur<M: Math, const N: usize>(
             // The wrist point's uncertainty `lever` moves c3 by up to
             // |(x, y)| lever / |a2 a3|: within that of +-1 the real elbow may
             // have its two roots where the nominal has none, or none, or one.
-            let spread = if t.slack > 0.0 {
-                M::sqrt(x * x + y * y) * lever / (t.a2 * t.a3).abs()
-            } else {
-                0.0
-            };
-            if t.slack > 0.0 && (c3.abs() - 1.0).abs() < spread {
+            if t.slack > 0.0
+                && (c3.abs() - 1.0).abs() < M::sqrt(x * x + y * y) * lever / (t.a2 * t.a3).abs()
+            {
                 out.doubt();
             }
             if c3.abs() > 1.0 + 1e-12 + t.slack || c3.is_nan() {
