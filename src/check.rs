@@ -78,16 +78,18 @@ fn derivative_report(out: &mut String, model: &Model, costs: &Costs) {
             }
         };
         format!(
-            "{} / {} / {}",
+            "{} / {} / {} / {}",
             mark(Mode::Forward, c.forward),
             mark(Mode::Reverse, c.reverse),
-            mark(Mode::Analytical, c.analytical)
+            mark(Mode::Analytical, c.analytical),
+            mark(Mode::Christoffel, c.christoffel)
         )
     };
     let _ = writeln!(
         out,
         "derivatives (operations by forward mode / reverse mode / the analytical \
-         recursion of Carpentier-Mansard; parameters symbolic, then folded in):\n  \
+         recursion of Carpentier-Mansard / forward mode with d tau/d qd = 2 C + dF/d qd; \
+         parameters symbolic, then folded in):\n  \
          d tau/d(q, qd): {}; nominal {}\n  \
          d qdd/d(q, qd, tau) = -D^-1 d tau at qdd = FD: D^-1 and d tau at qdd = FD: {}; \
          nominal {} (then the product in a loop, {} multiply-adds)",

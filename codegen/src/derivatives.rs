@@ -5,7 +5,9 @@
 //!   included: `d(FV qd + FC sign qd) / d qd = diag(FV)`, the sign's
 //!   derivative taken as 0), by forward or reverse mode over the
 //!   Newton-Euler graph or by the analytical recursion of Carpentier &
-//!   Mansard ([`crate::rnea_derivatives`]), whichever has the fewest
+//!   Mansard ([`crate::rnea_derivatives`]), or forward mode for `d tau / d q`
+//!   with `d tau / d qd` by the Christoffel identity
+//!   ([`velocity_derivatives_by_christoffel`]), whichever has the fewest
 //!   operations, chosen apart for each emitted function and its nominal
 //!   variant (the folded parameters favour the link-frame graph, and the
 //!   forward dynamics' derivatives share more with one method than another);
@@ -16,6 +18,7 @@
 //!   `d qdd / d tau = D^-1` (Carpentier & Mansard 2018, section III.C), with
 //!   `dID` evaluated at that `qdd`.
 
+use crate::christoffel;
 use crate::description::Robot;
 use crate::dynamics::Dynamics;
 use crate::ldlt;
@@ -33,6 +36,9 @@ pub enum Mode {
     /// The recursion of Carpentier & Mansard in the base frame
     /// ([`crate::rnea_derivatives`]).
     Analytical,
+    /// Forward mode for `d tau / d q`; `d tau / d qd = 2 C + dF/d qd`
+    /// ([`velocity_derivatives_by_christoffel`]).
+    Christoffel,
 }
 
 /// The three candidates' operation counts for one function, and the one kept.
@@ -44,24 +50,29 @@ pub struct Counts {
     pub reverse: usize,
     /// The same by the analytical recursion.
     pub analytical: usize,
+    /// The same by forward mode and the Christoffel identity.
+    pub christoffel: usize,
     /// The mode kept (the smallest count; the earlier of a tie).
     pub chosen: Mode,
 }
 
 impl Counts {
-    fn of([forward, reverse, analytical]: [usize; 3]) -> Counts {
-        let chosen = if analytical < forward.min(reverse) {
-            Mode::Analytical
-        } else if reverse < forward {
-            Mode::Reverse
-        } else {
-            Mode::Forward
-        };
+    fn of(counts: [usize; 4]) -> Counts {
+        let modes = [
+            Mode::Forward,
+            Mode::Reverse,
+            Mode::Analytical,
+            Mode::Christoffel,
+        ];
+        // `min_by_key` keeps the first of equal counts.
+        let best = (0..4).min_by_key(|&m| counts[m]).unwrap_or(0);
+        let [forward, reverse, analytical, christoffel] = counts;
         Counts {
             forward,
             reverse,
             analytical,
-            chosen,
+            christoffel,
+            chosen: modes[best],
         }
     }
 }
@@ -134,9 +145,14 @@ pub fn derive(
             row
         })
         .collect();
+    let christoffel: Vec<Vec<Id>> = forward
+        .iter()
+        .zip(velocity_derivatives_by_christoffel(g, dy))
+        .map(|(row, d)| [&row[..dy.q.len()], &d[..]].concat())
+        .collect();
     let factors = ldlt::factor(g, &dy.mass_matrix);
     let inverse = factors.inverse(g);
-    let symbolic: Vec<Derivatives> = [forward, reverse, analytical]
+    let symbolic: Vec<Derivatives> = [forward, reverse, analytical, christoffel]
         .iter()
         .map(|jac| assemble(g, dy, jac, &inverse, &factors.pivots))
         .collect();
@@ -154,6 +170,7 @@ pub fn derive(
         Mode::Forward => 0,
         Mode::Reverse => 1,
         Mode::Analytical => 2,
+        Mode::Christoffel => 3,
     };
     let mix = |set: &[Derivatives], id: Mode, fd: Mode| Derivatives {
         id_dq: set[index(id)].id_dq.clone(),
@@ -165,6 +182,22 @@ pub fn derive(
         mix(&symbolic, costs.id.chosen, costs.fd.chosen),
         mix(&folded, costs.id_nominal.chosen, costs.fd_nominal.chosen),
     )
+}
+
+/// `d tau / d qd` (row `i`: `d tau_i / d qd`) by the Christoffel identity:
+/// `tau = D qdd + C qd + G + F` with `(C qd)_i = sum_jk c_ijk qd_j qd_k`,
+/// the Christoffel symbols `c_ijk` symmetric in `j, k`, so `d(C qd)_i /
+/// d qd_m = 2 sum_k c_imk qd_k = 2 C_im`; with friction, `2 C + dF/d qd`
+/// (`diag(FV)`). It shares `C` with the forward dynamics, which subtract
+/// `C qd`.
+pub fn velocity_derivatives_by_christoffel(g: &mut Graph, dy: &Dynamics) -> Vec<Vec<Id>> {
+    let twice = christoffel::twice_coriolis_matrix(g, &dy.mass_matrix, &dy.q, &dy.qd);
+    let friction = g.jacobian_forward(&dy.friction, &dy.qd);
+    twice
+        .into_iter()
+        .zip(friction)
+        .map(|(c, f)| c.into_iter().zip(f).map(|(c, f)| g.add(c, f)).collect())
+        .collect()
 }
 
 /// The derivative terms from the inverse dynamics' Jacobian `jac` (row `i`:

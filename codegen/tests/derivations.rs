@@ -1,7 +1,8 @@
 //! Independent derivations agree on every committed robot with dynamics: D
 //! and G by the paper's Lagrange-Euler and by the emitted Newton-Euler
 //! (unit-acceleration D); the inverse dynamics' derivatives by the
-//! analytical recursion and by reverse-mode differentiation of Newton-Euler.
+//! analytical recursion and by reverse-mode differentiation of Newton-Euler,
+//! and d tau / d qd by the Christoffel identity and by reverse mode.
 
 use dhgen_codegen::params::PARAMS_PER_JOINT;
 use dhgen_codegen::rnea::{NeInputs, newton_euler};
@@ -103,6 +104,26 @@ fn analytical_derivatives_equal_differentiated_newton_euler() {
         let ours: Vec<Id> = (0..n)
             .flat_map(|i| dq[i].iter().chain(&dqd[i]).copied().collect::<Vec<_>>())
             .collect();
+        for _ in 0..20 {
+            let values = random_values(&g, &mut seed);
+            let (a, b) = (g.eval(&ours, &values), g.eval(&reference, &values));
+            assert_close(&a, &b, 1e-10, &path);
+        }
+    }
+}
+
+/// `d tau / d qd` by the Christoffel identity (`2 C + dF/d qd`) equals
+/// reverse-mode differentiation of the emitted inverse dynamics at random
+/// states and parameters (not only physical ones: the identity is algebraic).
+#[test]
+fn christoffel_velocity_derivatives_equal_differentiated_inverse_dynamics() {
+    let mut seed = 23u64;
+    for (path, robot) in robots_with_dynamics() {
+        let mut g = Graph::new();
+        let dy = dynamics::derive(&mut g, &robot);
+        let reference = g.jacobian_reverse(&dy.inverse_dynamics, &dy.qd).concat();
+        let ours = dhgen_codegen::derivatives::velocity_derivatives_by_christoffel(&mut g, &dy);
+        let ours = ours.concat();
         for _ in 0..20 {
             let values = random_values(&g, &mut seed);
             let (a, b) = (g.eval(&ours, &values), g.eval(&reference, &values));

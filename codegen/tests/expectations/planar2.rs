@@ -387,16 +387,16 @@ pub fn coriolis_matrix(
     let t11 = t4 + t10;
     let t12 = t7 + t7;
     let t13 = qd[1] * t12;
-    let t14 = 0.5 * t13;
-    let t15 = -t14;
-    let t16 = qd[0] * t12;
-    let t17 = t11 + t11;
-    let t18 = qd[1] * t17;
-    let t19 = t16 + t18;
-    let t20 = 0.5 * t19;
+    let t14 = qd[0] * t12;
+    let t15 = t11 + t11;
+    let t16 = qd[1] * t15;
+    let t17 = t14 + t16;
+    let t18 = 0.5 * t13;
+    let t19 = -t18;
+    let t20 = 0.5 * t17;
     let t21 = -t20;
-    let t22 = 0.5 * t16;
-    [[t15, t21], [t22, 0.0]]
+    let t22 = 0.5 * t14;
+    [[t19, t21], [t22, 0.0]]
 }
 /// The gravity torques G(q).
 ///
@@ -1194,7 +1194,7 @@ pub fn forward_dynamics_nominal(
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 41 add, 53 mul, 3 neg, 2 sin, 2 cos (98 temporaries).
+/// Cost: 35 add, 48 mul, 3 neg, 2 sin, 2 cos (87 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn inverse_dynamics_derivatives(
@@ -1204,104 +1204,93 @@ pub fn inverse_dynamics_derivatives(
     p: &[f64; NUM_PARAMS],
 ) -> (JointMatrix, JointMatrix) {
     let ([t0, t1], [t2, t3]) = sin_cos_joints([q[0], q[1]]);
-    let t4 = t0 * 9.81;
-    let t5 = t2 * 9.81;
-    let t6 = qd[0] * qd[0];
-    let t7 = t4 - t6;
-    let t8 = qdd[0] + t5;
-    let t9 = t3 * t7;
-    let t10 = t1 * t8;
-    let t11 = t9 + t10;
-    let t12 = t1 * t7;
-    let t13 = t3 * t8;
-    let t14 = t13 - t12;
-    let t15 = qd[0] + qd[1];
-    let t16 = qdd[0] + qdd[1];
-    let t17 = t15 * t15;
-    let t18 = 0.8 * t17;
-    let t19 = 0.8 * t16;
-    let t20 = t11 - t18;
-    let t21 = t14 + t19;
-    let t22 = p[22] * t20;
+    let t4 = t1 * 0.8;
+    let t5 = t0 * 9.81;
+    let t6 = t2 * 9.81;
+    let t7 = qd[0] * qd[0];
+    let t8 = t5 - t7;
+    let t9 = qdd[0] + t6;
+    let t10 = t3 * t8;
+    let t11 = t1 * t9;
+    let t12 = t10 + t11;
+    let t13 = t1 * t8;
+    let t14 = t3 * t9;
+    let t15 = t14 - t13;
+    let t16 = qd[0] + qd[1];
+    let t17 = qdd[0] + qdd[1];
+    let t18 = t16 * t16;
+    let t19 = 0.8 * t18;
+    let t20 = 0.8 * t17;
+    let t21 = t12 - t19;
+    let t22 = t15 + t20;
     let t23 = p[22] * t21;
-    let t24 = p[19] * t17;
-    let t25 = p[20] * t16;
-    let t26 = t24 + t25;
-    let t27 = p[19] * t16;
-    let t28 = p[20] * t17;
-    let t29 = t27 - t28;
-    let t30 = t22 - t26;
-    let t31 = t23 + t29;
-    let t32 = t1 * p[20];
-    let t33 = t1 * p[19];
-    let t34 = t3 * p[20];
-    let t35 = 0.8 * p[22];
-    let t36 = p[19] + t35;
-    let t37 = t1 * t36;
-    let t38 = t34 + t37;
-    let t39 = t3 * t36;
-    let t40 = t39 - t32;
-    let t41 = t3 + 0.8;
-    let t42 = p[20] * t41;
-    let t43 = t33 + t42;
-    let t44 = p[22] * t41;
-    let t45 = p[19] + t44;
-    let t46 = t1 * p[22];
-    let t47 = t46 - p[20];
-    let t48 = 0.8 * t47;
-    let t49 = t43 + t48;
-    let t50 = t15 * t49;
-    let t51 = t50 + t50;
-    let t52 = -t51;
-    let t53 = p[11] + t52;
-    let t54 = t8 * t45;
-    let t55 = t31 + t54;
-    let t56 = t3 * t45;
-    let t57 = t7 * t45;
-    let t58 = t30 - t57;
-    let t59 = t1 * t45;
-    let t60 = t8 * t47;
-    let t61 = t58 + t60;
-    let t62 = t1 * t47;
-    let t63 = t56 + t62;
-    let t64 = t7 * t47;
-    let t65 = t55 + t64;
-    let t66 = t3 * t47;
-    let t67 = t66 - t59;
-    let t68 = t67 - p[7];
-    let t69 = p[6] + t63;
-    let t70 = p[9] + t69;
-    let t71 = p[7] + t68;
-    let t72 = qd[0] * t71;
-    let t73 = t53 - t72;
-    let t74 = t73 - t72;
-    let t75 = 9.81 * t70;
-    let t76 = 9.81 * t68;
-    let t77 = t1 * t65;
-    let t78 = t3 * t61;
-    let t79 = t78 - t77;
-    let t80 = t0 * t75;
-    let t81 = t2 * t76;
-    let t82 = t81 - t80;
-    let t83 = t8 * t36;
-    let t84 = t7 * t36;
-    let t85 = p[20] * t8;
-    let t86 = t84 + t85;
-    let t87 = p[20] * t7;
-    let t88 = t83 - t87;
-    let t89 = qd[0] * t38;
-    let t90 = t89 + t89;
-    let t91 = 9.81 * t40;
-    let t92 = 9.81 * t38;
-    let t93 = t1 * t88;
-    let t94 = t3 * t86;
-    let t95 = t93 + t94;
-    let t96 = -t95;
-    let t97 = t0 * t91;
-    let t98 = t2 * t92;
-    let t99 = t97 + t98;
-    let t100 = -t99;
-    ([[t82, t79], [t100, t96]], [[t74, t52], [t90, p[24]]])
+    let t24 = p[22] * t22;
+    let t25 = p[19] * t18;
+    let t26 = p[20] * t17;
+    let t27 = t25 + t26;
+    let t28 = p[19] * t17;
+    let t29 = p[20] * t18;
+    let t30 = t28 - t29;
+    let t31 = t23 - t27;
+    let t32 = t24 + t30;
+    let t33 = t3 * t31;
+    let t34 = t1 * t32;
+    let t35 = p[9] * t5;
+    let t36 = t3 * t5;
+    let t37 = t1 * t6;
+    let t38 = t36 + t37;
+    let t39 = t1 * t5;
+    let t40 = t3 * t6;
+    let t41 = t40 - t39;
+    let t42 = p[22] * t38;
+    let t43 = p[22] * t41;
+    let t44 = t3 * t42;
+    let t45 = t1 * t43;
+    let t46 = t1 * p[19];
+    let t47 = t3 * p[20];
+    let t48 = t46 + t47;
+    let t49 = t4 * p[22];
+    let t50 = t48 + t49;
+    let t51 = 0.8 * p[22];
+    let t52 = p[19] + t51;
+    let t53 = t1 * t52;
+    let t54 = t47 + t53;
+    let t55 = t50 + t50;
+    let t56 = qd[1] * t55;
+    let t57 = qd[0] * t55;
+    let t58 = t54 + t54;
+    let t59 = qd[1] * t58;
+    let t60 = t57 + t59;
+    let t61 = -t60;
+    let t62 = p[6] * t5;
+    let t63 = p[7] * t6;
+    let t64 = t62 + t63;
+    let t65 = p[19] * t38;
+    let t66 = p[20] * t41;
+    let t67 = t65 + t66;
+    let t68 = 0.8 * t42;
+    let t69 = t67 + t68;
+    let t70 = -t69;
+    let t71 = t45 - t44;
+    let t72 = t71 - t35;
+    let t73 = t64 + t69;
+    let t74 = t72 - t73;
+    let t75 = p[22] * t15;
+    let t76 = p[22] * t12;
+    let t77 = p[19] * t12;
+    let t78 = p[20] * t15;
+    let t79 = t77 + t78;
+    let t80 = 0.8 * t76;
+    let t81 = t79 + t80;
+    let t82 = -t81;
+    let t83 = t1 * t75;
+    let t84 = t33 + t83;
+    let t85 = t3 * t76;
+    let t86 = t34 + t85;
+    let t87 = t84 - t86;
+    let t88 = t82 + t87;
+    let t89 = p[11] - t56;
+    ([[t74, t88], [t70, t82]], [[t89, t61], [t57, p[24]]])
 }
 /// D(q)^-1, from the LDL^T factors of D in generated code; all NaN when D is not positive definite (non-physical p).
 ///
@@ -1369,7 +1358,7 @@ pub fn mass_matrix_inverse(q: &[f64; DOF], p: &[f64; NUM_PARAMS]) -> [[f64; DOF]
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 83 add, 90 mul, 2 div, 4 neg, 2 sin, 2 cos, 2 sign (182 temporaries).
+/// Cost: 77 add, 83 mul, 2 div, 4 neg, 2 sin, 2 cos, 2 sign (169 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn forward_dynamics_derivatives(
@@ -1402,170 +1391,157 @@ pub fn forward_dynamics_derivatives(
     let t24 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
     let t25 = p[25] * t24;
     let t26 = t23 + t25;
-    let t27 = p[9] * t7;
-    let t28 = p[6] * t7;
-    let t29 = t1 * t7;
-    let t30 = t3 * t7;
-    let t31 = t3 * p[19];
-    let t32 = t1 * p[20];
-    let t33 = t31 - t32;
-    let t34 = t1 * p[19];
-    let t35 = t3 * p[20];
-    let t36 = t34 + t35;
-    let t37 = t4 * p[22];
-    let t38 = t5 * p[22];
-    let t39 = t33 + t37;
-    let t40 = t37 * 0.5;
-    let t41 = t38 * 0.5;
-    let t42 = t33 + t40;
-    let t43 = t36 + t41;
-    let t44 = t4 * t42;
-    let t45 = t5 * t43;
-    let t46 = t44 + t45;
-    let t47 = t46 + t46;
-    let t48 = p[18] + t47;
-    let t49 = p[9] + p[22];
-    let t50 = p[6] + t39;
-    let t51 = p[5] + t48;
-    let t52 = t49 + t50;
-    let t53 = t50 + t51;
-    let t54 = t52 + t53;
-    let t55 = p[10] + t54;
-    let t56 = 0.8 * p[22];
-    let t57 = 0.8 * p[19];
-    let t58 = p[19] + t56;
-    let t59 = p[18] + t57;
-    let t60 = 0.8 * t58;
-    let t61 = t59 + t60;
-    let t62 = p[23] + t61;
-    let t63 = t1 * t58;
-    let t64 = t35 + t63;
-    let t65 = t3 * t58;
-    let t66 = t65 - t32;
-    let t67 = t61 + t66;
-    let t68 = t27 - t10;
-    let t69 = t28 - t11;
-    let t70 = t12 + t29;
-    let t71 = t30 - t13;
-    let t72 = t70 - t16;
-    let t73 = p[22] * t72;
-    let t74 = p[22] * t71;
-    let t75 = t73 - t17;
-    let t76 = t74 - t18;
-    let t77 = p[19] * t71;
-    let t78 = p[20] * t72;
-    let t79 = t77 - t78;
-    let t80 = 0.8 * t76;
-    let t81 = t79 + t80;
-    let t82 = t1 * t75;
-    let t83 = t3 * t76;
-    let t84 = t82 + t83;
-    let t85 = t68 + t84;
-    let t86 = t69 + t81;
-    let t87 = t85 + t86;
-    let t88 = t22 + t87;
-    let t89 = t26 + t81;
-    let t90 = tau[0] - t88;
-    let t91 = tau[1] - t89;
-    let t92 = 1.0 / t55;
-    let t93 = t67 * t92;
-    let t94 = t93 * t93;
-    let t95 = t55 * t94;
-    let t96 = t62 - t95;
-    let t97 = 1.0 / t96;
-    let t98 = t90 * t93;
-    let t99 = t91 - t98;
-    let t100 = t97 * t99;
-    let t101 = t90 * t92;
-    let t102 = t93 * t100;
-    let t103 = t101 - t102;
-    let t104 = t3 + 0.8;
-    let t105 = p[20] * t104;
-    let t106 = t34 + t105;
-    let t107 = p[22] * t104;
-    let t108 = p[19] + t107;
-    let t109 = t1 * p[22];
-    let t110 = t109 - p[20];
-    let t111 = 0.8 * t110;
-    let t112 = t106 + t111;
-    let t113 = t14 * t112;
-    let t114 = t113 + t113;
-    let t115 = -t114;
-    let t116 = p[11] + t115;
-    let t117 = t3 * t108;
-    let t118 = t9 * t108;
-    let t119 = t1 * t108;
-    let t120 = t1 * t110;
-    let t121 = t117 + t120;
-    let t122 = t9 * t110;
-    let t123 = t3 * t110;
-    let t124 = t123 - t119;
-    let t125 = t124 - p[7];
-    let t126 = p[6] + t121;
-    let t127 = p[9] + t126;
-    let t128 = p[7] + t125;
-    let t129 = qd[0] * t128;
-    let t130 = t116 - t129;
-    let t131 = t130 - t129;
-    let t132 = 9.81 * t127;
-    let t133 = 9.81 * t125;
-    let t134 = t0 * t132;
-    let t135 = t2 * t133;
-    let t136 = t135 - t134;
-    let t137 = t9 * t58;
-    let t138 = p[20] * t9;
-    let t139 = qd[0] * t64;
-    let t140 = t139 + t139;
-    let t141 = 9.81 * t66;
-    let t142 = 9.81 * t64;
-    let t143 = t0 * t141;
-    let t144 = t2 * t142;
-    let t145 = t143 + t144;
-    let t146 = -t145;
-    let t147 = t94 * t97;
-    let t148 = t92 + t147;
-    let t149 = t93 * t97;
-    let t150 = -t149;
-    let t151 = t7 + t103;
-    let t152 = t1 * t151;
-    let t153 = t12 + t152;
-    let t154 = t3 * t151;
-    let t155 = t154 - t13;
-    let t156 = t100 + t103;
-    let t157 = 0.8 * t156;
-    let t158 = t153 - t16;
-    let t159 = t155 + t157;
-    let t160 = p[22] * t158;
-    let t161 = p[22] * t159;
-    let t162 = p[20] * t156;
-    let t163 = t17 + t162;
-    let t164 = p[19] * t156;
-    let t165 = t164 - t18;
-    let t166 = t160 - t163;
-    let t167 = t161 + t165;
-    let t168 = t108 * t151;
-    let t169 = t167 + t168;
-    let t170 = t166 - t118;
-    let t171 = t110 * t151;
-    let t172 = t170 + t171;
-    let t173 = t122 + t169;
-    let t174 = t1 * t173;
-    let t175 = t3 * t172;
-    let t176 = t175 - t174;
-    let t177 = t58 * t151;
-    let t178 = p[20] * t151;
-    let t179 = t137 + t178;
-    let t180 = t177 - t138;
-    let t181 = t1 * t180;
-    let t182 = t3 * t179;
-    let t183 = t181 + t182;
-    let t184 = -t183;
-    if t55 > 0.0 && t96 > 0.0 {
+    let t27 = p[9] * t6;
+    let t28 = p[9] * t7;
+    let t29 = p[6] * t7;
+    let t30 = t3 * t6;
+    let t31 = t1 * t7;
+    let t32 = t30 + t31;
+    let t33 = t1 * t6;
+    let t34 = t3 * t7;
+    let t35 = t34 - t33;
+    let t36 = p[22] * t32;
+    let t37 = p[22] * t35;
+    let t38 = t3 * t36;
+    let t39 = t1 * t37;
+    let t40 = t3 * p[19];
+    let t41 = t1 * p[20];
+    let t42 = t40 - t41;
+    let t43 = t1 * p[19];
+    let t44 = t3 * p[20];
+    let t45 = t43 + t44;
+    let t46 = t4 * p[22];
+    let t47 = t5 * p[22];
+    let t48 = t42 + t46;
+    let t49 = t45 + t47;
+    let t50 = t46 * 0.5;
+    let t51 = t47 * 0.5;
+    let t52 = t42 + t50;
+    let t53 = t45 + t51;
+    let t54 = t4 * t52;
+    let t55 = t5 * t53;
+    let t56 = t54 + t55;
+    let t57 = t56 + t56;
+    let t58 = p[18] + t57;
+    let t59 = p[9] + p[22];
+    let t60 = p[6] + t48;
+    let t61 = p[5] + t58;
+    let t62 = t59 + t60;
+    let t63 = t60 + t61;
+    let t64 = t62 + t63;
+    let t65 = p[10] + t64;
+    let t66 = 0.8 * p[22];
+    let t67 = 0.8 * p[19];
+    let t68 = p[19] + t66;
+    let t69 = p[18] + t67;
+    let t70 = 0.8 * t68;
+    let t71 = t69 + t70;
+    let t72 = p[23] + t71;
+    let t73 = t1 * t68;
+    let t74 = t44 + t73;
+    let t75 = t3 * t68;
+    let t76 = t75 - t41;
+    let t77 = t71 + t76;
+    let t78 = t49 + t49;
+    let t79 = qd[1] * t78;
+    let t80 = qd[0] * t78;
+    let t81 = t74 + t74;
+    let t82 = qd[1] * t81;
+    let t83 = t80 + t82;
+    let t84 = -t83;
+    let t85 = t28 - t10;
+    let t86 = t29 - t11;
+    let t87 = t12 + t31;
+    let t88 = t34 - t13;
+    let t89 = t87 - t16;
+    let t90 = p[22] * t89;
+    let t91 = p[22] * t88;
+    let t92 = t90 - t17;
+    let t93 = t91 - t18;
+    let t94 = p[19] * t88;
+    let t95 = p[20] * t89;
+    let t96 = t94 - t95;
+    let t97 = 0.8 * t93;
+    let t98 = t96 + t97;
+    let t99 = t1 * t92;
+    let t100 = t3 * t93;
+    let t101 = t99 + t100;
+    let t102 = t85 + t101;
+    let t103 = t86 + t98;
+    let t104 = t102 + t103;
+    let t105 = t22 + t104;
+    let t106 = t26 + t98;
+    let t107 = tau[0] - t105;
+    let t108 = tau[1] - t106;
+    let t109 = 1.0 / t65;
+    let t110 = t77 * t109;
+    let t111 = t110 * t110;
+    let t112 = t65 * t111;
+    let t113 = t72 - t112;
+    let t114 = 1.0 / t113;
+    let t115 = t107 * t110;
+    let t116 = t108 - t115;
+    let t117 = t114 * t116;
+    let t118 = t107 * t109;
+    let t119 = t110 * t117;
+    let t120 = t118 - t119;
+    let t121 = p[6] * t6;
+    let t122 = p[7] * t7;
+    let t123 = t121 + t122;
+    let t124 = p[19] * t32;
+    let t125 = p[20] * t35;
+    let t126 = t124 + t125;
+    let t127 = 0.8 * t36;
+    let t128 = t126 + t127;
+    let t129 = -t128;
+    let t130 = t39 - t38;
+    let t131 = t130 - t27;
+    let t132 = t123 + t128;
+    let t133 = t131 - t132;
+    let t134 = p[11] - t79;
+    let t135 = t111 * t114;
+    let t136 = t109 + t135;
+    let t137 = t110 * t114;
+    let t138 = -t137;
+    let t139 = t7 + t120;
+    let t140 = t1 * t139;
+    let t141 = t12 + t140;
+    let t142 = t3 * t139;
+    let t143 = t142 - t13;
+    let t144 = t117 + t120;
+    let t145 = 0.8 * t144;
+    let t146 = t141 - t16;
+    let t147 = t143 + t145;
+    let t148 = p[22] * t146;
+    let t149 = p[22] * t147;
+    let t150 = p[20] * t144;
+    let t151 = t17 + t150;
+    let t152 = p[19] * t144;
+    let t153 = t152 - t18;
+    let t154 = t148 - t151;
+    let t155 = t149 + t153;
+    let t156 = t3 * t154;
+    let t157 = t1 * t155;
+    let t158 = p[22] * t143;
+    let t159 = p[22] * t141;
+    let t160 = p[19] * t141;
+    let t161 = p[20] * t143;
+    let t162 = t160 + t161;
+    let t163 = 0.8 * t159;
+    let t164 = t162 + t163;
+    let t165 = -t164;
+    let t166 = t1 * t158;
+    let t167 = t156 + t166;
+    let t168 = t3 * t159;
+    let t169 = t157 + t168;
+    let t170 = t167 - t169;
+    let t171 = t165 + t170;
+    if t65 > 0.0 && t113 > 0.0 {
         {
-            let inv: JointMatrix = [[t148, t150], [t150, t97]];
+            let inv: JointMatrix = [[t136, t138], [t138, t114]];
             (
-                kernels::dense::neg_product(&inv, &[[t136, t176], [t146, t184]]),
-                kernels::dense::neg_product(&inv, &[[t131, t115], [t140, p[24]]]),
+                kernels::dense::neg_product(&inv, &[[t133, t171], [t129, t165]]),
+                kernels::dense::neg_product(&inv, &[[t134, t84], [t80, p[24]]]),
                 inv,
             )
         }
@@ -1577,7 +1553,7 @@ pub fn forward_dynamics_derivatives(
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 13 add, 19 mul, 5 neg, 2 sin, 2 cos (38 temporaries).
+/// Cost: 12 add, 18 mul, 5 neg, 2 sin, 2 cos (36 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn inverse_dynamics_derivatives_nominal(
@@ -1600,30 +1576,28 @@ pub fn inverse_dynamics_derivatives_nominal(
     let t15 = t3 * t4;
     let t16 = t1 * t5;
     let t17 = t15 + t16;
-    let t18 = t14 * 0.4;
-    let t19 = t13 * 0.4;
-    let t20 = qd[0] + qd[0];
-    let t21 = t1 * t20;
-    let t22 = t12 + t12;
-    let t23 = t3 * t18;
-    let t24 = t1 * t19;
-    let t25 = t4 * 2.0;
-    let t26 = t17 * 0.4;
+    let t18 = t1 * 0.4;
+    let t19 = t14 * 0.4;
+    let t20 = t13 * 0.4;
+    let t21 = t3 * t19;
+    let t22 = t1 * t20;
+    let t23 = t4 * 2.0;
+    let t24 = t17 * 0.4;
+    let t25 = -t24;
+    let t26 = t23 + t24;
     let t27 = -t26;
-    let t28 = t25 + t26;
+    let t28 = t11 * 0.4;
     let t29 = -t28;
-    let t30 = t11 * 0.4;
-    let t31 = -t30;
-    let t32 = t23 + t24;
-    let t33 = t30 + t32;
-    let t34 = -t33;
-    let t35 = 0.4 * t22;
-    let t36 = 0.4 * t21;
-    let t37 = t1 * t35;
-    let t38 = -t37;
-    let t39 = t36 + t38;
-    let t40 = 0.5 + t39;
-    ([[t29, t34], [t27, t31]], [[t40, t38], [t36, 0.3]])
+    let t30 = t21 + t22;
+    let t31 = t28 + t30;
+    let t32 = -t31;
+    let t33 = t18 + t18;
+    let t34 = qd[1] * t33;
+    let t35 = qd[0] * t33;
+    let t36 = t34 + t35;
+    let t37 = -t36;
+    let t38 = 0.5 - t34;
+    ([[t27, t32], [t25, t29]], [[t38, t37], [t35, 0.3]])
 }
 /// `mass_matrix_inverse(q, &PARAMS)` with the description's parameters folded into the code.
 ///
@@ -1668,7 +1642,7 @@ pub fn mass_matrix_inverse_nominal(q: &[f64; DOF]) -> [[f64; DOF]; DOF] {
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 34 add, 43 mul, 2 div, 6 neg, 2 sin, 2 cos, 2 sign (88 temporaries).
+/// Cost: 33 add, 41 mul, 2 div, 6 neg, 2 sin, 2 cos, 2 sign (85 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn forward_dynamics_derivatives_nominal(
@@ -1734,42 +1708,39 @@ pub fn forward_dynamics_derivatives_nominal(
     let t58 = t47 * t49;
     let t59 = t50 * t57;
     let t60 = t58 - t59;
-    let t61 = qd[0] + qd[0];
-    let t62 = t1 * t61;
-    let t63 = t12 + t12;
-    let t64 = t3 * t34;
-    let t65 = t6 * 2.0;
-    let t66 = t18 * 0.4;
-    let t67 = -t66;
-    let t68 = t65 + t66;
-    let t69 = -t68;
-    let t70 = 0.4 * t63;
-    let t71 = 0.4 * t62;
-    let t72 = t1 * t70;
-    let t73 = -t72;
-    let t74 = t71 + t73;
-    let t75 = 0.5 + t74;
-    let t76 = t51 * t54;
-    let t77 = t49 + t76;
-    let t78 = t50 * t54;
-    let t79 = -t78;
-    let t80 = t7 + t60;
-    let t81 = t1 * t80;
-    let t82 = t10 + t81;
-    let t83 = t57 + t60;
-    let t84 = 0.4 * t83;
-    let t85 = t1 * t84;
-    let t86 = 0.4 * t82;
-    let t87 = -t86;
-    let t88 = t64 + t85;
-    let t89 = t86 + t88;
-    let t90 = -t89;
+    let t61 = t3 * t34;
+    let t62 = t6 * 2.0;
+    let t63 = t18 * 0.4;
+    let t64 = -t63;
+    let t65 = t62 + t63;
+    let t66 = -t65;
+    let t67 = t51 * t54;
+    let t68 = t49 + t67;
+    let t69 = t50 * t54;
+    let t70 = -t69;
+    let t71 = t7 + t60;
+    let t72 = t1 * t71;
+    let t73 = t10 + t72;
+    let t74 = t57 + t60;
+    let t75 = 0.4 * t74;
+    let t76 = t1 * t75;
+    let t77 = 0.4 * t73;
+    let t78 = -t77;
+    let t79 = t61 + t76;
+    let t80 = t77 + t79;
+    let t81 = -t80;
+    let t82 = t22 + t22;
+    let t83 = qd[1] * t82;
+    let t84 = qd[0] * t82;
+    let t85 = t83 + t84;
+    let t86 = -t85;
+    let t87 = 0.5 - t83;
     if t31 > 0.0 && t53 > 0.0 {
         {
-            let inv: JointMatrix = [[t77, t79], [t79, t54]];
+            let inv: JointMatrix = [[t68, t70], [t70, t54]];
             (
-                kernels::dense::neg_product(&inv, &[[t69, t90], [t67, t87]]),
-                kernels::dense::neg_product(&inv, &[[t75, t73], [t71, 0.3]]),
+                kernels::dense::neg_product(&inv, &[[t66, t81], [t64, t78]]),
+                kernels::dense::neg_product(&inv, &[[t87, t86], [t84, 0.3]]),
                 inv,
             )
         }
