@@ -46,6 +46,7 @@ pub mod pieper;
 pub mod planar;
 pub mod polish;
 pub mod polynomial;
+pub mod quartic;
 pub mod raghavan_roth;
 pub mod rng;
 pub mod rotations;
@@ -73,7 +74,7 @@ pub use tables::{
 /// compiled here. Each refers to its siblings through `super::`, so the set
 /// pasted as `mod kernels { pub mod name { text } ... }` compiles as it does
 /// here.
-pub const SOURCES: [(&str, &str); 22] = [
+pub const SOURCES: [(&str, &str); 23] = [
     ("calibrated", include_str!("calibrated.rs")),
     ("dense", include_str!("dense.rs")),
     ("dh", include_str!("dh.rs")),
@@ -85,6 +86,7 @@ pub const SOURCES: [(&str, &str); 22] = [
     ("planar", include_str!("planar.rs")),
     ("polish", include_str!("polish.rs")),
     ("polynomial", include_str!("polynomial.rs")),
+    ("quartic", include_str!("quartic.rs")),
     ("raghavan_roth", include_str!("raghavan_roth.rs")),
     ("rng", include_str!("rng.rs")),
     ("rotations", include_str!("rotations.rs")),

@@ -3,7 +3,9 @@
 //! ellipses of `subproblems`) and the degree-16 polynomial of the general
 //! six-joint arm (`raghavan_roth`).
 //!
-//! Both are isolated by Descartes' rule of signs on their Bernstein
+//! A quartic is first factored into two quadratics and every root checked
+//! (`quartic`); where that check is not clear-cut, and always for the
+//! degree-16 polynomial, the real roots are isolated by Descartes' rule of signs on their Bernstein
 //! coefficients on `[-1, 1]`, and on those of the reversed polynomial for
 //! the roots beyond (`ik_real_roots_unit`, `ik_real_roots_line`), halving
 //! the interval (a unimodal piece settled at its critical point), then
@@ -13,6 +15,7 @@
 //! (`ik_real_roots_quartic`) also merges a pair that rounding split.
 
 use super::math::Math;
+use super::quartic::ik_quartic_by_factors;
 
 /// Most real roots of a quartic.
 pub const IK_MAX_ROOTS: usize = 4;
@@ -59,7 +62,10 @@ fn ik_horner_abs<const D: usize>(c: &[f64; D], n: usize, x: f64) -> f64 {
 pub const IK_QUARTIC_HUGE: f64 = 1e12;
 
 /// The real roots of the quartic `c[0] + c[1] x + ... + c[4] x^4`,
-/// ascending: every real root by `ik_real_roots_line` (Descartes' rule on
+/// ascending. First by its factorisation into two quadratics, every root
+/// polished and checked (`quartic::ik_quartic_by_factors`); where that
+/// check is not clear-cut (near-double roots, a complex pair near the real
+/// axis, a small leading coefficient), every real root by `ik_real_roots_line` (Descartes' rule on
 /// the Bernstein coefficients of `p` on `[-1, 1]` and of the reversed
 /// polynomial for `|x| > 1`), those beyond `IK_QUARTIC_HUGE` left out. A
 /// double root is resolved only to about `sqrt(eps)`, and rounding may split
@@ -68,6 +74,9 @@ pub const IK_QUARTIC_HUGE: f64 = 1e12;
 /// their midpoint. A zero or non-finite polynomial gives none.
 #[inline]
 pub fn ik_real_roots_quartic<M: Math>(c: &[f64; IK_MAX_ROOTS + 1]) -> ([f64; IK_MAX_ROOTS], usize) {
+    if let Some(roots) = ik_quartic_by_factors::<M>(c) {
+        return roots;
+    }
     let found = ik_real_roots_line::<M, { IK_MAX_ROOTS + 1 }>(c);
     let mut all = [0.0; IK_MAX_ROOTS];
     let mut n = 0;

@@ -434,6 +434,86 @@ fn real_roots_of_quartics_built_from_their_roots() {
     }
 }
 
+/// The quartic's fast path (the factorisation, every root checked) against
+/// the isolation by Descartes' rule (`ik_real_roots_line`), an independent
+/// method, on quartics of every kind: built from roots (four real, two real
+/// and a complex pair, two complex pairs, a near-double root, a complex
+/// pair near the axis) and with random coefficients. Where the fast path
+/// answers, both give the same roots to 1e-11 (relative); it must answer on
+/// the well-separated ones, and may decline on the clustered.
+#[test]
+fn quartic_factorisation_agrees_with_isolation() {
+    use crate::polynomial::{IK_QUARTIC_HUGE, ik_real_roots_line};
+    use crate::quartic::ik_quartic_by_factors;
+    let mut rng = SplitMix64::new(0x51);
+    let mul = |a: &[f64], b: &[f64]| {
+        let mut q = [0.0; 5];
+        for (i, x) in a.iter().enumerate() {
+            for (j, y) in b.iter().enumerate() {
+                q[i + j] += x * y;
+            }
+        }
+        q
+    };
+    let (mut answered, mut separated) = (0, 0);
+    for case in 0..30_000 {
+        let kind = case % 6;
+        let r: Vec<f64> = (0..4).map(|_| rng.uniform(-4.0, 4.0)).collect();
+        let v = rng.uniform(0.3, 3.0);
+        let pair = |u: f64, v: f64| [u * u + v * v, -2.0 * u, 1.0];
+        let real = |a: f64, b: f64| [a * b, -(a + b), 1.0];
+        let p = match kind {
+            0 => mul(&real(r[0], r[1]), &real(r[2], r[3])),
+            1 => mul(&real(r[0], r[1]), &pair(r[2], v)),
+            2 => mul(&pair(r[0], v), &pair(r[1], rng.uniform(0.3, 3.0))),
+            3 => mul(
+                &real(r[0], r[0] + rng.uniform(-1e-5, 1e-5)),
+                &real(r[2], r[3]),
+            ),
+            4 => mul(&real(r[0], r[1]), &pair(r[2], rng.uniform(1e-8, 1e-4))),
+            _ => core::array::from_fn(|_| rng.uniform(-1.0, 1.0)),
+        };
+        let scale = rng.uniform(0.1, 10.0);
+        let p = p.map(|c| c * scale);
+        let mut want: Vec<f64> = ik_real_roots_line::<Libm, 5>(&p)
+            .as_slice()
+            .iter()
+            .copied()
+            .filter(|x| x.abs() <= IK_QUARTIC_HUGE)
+            .collect();
+        want.sort_by(f64::total_cmp);
+        let apart = want
+            .windows(2)
+            .all(|w| w[1] - w[0] > 1e-2 * (1.0 + w[1].abs()));
+        let clear = kind <= 2;
+        if apart && clear {
+            separated += 1;
+        }
+        let Some((roots, n)) = ik_quartic_by_factors::<Libm>(&p) else {
+            continue;
+        };
+        answered += 1;
+        assert_eq!(
+            n,
+            want.len(),
+            "case {case}: {:?} against {want:?}",
+            &roots[..n]
+        );
+        for (x, w) in roots[..n].iter().zip(&want) {
+            assert!(
+                (x - w).abs() <= 1e-11 * (1.0 + w.abs()),
+                "case {case}: {:?} against {want:?}",
+                &roots[..n]
+            );
+        }
+    }
+    // The fast path takes nearly every quartic whose roots are apart.
+    assert!(
+        answered * 100 >= separated * 95,
+        "answered {answered} of {separated}"
+    );
+}
+
 /// Every real root of degree-16 polynomials built from their roots: real
 /// ones anywhere on the line (inside and outside `[-1, 1]`, up to 60 away),
 /// complex pairs (which must give none, some close to the axis), double
