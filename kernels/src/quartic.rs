@@ -2,16 +2,16 @@
 //! the quartic factored into two quadratics through the largest root of its
 //! resolvent cubic (Descartes' method), every one of the four roots, real
 //! or complex, then polished by Newton's method on the quartic itself and
-//! checked. A root lies within `4 |p(x) / p'(x)|` of any `x` (a degree-4
-//! polynomial; Henrici, Applied and Computational Complex Analysis I,
-//! theorem 6.4b), so four Newton steps that end below `IK_QUARTIC_STEP` of
-//! their point, at points farther apart than `IK_QUARTIC_APART`, place one
-//! root near each: all four are accounted for, and a real point's root is
-//! real (a complex pair near it would put two roots in its disc). Where
-//! that does not hold (a double or near-double root, a complex pair near
-//! the real axis, a small leading coefficient, q = 0 in the depressed
-//! quartic), `None`, and the caller isolates the roots by Descartes' rule
-//! of signs instead.
+//! checked. Some root lies within `4 |p(x) / p'(x)|` of any `x`: `p'/p =
+//! sum_i 1 / (x - r_i)`, so `|p'/p| <= 4 / min_i |x - r_i|`. A point whose
+//! last Newton step is below `IK_QUARTIC_STEP` therefore has a root next to
+//! it; with the points (a complex one standing for its conjugate as well)
+//! farther apart than `IK_QUARTIC_APART`, each holds one of the four roots,
+//! and a real point's root is real (a complex pair near it would put two
+//! roots there). Where that does not hold (a double or near-double root, a
+//! complex pair near the real axis, a small leading coefficient, q = 0 in
+//! the depressed quartic), `None`, and the caller isolates the roots by
+//! Descartes' rule of signs instead.
 
 use super::math::Math;
 
