@@ -80,7 +80,7 @@ pub const IK_CHORD_RATE: f64 = 1e-2;
 /// and only the pose is evaluated. From a branch within calibration distance
 /// `d` (1e-4) of the solution the first step leaves an error of order
 /// `d^2`, and each kept-Jacobian step multiplies it by about `d`; once the
-/// last contraction times the error is far below the tolerance, the step
+/// last chord step's contraction times the error is far below the tolerance, the step
 /// is taken without evaluating the pose it leads to: one Jacobian, one
 /// factorisation and two more poses, where full Newton needs two of each
 /// and a pose. A step that contracts the error by less than
@@ -106,6 +106,8 @@ fn ik_newton(
     let mut last = f64::INFINITY;
     // The factorised Jacobian of an earlier iterate.
     let mut lu: Option<IkLu<6>> = None;
+    // The step that led here kept its Jacobian (a chord step).
+    let mut chord_before = false;
     for _ in 0..IK_POLISH_ITERATIONS {
         let chord = lu.is_some() && last < IK_CHORD_ERROR;
         let (pose, jacobian) = if chord {
@@ -118,13 +120,21 @@ fn ik_newton(
         if worst < IK_POLISH_TOLERANCE {
             return Some(q);
         }
-        // The contraction of the last step where this one keeps its Jacobian.
+        // The contraction of the last step, where it and this one are chord
+        // steps on the same Jacobian. A Newton step's contraction (the first
+        // step, quadratic) says nothing of the chord steps after it: near a
+        // singular configuration a Newton step from 4e-5 left 6e-10 and the
+        // chord step after it 1e-9.
         let mut rate = f64::INFINITY;
+        let mut chord_step = false;
         let factor = match (jacobian, lu) {
             (Some(j), _) => lu.insert(ik_lu(j)?),
             // The last step contracted the error as it should.
             (None, Some(kept)) if worst <= IK_CHORD_RATE * last => {
-                rate = worst / last;
+                if chord_before {
+                    rate = worst / last;
+                }
+                chord_step = true;
                 lu.insert(kept)
             }
             _ => lu.insert(ik_lu(fk_jacobian(&q).1)?),
@@ -169,6 +179,7 @@ fn ik_newton(
             return Some(q);
         }
         last = worst;
+        chord_before = chord_step && scale == 1.0;
     }
     None
 }
