@@ -41,7 +41,17 @@ pub enum Mode {
     Christoffel,
 }
 
-/// The three candidates' operation counts for one function, and the one kept.
+impl Mode {
+    /// Every mode, in the order the candidates are formed and counted.
+    pub const ALL: [Mode; 4] = [
+        Mode::Forward,
+        Mode::Reverse,
+        Mode::Analytical,
+        Mode::Christoffel,
+    ];
+}
+
+/// The four candidates' operation counts for one function, and the one kept.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Counts {
     /// `(dtau/dq, dtau/dqd)` by forward mode.
@@ -58,12 +68,6 @@ pub struct Counts {
 
 impl Counts {
     fn of(counts: [usize; 4]) -> Counts {
-        let modes = [
-            Mode::Forward,
-            Mode::Reverse,
-            Mode::Analytical,
-            Mode::Christoffel,
-        ];
         // `min_by_key` keeps the first of equal counts.
         let best = (0..4).min_by_key(|&m| counts[m]).unwrap_or(0);
         let [forward, reverse, analytical, christoffel] = counts;
@@ -72,7 +76,7 @@ impl Counts {
             reverse,
             analytical,
             christoffel,
-            chosen: modes[best],
+            chosen: Mode::ALL[best],
         }
     }
 }
@@ -166,12 +170,8 @@ pub fn derive(
         fd: counts(g, &symbolic, Derivatives::fd_outputs),
         fd_nominal: counts(g, &folded, Derivatives::fd_outputs),
     };
-    let index = |m: Mode| match m {
-        Mode::Forward => 0,
-        Mode::Reverse => 1,
-        Mode::Analytical => 2,
-        Mode::Christoffel => 3,
-    };
+    // The candidates sit in `Mode::ALL`'s order.
+    let index = |m: Mode| m as usize;
     let mix = |set: &[Derivatives], id: Mode, fd: Mode| Derivatives {
         id_dq: set[index(id)].id_dq.clone(),
         id_dqd: set[index(id)].id_dqd.clone(),
