@@ -62,8 +62,8 @@ impl IkNotes {
     /// Notes SP4 `h . rot(k, t) p = d` (doubt as `ik_sp4_doubtful`, rough as
     /// `IK_ROUGH`).
     #[inline(always)]
-    fn sp4(&mut self, h: IkV3, k: IkV3, p: IkV3, d: f64, slack: f64) {
-        self.doubt |= ik_sp4_doubtful(h, k, p, d, slack);
+    fn sp4<M: Math>(&mut self, h: IkV3, k: IkV3, p: IkV3, d: f64, slack: f64) {
+        self.doubt |= ik_sp4_doubtful::<M>(h, k, p, d, slack);
         let (_, _, b, n, scale) = ik_sp4_equation(h, k, p, d);
         let sine2 = IK_ROUGH * IK_ROUGH;
         self.rough |= slack <= 0.0 && (n < sine2 * scale || (n - b * b).abs() < sine2 * n);
@@ -274,12 +274,12 @@ pub const IK_CALIBRATED_REACH: f64 = 3.0;
 /// its roots are poor starting points on the real arm (`ik_calibrated_doubtful`
 /// with the scale `|h|^2 |p|^2`).
 #[inline(always)]
-fn ik_sp4_doubtful(h: IkV3, k: IkV3, p: IkV3, d: f64, slack: f64) -> bool {
+fn ik_sp4_doubtful<M: Math>(h: IkV3, k: IkV3, p: IkV3, d: f64, slack: f64) -> bool {
     if slack <= 0.0 {
         return false;
     }
     let (_, _, b, n, scale) = ik_sp4_equation(h, k, p, d);
-    ik_calibrated_doubtful(n, b * b, scale, slack)
+    ik_calibrated_doubtful::<M>(n, b * b, scale, slack)
 }
 
 /// For a calibrated nominal table (`slack` its slack): whether the equation
@@ -294,12 +294,22 @@ fn ik_sp4_doubtful(h: IkV3, k: IkV3, p: IkV3, d: f64, slack: f64) -> bool {
 ///   `db / sqrt(n - b^2)`, so `n - b^2` within `IK_CALIBRATED_DOUBT^2` of
 ///   `scale` (two roots nearly one, the stretched elbow, or a short lever
 ///   `sqrt(n)` and roots not far apart);
-/// - no root, but the range missed by less than `IK_CALIBRATED_REACH` slacks.
+/// - no root, but the range `sqrt(n)` missed by less than `IK_CALIBRATED_REACH`
+///   slacks of `sqrt(scale)`: the calibration's error of `b` is a fraction of
+///   the terms' size, not of the range, which a short lever makes far smaller.
 #[inline(always)]
-pub fn ik_calibrated_doubtful(n: f64, b2: f64, scale: f64, slack: f64) -> bool {
+pub fn ik_calibrated_doubtful<M: Math>(n: f64, b2: f64, scale: f64, slack: f64) -> bool {
     let near = IK_CALIBRATED_DOUBT * IK_CALIBRATED_DOUBT * scale;
-    let far = (1.0 + IK_CALIBRATED_REACH * slack) * (1.0 + IK_CALIBRATED_REACH * slack);
-    n < near || (n - b2 < near && b2 < far * n)
+    if n < near {
+        return true;
+    }
+    if n - b2 >= near {
+        return false;
+    }
+    // Roots nearly one (0 <= n - b2 < near), or none: within reach of the
+    // real arm while |b| < sqrt(n) + IK_CALIBRATED_REACH slack sqrt(scale).
+    let reach = M::sqrt(n) + IK_CALIBRATED_REACH * slack * M::sqrt(scale);
+    b2 < reach * reach
 }
 
 /// SP3: every `t` with `|rot(k, t) p1 - p2| = d` (`slack` as for SP4). It
@@ -329,7 +339,7 @@ pub fn ik_sp4_noted<M: Math>(
     slack: f64,
     notes: &mut IkNotes,
 ) -> IkRoots<IkTrig> {
-    notes.sp4(h, k, p, d, slack);
+    notes.sp4::<M>(h, k, p, d, slack);
     ik_sp4::<M>(h, k, p, d, slack)
 }
 
@@ -356,8 +366,8 @@ pub fn ik_sp2_noted<M: Math>(
     slack: f64,
     notes: &mut IkNotes,
 ) -> IkRoots<(IkTrig, IkTrig)> {
-    notes.sp4(k2, k1, p1, ik_dot(k2, p2), slack);
-    notes.sp4(k1, k2, p2, ik_dot(k1, p1), slack);
+    notes.sp4::<M>(k2, k1, p1, ik_dot(k2, p2), slack);
+    notes.sp4::<M>(k1, k2, p2, ik_dot(k1, p1), slack);
     ik_sp2::<M>(k1, p1, k2, p2, slack)
 }
 

@@ -290,7 +290,7 @@ fn subproblems_recover_the_angles_they_were_built_from() {
 /// side `|h_perp| |p_perp| cos(delta)` its two roots lie `2 delta` apart.
 /// Doubt where `|h_perp| |p_perp| sin delta` is small against `|h| |p|` (a
 /// tangency, or a short lever and roots not far apart), the range missed by less
-/// than three slacks, or `p` nearly on `k` (also through SP2); none
+/// than three slacks of `|h| |p|`, or `p` nearly on `k` (also through SP2); none
 /// elsewhere, and never with no slack. Rough roots (`IK_ROUGH`, exact tables)
 /// within 1e-5 of a tangency or of the axis, and not at 1e-3.
 #[test]
@@ -320,6 +320,7 @@ fn subproblems_note_doubt_near_singular_configurations() {
         let at = |c: f64| base + amp * c;
         // The roots move by db / (amp sin delta) under an error db of the
         // right side: doubt where amp sin delta is within 0.02 of |h| |p|.
+        let beyond = libm::sqrt(ik_dot(p, p)) / amp;
         let sensitive = |lever: f64| libm::cos(libm::asin(lever * libm::sqrt(ik_dot(p, p)) / amp));
         for (cos_delta, doubtful) in [
             (libm::cos(0.01), true),
@@ -327,8 +328,12 @@ fn subproblems_note_doubt_near_singular_configurations() {
             (sensitive(0.03), false),
             (libm::cos(0.5), false),
             (1.0 + 1.5 * slack, true),
-            (1.0 + 5.0 * slack, false),
+            // Beyond the range amp: a miss of m slack |h| |p| (the terms'
+            // size, whose calibration error the right side carries).
+            (1.0 + 2.5 * slack * beyond, true),
+            (1.0 + 5.0 * slack * beyond, false),
             (-(1.0 + 1.5 * slack), true),
+            (-(1.0 + 2.5 * slack * beyond), true),
         ] {
             assert_eq!(
                 noted(h, k, p, at(cos_delta), slack),

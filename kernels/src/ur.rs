@@ -65,7 +65,7 @@ pub fn ik_ur<M: Math, const N: usize>(
     if t.slack > 0.0 {
         let n = c[0] * c[0] + c[1] * c[1];
         let up = c[2] - t.d[0];
-        if ik_calibrated_doubtful(n, h * h, n + up * up, t.slack) {
+        if ik_calibrated_doubtful::<M>(n, h * h, n + up * up, t.slack) {
             out.doubt();
         }
         let gap = n - h * h;
