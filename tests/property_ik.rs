@@ -867,15 +867,17 @@ proptest! {
     fn random_calibrated_arms_round_trip(
         kind in prop_oneof![0u8..4, Just(5u8)],
         shoulder in any::<bool>(),
-        twists in prop::collection::vec(prop_oneof![0.3f64..2.8, -2.8f64..-0.3], 6),
+        // No twist within 0.02 rad of 90 degrees: it would be snapped too, a
+        // larger offset than the calibration this test is about.
+        twists in prop::collection::vec(
+            prop_oneof![0.3f64..1.5508, 1.5908f64..2.8, -2.8f64..-1.5908, -1.5508f64..-0.3],
+            6,
+        ),
         lengths in prop::collection::vec(prop_oneof![0.05f64..0.6, -0.6f64..-0.05], 8),
         offsets in prop::collection::vec(-3.0f64..3.0, 6),
         offsets_cal in prop::collection::vec(prop_oneof![1e-5f64..2e-4, -2e-4f64..-1e-5], 18),
         qs in prop::collection::vec(prop::collection::vec(-3.1f64..3.1, 6), 20),
     ) {
-        // Twists near 90 degrees would be snapped too: a larger offset than
-        // the calibration this test is about.
-        prop_assume!(twists.iter().all(|t| (t.abs() - FRAC_PI_2).abs() > 0.02));
         let mut r = pieper_robot(kind, &twists, &lengths, &offsets, shoulder);
         calibrate(&mut r, &offsets_cal);
         let res = calibrated_round_trip(&r, &qs);
