@@ -9,10 +9,14 @@
 //!   gravity and friction)
 //!   `D a + C(q, qd) v = 1/2 [n(qd + v, 2a) - n(qd, 0) - n(v, 0)]`; column k
 //!   is that at `p = e_k`, plus `G(e_k)` and the friction columns of qd.
+//!   Newton-Euler's backward recursion is linear in the link wrenches, so
+//!   the four evaluations' wrenches are combined link by link first and
+//!   carried down the chain once.
 
 use crate::description::Robot;
-use crate::params::{FC, FV, flat_index};
-use crate::rnea::{NeInputs, friction, newton_euler};
+use crate::link::link_geometry;
+use crate::params::{FC, FV, IA, flat_index};
+use crate::rnea::{NeInputs, friction, joint_loads, link_wrenches, newton_euler};
 use crate::sym::{Graph, Id};
 
 /// `(Y, Y_SL)`, each n x 13n, for the inputs `full` (q, qd, qdd, gravity;
@@ -36,6 +40,7 @@ pub fn regressors(
     let two_a: Vec<Id> = a.iter().map(|&x| g.mul(two, x)).collect();
     let mut regressor = vec![Vec::with_capacity(p.len()); n];
     let mut regressor_slotine_li = vec![Vec::with_capacity(p.len()); n];
+    let links = link_geometry(g, robot, &full.q);
     for k in 0..p.len() {
         let mut unit = vec![zero; p.len()];
         unit[k] = one;
@@ -44,37 +49,42 @@ pub fn regressors(
             ..full.clone()
         };
         let col = newton_euler(g, robot, &at_unit);
-        let inertial = |g: &mut Graph, qd: &[Id], qdd: &[Id]| {
-            newton_euler(
-                g,
-                robot,
-                &NeInputs {
-                    qd: qd.to_vec(),
-                    qdd: qdd.to_vec(),
-                    gravity: [zero; 3],
-                    friction: false,
-                    ..at_unit.clone()
-                },
-            )
-        };
-        let both = inertial(g, &qd_plus_v, &two_a);
-        let only_qd = inertial(g, qd, &zeros);
-        let only_v = inertial(g, v, &zeros);
-        let gravity_k = newton_euler(
-            g,
-            robot,
-            &NeInputs {
-                qd: zeros.clone(),
-                qdd: zeros.clone(),
+        let wrenches = |g: &mut Graph, qd: &[Id], qdd: &[Id], gravity: [Id; 3]| {
+            let x = NeInputs {
+                qd: qd.to_vec(),
+                qdd: qdd.to_vec(),
+                gravity,
                 friction: false,
                 ..at_unit.clone()
-            },
-        );
+            };
+            link_wrenches(g, robot, &links, &x)
+        };
+        let both = wrenches(g, &qd_plus_v, &two_a, [zero; 3]);
+        let only_qd = wrenches(g, qd, &zeros, [zero; 3]);
+        let only_v = wrenches(g, v, &zeros, [zero; 3]);
+        let gravity_k = wrenches(g, &zeros, &zeros, full.gravity);
+        // Per link: 1/2 (both - only_qd - only_v) + gravity, each of the
+        // six components.
+        let mut combine = |b: [Id; 3], q: [Id; 3], w: [Id; 3], gr: [Id; 3]| -> [Id; 3] {
+            core::array::from_fn(|c| {
+                let s = g.sub(b[c], q[c]);
+                let s = g.sub(s, w[c]);
+                let s = g.mul(half, s);
+                g.add(s, gr[c])
+            })
+        };
+        let combined: Vec<([Id; 3], [Id; 3])> = (0..n)
+            .map(|j| {
+                let f = combine(both[j].0, only_qd[j].0, only_v[j].0, gravity_k[j].0);
+                let m = combine(both[j].1, only_qd[j].1, only_v[j].1, gravity_k[j].1);
+                (f, m)
+            })
+            .collect();
+        let loads = joint_loads(g, robot, &links, &combined);
         for i in 0..n {
-            let s = g.sub(both[i], only_qd[i]);
-            let s = g.sub(s, only_v[i]);
-            let s = g.mul(half, s);
-            let s = g.add(s, gravity_k[i]);
+            // The rotor's 1/2 (IA 2a - 0 - 0) = IA a, and the friction of qd.
+            let rotor = g.mul(at_unit.p[flat_index(i, IA)], a[i]);
+            let s = g.add(loads[i], rotor);
             let f = friction(
                 g,
                 qd[i],

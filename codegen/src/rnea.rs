@@ -33,12 +33,36 @@ pub struct NeInputs {
 }
 
 /// Recursive Newton-Euler: the joint torques for `inputs`.
-#[allow(clippy::needless_range_loop)] // index loops mirror the recursion's equations
 pub fn newton_euler(g: &mut Graph, robot: &Robot, x: &NeInputs) -> Vec<Id> {
+    let links = link_geometry(g, robot, &x.q);
+    let wrenches = link_wrenches(g, robot, &links, x);
+    let mut tau = joint_loads(g, robot, &links, &wrenches);
+    for (i, t) in tau.iter_mut().enumerate() {
+        let pk = &x.p[PARAMS_PER_JOINT * i..PARAMS_PER_JOINT * (i + 1)];
+        let rotor = g.mul(pk[IA], x.qdd[i]);
+        *t = g.add(*t, rotor);
+        if x.friction {
+            let fr = friction(g, x.qd[i], pk[FV], pk[FC]);
+            *t = g.add(*t, fr);
+        }
+    }
+    tau
+}
+
+/// The forward recursion of Newton-Euler for `x` on the chain `links`
+/// (`link_geometry` at `x.q`): each link's force and moment about its frame
+/// origin, in its own frame, `(F_i, N_i)` (Craig 6.45-6.51, written about the
+/// origin). Rotor inertia and friction are not in them.
+#[allow(clippy::needless_range_loop)] // index loops mirror the recursion's equations
+pub(crate) fn link_wrenches(
+    g: &mut Graph,
+    robot: &Robot,
+    links: &[LinkGeometry],
+    x: &NeInputs,
+) -> Vec<(V3, V3)> {
     let n = robot.dof();
     let z0 = g.zero();
     let standard = robot.convention == Convention::Standard;
-    let links = link_geometry(g, robot, &x.q);
     // Forward recursion: angular velocity w, angular acceleration dw, linear
     // acceleration a of the frame origin, all in the link's own frame.
     let mut w = [z0; 3];
@@ -119,8 +143,22 @@ pub fn newton_euler(g: &mut Graph, robot: &Robot, x: &NeInputs) -> Vec<Id> {
         let moment = add3(g, s, ha);
         forces.push((force, moment));
     }
-    // Backward recursion: f_i = F_i + R_{i+1} f_{i+1},
-    // n_i = N_i + R_{i+1} n_{i+1} + p_{i+1} x (R_{i+1} f_{i+1}), about o_i in frame i.
+    forces
+}
+
+/// The backward recursion of Newton-Euler: the joint loads (torque about a
+/// revolute axis, force along a prismatic one) of the link wrenches
+/// `forces` (`link_wrenches`), `f_i = F_i + R_{i+1} f_{i+1}`, `n_i = N_i +
+/// R_{i+1} n_{i+1} + p_{i+1} x (R_{i+1} f_{i+1})` about `o_i` in frame `i`
+/// (Craig 6.52, 6.53). Linear in the wrenches.
+pub(crate) fn joint_loads(
+    g: &mut Graph,
+    robot: &Robot,
+    links: &[LinkGeometry],
+    forces: &[(V3, V3)],
+) -> Vec<Id> {
+    let n = robot.dof();
+    let z0 = g.zero();
     let mut tau = vec![z0; n];
     let mut f_next = [z0; 3];
     let mut n_next = [z0; 3];
@@ -135,15 +173,6 @@ pub fn newton_euler(g: &mut Graph, robot: &Robot, x: &NeInputs) -> Vec<Id> {
         tau[i] = joint_torque(g, robot, &links[i], i, f, m);
         f_next = f;
         n_next = m;
-    }
-    for i in 0..n {
-        let pk = &x.p[PARAMS_PER_JOINT * i..PARAMS_PER_JOINT * (i + 1)];
-        let rotor = g.mul(pk[IA], x.qdd[i]);
-        tau[i] = g.add(tau[i], rotor);
-        if x.friction {
-            let fr = friction(g, x.qd[i], pk[FV], pk[FC]);
-            tau[i] = g.add(tau[i], fr);
-        }
     }
     tau
 }

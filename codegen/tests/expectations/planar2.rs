@@ -649,7 +649,7 @@ pub fn regressor(
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 55 add, 56 mul, 3 neg, 2 sin, 2 cos, 2 sign (117 temporaries).
+/// Cost: 38 add, 42 mul, 2 sin, 2 cos, 2 sign (83 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn regressor_slotine_li(
@@ -702,79 +702,45 @@ pub fn regressor_slotine_li(
     let t44 = 0.8 * t43;
     let t45 = t40 + t44;
     let t46 = 0.5 * t20;
-    let t47 = t20 + t20;
-    let t48 = 0.5 * t47;
-    let t49 = t5 + t48;
-    let t50 = -t4;
-    let t51 = t5 + t46;
-    let t52 = t1 * t8;
-    let t53 = t3 * t8;
-    let t54 = t3 * t30;
-    let t55 = t1 * t31;
-    let t56 = t54 - t55;
-    let t57 = t1 * t30;
-    let t58 = t3 * t31;
-    let t59 = t57 + t58;
-    let t60 = t1 * t43;
-    let t61 = t3 * t43;
-    let t62 = 0.5 * t30;
-    let t63 = t33 + t35;
-    let t64 = t56 + t63;
-    let t65 = t37 - t52;
-    let t66 = t41 - t60;
-    let t67 = t64 - t65;
-    let t68 = t67 - t66;
+    let t47 = t22 - t6;
+    let t48 = t47 - t39;
+    let t49 = 0.5 * t48;
+    let t50 = t6 - t22;
+    let t51 = t39 + t50;
+    let t52 = 0.5 * t51;
+    let t53 = t5 + t46;
+    let t54 = t46 + t53;
+    let t55 = t49 - t4;
+    let t56 = t52 + t55;
+    let t57 = 0.5 * t30;
+    let t58 = t3 * t57;
+    let t59 = t1 * t57;
+    let t60 = t8 - t31;
+    let t61 = t43 + t60;
+    let t62 = 0.5 * t61;
+    let t63 = t3 * t62;
+    let t64 = t63 - t59;
+    let t65 = t1 * t62;
+    let t66 = t58 + t65;
+    let t67 = t35 - t37;
+    let t68 = t67 - t41;
     let t69 = 0.5 * t68;
     let t70 = t17 + t69;
-    let t71 = t63 - t37;
-    let t72 = t71 - t41;
-    let t73 = 0.5 * t72;
-    let t74 = t17 + t73;
-    let t75 = t32 + t34;
-    let t76 = t59 + t75;
-    let t77 = t38 - t9;
-    let t78 = t77 - t53;
-    let t79 = t45 - t44;
-    let t80 = t79 - t61;
-    let t81 = t76 + t78;
-    let t82 = t80 + t81;
-    let t83 = 0.5 * t82;
-    let t84 = t14 + t83;
-    let t85 = -t84;
-    let t86 = t75 + t77;
-    let t87 = t79 + t86;
-    let t88 = 0.5 * t87;
-    let t89 = t14 + t88;
-    let t90 = -t89;
-    let t91 = t3 * t35;
-    let t92 = t1 * t34;
-    let t93 = t91 + t92;
-    let t94 = t3 * t37;
-    let t95 = t1 * t38;
-    let t96 = t3 * t41;
-    let t97 = t1 * t45;
-    let t98 = t3 * t17;
-    let t99 = t1 * t14;
-    let t100 = t98 + t99;
-    let t101 = 0.8 * t35;
-    let t102 = t93 + t101;
-    let t103 = 0.8 * t37;
-    let t104 = t94 - t95;
-    let t105 = t103 + t104;
-    let t106 = 0.8 * t41;
-    let t107 = t96 - t97;
-    let t108 = t106 + t107;
-    let t109 = 0.8 * t17;
-    let t110 = t100 + t109;
-    let t111 = t102 - t105;
-    let t112 = t111 - t108;
-    let t113 = 0.5 * t112;
-    let t114 = t110 + t113;
-    let t115 = t101 - t103;
-    let t116 = t115 - t106;
-    let t117 = 0.5 * t116;
-    let t118 = t109 + t117;
-    let t119 = 0.5 * t21;
+    let t71 = 0.8 * t57;
+    let t72 = t70 + t71;
+    let t73 = t66 + t72;
+    let t74 = t34 + t38;
+    let t75 = t45 + t74;
+    let t76 = 0.5 * t75;
+    let t77 = t14 + t76;
+    let t78 = 0.8 * t62;
+    let t79 = t78 - t77;
+    let t80 = t64 + t79;
+    let t81 = t1 * t77;
+    let t82 = 0.8 * t70;
+    let t83 = t3 * t70;
+    let t84 = t81 + t83;
+    let t85 = t82 + t84;
     [
         [
             0.0,
@@ -783,11 +749,11 @@ pub fn regressor_slotine_li(
             0.0,
             0.0,
             t46,
-            t49,
-            t50,
+            t54,
+            t56,
             0.0,
-            t51,
-            t46,
+            t53,
+            a[0],
             qd[0],
             t10,
             0.0,
@@ -795,11 +761,11 @@ pub fn regressor_slotine_li(
             0.0,
             0.0,
             0.0,
-            t62,
-            t70,
-            t85,
+            t57,
+            t73,
+            t80,
             0.0,
-            t114,
+            t85,
             0.0,
             0.0,
             0.0,
@@ -823,12 +789,12 @@ pub fn regressor_slotine_li(
             0.0,
             0.0,
             0.0,
-            t62,
-            t74,
-            t90,
+            t57,
+            t72,
+            t79,
             0.0,
-            t118,
-            t119,
+            t82,
+            a[1],
             qd[1],
             t11,
         ],
