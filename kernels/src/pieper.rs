@@ -431,13 +431,41 @@ pub fn ik_pieper_position_roll<M: Math>(
         if !prismatic3 {
             (a, b) = (ik_rot_t(h3, arm.t[2], a), ik_rot_t(h3, arm.t[2], b));
         }
-        // NaN fails the test too.
+        // NaN fails the tests too.
         let off = ik_norm::<M>(ik_sub(a, h4));
-        if off.partial_cmp(&1e-9) != Some(core::cmp::Ordering::Less) {
+        let q4 = ik_sp1::<M>(h4, h5, b);
+        if off < 1e-9 {
+            push_arm::<M, 4>(&mut out, arm, Some(q4), prismatic3, limits);
             continue;
         }
-        let q4 = ik_sp1::<M>(h4, h5, b);
-        push_arm::<M, 4>(&mut out, arm, Some(q4), prismatic3, limits);
+        // Near a double root of the position split the arm's joints are
+        // accurate to about sqrt(eps) only, and so is the orientation it
+        // reaches: a candidate within IK_FIVE_CANDIDATE is refined by
+        // Gauss-Newton on the four joints (as in `ik_pieper_five`) and kept
+        // only if it then reaches the target.
+        if off.is_nan() || off >= IK_FIVE_CANDIDATE || t.chain.reversed {
+            continue;
+        }
+        let (r06t, p) = ik_chain_target(&t.chain, target);
+        let prismatic = core::array::from_fn(|j| j == 2 && prismatic3);
+        let angle = |(c, s): IkTrig| M::atan2(s, c);
+        let q6 = [
+            angle(arm.t[0]),
+            angle(arm.t[1]),
+            if prismatic3 { arm.d3 } else { angle(arm.t[2]) },
+            angle(q4),
+            0.0,
+            0.0,
+        ];
+        let Some(q) = ik_polish_padded::<M, 4>(&t.chain, &prismatic, q6, &r06t, p) else {
+            continue;
+        };
+        let branch = IkBranch {
+            shoulder: arm.shoulder,
+            wrist: false,
+            elbow: arm.elbow,
+        };
+        push_padded(&mut out, &q, Some(branch), &prismatic, limits);
     }
     out
 }
@@ -487,20 +515,32 @@ pub fn ik_pieper_five<M: Math>(
         let Some(q) = ik_polish_padded::<M, 5>(&t.chain, &prismatic, *q, &r06, p) else {
             continue;
         };
-        let mut within = true;
-        let q = core::array::from_fn(|j| {
-            let [lo, hi] = limits[j];
-            let v = if prismatic[j] {
-                q[j]
-            } else {
-                ik_wrap(q[j], lo, hi)
-            };
-            within &= v >= lo && v <= hi;
-            v
-        });
-        out.push(q, branch, 0.0, within);
+        push_padded(&mut out, &q, branch, &prismatic, limits);
     }
     out
+}
+
+/// The first `N` joints of a padded chain's refined solution `q`, the
+/// revolute ones wrapped into `limits`, added to `out` with `branch`.
+fn push_padded<const N: usize>(
+    out: &mut IkSolutionSet<N>,
+    q: &[f64; 6],
+    branch: Option<IkBranch>,
+    prismatic: &[bool; 6],
+    limits: &[[f64; 2]; N],
+) {
+    let mut within = true;
+    let q = core::array::from_fn(|j| {
+        let [lo, hi] = limits[j];
+        let v = if prismatic[j] {
+            q[j]
+        } else {
+            ik_wrap(q[j], lo, hi)
+        };
+        within &= v >= lo && v <= hi;
+        v
+    });
+    out.push(q, branch, 0.0, within);
 }
 
 /// The largest virtual-joint angle (rad) of a six-joint solution that
