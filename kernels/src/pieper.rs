@@ -547,5 +547,7 @@ fn push_padded<const N: usize>(
 /// `ik_pieper_five` refines as a candidate of the five-joint arm: its
 /// solutions come out of the padded closed form with the virtual joint at
 /// most about `1e-7` from 0 (a double root of the position split, where
-/// accuracy is `sqrt(eps)`), and others lie farther off.
+/// accuracy is `sqrt(eps)`), and others lie farther off. The four-joint
+/// `ik_pieper_position_roll` takes the same bound for the angle between the
+/// axis its arm reaches and the one the target needs.
 pub const IK_FIVE_CANDIDATE: f64 = 1e-5;

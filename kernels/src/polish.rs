@@ -321,7 +321,7 @@ pub(crate) fn ik_chain_pose<M: Math>(
 /// on the `6 x N` Jacobian) until its pose `(R_06, p_0T)` is within
 /// `IK_POLISH_TOLERANCE` of `(r06, p)`; `None` when it does not converge
 /// (the arm cannot reach the target exactly near `q`). The padded solvers
-/// (`pieper::ik_pieper_five`) use it where the six-joint closed form meets
+/// (`pieper::ik_pieper_five`, `pieper::ik_pieper_position_roll`) use it where the six-joint closed form meets
 /// the virtual joint's 0 only to rounding: near a double root of its
 /// position split its joints are accurate to `sqrt(eps)`, while the arm's
 /// own Jacobian is well conditioned.
