@@ -433,17 +433,18 @@ pub fn ik_pieper_position_roll<M: Math>(
         }
         // NaN fails the tests too.
         let off = ik_norm::<M>(ik_sub(a, h4));
-        let q4 = ik_sp1::<M>(h4, h5, b);
-        if off < 1e-9 {
-            push_arm::<M, 4>(&mut out, arm, Some(q4), prismatic3, limits);
-            continue;
-        }
         // Near a double root of the position split the arm's joints are
         // accurate to about sqrt(eps) only, and so is the orientation it
         // reaches: a candidate within IK_FIVE_CANDIDATE is refined by
         // Gauss-Newton on the four joints (as in `ik_pieper_five`) and kept
         // only if it then reaches the target.
-        if off.is_nan() || off >= IK_FIVE_CANDIDATE || t.chain.reversed {
+        let exact = off < 1e-9;
+        if !exact && (off.is_nan() || off >= IK_FIVE_CANDIDATE || t.chain.reversed) {
+            continue;
+        }
+        let q4 = ik_sp1::<M>(h4, h5, b);
+        if exact {
+            push_arm::<M, 4>(&mut out, arm, Some(q4), prismatic3, limits);
             continue;
         }
         let (r06t, p) = ik_chain_target(&t.chain, target);

@@ -80,8 +80,8 @@ pub const IK_CHORD_RATE: f64 = 1e-2;
 /// and only the pose is evaluated. From a branch within calibration distance
 /// `d` (1e-4) of the solution the first step leaves an error of order
 /// `d^2`, and each kept-Jacobian step multiplies it by about `d`; once the
-/// last chord step's contraction times the error is far below the tolerance, the step
-/// is taken without evaluating the pose it leads to: one Jacobian, one
+/// last chord step's contraction times the error is far below the
+/// tolerance, the step is taken without evaluating the pose it leads to: one Jacobian, one
 /// factorisation and two more poses, where full Newton needs two of each
 /// and a pose. A step that contracts the error by less than
 /// `IK_CHORD_RATE` has the Jacobian refreshed.
@@ -321,10 +321,11 @@ pub(crate) fn ik_chain_pose<M: Math>(
 /// on the `6 x N` Jacobian) until its pose `(R_06, p_0T)` is within
 /// `IK_POLISH_TOLERANCE` of `(r06, p)`; `None` when it does not converge
 /// (the arm cannot reach the target exactly near `q`). The padded solvers
-/// (`pieper::ik_pieper_five`, `pieper::ik_pieper_position_roll`) use it where the six-joint closed form meets
-/// the virtual joint's 0 only to rounding: near a double root of its
-/// position split its joints are accurate to `sqrt(eps)`, while the arm's
-/// own Jacobian is well conditioned.
+/// (`pieper::ik_pieper_five`, `pieper::ik_pieper_position_roll`) use it
+/// where the six-joint closed form meets the virtual joints' 0 only to
+/// rounding: near a double root of its position split its joints are
+/// accurate to `sqrt(eps)`, while the arm's own Jacobian is well
+/// conditioned.
 #[inline(never)]
 pub(crate) fn ik_polish_padded<M: Math, const N: usize>(
     c: &IkChain,
