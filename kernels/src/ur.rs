@@ -55,13 +55,13 @@ pub fn ik_ur<M: Math, const N: usize>(
     // wrist point near the cylinder of radius h about axis 1, relative to its
     // distance from the shoulder), or beyond its reach there by less than
     // IK_CALIBRATED_REACH slacks, which the real arm may still reach.
-    // `lever`: how far the real arm's wrist point may sit from the nominal one
-    // across the arm plane (frame 1's x, +-sqrt(n - h^2) for the two roots):
-    // an error dh of h moves it by h dh / sqrt(n - h^2), far more than dh
-    // near the singularity. dh is taken as 0.4 slack sqrt(n): twice the
-    // calibration's relative size (the slack is at least five times it),
-    // since the offsets of several joints add up in h.
-    let mut lever = 0.0;
+    // An error dh of h turns theta1 by `turn` = dh / sqrt(n - h^2), far more
+    // than dh near the singularity; dh is taken as 0.4 slack sqrt(n): twice
+    // the calibration's relative size (the slack is at least five times it),
+    // since the offsets of several joints add up in h. `lever`: how far the
+    // real arm's wrist point may then sit from the nominal one across the arm
+    // plane (frame 1's x, +-sqrt(n - h^2) for the two roots), h turn.
+    let (mut turn, mut lever) = (0.0, 0.0);
     if t.slack > 0.0 {
         let n = c[0] * c[0] + c[1] * c[1];
         let up = c[2] - t.d[0];
@@ -70,7 +70,8 @@ pub fn ik_ur<M: Math, const N: usize>(
         }
         let gap = n - h * h;
         if gap > 0.0 {
-            lever = 0.4 * t.slack * M::sqrt(n) * h.abs() / M::sqrt(gap);
+            turn = 0.4 * t.slack * M::sqrt(n) / M::sqrt(gap);
+            lever = turn * h.abs();
         }
     }
     // Five joints: no joint 6, and the roll stays free (c of the wrist is the roll error).
@@ -96,6 +97,18 @@ pub fn ik_ur<M: Math, const N: usize>(
         {
             out.doubt();
         }
+        // The elbow's lever: theta1's error `turn` also turns the approach
+        // axis in frame 1, about y1 (axis 1 is s1 y1 there): dz1 = turn (z1_z,
+        // 0, -z1_x) up to sign, so psi (the angle of z1_xy) moves by turn
+        // |z1_y z1_z| / |z1_xy|^2, and the wrist point o4 = o5 - d5 z4 with it
+        // by d5 times that: near the shoulder singularity far more than
+        // `lever`, at a wrist far from its own.
+        let elbow_lever = if t.slack > 0.0 {
+            let s5_2 = z1[0] * z1[0] + z1[1] * z1[1];
+            lever + turn * (z1[1] * z1[2] * t.d[4]).abs() / s5_2
+        } else {
+            0.0
+        };
         let (wrists, n5) = ik_wrist_angles::<M>(z1, to1(xn), t.s4, t.s5, c_singular, &mut ang);
         for (i5, wr) in wrists[..n5].iter().enumerate() {
             // o4 = o5 - d5 z4, z4 = Rz(psi) Rx(s4) e_z in frame 1; then the planar
@@ -103,11 +116,12 @@ pub fn ik_ur<M: Math, const N: usize>(
             let x = w1[0] - t.d[4] * t.s4 * wr.sa;
             let y = w1[1] + t.d[4] * t.s4 * wr.ca;
             let c3 = (x * x + y * y - t.a2 * t.a2 - t.a3 * t.a3) / (2.0 * t.a2 * t.a3);
-            // The wrist point's uncertainty `lever` moves c3 by up to
-            // |(x, y)| lever / |a2 a3|: within that of +-1 the real elbow may
-            // have its two roots where the nominal has none, or none, or one.
+            // The wrist point's uncertainty `elbow_lever` moves c3 by up to
+            // |(x, y)| elbow_lever / |a2 a3|: within that of +-1 the real elbow
+            // may have its two roots where the nominal has none, or none, or one.
             if t.slack > 0.0
-                && (c3.abs() - 1.0).abs() < M::sqrt(x * x + y * y) * lever / (t.a2 * t.a3).abs()
+                && (c3.abs() - 1.0).abs()
+                    < M::sqrt(x * x + y * y) * elbow_lever / (t.a2 * t.a3).abs()
             {
                 out.doubt();
             }
