@@ -51,10 +51,17 @@ pub fn ik_ur<M: Math, const N: usize>(
     // above the arm plane: s1 (sin th1 x - cos th1 y) = d2 + d3 + d4.
     let h = t.d[1] + t.d[2] + t.d[3];
     let (th1s, n1) = ik_trig::<M>(-c[1], c[0], h / t.s1, t.slack);
-    // A calibrated arm's nominal table near its shoulder singularity (the
-    // wrist point near the cylinder of radius h about axis 1, relative to its
-    // distance from the shoulder), or beyond its reach there by less than
-    // IK_CALIBRATED_REACH slacks, which the real arm may still reach.
+    // A calibrated arm's nominal set is in doubt (`IkSolutionSet::doubt`:
+    // the general solver runs on the real table too) only where the real arm
+    // may have solutions the nominal gives no starting point for: beyond a
+    // root pair's reach by less than IK_CALIBRATED_REACH slacks (within
+    // `slack` the pair is reflected into reach, `ik_trig`, and the polish
+    // finds the real pair from there), or at a singularity where a solution
+    // set of the nominal table is a continuum (an axis alignment). Near a
+    // fold with its roots or reflected roots given, the polish finds what the
+    // real arm has there; a branch it loses (no convergence, or two merged)
+    // brings in the general solver all the same (`calibrated::ik_calibrated`).
+    // Here: the wrist point near the cylinder of radius h about axis 1.
     // An error dh of h turns theta1 by `turn` = dh / sqrt(n - h^2), far more
     // than dh near the singularity; dh is taken as 0.4 slack sqrt(n): twice
     // the calibration's relative size (the slack is at least five times it),
@@ -65,7 +72,10 @@ pub fn ik_ur<M: Math, const N: usize>(
     if t.slack > 0.0 {
         let n = c[0] * c[0] + c[1] * c[1];
         let up = c[2] - t.d[0];
-        if ik_calibrated_doubtful::<M>(n, h * h, n + up * up, t.slack) {
+        let scale = n + up * up;
+        let aligned = n < IK_CALIBRATED_DOUBT * IK_CALIBRATED_DOUBT * scale;
+        let seeded = h * h <= n * (1.0 + 1e-12 + t.slack) * (1.0 + 1e-12 + t.slack);
+        if ik_calibrated_doubtful::<M>(n, h * h, scale, t.slack) && (aligned || !seeded) {
             out.doubt();
         }
         let gap = n - h * h;
@@ -91,10 +101,11 @@ pub fn ik_ur<M: Math, const N: usize>(
         // R16 = Rz(psi) Rx(s4) Rz(th5) Rx(s5) Rz(th6), psi = th2 + th3 + th4 (2-7..2-11).
         let z1 = to1(z);
         // Near the wrist singularity (|sin th5| = |z1_xy| small) the nominal
-        // wrist splits th4 and th6 by the calibration offsets' noise.
-        if t.slack > 0.0
-            && z1[0] * z1[0] + z1[1] * z1[1] < IK_CALIBRATED_DOUBT * IK_CALIBRATED_DOUBT
-        {
+        // wrist splits th4 and th6 by the calibration offsets' noise. theta1's
+        // error `turn` moves z1 by up to `turn` (dz1 below), so the real arm's
+        // wrist may be singular where the nominal one is `turn` away.
+        let near5 = IK_CALIBRATED_DOUBT + turn;
+        if t.slack > 0.0 && z1[0] * z1[0] + z1[1] * z1[1] < near5 * near5 {
             out.doubt();
         }
         // The elbow's lever: theta1's error `turn` also turns the approach
@@ -116,28 +127,22 @@ pub fn ik_ur<M: Math, const N: usize>(
             let x = w1[0] - t.d[4] * t.s4 * wr.sa;
             let y = w1[1] + t.d[4] * t.s4 * wr.ca;
             let c3 = (x * x + y * y - t.a2 * t.a2 - t.a3 * t.a3) / (2.0 * t.a2 * t.a3);
-            // The wrist point's uncertainty `elbow_lever` moves c3 by up to
-            // |(x, y)| elbow_lever / |a2 a3|: within that of +-1 the real elbow
-            // may have its two roots where the nominal has none, or none, or one.
-            if t.slack > 0.0
-                && (c3.abs() - 1.0).abs()
-                    < M::sqrt(x * x + y * y) * elbow_lever / (t.a2 * t.a3).abs()
-            {
-                out.doubt();
-            }
             if c3.abs() > 1.0 + 1e-12 + t.slack || c3.is_nan() {
-                // Beyond the nominal elbow's reach, perhaps not the real one's.
-                if t.slack > 0.0 && c3.abs() < 1.0 + IK_CALIBRATED_REACH * t.slack {
+                // Beyond the nominal elbow's reach (and its reflected pair's),
+                // perhaps not the real one's: by less than IK_CALIBRATED_REACH
+                // slacks, or than the wrist point's uncertainty `elbow_lever`
+                // moves c3 (|(x, y)| elbow_lever / |a2 a3|).
+                if t.slack > 0.0
+                    && (c3.abs() < 1.0 + IK_CALIBRATED_REACH * t.slack
+                        || c3.abs() - 1.0
+                            < M::sqrt(x * x + y * y) * elbow_lever / (t.a2 * t.a3).abs())
+                {
                     out.doubt();
                 }
                 continue;
             }
             let c3 = ik_reflect(c3, t.slack);
             let s3 = M::sqrt((1.0 - c3 * c3).max(0.0));
-            // Near the elbow singularity (stretched or folded).
-            if t.slack > 0.0 && s3 < IK_CALIBRATED_DOUBT {
-                out.doubt();
-            }
             let lanes = [
                 ang.add(s3, c3),
                 ang.add(y, x),
