@@ -270,44 +270,65 @@ pub const IK_CALIBRATED_DOUBT: f64 = 0.02;
 pub const IK_CALIBRATED_REACH: f64 = 3.0;
 
 /// For a calibrated arm's nominal table (`slack > 0`; always `false` at 0):
-/// whether SP4 `h . rot(k, t) p = d` is near a singular configuration, where
-/// its roots are poor starting points on the real arm (`ik_calibrated_doubtful`
-/// with the scale `|h|^2 |p|^2`).
+/// whether the real arm may have roots of SP4 `h . rot(k, t) p = d`, or of
+/// the subproblems solved after it, that the nominal solve gives no
+/// starting point for (`ik_calibrated_doubtful` with the scale `|h|^2
+/// |p|^2`). Its roots count as starting points only away from a fold: an
+/// error `db` of `b` (a small fraction of `sqrt(scale)`) moves them by `db /
+/// sqrt(n - b^2)`, and the subproblems after this one are solved at the
+/// nominal root, so `n - b^2` within `IK_CALIBRATED_DOUBT^2` of `scale` (two
+/// roots nearly one, the stretched elbow, or a short lever `sqrt(n)` and
+/// roots not far apart) is in doubt. (The UR family carries that error into
+/// its later equations instead, `ur::ik_ur`.)
 #[inline(always)]
 fn ik_sp4_doubtful<M: Math>(h: IkV3, k: IkV3, p: IkV3, d: f64, slack: f64) -> bool {
     if slack <= 0.0 {
         return false;
     }
     let (_, _, b, n, scale) = ik_sp4_equation(h, k, p, d);
-    ik_calibrated_doubtful::<M>(n, b * b, scale, slack)
+    let seeded = n - b * b >= IK_CALIBRATED_DOUBT * IK_CALIBRATED_DOUBT * scale;
+    ik_calibrated_doubtful::<M>(n, b * b, scale, slack, seeded)
 }
 
-/// For a calibrated nominal table (`slack` its slack): whether the equation
-/// `a_c cos t + a_s sin t = b` (`n = a_c^2 + a_s^2`, `b2 = b^2`; `scale` the
-/// square of the size its terms are made of, as `|h|^2 |p|^2` of SP4) is
-/// near a singular configuration of the structure, where the real arm's
-/// roots may lie far from the nominal ones:
+/// For a calibrated nominal table (`slack` its slack): whether the real arm
+/// may have roots of the equation `a_c cos t + a_s sin t = b` (`n = a_c^2 +
+/// a_s^2`, `b2 = b^2`; `scale` the square of the size its terms are made of,
+/// as `|h|^2 |p|^2` of SP4) that the nominal solve gives no starting point
+/// for (`seeded`: it gave the equation's roots, or their pair reflected into
+/// range, and the caller takes them as starting points), so that its
+/// solution set is in doubt and the general solver runs on the real table
+/// too (`calibrated::ik_calibrated`):
 /// - its left side nearly independent of `t` (an axis alignment, as the
-///   wrist's sin q5 = 0): `n` within `IK_CALIBRATED_DOUBT^2` of `scale`;
-/// - its roots sensitive to the equation: an error `db` of `b` (calibration
-///   offsets make it a small fraction of `sqrt(scale)`) moves them by
-///   `db / sqrt(n - b^2)`, so `n - b^2` within `IK_CALIBRATED_DOUBT^2` of
-///   `scale` (two roots nearly one, the stretched elbow, or a short lever
-///   `sqrt(n)` and roots not far apart);
-/// - no root, but the range `sqrt(n)` missed by less than `IK_CALIBRATED_REACH`
-///   slacks of `sqrt(scale)`: the calibration's error of `b` is a fraction of
-///   the terms' size, not of the range, which a short lever makes far smaller.
+///   wrist's sin q5 = 0), where the nominal's solutions are a continuum:
+///   `n` within `IK_CALIBRATED_DOUBT^2` of `scale`;
+/// - not seeded, but the range `sqrt(n)` missed by less than
+///   `IK_CALIBRATED_REACH` slacks of `sqrt(scale)`: the calibration's error
+///   of `b` is a fraction of the terms' size, not of the range, which a short
+///   lever makes far smaller.
+///
+/// Near a fold with its roots given (two roots nearly one, the stretched
+/// elbow) the real arm has there the two roots the polish starts from, or
+/// none, and a branch the polish loses (no convergence, or two merged)
+/// brings in the general solver all the same; but the roots' error is large
+/// there, and the equations solved after this one inherit it: the UR
+/// shoulder counts its roots as seeded and carries the error into its wrist
+/// and elbow tests, SP4 (`ik_sp4_doubtful`) does not count them.
 #[inline(always)]
-pub fn ik_calibrated_doubtful<M: Math>(n: f64, b2: f64, scale: f64, slack: f64) -> bool {
-    let near = IK_CALIBRATED_DOUBT * IK_CALIBRATED_DOUBT * scale;
-    if n < near {
+pub fn ik_calibrated_doubtful<M: Math>(
+    n: f64,
+    b2: f64,
+    scale: f64,
+    slack: f64,
+    seeded: bool,
+) -> bool {
+    if n < IK_CALIBRATED_DOUBT * IK_CALIBRATED_DOUBT * scale {
         return true;
     }
-    if n - b2 >= near {
+    if seeded {
         return false;
     }
-    // Roots nearly one (0 <= n - b2 < near), or none: within reach of the
-    // real arm while |b| < sqrt(n) + IK_CALIBRATED_REACH slack sqrt(scale).
+    // No root: within reach of the real arm while |b| < sqrt(n) +
+    // IK_CALIBRATED_REACH slack sqrt(scale).
     let reach = M::sqrt(n) + IK_CALIBRATED_REACH * slack * M::sqrt(scale);
     b2 < reach * reach
 }

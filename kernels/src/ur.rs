@@ -72,10 +72,10 @@ pub fn ik_ur<M: Math, const N: usize>(
     if t.slack > 0.0 {
         let n = c[0] * c[0] + c[1] * c[1];
         let up = c[2] - t.d[0];
-        let scale = n + up * up;
-        let aligned = n < IK_CALIBRATED_DOUBT * IK_CALIBRATED_DOUBT * scale;
+        // `ik_trig` gives the roots, or the reflected pair, while |h| <=
+        // sqrt(n) (1 + 1e-12 + slack).
         let seeded = h * h <= n * (1.0 + 1e-12 + t.slack) * (1.0 + 1e-12 + t.slack);
-        if ik_calibrated_doubtful::<M>(n, h * h, scale, t.slack) && (aligned || !seeded) {
+        if ik_calibrated_doubtful::<M>(n, h * h, n + up * up, t.slack, seeded) {
             out.doubt();
         }
         let gap = n - h * h;
