@@ -1327,6 +1327,56 @@ fn calibrated_three_parallel_arm_with_a_sensitive_first_joint() {
     );
 }
 
+/// A calibrated PUMA-type arm (ABB IRB 2400's table, every twist, `a` and
+/// `d` moved by 1.1e-4 to 1.6e-4): solved on its nominal structure by the
+/// subproblem solver, whose doubt near the structure's singularities brings
+/// in the general solver on the real table. Of 2,000 configurations every
+/// one away from a singular configuration is found but at most 2 (the
+/// DH-aligned spherical-wrist kernel, which has no doubt, missed 0.5 %, near
+/// the stretched elbow), and every solution is exact.
+#[test]
+fn calibrated_puma_type_arm_round_trip() {
+    let deg = std::f64::consts::PI / 180.0;
+    let alpha = [-90.0 * deg, 0.0, -90.0 * deg, 90.0 * deg, -90.0 * deg, 0.0];
+    let a = [0.1, 0.705, 0.135, 0.0, 0.0, 0.0];
+    let d = [0.615, 0.0, 0.0, 0.755, 0.0, 0.085];
+    let theta = [0.0, -90.0 * deg, 0.0, 0.0, 0.0, 0.0];
+    let mut r = dh_robot(&alpha, &a, &d, &theta, 0.0);
+    let cal = [
+        1.4e-4, 1.2e-4, -1.1e-4, 1.6e-4, -1.4e-4, 1.1e-4, -1.8e-4, 1.7e-4, -1.4e-4, 1.3e-4, 1.3e-4,
+        -1.2e-4, -1.6e-4, -1.6e-4, 1.2e-4, 1.2e-4, 0.9e-4, 0.7e-4,
+    ];
+    calibrate(&mut r, &cal);
+    let (_, solver) = recognise(&r).unwrap();
+    let chain = chain_of::<6>(&r);
+    let (fk, jacobian) = (reference_fk(&chain), reference_jacobian(&chain));
+    let mut state = 0x1234_5678_9abc_def0_u64;
+    let mut uniform = || {
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((state >> 11) as f64 / (1u64 << 53) as f64) * 6.2 - 3.1
+    };
+    let mut missed = Vec::new();
+    for _ in 0..2_000 {
+        let q: [f64; 6] = std::array::from_fn(|_| uniform());
+        let target = fk(&q);
+        let sols = calibrated_solutions(&solver, &fk, &jacobian, &target)
+            .unwrap_or_else(|| panic!("not a calibrated arm it polishes: {solver:?}"));
+        for s in &sols {
+            let (f, t) = (fk(s), &target);
+            let err = (0..3)
+                .flat_map(|i| (0..4).map(move |j| (f[i][j] - t[i][j]).abs()))
+                .fold(0.0, f64::max);
+            assert!(err <= 1e-9, "{s:?} off by {err:e}");
+        }
+        if !contains(&r, &sols, &q) && !near_singular(&chain, &q) {
+            missed.push(q);
+        }
+    }
+    assert!(missed.len() <= 2, "{} missed: {missed:?}", missed.len());
+}
+
 /// A calibrated UR-type arm near its shoulder tangency: the wrist point's
 /// coordinate across the arm plane is uncertain by far more than the
 /// offsets, the nominal elbow misses (c3 -1.05 and -1.12) where the real arm

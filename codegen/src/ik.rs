@@ -595,8 +595,14 @@ pub fn recognise_with(
     six_joint(&chain, ur)
         .or_else(|why| match snapped(robot) {
             Some((nominal, length, angle)) => {
+                // The nominal's solvers that mark their set in doubt near
+                // the structure's singularities (the UR kernel and the
+                // subproblem solvers; the DH-aligned spherical-wrist kernel
+                // has no reach slack nor doubt, so a calibrated PUMA-type arm
+                // takes the subproblem solver of its structure instead).
                 let nominal_chain = standard_chain(&nominal);
-                six_joint(&nominal_chain, self::ur(&nominal_chain))
+                self::ur(&nominal_chain)
+                    .or_else(|why| six_joint_decomposed(&nominal_chain, why))
                     .map(|(family, mut solver)| {
                         let slack = calibration_slack(&nominal, length, angle);
                         match &mut solver {
@@ -721,9 +727,15 @@ fn six_joint(
             format!("not the UR geometry ({why}) nor a DH-aligned spherical wrist ({w})")
         })
     })
-    .or_else(|why| {
-        let poe = chain.poe();
-        decomposition::six_joint(&poe)
+    .or_else(|why| six_joint_decomposed(chain, why))
+}
+
+/// A six-joint chain's solver from the general decomposition: three axes
+/// meeting in a point (Pieper), else three parallel; `why` says why the
+/// DH-aligned kernels did not take it.
+fn six_joint_decomposed(chain: &StandardChain, why: String) -> Result<(Family, Solver), String> {
+    let poe = chain.poe();
+    decomposition::six_joint(&poe)
             .map(|t| {
                 let family = Family::Pieper {
                     position: t.position,
@@ -746,7 +758,6 @@ fn six_joint(
                         )
                     })
             })
-    })
 }
 
 fn ur(chain: &StandardChain) -> Result<(Family, Solver), String> {
