@@ -225,13 +225,14 @@ fn closed_form<const N: usize, R: Robot<N>>(
     }
     let limits6 = || limits_as::<6, N, R>(robot);
     // The six-joint solvers, as a set of six-joint solutions.
-    let six = |solver: &Solver| match solver {
-        Solver::Ur(table) => Some(ik_ur::<6>(table, &limits6(), &t)),
-        Solver::Wrist(table) => Some(ik_wrist(table, &limits6(), &t)),
-        Solver::Pieper(table) => Some(ik_pieper(table, &limits6(), &t)),
-        Solver::Parallel(table) => Some(ik_three_parallel(table, &limits6(), &t)),
+    let six_at = |solver: &Solver, t: &[[f64; 4]; 4]| match solver {
+        Solver::Ur(table) => Some(ik_ur::<6>(table, &limits6(), t)),
+        Solver::Wrist(table) => Some(ik_wrist(table, &limits6(), t)),
+        Solver::Pieper(table) => Some(ik_pieper(table, &limits6(), t)),
+        Solver::Parallel(table) => Some(ik_three_parallel(table, &limits6(), t)),
         _ => None,
     };
+    let six = |solver: &Solver| six_at(solver, &t);
     match solver {
         Solver::Ur(table) if N == 5 => report(&ik_ur::<N>(table, &robot.limits(), &t), revolute),
         Solver::Ur(_) | Solver::Wrist(_) | Solver::Pieper(_) | Solver::Parallel(_) => report(
@@ -239,13 +240,13 @@ fn closed_form<const N: usize, R: Robot<N>>(
             revolute,
         ),
         Solver::Calibrated(nominal, general) => {
-            let nominal = six(nominal).unwrap_or(IkSolutionSet::empty());
+            let at = |x: &[[f64; 4]; 4]| six_at(nominal, x).unwrap_or(IkSolutionSet::empty());
             let sols: IkSolutionSet<6, IK_GENERAL_SOLUTIONS> = polish(
                 robot,
-                &nominal,
+                &IkSolutionSet::<6>::empty(),
                 &t,
                 revolute,
-                Polish::Calibrated(general.as_deref()),
+                Polish::Calibrated(general.as_deref(), &at, nominal.calibrated_nudge()),
             );
             report(&sols, revolute)
         }
@@ -300,10 +301,14 @@ fn closed_form<const N: usize, R: Robot<N>>(
 enum Polish<'a> {
     /// Newton's method on each (`ik_polish_to`).
     Plain,
-    /// A calibrated arm's nominal closed form, polished as the generated
-    /// module does (`ik_calibrated`, with the real table's general-solver
-    /// table where there is one).
-    Calibrated(Option<&'a IkGeneralTable>),
+    /// A calibrated arm's nominal closed form (at any target), polished as
+    /// the generated module does (`ik_calibrated`, with the real table's
+    /// general-solver table where there is one, and whether to nudge).
+    Calibrated(
+        Option<&'a IkGeneralTable>,
+        &'a dyn Fn(&[[f64; 4]; 4]) -> IkSolutionSet<6>,
+        bool,
+    ),
 }
 
 /// `raw` (six-joint solutions near the target's) refined by Newton's method
@@ -328,13 +333,14 @@ fn polish<const N: usize, const CI: usize, const C: usize, R: Robot<N>>(
     let prismatic: [bool; 6] = std::array::from_fn(|i| !revolute[i.min(N - 1)]);
     let limits = limits_as::<6, N, R>(robot);
     match how {
-        Polish::Calibrated(general) => ik_calibrated(
+        Polish::Calibrated(general, nominal, nudge) => ik_calibrated(
             fk,
             |q| (fk(q), jacobian(q)),
             &limits,
             &prismatic,
-            raw,
+            nominal,
             general,
+            nudge,
             t,
         ),
         Polish::Plain => ik_polish_to(fk, |q| (fk(q), jacobian(q)), &limits, &prismatic, raw, t),

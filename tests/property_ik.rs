@@ -765,29 +765,33 @@ fn calibrated_solutions(
     let Solver::Calibrated(nominal, general) = solver else {
         return None;
     };
-    let general = general.as_deref();
-    Some(match nominal.as_ref() {
-        Solver::Ur(t) => calibrated(fk, jacobian, &ik_ur::<6>(t, &FREE, target), general, target),
-        Solver::Pieper(t) => {
-            calibrated(fk, jacobian, &ik_pieper(t, &FREE, target), general, target)
-        }
-        Solver::Parallel(t) => calibrated(
-            fk,
-            jacobian,
-            &ik_three_parallel(t, &FREE, target),
-            general,
-            target,
-        ),
+    // The nominal structure's closed form at any target.
+    let at: Box<NominalAt> = match nominal.as_ref() {
+        Solver::Ur(t) => Box::new(move |x| ik_ur::<6>(t, &FREE, x)),
+        Solver::Pieper(t) => Box::new(move |x| ik_pieper(t, &FREE, x)),
+        Solver::Parallel(t) => Box::new(move |x| ik_three_parallel(t, &FREE, x)),
         _ => return None,
-    })
+    };
+    Some(calibrated(
+        fk,
+        jacobian,
+        at,
+        general.as_deref(),
+        nominal.calibrated_nudge(),
+        target,
+    ))
 }
 
-/// `ik_calibrated` from the nominal set `rough`, on the reference model.
+/// A nominal closed form at any target.
+type NominalAt<'a> = dyn Fn(&[[f64; 4]; 4]) -> IkSolutionSet<6> + 'a;
+
+/// `ik_calibrated` from the nominal closed form `nominal`, on the reference model.
 fn calibrated<const MI: usize>(
     fk: &dyn Fn(&[f64; 6]) -> [[f64; 4]; 4],
     jacobian: &dyn Fn(&[f64; 6]) -> [[f64; 6]; 6],
-    rough: &IkSolutionSet<6, MI>,
+    nominal: impl Fn(&[[f64; 4]; 4]) -> IkSolutionSet<6, MI>,
     general: Option<&dhgen_runtime::ik::IkGeneralTable>,
+    nudge: bool,
     target: &[[f64; 4]; 4],
 ) -> Vec<[f64; 6]> {
     let sols: IkSolutionSet<6, IK_GENERAL_SOLUTIONS> = ik_calibrated(
@@ -795,8 +799,9 @@ fn calibrated<const MI: usize>(
         |q| (fk(q), jacobian(q)),
         &FREE,
         &[false; 6],
-        rough,
+        nominal,
         general,
+        nudge,
         target,
     );
     sols.as_slice().to_vec()

@@ -221,6 +221,17 @@ pub enum Solver {
     FiveJoint(IkPieperTable),
 }
 
+impl Solver {
+    /// As a calibrated arm's nominal solver: whether its set, where in
+    /// doubt, is also completed by the nominal at nudged targets
+    /// (`dhgen_kernels::calibrated::ik_calibrated`'s `nudge`): for three axes
+    /// meeting in a point, on whose near-real table the general solver's
+    /// elimination nearly degenerates.
+    pub fn calibrated_nudge(&self) -> bool {
+        matches!(self, Solver::Pieper(_))
+    }
+}
+
 impl Family {
     /// A short description.
     pub fn describe(&self) -> String {

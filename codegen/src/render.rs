@@ -298,6 +298,12 @@ fn ik_closed_form_items(family: &Family, solver: &crate::ik::Solver) -> TokenStr
                 ),
                 None => (quote!(), quote!(None), ""),
             };
+            let nudge = nominal.calibrated_nudge();
+            let nudge_doc = if nudge {
+                " There the nominal closed form at nudged targets (`kernels::calibrated::IK_CALIBRATED_NUDGE`) adds the branches the real arm has far from the nominal ones (near an alignment of the nominal structure)."
+            } else {
+                ""
+            };
             let doc = format!(
                 " The closed form of the nominal structure this calibrated table lies near (see `{kernel}`): every branch, to about the calibration offsets."
             );
@@ -316,12 +322,13 @@ fn ik_closed_form_items(family: &Family, solver: &crate::ik::Solver) -> TokenStr
                 /// `dhgen_kernels::calibrated::ik_calibrated`); a branch that does not converge
                 /// is dropped.
                 #[doc = #fallback]
+                #[doc = #nudge_doc]
                 #[doc = ""]
                 #[doc = #IK_NON_FINITE]
                 #[must_use]
                 pub fn ik(target: &[[f64; 4]; 4]) -> IkSolutions {
                     kernels::calibrated::ik_calibrated::<PlatformMath, { kernels::solutions::MAX_IK_SOLUTIONS }, MAX_IK_SOLUTIONS>(
-                        fk, fk_jacobian, &LIMITS, &PRISMATIC, &ik_nominal(target), #general_arg, target,
+                        fk, fk_jacobian, &LIMITS, &PRISMATIC, ik_nominal, #general_arg, #nudge, target,
                     )
                 }
             }

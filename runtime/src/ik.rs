@@ -138,9 +138,10 @@ pub fn ik_free(
 
 pub use dhgen_kernels::polish::{ik_polish, ik_polish_to};
 
-/// Every solution of a calibrated arm: the nominal closed form's `nominal`
-/// polished on the arm's `fk` and `fk_jacobian`, and where that set is in
-/// doubt the general solver's on the real table `general` (see
+/// Every solution of a calibrated arm: the branches of the nominal closed
+/// form `nominal` polished on the arm's `fk` and `fk_jacobian`, and where
+/// that set is in doubt the general solver's on the real table `general`
+/// and (with `nudge`) the nominal's at nudged targets (see
 /// [`dhgen_kernels::calibrated::ik_calibrated`]).
 #[allow(clippy::too_many_arguments)]
 pub fn ik_calibrated<const MI: usize, const MO: usize>(
@@ -148,8 +149,9 @@ pub fn ik_calibrated<const MI: usize, const MO: usize>(
     fk_jacobian: impl Fn(&[f64; 6]) -> ([[f64; 4]; 4], [[f64; 6]; 6]),
     limits: &[[f64; 2]; 6],
     prismatic: &[bool; 6],
-    nominal: &IkSolutionSet<6, MI>,
+    nominal: impl Fn(&[[f64; 4]; 4]) -> IkSolutionSet<6, MI>,
     general: Option<&IkGeneralTable>,
+    nudge: bool,
     target: &[[f64; 4]; 4],
 ) -> IkSolutionSet<6, MO> {
     dhgen_kernels::calibrated::ik_calibrated::<Libm, MI, MO>(
@@ -159,6 +161,7 @@ pub fn ik_calibrated<const MI: usize, const MO: usize>(
         prismatic,
         nominal,
         general,
+        nudge,
         target,
     )
 }
