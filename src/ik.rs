@@ -7,8 +7,8 @@ use std::fmt::Write as _;
 
 use dhgen_codegen::ik::Solver;
 use dhgen_runtime::ik::{
-    IK_GENERAL_SOLUTIONS, IkBranch, IkGeneralTable, IkSolutionSet, ik_calibrated, ik_free,
-    ik_general, ik_is_rigid, ik_pieper, ik_pieper_five, ik_pieper_position,
+    IK_GENERAL_CANDIDATES, IK_GENERAL_SOLUTIONS, IkBranch, IkGeneralTable, IkSolutionSet,
+    ik_calibrated, ik_free, ik_general, ik_is_rigid, ik_pieper, ik_pieper_five, ik_pieper_position,
     ik_pieper_position_roll, ik_planar, ik_polish_to, ik_three_parallel, ik_two_joint, ik_ur,
     ik_wrist,
 };
@@ -243,7 +243,6 @@ fn closed_form<const N: usize, R: Robot<N>>(
             let at = |x: &[[f64; 4]; 4]| six_at(nominal, x).unwrap_or(IkSolutionSet::empty());
             let sols: IkSolutionSet<6, IK_GENERAL_SOLUTIONS> = polish(
                 robot,
-                &IkSolutionSet::<6>::empty(),
                 &t,
                 revolute,
                 Polish::Calibrated(general.as_deref(), &at, nominal.calibrated_nudge()),
@@ -253,7 +252,7 @@ fn closed_form<const N: usize, R: Robot<N>>(
         Solver::General(table) => {
             let raw = ik_general(table, &limits6(), &t);
             let sols: IkSolutionSet<6, IK_GENERAL_SOLUTIONS> =
-                polish(robot, &raw, &t, revolute, Polish::Plain);
+                polish(robot, &t, revolute, Polish::Plain(&raw));
             report(&sols, revolute)
         }
         Solver::Free(table) => {
@@ -299,8 +298,9 @@ fn closed_form<const N: usize, R: Robot<N>>(
 
 /// How `polish` refines its starting points.
 enum Polish<'a> {
-    /// Newton's method on each (`ik_polish_to`).
-    Plain,
+    /// Newton's method on each of these six-joint solutions near the
+    /// target's (`ik_polish_to`).
+    Plain(&'a IkSolutionSet<6, IK_GENERAL_CANDIDATES>),
     /// A calibrated arm's nominal closed form (at any target), polished as
     /// the generated module does (`ik_calibrated`, with the real table's
     /// general-solver table where there is one, and whether to nudge).
@@ -311,12 +311,10 @@ enum Polish<'a> {
     ),
 }
 
-/// `raw` (six-joint solutions near the target's) refined by Newton's method
-/// on the robot's own fk and Jacobian; the branches that do not converge
-/// dropped, as `how` says.
-fn polish<const N: usize, const CI: usize, const C: usize, R: Robot<N>>(
+/// Six-joint solutions refined by Newton's method on the robot's own fk and
+/// Jacobian, as `how` says; the branches that do not converge dropped.
+fn polish<const N: usize, const C: usize, R: Robot<N>>(
     robot: &R,
-    raw: &IkSolutionSet<6, CI>,
     t: &[[f64; 4]; 4],
     revolute: &[bool],
     how: Polish,
@@ -343,7 +341,9 @@ fn polish<const N: usize, const CI: usize, const C: usize, R: Robot<N>>(
             nudge,
             t,
         ),
-        Polish::Plain => ik_polish_to(fk, |q| (fk(q), jacobian(q)), &limits, &prismatic, raw, t),
+        Polish::Plain(raw) => {
+            ik_polish_to(fk, |q| (fk(q), jacobian(q)), &limits, &prismatic, raw, t)
+        }
     }
 }
 

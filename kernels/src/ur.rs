@@ -104,8 +104,9 @@ pub fn ik_ur<M: Math, const N: usize>(
         // wrist splits th4 and th6 by the calibration offsets' noise. theta1's
         // error `turn` moves z1 by up to `turn` (dz1 below), so the real arm's
         // wrist may be singular where the nominal one is `turn` away.
+        let s5_2 = z1[0] * z1[0] + z1[1] * z1[1];
         let near5 = IK_CALIBRATED_DOUBT + turn;
-        if t.slack > 0.0 && z1[0] * z1[0] + z1[1] * z1[1] < near5 * near5 {
+        if t.slack > 0.0 && s5_2 < near5 * near5 {
             out.doubt();
         }
         // The elbow's lever: theta1's error `turn` also turns the approach
@@ -115,7 +116,6 @@ pub fn ik_ur<M: Math, const N: usize>(
         // by d5 times that: near the shoulder singularity far more than
         // `lever`, at a wrist far from its own.
         let elbow_lever = if t.slack > 0.0 {
-            let s5_2 = z1[0] * z1[0] + z1[1] * z1[1];
             lever + turn * (z1[1] * z1[2] * t.d[4]).abs() / s5_2
         } else {
             0.0
