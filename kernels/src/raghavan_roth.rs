@@ -409,8 +409,11 @@ impl IkRrSystem {
     /// three monomials by back-substitution on the pivot rows. About half the
     /// operations of `ik_null_vector` on the whole 12 x 12 matrix; the whole
     /// matrix is used where a pivot of the first three columns vanishes.
-    #[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
-    #[inline(always)]
+    #[allow(clippy::needless_range_loop)]
+    // index loops over small fixed matrices
+    // Out of line, as `dets`: its few calls per target cost nothing
+    // measurable, its body inlined at each of them cost rustc seconds.
+    #[inline(never)]
     pub(crate) fn null_vector(&self, th: IkTrig) -> Option<([f64; 12], f64)> {
         let e = self.equations(th);
         let mut top = e;
@@ -493,7 +496,12 @@ impl IkRrSystem {
     }
 
     /// `det` at every angle of `th`, in pairs (`det_pair`).
-    #[inline(always)]
+    // Out of line: inlined at its calls (the 17 samples, each valley's
+    // window), the unrolled eliminations made the general solver the
+    // largest share of `rustc -O`'s time on a six-joint module (4.5 s of a
+    // general 6R's kinematics module, 2.4 s with this and `null_vector` out
+    // of line), for no fewer instructions per target (callgrind).
+    #[inline(never)]
     pub(crate) fn dets<const N: usize>(&self, th: &[IkTrig; N]) -> [f64; N] {
         let mut out = [0.0; N];
         let mut m = 0;
