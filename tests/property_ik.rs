@@ -18,7 +18,7 @@ use dhgen_runtime::ik::{
 };
 use dhgen_runtime::nalgebra::SVector;
 use proptest::prelude::*;
-use std::f64::consts::FRAC_PI_2;
+use std::f64::consts::{FRAC_PI_2, PI};
 
 fn robot(n: usize, lengths: &[f64], signs: [bool; 3], offsets: &[f64], tool_d: f64) -> Robot {
     let sign = |b: bool| if b { FRAC_PI_2 } else { -FRAC_PI_2 };
@@ -965,6 +965,40 @@ proptest! {
             let res = general_round_trip(r, &qs);
             prop_assert!(res.is_ok(), "{:?}: {}", r.convention, res.unwrap_err());
         }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(24))]
+
+    /// CRX-type arms (axes 1 and 2 meeting, 2 and 3 parallel, an offset
+    /// wrist), any lengths and offsets but joint 2's (which puts the arm's
+    /// mirror symmetry at q2 = 0): their solutions come in pairs mirrored in
+    /// joint 2, so det S is even in it; the generator must find that (the
+    /// solver then fits half the windows and mirrors their roots), and the
+    /// round trip must hold on that path.
+    #[test]
+    fn random_crx_type_arms_round_trip(
+        upper in 0.2f64..0.8,
+        fore in prop_oneof![0.2f64..0.8, -0.8f64..-0.2],
+        wrist in prop_oneof![0.05f64..0.3, -0.3f64..-0.05],
+        flange in prop_oneof![0.05f64..0.3, -0.3f64..-0.05],
+        offsets in prop::collection::vec(-3.0f64..3.0, 6),
+        qs in prop::collection::vec(prop::collection::vec(-3.1f64..3.1, 6), 20),
+    ) {
+        // Standard DH rows of the CRX-10iA's modified table (robots/crx_type.yaml).
+        let alpha = [-FRAC_PI_2, PI, -FRAC_PI_2, FRAC_PI_2, -FRAC_PI_2, 0.0];
+        let a = [0.0, upper, 0.0, 0.0, 0.0, 0.0];
+        let d = [0.0, 0.0, 0.0, fore, wrist, 0.0];
+        let theta = [offsets[0], -FRAC_PI_2, offsets[2], offsets[3], offsets[4], offsets[5]];
+        let r = to_modified(&dh_robot(&alpha, &a, &d, &theta, flange), 0.0, 0.0);
+        let (_, solver) = recognise(&r).map_err(|e| TestCaseError::fail(e.to_string()))?;
+        let Solver::General(table) = &solver else {
+            return Err(TestCaseError::fail(format!("not the general solver: {solver:?}")));
+        };
+        prop_assert!(table.even, "det S not found even on a CRX-type arm");
+        let res = general_round_trip(&r, &qs);
+        prop_assert!(res.is_ok(), "{}", res.unwrap_err());
     }
 }
 

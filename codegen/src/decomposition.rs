@@ -581,13 +581,15 @@ pub fn general(poe: &Poe) -> Result<dhgen_kernels::tables::IkGeneralTable, Strin
                         *x = 0.0;
                     }
                 }
-                let table = dhgen_kernels::tables::IkGeneralTable {
+                let mut table = dhgen_kernels::tables::IkGeneralTable {
                     chain: c,
                     length,
                     hidden,
                     multiply_last,
+                    even: false,
                     left,
                 };
+                table.even = eliminant_is_even(poe, &table);
                 let score = general_score(poe, &table);
                 // Fewer misses, then fewer double roots, then less spread.
                 let better = |(m, d, spread): (usize, usize, f64)| {
@@ -604,6 +606,38 @@ pub fn general(poe: &Poe) -> Result<dhgen_kernels::tables::IkGeneralTable, Strin
         Some(((missed, _, _), table)) if missed <= 1 => Ok(table),
         _ => Err("the elimination degenerates at every split of the loop".into()),
     }
+}
+
+/// Random targets the eliminant's evenness is checked on.
+const EVEN_TRIES: usize = 8;
+
+/// How far apart (relative to the largest sample) `det S(t_m)` and `det
+/// S(-t_m)` may be on an even eliminant: rounding (4e-10 at most on a
+/// CRX-type arm over 2,000 targets), far below the asymmetry of an arm
+/// without the symmetry (5e-5 at least on a Jaco 2 over the same).
+const EVEN_TOLERANCE: f64 = 1e-8;
+
+/// Whether `det S(t)` is even in the hidden angle on `EVEN_TRIES` random
+/// targets: its samples at `t_m` and `-t_m` equal to `EVEN_TOLERANCE`. An
+/// arm whose solutions come in pairs mirrored in the hidden joint (the CRX's
+/// geometry) has that for every target; the odd part of a degree-8
+/// trigonometric polynomial vanishing at the 8 sample pairs is zero.
+fn eliminant_is_even(poe: &Poe, table: &dhgen_kernels::tables::IkGeneralTable) -> bool {
+    let mut rng = dhgen_kernels::SplitMix64::new(0xe7e2);
+    (0..EVEN_TRIES).all(|_| {
+        let q: [f64; 6] = core::array::from_fn(|_| rng.uniform(-3.0, 3.0));
+        let m = poe.fk(&q);
+        let target: [[f64; 4]; 4] = core::array::from_fn(|i| core::array::from_fn(|j| m[(i, j)]));
+        let Some((f, _)) =
+            dhgen_kernels::raghavan_roth::ik_rr_conditioning::<StdMath>(table, &target, (1.0, 0.0))
+        else {
+            return false;
+        };
+        let big = f.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        big > 0.0
+            && big.is_finite()
+            && (1..9).all(|k| (f[k] - f[17 - k]).abs() <= EVEN_TOLERANCE * big)
+    })
 }
 
 /// Random configurations the general table is checked on: enough to tell

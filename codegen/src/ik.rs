@@ -149,6 +149,9 @@ pub enum Family {
         hidden: usize,
         /// The elimination runs on the reversed chain.
         reversed: bool,
+        /// The eliminant is even in the hidden angle (solutions in pairs
+        /// mirrored in that joint): half its windows are fitted.
+        even: bool,
     },
     /// Two joints, not a planar 2R chain (`Planar`): the tool origin placed
     /// at the target's position on the surface it reaches (the rotation is
@@ -283,11 +286,20 @@ impl Family {
                     "axes {axes} parallel, {how}: closed form by subproblems (product of exponentials), up to 8 branches"
                 );
             }
-            Family::General { hidden, reversed } => {
+            Family::General {
+                hidden,
+                reversed,
+                even,
+            } => {
                 // The hidden joint in the robot's numbering.
                 let joint = if *reversed { 6 - hidden } else { hidden + 1 };
+                let mirror = if *even {
+                    format!("; even in it, the solutions in pairs mirrored in joint {joint}")
+                } else {
+                    String::new()
+                };
                 return format!(
-                    "no three consecutive axes meeting or parallel: general 6R by Raghavan-Roth elimination (a degree-16 polynomial in the half-angle tangent of joint {joint}), every real solution (up to 16), polished by Newton's method"
+                    "no three consecutive axes meeting or parallel: general 6R by Raghavan-Roth elimination (a degree-16 polynomial in the half-angle tangent of joint {joint}{mirror}), every real solution (up to 16), polished by Newton's method"
                 );
             }
             Family::FreeJoint {
@@ -643,6 +655,7 @@ pub fn recognise_with(
                     let family = Family::General {
                         hidden: t.hidden,
                         reversed: t.chain.reversed,
+                        even: t.even,
                     };
                     (family, Solver::General(Box::new(t)))
                 })

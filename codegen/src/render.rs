@@ -584,6 +584,7 @@ fn general_table_item(t: &crate::ik::IkGeneralTable) -> TokenStream {
     let length = emit::literal(t.length);
     let hidden = proc_macro2::Literal::usize_unsuffixed(t.hidden);
     let multiply_last = t.multiply_last;
+    let even = t.even;
     quote! {
         /// This robot's constants for the general solver: its chain in
         /// product-of-exponentials form at q = 0 (lengths in units of
@@ -591,7 +592,7 @@ fn general_table_item(t: &crate::ik::IkGeneralTable) -> TokenStream {
         #allow
         pub const IK_GENERAL_TABLE: kernels::tables::IkGeneralTable = kernels::tables::IkGeneralTable {
             chain: #chain, length: #length, hidden: #hidden, multiply_last: #multiply_last,
-            left: #left,
+            even: #even, left: #left,
         };
     }
 }

@@ -177,6 +177,30 @@ const VALLEY: f64 = 1e-5;
 /// Most windows re-fitted per target.
 const MAX_VALLEYS: usize = 6;
 
+/// `cos(2 pi / 17)`: an angle within a sample step of a window's centre
+/// lies in its window.
+const COS_STEP: f64 = 0.9324722294043558;
+
+/// The samples whose windows `ik_general` re-fits, the deepest first, at
+/// most `MAX_VALLEYS`: those below `VALLEY` of the largest (a broad valley
+/// spans several, each with its window). With an even eliminant only those
+/// of the half `t_0 ..= t_8`: the other half's windows are their mirrors,
+/// whose roots are the mirrored roots.
+fn valley_windows(f: &[f64; SAMPLES], big: f64, even: bool) -> ([usize; MAX_VALLEYS], usize) {
+    let half = if even { 9 } else { SAMPLES };
+    let mut order: [usize; SAMPLES] = core::array::from_fn(|m| m);
+    order.sort_unstable_by(|&a, &b| f[a].abs().total_cmp(&f[b].abs()));
+    let mut out = [usize::MAX; MAX_VALLEYS];
+    let mut n = 0;
+    for &m in &order {
+        if m < half && f[m].abs() <= VALLEY * big && n < MAX_VALLEYS {
+            out[n] = m;
+            n += 1;
+        }
+    }
+    (out, n)
+}
+
 /// The Chebyshev nodes `cos((2j + 1) pi / 34)`, `j = 0 .. 16`.
 const NODES: [f64; 17] = [
     0.9957341762950345,
@@ -612,6 +636,11 @@ pub fn ik_general<M: Math>(
     };
     let c = &t.chain;
     // det S(t) at t_m = 2 pi m / 17, its Fourier coefficients c_k, k <= 8.
+    // All 17 samples even where the eliminant is even (f(t_{17-m}) =
+    // f(t_m)): mirrored samples make the polynomial exactly even, and a root
+    // cluster at the resolution's limit (near t = 0 or pi, where a solution
+    // meets its mirror image) then comes out less often than from samples
+    // whose rounding differs (20,000-target runs on a CRX-type arm).
     let f: [f64; SAMPLES] = sys.dets(&core::array::from_fn(unit17));
     let big = f.iter().fold(0.0f64, |m, x| m.max(x.abs()));
     if !(big > 0.0 && big.is_finite()) {
@@ -663,39 +692,53 @@ pub fn ik_general<M: Math>(
     // the window's own size, and the window's roots come from it instead.
     let mut xs = [0.0; IK_GENERAL_CANDIDATES];
     let mut nx = 0;
-    // Every sample of a valley gets its window (a broad valley spans
-    // several): at most `MAX_VALLEYS`, the deepest first.
-    let mut valleys = [usize::MAX; MAX_VALLEYS];
-    let mut nv = 0;
-    let mut order: [usize; SAMPLES] = core::array::from_fn(|m| m);
-    order.sort_unstable_by(|&a, &b| f[a].abs().total_cmp(&f[b].abs()));
-    for &m in &order {
-        if nv < MAX_VALLEYS && f[m].abs() <= VALLEY * big {
-            valleys[nv] = m;
-            nv += 1;
+    let (valleys, nv) = valley_windows(&f, big, t.even);
+    // With an even eliminant the windows lie on one half of the circle and
+    // their roots are mirrored (t -> -t); `centres` lists the windows' own
+    // angles and their mirrors, each the centre of a window's worth of roots.
+    let mut centres = [(1.0, 0.0); 2 * MAX_VALLEYS];
+    let mut nc = 0;
+    for &m in &valleys[..nv] {
+        centres[nc] = unit17(m);
+        nc += 1;
+        if t.even && m != 0 {
+            centres[nc] = unit17(SAMPLES - m);
+            nc += 1;
         }
     }
-    // x (the global variable) of the angle t_m + 2 atan(y).
-    let global_x = |m: usize, y: f64| {
+    let in_window = |th: IkTrig, (cm, sm): IkTrig| th.0 * cm + th.1 * sm > COS_STEP;
+    // The angle t_m + 2 atan(y), and x (the global variable) of an angle.
+    let window_angle = |m: usize, y: f64| {
         let d = 1.0 / (1.0 + y * y);
-        let th = ik_cmul(unit17(m), ((1.0 - y * y) * d, 2.0 * y * d));
+        ik_cmul(unit17(m), ((1.0 - y * y) * d, 2.0 * y * d))
+    };
+    let global_x = |th: IkTrig| {
         let (cp, sp) = ik_cmul(th, (centre.0, -centre.1));
         sp / (1.0 + cp)
     };
-    // The global roots outside the valleys' windows (|t - t_m| < 2 pi / 17).
-    const COS_STEP: f64 = 0.9324722294043558;
+    // The global roots outside the valleys' windows (|t - t_m| < 2 pi / 17),
+    // and with an even eliminant their mirrors too: a cluster of roots
+    // below the transform's resolution (four within 1e-3 rad of t = pi,
+    // det S there 1e-17 of its largest sample, none a valley's) may come out
+    // on one side only, its mirror image lost.
     for &x in global.as_slice() {
         if x.abs() >= 64.0 {
             continue;
         }
         let th = at(x);
-        let inside = valleys[..nv].iter().any(|&m| {
-            let (cm, sm) = unit17(m);
-            th.0 * cm + th.1 * sm > COS_STEP
-        });
-        if !inside {
-            xs[nx] = x;
-            nx += 1;
+        let mirrored = global_x((th.0, -th.1));
+        for (x, th) in [(x, th), (mirrored, (th.0, -th.1))] {
+            let inside = centres[..nc].iter().any(|&c| in_window(th, c));
+            let found = xs[..nx]
+                .iter()
+                .any(|&y| (x - y).abs() <= 1e-12 * (1.0 + x.abs()));
+            if x.abs() < 64.0 && !inside && !found && nx < xs.len() {
+                xs[nx] = x;
+                nx += 1;
+            }
+            if !t.even {
+                break;
+            }
         }
     }
     for &m in &valleys[..nv] {
@@ -725,8 +768,20 @@ pub fn ik_general<M: Math>(
             }
         }
         for &v in ik_real_roots_unit::<M, _>(&mono, true).as_slice() {
+            let th = window_angle(m, WINDOW_TAN * v);
             if nx < xs.len() {
-                xs[nx] = global_x(m, WINDOW_TAN * v);
+                xs[nx] = global_x(th);
+                nx += 1;
+            }
+            // The mirrored root, unless a window re-fitted itself holds it
+            // (an overlapping window's mirror may give it again: the
+            // candidates' check against those taken drops the repeat).
+            let mirrored = (th.0, -th.1);
+            let fitted = valleys[..nv]
+                .iter()
+                .any(|&w| in_window(mirrored, unit17(w)));
+            if t.even && m != 0 && nx < xs.len() && !fitted {
+                xs[nx] = global_x(mirrored);
                 nx += 1;
             }
         }

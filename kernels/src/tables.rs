@@ -200,6 +200,11 @@ pub struct IkGeneralTable {
     /// triple's last joint (else of its middle one) to make the 12x12
     /// matrix.
     pub multiply_last: bool,
+    /// The eliminant `det S(t)` is even in the hidden angle for every target
+    /// (`f(-t) = f(t)`, as on a CRX-type arm, whose solutions come in pairs
+    /// `q_hidden`, `-q_hidden`): half the samples and windows are computed and
+    /// the rest mirrored. Found by the code generator on random targets.
+    pub even: bool,
     /// The left side's 14 quantities of the line as functions of the
     /// triple's angles: `left[r][9 a + 3 b + c]` multiplies
     /// `f_a(t_hidden) f_b(t_middle) f_c(t_last)`, with `f = (1, cos, sin)`.

@@ -854,6 +854,7 @@ fn general_six_joint_chains_round_trip() {
             length: 1.0,
             hidden: [2, 1][arm % 2],
             multiply_last: arm % 4 >= 2,
+            even: false,
             left: ik_rr_left_table(&chain, [2, 1][arm % 2]),
         };
         for _ in 0..25 {
@@ -915,6 +916,7 @@ fn structured_determinant_is_the_whole_elimination() {
             length: 1.0,
             hidden,
             multiply_last: arm % 4 >= 2,
+            even: false,
             left: ik_rr_left_table(&chain, hidden),
         };
         for _ in 0..5 {
