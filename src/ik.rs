@@ -8,9 +8,9 @@ use std::fmt::Write as _;
 use dhgen_codegen::ik::Solver;
 use dhgen_runtime::ik::{
     IK_GENERAL_CANDIDATES, IK_GENERAL_SOLUTIONS, IkBranch, IkGeneralTable, IkSolutionSet,
-    ik_calibrated, ik_free, ik_general, ik_is_rigid, ik_pieper, ik_pieper_five, ik_pieper_position,
-    ik_pieper_position_roll, ik_planar, ik_polish_to, ik_three_parallel, ik_two_joint, ik_ur,
-    ik_wrist,
+    ik_add_mirror_images, ik_calibrated, ik_free, ik_general, ik_is_rigid, ik_pieper,
+    ik_pieper_five, ik_pieper_position, ik_pieper_position_roll, ik_planar, ik_polish_to,
+    ik_three_parallel, ik_two_joint, ik_ur, ik_wrist,
 };
 use dhgen_runtime::nalgebra::{Matrix4, Rotation3, SVector};
 use dhgen_runtime::{Robot, SplitMix64};
@@ -252,7 +252,7 @@ fn closed_form<const N: usize, R: Robot<N>>(
         Solver::General(table) => {
             let raw = ik_general(table, &limits6(), &t);
             let sols: IkSolutionSet<6, IK_GENERAL_SOLUTIONS> =
-                polish(robot, &t, revolute, Polish::Plain(&raw));
+                polish(robot, &t, revolute, Polish::General(table, &raw));
             report(&sols, revolute)
         }
         Solver::Free(table) => {
@@ -298,9 +298,13 @@ fn closed_form<const N: usize, R: Robot<N>>(
 
 /// How `polish` refines its starting points.
 enum Polish<'a> {
-    /// Newton's method on each of these six-joint solutions near the
-    /// target's (`ik_polish_to`).
-    Plain(&'a IkSolutionSet<6, IK_GENERAL_CANDIDATES>),
+    /// Newton's method on each of the general solver's candidates
+    /// (`ik_polish_to`), then the mirror images of the solutions where the
+    /// arm has a mirror symmetry (`ik_add_mirror_images`).
+    General(
+        &'a IkGeneralTable,
+        &'a IkSolutionSet<6, IK_GENERAL_CANDIDATES>,
+    ),
     /// A calibrated arm's nominal closed form (at any target), polished as
     /// the generated module does (`ik_calibrated`, with the real table's
     /// general-solver table where there is one, and whether to nudge).
@@ -341,8 +345,18 @@ fn polish<const N: usize, const C: usize, R: Robot<N>>(
             nudge,
             t,
         ),
-        Polish::Plain(raw) => {
-            ik_polish_to(fk, |q| (fk(q), jacobian(q)), &limits, &prismatic, raw, t)
+        Polish::General(table, raw) => {
+            let mut out = ik_polish_to(fk, |q| (fk(q), jacobian(q)), &limits, &prismatic, raw, t);
+            ik_add_mirror_images(
+                fk,
+                |q| (fk(q), jacobian(q)),
+                &limits,
+                &prismatic,
+                table,
+                t,
+                &mut out,
+            );
+            out
         }
     }
 }

@@ -587,9 +587,13 @@ pub fn general(poe: &Poe) -> Result<dhgen_kernels::tables::IkGeneralTable, Strin
                     hidden,
                     multiply_last,
                     even: false,
+                    mirror: None,
                     left,
                 };
                 table.even = eliminant_is_even(poe, &table);
+                if table.even {
+                    table.mirror = mirror_symmetry(poe, &table);
+                }
                 let score = general_score(poe, &table);
                 // Fewer misses, then fewer double roots, then less spread.
                 let better = |(m, d, spread): (usize, usize, f64)| {
@@ -638,6 +642,70 @@ fn eliminant_is_even(poe: &Poe, table: &dhgen_kernels::tables::IkGeneralTable) -
             && big.is_finite()
             && (1..9).all(|k| (f[k] - f[17 - k]).abs() <= EVEN_TOLERANCE * big)
     })
+}
+
+/// The arm's mirror symmetry in the hidden joint, in the solved chain's
+/// order (`IkGeneralTable::mirror`): a map `q'_j = s_j q_j + c_j` (`s_j` =
+/// +-1, `q' = -q` at the hidden joint) under which `fk` is unchanged on
+/// `EVEN_TRIES` random configurations (to 1e-6), or `None`. The offsets
+/// `c_j` are read off a solution of the general solver (on `table`, still
+/// without a mirror) whose hidden angle is the negative of a random
+/// configuration's (up to `EVEN_TRIES` of them); they hold to the solver's
+/// accuracy, and the images are polished on the arm.
+fn mirror_symmetry(
+    poe: &Poe,
+    table: &dhgen_kernels::tables::IkGeneralTable,
+) -> Option<[[f64; 2]; 6]> {
+    let reversed = table.chain.reversed;
+    // The chain's joint j is the robot's joint `robot(j)`.
+    let robot = |j: usize| if reversed { 5 - j } else { j };
+    let hidden = robot(table.hidden);
+    let mut rng = dhgen_kernels::SplitMix64::new(0x3a11);
+    let mut random = || -> [f64; 6] { core::array::from_fn(|_| rng.uniform(-3.0, 3.0)) };
+    let checks: Vec<[f64; 6]> = (0..EVEN_TRIES).map(|_| random()).collect();
+    let pose = |q: &[f64; 6]| poe.fk(q);
+    // A map read off a solution a little off (a cluster's, to 1e-7) still
+    // passes; a wrong one misses by far more.
+    let holds = |map: &[[f64; 2]; 6]| {
+        checks.iter().all(|q| {
+            let image: [f64; 6] = core::array::from_fn(|j| map[j][0] * q[j] + map[j][1]);
+            (pose(&image) - pose(q)).abs().max() < 1e-6
+        })
+    };
+    for _ in 0..EVEN_TRIES {
+        let q0 = random();
+        let m = pose(&q0);
+        let target: [[f64; 4]; 4] = core::array::from_fn(|i| core::array::from_fn(|j| m[(i, j)]));
+        let sols = dhgen_kernels::raghavan_roth::ik_general::<StdMath>(
+            table,
+            &[[f64::NEG_INFINITY, f64::INFINITY]; 6],
+            &target,
+        );
+        for s in sols.as_slice() {
+            if angle_gap(s[hidden], -q0[hidden]) > 1e-6 {
+                continue;
+            }
+            // Bit j of `signs`: joint j's sign is -1 (the hidden joint's always).
+            for signs in 0..1u32 << 6 {
+                if (signs >> hidden) & 1 == 0 {
+                    continue;
+                }
+                let map: [[f64; 2]; 6] = core::array::from_fn(|j| {
+                    let sign = if (signs >> j) & 1 == 1 { -1.0 } else { 1.0 };
+                    let offset = dhgen_kernels::solutions::ik_wrap(
+                        s[j] - sign * q0[j],
+                        f64::NEG_INFINITY,
+                        f64::INFINITY,
+                    );
+                    [sign, offset]
+                });
+                if holds(&map) {
+                    return Some(core::array::from_fn(|j| map[robot(j)]));
+                }
+            }
+        }
+    }
+    None
 }
 
 /// Random configurations the general table is checked on: enough to tell

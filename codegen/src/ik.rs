@@ -152,6 +152,10 @@ pub enum Family {
         /// The eliminant is even in the hidden angle (solutions in pairs
         /// mirrored in that joint): half its windows are fitted.
         even: bool,
+        /// The arm's mirror symmetry was found: the roots of one half of
+        /// the hidden angle's circle are solved, each solution brings its
+        /// image.
+        mirror: bool,
     },
     /// Two joints, not a planar 2R chain (`Planar`): the tool origin placed
     /// at the target's position on the surface it reaches (the rotation is
@@ -290,13 +294,16 @@ impl Family {
                 hidden,
                 reversed,
                 even,
+                mirror,
             } => {
                 // The hidden joint in the robot's numbering.
                 let joint = if *reversed { 6 - hidden } else { hidden + 1 };
-                let mirror = if *even {
-                    format!("; even in it, the solutions in pairs mirrored in joint {joint}")
-                } else {
-                    String::new()
+                let mirror = match (even, mirror) {
+                    (true, true) => format!(
+                        "; even in it, the solutions in mirrored pairs (joint {joint} negated): half of them solved, each bringing its image"
+                    ),
+                    (true, false) => format!("; even in joint {joint}"),
+                    _ => String::new(),
                 };
                 return format!(
                     "no three consecutive axes meeting or parallel: general 6R by Raghavan-Roth elimination (a degree-16 polynomial in the half-angle tangent of joint {joint}{mirror}), every real solution (up to 16), polished by Newton's method"
@@ -656,6 +663,7 @@ pub fn recognise_with(
                         hidden: t.hidden,
                         reversed: t.chain.reversed,
                         even: t.even,
+                        mirror: t.mirror.is_some(),
                     };
                     (family, Solver::General(Box::new(t)))
                 })

@@ -585,6 +585,13 @@ fn general_table_item(t: &crate::ik::IkGeneralTable) -> TokenStream {
     let hidden = proc_macro2::Literal::usize_unsuffixed(t.hidden);
     let multiply_last = t.multiply_last;
     let even = t.even;
+    let mirror = match &t.mirror {
+        Some(m) => {
+            let m = rows(m);
+            quote!(Some(#m))
+        }
+        None => quote!(None),
+    };
     quote! {
         /// This robot's constants for the general solver: its chain in
         /// product-of-exponentials form at q = 0 (lengths in units of
@@ -592,7 +599,7 @@ fn general_table_item(t: &crate::ik::IkGeneralTable) -> TokenStream {
         #allow
         pub const IK_GENERAL_TABLE: kernels::tables::IkGeneralTable = kernels::tables::IkGeneralTable {
             chain: #chain, length: #length, hidden: #hidden, multiply_last: #multiply_last,
-            even: #even, left: #left,
+            even: #even, mirror: #mirror, left: #left,
         };
     }
 }
@@ -617,12 +624,15 @@ fn general_items(t: &crate::ik::IkGeneralTable) -> TokenStream {
         /// Inverse kinematics of this general six-joint arm: every real
         /// solution (up to 16) of `ik_unpolished`, polished by Newton's method
         /// on `fk` and `fk_jacobian` (see `dhgen_kernels::polish::ik_polish`); a
-        /// root that does not converge is dropped.
+        /// root that does not converge is dropped. On an arm with a mirror
+        /// symmetry (`IK_GENERAL_TABLE.mirror`) each solution's image is added.
         #[doc = ""]
         #[doc = #IK_NON_FINITE]
         #[must_use]
         pub fn ik(target: &[[f64; 4]; 4]) -> IkSolutions {
-            kernels::polish::ik_polish_to(fk, fk_jacobian, &LIMITS, &PRISMATIC, &ik_unpolished(target), target)
+            let mut out = kernels::polish::ik_polish_to(fk, fk_jacobian, &LIMITS, &PRISMATIC, &ik_unpolished(target), target);
+            kernels::raghavan_roth::ik_add_mirror_images(fk, fk_jacobian, &LIMITS, &PRISMATIC, &IK_GENERAL_TABLE, target, &mut out);
+            out
         }
     }
 }

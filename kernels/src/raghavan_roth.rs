@@ -41,9 +41,10 @@ use super::dense::{
 };
 use super::math::Math;
 use super::numeric_ik::ik_is_rigid;
+use super::polish::ik_polish_to;
 use super::polynomial::{ik_real_roots_line, ik_real_roots_unit};
 use super::rotations::{IkAngles, ik_apply, ik_chain_target};
-use super::solutions::{IK_SAME, IkSolutionSet};
+use super::solutions::{IK_SAME, IkSolutionSet, ik_wrap};
 use super::subproblems::{
     IkTrig, IkV3, ik_cmul, ik_cross, ik_dot, ik_rot, ik_rot_t, ik_sp1_scaled, ik_sub, ik_unit,
 };
@@ -176,6 +177,13 @@ const VALLEY: f64 = 1e-5;
 
 /// Most windows re-fitted per target.
 const MAX_VALLEYS: usize = 6;
+
+/// How far below `sin t = 0` (the hidden angle's sine) the roots are kept
+/// on an arm with a mirror symmetry (`IkGeneralTable::mirror`): about 9
+/// degrees, where a root and its mirror image lie within 17 degrees of each
+/// other at `t = 0` or `pi` and either may be the one found (a pair at
+/// +-0.063 rad was found on the negative side only).
+const MIRROR_MARGIN: f64 = 0.15;
 
 /// `cos(2 pi / 17)`: an angle within a sample step of a window's centre
 /// lies in its window.
@@ -707,6 +715,11 @@ pub fn ik_general<M: Math>(
         }
     }
     let in_window = |th: IkTrig, (cm, sm): IkTrig| th.0 * cm + th.1 * sm > COS_STEP;
+    // With the arm's mirror symmetry the roots of the half sin t >= 0 are
+    // enough (each solution's mirror image has the hidden angle -t), with a
+    // margin of `MIRROR_MARGIN` below it, where a root and its mirror image
+    // are close and either may be the one found.
+    let kept_half = |th: IkTrig| t.mirror.is_none() || th.1 >= -MIRROR_MARGIN;
     // The angle t_m + 2 atan(y), and x (the global variable) of an angle.
     let window_angle = |m: usize, y: f64| {
         let d = 1.0 / (1.0 + y * y);
@@ -726,6 +739,9 @@ pub fn ik_general<M: Math>(
             continue;
         }
         let th = at(x);
+        if !kept_half(th) {
+            continue;
+        }
         let mirrored = global_x((th.0, -th.1));
         for (x, th) in [(x, th), (mirrored, (th.0, -th.1))] {
             let inside = centres[..nc].iter().any(|&c| in_window(th, c));
@@ -736,7 +752,7 @@ pub fn ik_general<M: Math>(
                 xs[nx] = x;
                 nx += 1;
             }
-            if !t.even {
+            if !t.even || t.mirror.is_some() {
                 break;
             }
         }
@@ -769,6 +785,9 @@ pub fn ik_general<M: Math>(
         }
         for &v in ik_real_roots_unit::<M, _>(&mono, true).as_slice() {
             let th = window_angle(m, WINDOW_TAN * v);
+            if !kept_half(th) {
+                continue;
+            }
             if nx < xs.len() {
                 xs[nx] = global_x(th);
                 nx += 1;
@@ -780,7 +799,7 @@ pub fn ik_general<M: Math>(
             let fitted = valleys[..nv]
                 .iter()
                 .any(|&w| in_window(mirrored, unit17(w)));
-            if t.even && m != 0 && nx < xs.len() && !fitted {
+            if t.even && t.mirror.is_none() && m != 0 && nx < xs.len() && !fitted {
                 xs[nx] = global_x(mirrored);
                 nx += 1;
             }
@@ -806,13 +825,7 @@ pub fn ik_general<M: Math>(
             }
             let atan = angles.solve::<M>();
             let q: [f64; 6] = core::array::from_fn(|j| atan[j]);
-            let repeat = taken[..nt].iter().any(|s| {
-                s.iter().zip(&q).all(|(a, b)| {
-                    let d = (a - b).abs();
-                    d < 1e-6 || (d - 2.0 * core::f64::consts::PI).abs() < 1e-6
-                })
-            });
-            if repeat || nt == IK_GENERAL_CANDIDATES {
+            if repeats(&taken[..nt], &q) || nt == IK_GENERAL_CANDIDATES {
                 continue;
             }
             taken[nt] = q;
@@ -820,7 +833,92 @@ pub fn ik_general<M: Math>(
             out.push_chain(q, c.reversed, None, limits, None, IK_SAME);
         }
     }
+    // The mirror images of the candidates, the same poses, after every root
+    // has had its candidates (a cluster's images must not crowd out a root
+    // of its own); repeats left out as above.
+    if let Some(map) = &t.mirror {
+        // The candidates of the roots (the images added after them are not
+        // mirrored again).
+        let roots = nt;
+        for k in 0..roots {
+            let image: [f64; 6] = core::array::from_fn(|j| {
+                ik_wrap(
+                    map[j][0] * taken[k][j] + map[j][1],
+                    f64::NEG_INFINITY,
+                    f64::INFINITY,
+                )
+            });
+            if nt < IK_GENERAL_CANDIDATES && !repeats(&taken[..nt], &image) {
+                taken[nt] = image;
+                nt += 1;
+                out.push_chain(image, c.reversed, None, limits, None, IK_SAME);
+            }
+        }
+    }
     out
+}
+
+/// A mirror image closer than this (rad, every joint) to a solution is that
+/// solution.
+const IK_IMAGE_SAME: f64 = 1e-6;
+
+/// The mirror images of the solutions of `out` added to it, where the arm
+/// has a mirror symmetry (`IkGeneralTable::mirror`; else nothing changes):
+/// each image not held already, polished by Newton's method on `fk` and
+/// `fk_jacobian` (`ik_polish_to`; the map's offsets hold to the generator's
+/// solver accuracy) and merged. After the polish of `ik_general`'s
+/// candidates this completes a set whose candidates ran out before every
+/// image had its place, or whose root on one side of a cluster was lost.
+pub fn ik_add_mirror_images<const MO: usize>(
+    fk: impl Fn(&[f64; 6]) -> [[f64; 4]; 4],
+    fk_jacobian: impl Fn(&[f64; 6]) -> ([[f64; 4]; 4], [[f64; 6]; 6]),
+    limits: &[[f64; 2]; 6],
+    prismatic: &[bool; 6],
+    t: &IkGeneralTable,
+    target: &[[f64; 4]; 4],
+    out: &mut IkSolutionSet<6, MO>,
+) {
+    let Some(map) = &t.mirror else {
+        return;
+    };
+    // The table's joint j is the robot's joint 5 - j on a reversed chain.
+    let of_robot = |i: usize| map[if t.chain.reversed { 5 - i } else { i }];
+    let mut images: IkSolutionSet<6, MO> = IkSolutionSet::empty();
+    for q in out.as_slice() {
+        let image: [f64; 6] = core::array::from_fn(|i| {
+            let [sign, offset] = of_robot(i);
+            sign * q[i] + offset
+        });
+        // An image within `IK_IMAGE_SAME` of a solution held is that one
+        // (near a singular configuration, where the polish stops anywhere
+        // within its tolerance, the two polished would differ by 1e-8).
+        if !out.contains_near(&image, IK_IMAGE_SAME) {
+            images.push_unless_near(image, None, 0.0, true, IK_IMAGE_SAME);
+        }
+    }
+    let polished: IkSolutionSet<6, MO> =
+        ik_polish_to(fk, fk_jacobian, limits, prismatic, &images, target);
+    for k in 0..polished.len() {
+        out.push_unless_near(
+            polished.as_slice()[k],
+            None,
+            0.0,
+            polished.is_within_limits(k),
+            IK_IMAGE_SAME,
+        );
+    }
+}
+
+/// Whether `q` is within 1e-6 (every joint, angles also a whole turn apart)
+/// of one of `taken`.
+#[inline(always)]
+fn repeats(taken: &[[f64; 6]], q: &[f64; 6]) -> bool {
+    taken.iter().any(|s| {
+        s.iter().zip(q).all(|(a, b)| {
+            let d = (a - b).abs();
+            d < 1e-6 || (d - 2.0 * core::f64::consts::PI).abs() < 1e-6
+        })
+    })
 }
 
 /// The root `x0` of the polynomial refined on `det S` itself. The

@@ -152,10 +152,13 @@ impl<const N: usize, const M: usize> IkSolutionSet<N, M> {
             .any(|s| s.iter().zip(q).all(|(a, b)| same(*a, *b)))
     }
 
-    /// Adds a solution unless an equal one (`contains`) is there: branches
-    /// that meet at a boundary are merged.
+    /// Adds a solution unless an equal one (within `IK_SAME`) is there:
+    /// branches that meet at a boundary are merged. `roll` is the five-joint
+    /// solvers' roll error (0 elsewhere), `within` whether `q` is within the
+    /// joint limits. A full set, or a `q` not finite, is left as it is. (For
+    /// a caller's own starting points of `polish::ik_polish_to`, say.)
     #[inline]
-    pub(crate) fn push(&mut self, q: [f64; N], branch: Option<IkBranch>, roll: f64, within: bool) {
+    pub fn push(&mut self, q: [f64; N], branch: Option<IkBranch>, roll: f64, within: bool) {
         self.push_unless_near(q, branch, roll, within, IK_SAME);
     }
 

@@ -855,6 +855,7 @@ fn general_six_joint_chains_round_trip() {
             hidden: [2, 1][arm % 2],
             multiply_last: arm % 4 >= 2,
             even: false,
+            mirror: None,
             left: ik_rr_left_table(&chain, [2, 1][arm % 2]),
         };
         for _ in 0..25 {
@@ -917,6 +918,7 @@ fn structured_determinant_is_the_whole_elimination() {
             hidden,
             multiply_last: arm % 4 >= 2,
             even: false,
+            mirror: None,
             left: ik_rr_left_table(&chain, hidden),
         };
         for _ in 0..5 {
