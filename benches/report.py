@@ -393,7 +393,8 @@ def render():
                 "target, beside the one target of the tables above: the average over targets of",
                 "every kind. The calibrated arm runs the general solver as well where its nominal",
                 "set is in doubt (near the nominal structure's singularities), which the one",
-                "target above is not:", "",
+                "target above is not; the general solver re-fits its determinant in windows",
+                "where it has valleys (on many of jaco2's and crx_type's targets):", "",
                 "| robot | dhgen, 256 targets (per target) | dhgen, the one target above |",
                 "|---|---|---|"]
         for i in rnd:

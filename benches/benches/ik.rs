@@ -347,7 +347,8 @@ fn general(c: &mut Criterion) {
 /// each target: the average over targets of every kind, for the solvers
 /// whose cost depends on the target (the calibrated arm runs the general
 /// solver too where its nominal set is in doubt, near the nominal
-/// structure's singularities; the quartic splits find 0 to 4 roots).
+/// structure's singularities; the quartic splits find 0 to 4 roots; the
+/// general solver's cost grows with the valleys of its determinant).
 fn random_targets(c: &mut Criterion) {
     let mut g = c.benchmark_group("ik/random_targets_256");
     macro_rules! bench_targets {
@@ -372,6 +373,8 @@ fn random_targets(c: &mut Criterion) {
     bench_targets!(wrist_general6);
     bench_targets!(ur10e_calibrated);
     bench_targets!(general6r);
+    bench_targets!(jaco2);
+    bench_targets!(crx_type);
     g.finish();
 }
 
