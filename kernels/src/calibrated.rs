@@ -19,7 +19,7 @@
 use super::math::Math;
 use super::polish::ik_polish_deflating;
 use super::raghavan_roth::ik_general;
-use super::solutions::IkSolutionSet;
+use super::solutions::{IkSolutionSet, ik_near};
 use super::tables::IkGeneralTable;
 
 /// Solutions of the general solver closer than this (rad or m, every joint)
@@ -140,7 +140,7 @@ fn ik_add_polished<const MC: usize, const MO: usize>(
     let mut fresh: IkSolutionSet<6, MC> = IkSolutionSet::empty();
     for k in 0..candidates.len() {
         let q = candidates.as_slice()[k];
-        if !ik_within(out, &q, skip, prismatic) {
+        if !ik_near(out.as_slice(), &q, skip, &prismatic.map(|p| !p)) {
             fresh.push(q, candidates.branch(k), 0.0, candidates.is_within_limits(k));
         }
     }
@@ -148,25 +148,13 @@ fn ik_add_polished<const MC: usize, const MO: usize>(
         ik_polish_deflating(fk, fk_jacobian, limits, prismatic, &fresh, target, false);
     for k in 0..more.len() {
         let q = more.as_slice()[k];
-        if !ik_within(out, &q, IK_CALIBRATED_SAME, prismatic) {
+        if !ik_near(
+            out.as_slice(),
+            &q,
+            IK_CALIBRATED_SAME,
+            &prismatic.map(|p| !p),
+        ) {
             out.push(q, more.branch(k), 0.0, more.is_within_limits(k));
         }
     }
-}
-
-/// Whether `out` holds a solution within `tol` of `q` in every joint (angles
-/// also a whole turn apart).
-#[inline(always)]
-fn ik_within<const MO: usize>(
-    out: &IkSolutionSet<6, MO>,
-    q: &[f64; 6],
-    tol: f64,
-    prismatic: &[bool; 6],
-) -> bool {
-    out.as_slice().iter().any(|s| {
-        (0..6).all(|j| {
-            let d = (s[j] - q[j]).abs();
-            d < tol || (!prismatic[j] && (d - 2.0 * core::f64::consts::PI).abs() < tol)
-        })
-    })
 }

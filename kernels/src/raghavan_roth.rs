@@ -44,7 +44,7 @@ use super::numeric_ik::ik_is_rigid;
 use super::polish::ik_polish_to;
 use super::polynomial::{ik_real_roots_line, ik_real_roots_unit};
 use super::rotations::{IkAngles, ik_apply, ik_chain_target};
-use super::solutions::{IK_SAME, IkSolutionSet, ik_wrap};
+use super::solutions::{IK_SAME, IkSolutionSet, ik_near, ik_wrap};
 use super::subproblems::{
     IkTrig, IkV3, ik_cmul, ik_cross, ik_dot, ik_rot, ik_rot_t, ik_sp1_scaled, ik_sub, ik_unit,
 };
@@ -825,7 +825,7 @@ pub fn ik_general<M: Math>(
             }
             let atan = angles.solve::<M>();
             let q: [f64; 6] = core::array::from_fn(|j| atan[j]);
-            if repeats(&taken[..nt], &q) || nt == IK_GENERAL_CANDIDATES {
+            if ik_near(&taken[..nt], &q, IK_REPEAT, &[true; 6]) || nt == IK_GENERAL_CANDIDATES {
                 continue;
             }
             taken[nt] = q;
@@ -848,7 +848,7 @@ pub fn ik_general<M: Math>(
                     f64::INFINITY,
                 )
             });
-            if nt < IK_GENERAL_CANDIDATES && !repeats(&taken[..nt], &image) {
+            if nt < IK_GENERAL_CANDIDATES && !ik_near(&taken[..nt], &image, IK_REPEAT, &[true; 6]) {
                 taken[nt] = image;
                 nt += 1;
                 out.push_chain(image, c.reversed, None, limits, None, IK_SAME);
@@ -857,6 +857,10 @@ pub fn ik_general<M: Math>(
     }
     out
 }
+
+/// Candidates closer than this (rad, every joint) to one taken repeat it
+/// and are left out before the polish.
+const IK_REPEAT: f64 = 1e-6;
 
 /// A mirror image closer than this (rad, every joint) to a solution is that
 /// solution.
@@ -907,18 +911,6 @@ pub fn ik_add_mirror_images<const MO: usize>(
             IK_IMAGE_SAME,
         );
     }
-}
-
-/// Whether `q` is within 1e-6 (every joint, angles also a whole turn apart)
-/// of one of `taken`.
-#[inline(always)]
-fn repeats(taken: &[[f64; 6]], q: &[f64; 6]) -> bool {
-    taken.iter().any(|s| {
-        s.iter().zip(q).all(|(a, b)| {
-            let d = (a - b).abs();
-            d < 1e-6 || (d - 2.0 * core::f64::consts::PI).abs() < 1e-6
-        })
-    })
 }
 
 /// The root `x0` of the polynomial refined on `det S` itself. The

@@ -141,15 +141,7 @@ impl<const N: usize, const M: usize> IkSolutionSet<N, M> {
     /// to one turn) is there.
     #[inline]
     pub(crate) fn contains_near(&self, q: &[f64; N], tol: f64) -> bool {
-        // Equal up to whole turns too: -pi and pi are one angle when both
-        // lie within the limits.
-        let same = |a: f64, b: f64| {
-            let d = (a - b).abs();
-            d < tol || (d - 2.0 * core::f64::consts::PI).abs() < tol
-        };
-        self.q[..self.len]
-            .iter()
-            .any(|s| s.iter().zip(q).all(|(a, b)| same(*a, *b)))
+        ik_near(&self.q[..self.len], q, tol, &[true; N])
     }
 
     /// Adds a solution unless an equal one (within `IK_SAME`) is there:
@@ -216,6 +208,24 @@ impl<const M: usize> IkSolutionSet<6, M> {
         }
         self.push_unless_near(out, branch, 0.0, within, same);
     }
+}
+
+/// Whether one of `held` is within `tol` of `q` in every joint, the joints
+/// flagged in `turns` (the revolute ones) also when a whole turn apart:
+/// -pi and pi are one angle when both lie within the limits.
+#[inline]
+pub(crate) fn ik_near<const N: usize>(
+    held: &[[f64; N]],
+    q: &[f64; N],
+    tol: f64,
+    turns: &[bool; N],
+) -> bool {
+    held.iter().any(|s| {
+        (0..N).all(|j| {
+            let d = (s[j] - q[j]).abs();
+            d < tol || (turns[j] && (d - 2.0 * core::f64::consts::PI).abs() < tol)
+        })
+    })
 }
 
 /// `t` moved by whole turns. Finite limits: into `[lo, hi]` where that is
