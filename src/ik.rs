@@ -8,9 +8,9 @@ use std::fmt::Write as _;
 use dhgen_codegen::ik::Solver;
 use dhgen_runtime::ik::{
     IK_GENERAL_CANDIDATES, IK_GENERAL_SOLUTIONS, IkBranch, IkGeneralTable, IkSolutionSet,
-    ik_add_mirror_images, ik_calibrated, ik_free, ik_general, ik_is_rigid, ik_pieper,
-    ik_pieper_five, ik_pieper_position, ik_pieper_position_roll, ik_planar, ik_polish_to,
-    ik_three_parallel, ik_two_joint, ik_ur, ik_wrist,
+    ik_calibrated, ik_free, ik_general, ik_general_polish, ik_is_rigid, ik_pieper, ik_pieper_five,
+    ik_pieper_position, ik_pieper_position_roll, ik_planar, ik_three_parallel, ik_two_joint, ik_ur,
+    ik_wrist,
 };
 use dhgen_runtime::nalgebra::{Matrix4, Rotation3, SVector};
 use dhgen_runtime::{Robot, SplitMix64};
@@ -298,9 +298,9 @@ fn closed_form<const N: usize, R: Robot<N>>(
 
 /// How `polish` refines its starting points.
 enum Polish<'a> {
-    /// Newton's method on each of the general solver's candidates
-    /// (`ik_polish_to`), then the mirror images of the solutions where the
-    /// arm has a mirror symmetry (`ik_add_mirror_images`).
+    /// Newton's method on each of the general solver's candidates, then the
+    /// mirror images of the solutions where the arm has a mirror symmetry
+    /// (`ik_general_polish`).
     General(
         &'a IkGeneralTable,
         &'a IkSolutionSet<6, IK_GENERAL_CANDIDATES>,
@@ -345,19 +345,15 @@ fn polish<const N: usize, const C: usize, R: Robot<N>>(
             nudge,
             t,
         ),
-        Polish::General(table, raw) => {
-            let mut out = ik_polish_to(fk, |q| (fk(q), jacobian(q)), &limits, &prismatic, raw, t);
-            ik_add_mirror_images(
-                fk,
-                |q| (fk(q), jacobian(q)),
-                &limits,
-                &prismatic,
-                table,
-                t,
-                &mut out,
-            );
-            out
-        }
+        Polish::General(table, raw) => ik_general_polish(
+            fk,
+            |q| (fk(q), jacobian(q)),
+            &limits,
+            &prismatic,
+            table,
+            raw,
+            t,
+        ),
     }
 }
 

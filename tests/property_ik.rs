@@ -12,9 +12,9 @@ use dhgen_codegen::description::{Actuator, Convention, DhRow, Joint, JointKind, 
 use dhgen_codegen::ik::{Family, Solver, recognise};
 use dhgen_runtime::DhChain;
 use dhgen_runtime::ik::{
-    IK_GENERAL_SOLUTIONS, IkSolutionSet, ik_add_mirror_images, ik_calibrated, ik_free, ik_general,
+    IK_GENERAL_SOLUTIONS, IkSolutionSet, ik_calibrated, ik_free, ik_general, ik_general_polish,
     ik_pieper, ik_pieper_five, ik_pieper_position, ik_pieper_position_roll, ik_planar,
-    ik_polish_to, ik_three_parallel, ik_two_joint, ik_ur, ik_wrist,
+    ik_three_parallel, ik_two_joint, ik_ur, ik_wrist,
 };
 use dhgen_runtime::nalgebra::SVector;
 use proptest::prelude::*;
@@ -932,24 +932,16 @@ fn general_round_trip(r: &Robot, qs: &[Vec<f64>]) -> Result<(), String> {
             return None;
         };
         let raw = ik_general(table, &FREE, target);
-        let mut sols: IkSolutionSet<6, IK_GENERAL_SOLUTIONS> = ik_polish_to(
-            fk,
-            |q| (fk(q), jacobian(q)),
-            &FREE,
-            &[false; 6],
-            &raw,
-            target,
-        );
-        // The mirror images (an arm with a mirror symmetry), each on the
+        // With the mirror images (an arm with a mirror symmetry), each on the
         // target as the round trip checks.
-        ik_add_mirror_images(
+        let sols: IkSolutionSet<6, IK_GENERAL_SOLUTIONS> = ik_general_polish(
             fk,
             |q| (fk(q), jacobian(q)),
             &FREE,
             &[false; 6],
             table,
+            &raw,
             target,
-            &mut sols,
         );
         Some(sols.as_slice().to_vec())
     })
@@ -1015,9 +1007,10 @@ proptest! {
         let (fk, jacobian) = (reference_fk(&chain), reference_jacobian(&chain));
         let q0: [f64; 6] = std::array::from_fn(|i| qs[0][i]);
         let target = fk(&q0);
-        let mut one: IkSolutionSet<6, IK_GENERAL_SOLUTIONS> = IkSolutionSet::empty();
-        one.push(q0, None, 0.0, true);
-        ik_add_mirror_images(&fk, |q| (fk(q), jacobian(q)), &FREE, &[false; 6], table, &target, &mut one);
+        let mut seed: IkSolutionSet<6, IK_GENERAL_SOLUTIONS> = IkSolutionSet::empty();
+        seed.push(q0, None, 0.0, true);
+        let one: IkSolutionSet<6, IK_GENERAL_SOLUTIONS> =
+            ik_general_polish(&fk, |q| (fk(q), jacobian(q)), &FREE, &[false; 6], table, &seed, &target);
         prop_assert_eq!(one.len(), 2, "q0 {:?}", q0);
         let image = one.as_slice()[1];
         let err = (0..3).flat_map(|i| (0..4).map(move |j| (i, j)))

@@ -630,8 +630,7 @@ fn eliminant_is_even(poe: &Poe, table: &dhgen_kernels::tables::IkGeneralTable) -
     let mut rng = dhgen_kernels::SplitMix64::new(0xe7e2);
     (0..EVEN_TRIES).all(|_| {
         let q: [f64; 6] = core::array::from_fn(|_| rng.uniform(-3.0, 3.0));
-        let m = poe.fk(&q);
-        let target: [[f64; 4]; 4] = core::array::from_fn(|i| core::array::from_fn(|j| m[(i, j)]));
+        let target = poe.pose(&q);
         let Some((f, _)) =
             dhgen_kernels::raghavan_roth::ik_rr_conditioning::<StdMath>(table, &target, (1.0, 0.0))
         else {
@@ -663,19 +662,17 @@ fn mirror_symmetry(
     let mut rng = dhgen_kernels::SplitMix64::new(0x3a11);
     let mut random = || -> [f64; 6] { core::array::from_fn(|_| rng.uniform(-3.0, 3.0)) };
     let checks: Vec<[f64; 6]> = (0..EVEN_TRIES).map(|_| random()).collect();
-    let pose = |q: &[f64; 6]| poe.fk(q);
     // A map read off a solution a little off (a cluster's, to 1e-7) still
     // passes; a wrong one misses by far more.
     let holds = |map: &[[f64; 2]; 6]| {
         checks.iter().all(|q| {
             let image: [f64; 6] = core::array::from_fn(|j| map[j][0] * q[j] + map[j][1]);
-            (pose(&image) - pose(q)).abs().max() < 1e-6
+            (poe.fk(&image) - poe.fk(q)).abs().max() < 1e-6
         })
     };
     for _ in 0..EVEN_TRIES {
         let q0 = random();
-        let m = pose(&q0);
-        let target: [[f64; 4]; 4] = core::array::from_fn(|i| core::array::from_fn(|j| m[(i, j)]));
+        let target = poe.pose(&q0);
         let sols = dhgen_kernels::raghavan_roth::ik_general::<StdMath>(
             table,
             &[[f64::NEG_INFINITY, f64::INFINITY]; 6],
@@ -735,8 +732,7 @@ fn general_score(poe: &Poe, table: &dhgen_kernels::tables::IkGeneralTable) -> (u
     };
     for k in 0..GENERAL_TRIES {
         let q: [f64; 6] = core::array::from_fn(|_| rng.uniform(-3.0, 3.0));
-        let m = poe.fk(&q);
-        let target: [[f64; 4]; 4] = core::array::from_fn(|i| core::array::from_fn(|j| m[(i, j)]));
+        let target = poe.pose(&q);
         let sols = dhgen_kernels::raghavan_roth::ik_general::<StdMath>(
             table,
             &[[f64::NEG_INFINITY, f64::INFINITY]; 6],

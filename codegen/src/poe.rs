@@ -110,6 +110,12 @@ impl Poe {
         t * self.tool
     }
 
+    /// `fk` as the kernels take a target: a row-major 4x4 array.
+    pub fn pose(&self, q: &[f64]) -> [[f64; 4]; 4] {
+        let m = self.fk(q);
+        core::array::from_fn(|i| core::array::from_fn(|j| m[(i, j)]))
+    }
+
     /// Number of joints.
     pub fn dof(&self) -> usize {
         self.h.len()

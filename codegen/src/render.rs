@@ -623,16 +623,14 @@ fn general_items(t: &crate::ik::IkGeneralTable) -> TokenStream {
         }
         /// Inverse kinematics of this general six-joint arm: every real
         /// solution (up to 16) of `ik_unpolished`, polished by Newton's method
-        /// on `fk` and `fk_jacobian` (see `dhgen_kernels::polish::ik_polish`); a
+        /// on `fk` and `fk_jacobian` (see `dhgen_kernels::raghavan_roth::ik_general_polish`); a
         /// root that does not converge is dropped. On an arm with a mirror
         /// symmetry (`IK_GENERAL_TABLE.mirror`) each solution's image is added.
         #[doc = ""]
         #[doc = #IK_NON_FINITE]
         #[must_use]
         pub fn ik(target: &[[f64; 4]; 4]) -> IkSolutions {
-            let mut out = kernels::polish::ik_polish_to(fk, fk_jacobian, &LIMITS, &PRISMATIC, &ik_unpolished(target), target);
-            kernels::raghavan_roth::ik_add_mirror_images(fk, fk_jacobian, &LIMITS, &PRISMATIC, &IK_GENERAL_TABLE, target, &mut out);
-            out
+            kernels::raghavan_roth::ik_general_polish(fk, fk_jacobian, &LIMITS, &PRISMATIC, &IK_GENERAL_TABLE, &ik_unpolished(target), target)
         }
     }
 }

@@ -441,10 +441,9 @@ impl IkRrSystem {
     /// three monomials by back-substitution on the pivot rows. About half the
     /// operations of `ik_null_vector` on the whole 12 x 12 matrix; the whole
     /// matrix is used where a pivot of the first three columns vanishes.
-    #[allow(clippy::needless_range_loop)]
-    // index loops over small fixed matrices
     // Out of line, as `dets`: its few calls per target cost nothing
     // measurable, its body inlined at each of them cost rustc seconds.
+    #[allow(clippy::needless_range_loop)] // index loops over small fixed matrices
     #[inline(never)]
     pub(crate) fn null_vector(&self, th: IkTrig) -> Option<([f64; 12], f64)> {
         let e = self.equations(th);
@@ -734,26 +733,27 @@ pub fn ik_general<M: Math>(
     // below the transform's resolution (four within 1e-3 rad of t = pi,
     // det S there 1e-17 of its largest sample, none a valley's) may come out
     // on one side only, its mirror image lost.
+    let mirror_roots = t.even && t.mirror.is_none();
     for &x in global.as_slice() {
         if x.abs() >= 64.0 {
             continue;
         }
         let th = at(x);
-        if !kept_half(th) {
+        if !kept_half(th) || centres[..nc].iter().any(|&c| in_window(th, c)) {
             continue;
         }
-        let mirrored = global_x((th.0, -th.1));
-        for (x, th) in [(x, th), (mirrored, (th.0, -th.1))] {
-            let inside = centres[..nc].iter().any(|&c| in_window(th, c));
-            let found = xs[..nx]
-                .iter()
-                .any(|&y| (x - y).abs() <= 1e-12 * (1.0 + x.abs()));
-            if x.abs() < 64.0 && !inside && !found && nx < xs.len() {
-                xs[nx] = x;
+        if nx < xs.len() {
+            xs[nx] = x;
+            nx += 1;
+        }
+        if mirror_roots {
+            // A root at 0 or pi is its own mirror image.
+            let (mx, mth) = (global_x((th.0, -th.1)), (th.0, -th.1));
+            let own = (mx - x).abs() <= 1e-12 * (1.0 + x.abs());
+            let inside = centres[..nc].iter().any(|&c| in_window(mth, c));
+            if mx.abs() < 64.0 && !own && !inside && nx < xs.len() {
+                xs[nx] = mx;
                 nx += 1;
-            }
-            if !t.even || t.mirror.is_some() {
-                break;
             }
         }
     }
@@ -799,7 +799,7 @@ pub fn ik_general<M: Math>(
             let fitted = valleys[..nv]
                 .iter()
                 .any(|&w| in_window(mirrored, unit17(w)));
-            if t.even && t.mirror.is_none() && m != 0 && nx < xs.len() && !fitted {
+            if mirror_roots && m != 0 && nx < xs.len() && !fitted {
                 xs[nx] = global_x(mirrored);
                 nx += 1;
             }
@@ -841,13 +841,7 @@ pub fn ik_general<M: Math>(
         // mirrored again).
         let roots = nt;
         for k in 0..roots {
-            let image: [f64; 6] = core::array::from_fn(|j| {
-                ik_wrap(
-                    map[j][0] * taken[k][j] + map[j][1],
-                    f64::NEG_INFINITY,
-                    f64::INFINITY,
-                )
-            });
+            let image = mirror_image(map, &taken[k], false);
             if nt < IK_GENERAL_CANDIDATES && !ik_near(&taken[..nt], &image, IK_REPEAT, &[true; 6]) {
                 taken[nt] = image;
                 nt += 1;
@@ -866,33 +860,41 @@ const IK_REPEAT: f64 = 1e-6;
 /// solution.
 const IK_IMAGE_SAME: f64 = 1e-6;
 
-/// The mirror images of the solutions of `out` added to it, where the arm
-/// has a mirror symmetry (`IkGeneralTable::mirror`; else nothing changes):
-/// each image not held already, polished by Newton's method on `fk` and
-/// `fk_jacobian` (`ik_polish_to`; the map's offsets hold to the generator's
-/// solver accuracy) and merged. After the polish of `ik_general`'s
-/// candidates this completes a set whose candidates ran out before every
+/// `q`'s mirror image under `map` (`IkGeneralTable::mirror`, chain order),
+/// angles in `[-pi, pi]`; `q` in the robot's order where `reversed` (the
+/// chain's joint j is then the robot's joint 5 - j).
+#[inline(always)]
+fn mirror_image(map: &[[f64; 2]; 6], q: &[f64; 6], reversed: bool) -> [f64; 6] {
+    core::array::from_fn(|i| {
+        let [sign, offset] = map[if reversed { 5 - i } else { i }];
+        ik_wrap(sign * q[i] + offset, f64::NEG_INFINITY, f64::INFINITY)
+    })
+}
+
+/// Every solution of the general arm of table `t` from `ik_general`'s
+/// candidates `raw`: each polished by Newton's method on `fk` and
+/// `fk_jacobian` (`ik_polish_to`), and where the arm has a mirror symmetry
+/// (`IkGeneralTable::mirror`) the image of every solution not held already
+/// polished and added too (the map's offsets hold to the generator's solver
+/// accuracy). That completes a set whose candidates ran out before every
 /// image had its place, or whose root on one side of a cluster was lost.
-pub fn ik_add_mirror_images<const MO: usize>(
+pub fn ik_general_polish<const MI: usize, const MO: usize>(
     fk: impl Fn(&[f64; 6]) -> [[f64; 4]; 4],
     fk_jacobian: impl Fn(&[f64; 6]) -> ([[f64; 4]; 4], [[f64; 6]; 6]),
     limits: &[[f64; 2]; 6],
     prismatic: &[bool; 6],
     t: &IkGeneralTable,
+    raw: &IkSolutionSet<6, MI>,
     target: &[[f64; 4]; 4],
-    out: &mut IkSolutionSet<6, MO>,
-) {
+) -> IkSolutionSet<6, MO> {
+    let mut out: IkSolutionSet<6, MO> =
+        ik_polish_to(&fk, &fk_jacobian, limits, prismatic, raw, target);
     let Some(map) = &t.mirror else {
-        return;
+        return out;
     };
-    // The table's joint j is the robot's joint 5 - j on a reversed chain.
-    let of_robot = |i: usize| map[if t.chain.reversed { 5 - i } else { i }];
     let mut images: IkSolutionSet<6, MO> = IkSolutionSet::empty();
     for q in out.as_slice() {
-        let image: [f64; 6] = core::array::from_fn(|i| {
-            let [sign, offset] = of_robot(i);
-            sign * q[i] + offset
-        });
+        let image = mirror_image(map, q, t.chain.reversed);
         // An image within `IK_IMAGE_SAME` of a solution held is that one
         // (near a singular configuration, where the polish stops anywhere
         // within its tolerance, the two polished would differ by 1e-8).
@@ -911,6 +913,7 @@ pub fn ik_add_mirror_images<const MO: usize>(
             IK_IMAGE_SAME,
         );
     }
+    out
 }
 
 /// The root `x0` of the polynomial refined on `det S` itself. The

@@ -202,16 +202,18 @@ pub struct IkGeneralTable {
     pub multiply_last: bool,
     /// The eliminant `det S(t)` is even in the hidden angle for every target
     /// (`f(-t) = f(t)`, as on a CRX-type arm, whose solutions come in pairs
-    /// `q_hidden`, `-q_hidden`): half the samples and windows are computed and
-    /// the rest mirrored. Found by the code generator on random targets.
+    /// `q_hidden`, `-q_hidden`): the valleys' windows are fitted on one half
+    /// of the circle only, the other half's roots their mirrors. Found by
+    /// the code generator on random targets.
     pub even: bool,
     /// The arm's mirror symmetry, where it has one of this form: the
     /// configuration `q'_j = m[j][0] q_j + m[j][1]` (each `m[j][0]` 1 or -1,
-    /// `m[j][1]` 0 or pi; chain order, the hidden joint's `-q`) has the pose
-    /// of `q`, as a CRX-type arm's `(q1 + pi, -q2, pi - q3, q4 + pi, q5,
+    /// `m[j][1]` an angle; chain order, the hidden joint's `-q`) has the
+    /// pose of `q`, as a CRX-type arm's `(q1 + pi, -q2, pi - q3, q4 + pi, q5,
     /// q6)`. The roots on one half of the hidden angle's circle are then
     /// enough: each solution brings its mirror image. Found by the code
-    /// generator on random configurations.
+    /// generator on random configurations (the offsets to its solver's
+    /// accuracy; `raghavan_roth::ik_general_polish` polishes the images).
     pub mirror: Option<[[f64; 2]; 6]>,
     /// The left side's 14 quantities of the line as functions of the
     /// triple's angles: `left[r][9 a + 3 b + c]` multiplies

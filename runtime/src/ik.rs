@@ -7,7 +7,7 @@ pub use dhgen_kernels::numeric_ik::{
     IK_MAX_ITERATIONS, IK_MAX_WINDOWS, IK_RESTARTS, IK_TOLERANCE, ik_pose_error,
 };
 pub use dhgen_kernels::raghavan_roth::{
-    IK_GENERAL_CANDIDATES, IK_GENERAL_SOLUTIONS, ik_add_mirror_images,
+    IK_GENERAL_CANDIDATES, IK_GENERAL_SOLUTIONS, ik_general_polish,
 };
 pub use dhgen_kernels::{
     IkBranch, IkChain, IkError, IkFrame, IkFreeTable, IkGeneralTable, IkParallelTable,
