@@ -55,6 +55,15 @@ pub fn run(path: &Path) -> Result<(), CliError> {
     if let Some(costs) = &module.derivative_costs {
         derivative_report(&mut out, &model, costs);
     }
+    if let Some(regrouped) = model.dynamics.as_ref().ok().map(|d| &d.regrouped)
+        && !regrouped.is_empty()
+    {
+        let _ = writeln!(
+            out,
+            "on the base parameters (the fewer operations; p regrouped per call, Khalil & Kleinfinger): {}",
+            regrouped.join(", ")
+        );
+    }
     if let Some(base) = &module.base_params {
         let total = dhgen_codegen::params::PARAMS_PER_JOINT * loaded.robot.dof();
         let _ = writeln!(out, "base parameters: {} of {total}", base.len());

@@ -5,7 +5,9 @@
 //! Lagrange-Euler D and G equal the reference CRBA and gravity (so the two
 //! symbolic derivations agree with each other too). The derivatives of the
 //! inverse and forward dynamics, and D^-1, equal differences of the
-//! reference model.
+//! reference model. The generated functions that take the parameters
+//! regrouped on the base parameters equal the plain derivation at any
+//! parameter vector.
 
 mod common;
 #[path = "common/difference.rs"]
@@ -238,6 +240,61 @@ fn compare_derivatives<const N: usize>(robot: &Robot, seed: u64) -> [f64; 5] {
     worst
 }
 
+/// The largest relative difference, over random states and a random
+/// parameter vector (the robot's own scaled per entry by a factor in [0.5,
+/// 1.5]: not the one the grouping was found at), between the functions the
+/// model emits with the parameters as an argument (some regrouped on the
+/// base parameters) and the plain derivation on the standard parameters.
+/// The forward dynamics' terms only where D stays positive definite.
+fn regrouped_against_plain(robot: &Robot, seed: u64) -> f64 {
+    let model = dhgen_codegen::derive(robot);
+    let dm = model.dynamics.as_ref().expect("inertia everywhere");
+    let g = &model.graph;
+    let mut plain = Graph::new();
+    let dy = dynamics::derive(&mut plain, robot);
+    let (der, _) = derivatives::derive(&mut plain, robot, &dy, &[]);
+    let params = params::standard_params(robot).expect("inertia everywhere");
+    let mut rng = SplitMix64::new(seed ^ 0xba5e);
+    let mut worst = 0.0f64;
+    for _ in 0..3 {
+        let n = robot.dof();
+        let mut value = std::collections::HashMap::new();
+        for name in ["q", "qd", "qdd", "tau", "v", "a"] {
+            for i in 0..n {
+                value.insert(format!("{name}[{i}]"), rng.unit() * 4.0 - 2.0);
+            }
+        }
+        for (k, x) in params.iter().enumerate() {
+            value.insert(format!("p[{k}]"), x * (0.5 + rng.unit()));
+        }
+        let vars = |g: &Graph| -> Vec<f64> {
+            (0..g.num_vars())
+                .map(|i| value[g.var_name(i as u32)])
+                .collect()
+        };
+        let (va, vb) = (vars(g), vars(&plain));
+        let mut pair = |a: &[Id], b: &[Id]| {
+            worst = worst.max(max_rel(&g.eval(a, &va), &plain.eval(b, &vb)));
+        };
+        let (t, d) = (&dm.terms, &dm.derivatives);
+        pair(&t.inverse_dynamics, &dy.inverse_dynamics);
+        pair(&t.gravity, &dy.gravity);
+        pair(&t.mass_matrix.concat(), &dy.mass_matrix.concat());
+        pair(&t.coriolis_matrix.concat(), &dy.coriolis_matrix.concat());
+        pair(&d.id_outputs(), &der.id_outputs());
+        let pivots_positive = plain.eval(&dy.pivots, &vb).iter().all(|&x| x > 0.0);
+        if pivots_positive {
+            pair(&t.forward_dynamics, &dy.forward_dynamics);
+            pair(
+                &d.mass_matrix_inverse.concat(),
+                &der.mass_matrix_inverse.concat(),
+            );
+            pair(&d.fd_outputs(), &der.fd_outputs());
+        }
+    }
+    worst
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(96))]
 
@@ -253,5 +310,12 @@ proptest! {
         let robot = random_robot(seed, n, modified);
         let worst = by_dof!(n, compare(&robot, seed));
         prop_assert!(worst.iter().all(|&e| e < 1e-10), "tau, D (Lagrange-Euler), G (Lagrange-Euler) errors {:?}", worst);
+    }
+
+    #[test]
+    fn regrouped_functions_equal_the_plain_derivation(seed in any::<u64>(), n in 1usize..=6, modified in any::<bool>()) {
+        let robot = random_robot(seed, n, modified);
+        let worst = regrouped_against_plain(&robot, seed);
+        prop_assert!(worst < 1e-10, "largest relative difference {worst:e}");
     }
 }

@@ -117,6 +117,12 @@ pub struct Derivatives {
     pub fd_dqd: Vec<Vec<Id>>,
     /// The LDL^T pivots of D (the outputs are valid when all are positive).
     pub pivots: Vec<Id>,
+    /// `D^-1` as `forward_dynamics_derivatives` computes it: the same
+    /// function as `mass_matrix_inverse`, apart from it where the
+    /// parameters are regrouped for that function alone.
+    pub fd_inverse: Vec<Vec<Id>>,
+    /// The pivots as `forward_dynamics_derivatives` computes them.
+    pub fd_pivots: Vec<Id>,
     /// The candidates' operation counts (once chosen among them).
     pub costs: Option<Costs>,
 }
@@ -245,6 +251,8 @@ fn assemble(
         id_dq,
         id_dqd,
         mass_matrix_inverse: inverse.to_vec(),
+        fd_inverse: inverse.to_vec(),
+        fd_pivots: pivots.to_vec(),
         id_dq_at_fd,
         id_dqd_at_fd,
         fd_dq,
@@ -269,10 +277,10 @@ impl Derivatives {
     /// of the instruction cache.
     pub fn fd_outputs(&self) -> Vec<Id> {
         [
-            self.mass_matrix_inverse.concat(),
+            self.fd_inverse.concat(),
             self.id_dq_at_fd.concat(),
             self.id_dqd_at_fd.concat(),
-            self.pivots.clone(),
+            self.fd_pivots.clone(),
         ]
         .concat()
     }
@@ -289,11 +297,13 @@ impl Derivatives {
             id_dq: matrix(&self.id_dq),
             id_dqd: matrix(&self.id_dqd),
             mass_matrix_inverse: matrix(&self.mass_matrix_inverse),
+            fd_inverse: matrix(&self.fd_inverse),
             id_dq_at_fd: matrix(&self.id_dq_at_fd),
             id_dqd_at_fd: matrix(&self.id_dqd_at_fd),
             fd_dq: matrix(&self.fd_dq),
             fd_dqd: matrix(&self.fd_dqd),
             pivots: g.substitute(&self.pivots, values),
+            fd_pivots: g.substitute(&self.fd_pivots, values),
             costs: self.costs,
         }
     }

@@ -54,6 +54,10 @@ pub struct DynamicsModel {
     pub derivatives: Derivatives,
     /// `derivatives` at the nominal parameters.
     pub derivatives_nominal: Derivatives,
+    /// The functions taking the parameters as an argument that compute them
+    /// regrouped on the base parameters (fewer operations that way; see
+    /// [`regroup_generic`]), by their emitted names.
+    pub regrouped: Vec<&'static str>,
 }
 
 impl Model {
@@ -176,7 +180,9 @@ fn derive_dynamics(g: &mut Graph, robot: &Robot) -> DynamicsModel {
         .copied()
         .collect();
     let forward_dynamics_nominal = g.substitute(&fd, &nominal);
-    let (derivatives, derivatives_nominal) = derivatives::derive(g, robot, &terms, &nominal);
+    let (mut derivatives, derivatives_nominal) = derivatives::derive(g, robot, &terms, &nominal);
+    let mut terms = terms;
+    let regrouped = regroup_generic(g, &mut terms, &mut derivatives, &base, &base_values);
     DynamicsModel {
         terms,
         params,
@@ -189,7 +195,97 @@ fn derive_dynamics(g: &mut Graph, robot: &Robot) -> DynamicsModel {
         forward_dynamics_nominal,
         derivatives,
         derivatives_nominal,
+        regrouped,
     }
+}
+
+/// The parameters of the generic functions (those taking `p`) regrouped on
+/// the base parameters: `p_b` replaced by `beta_b = p_b + sum_d K_db p_d`
+/// in each kept slot and the grouped slots by zero, the Newton-Euler
+/// algorithm on the base parameters of Khalil & Kleinfinger (1987). The
+/// same functions of `p` (`Y p = Y_b beta` in every state), each `beta_b`
+/// computed once per call, the grouped parameters' terms gone. Each
+/// function (and the derivatives' three) is kept regrouped only where that
+/// has fewer operations; none is where the grouping coefficients (found
+/// numerically) do not reproduce the inverse dynamics to `1e-12` at random
+/// parameters and states. Returns the regrouped functions' names.
+fn regroup_generic(
+    g: &mut Graph,
+    terms: &mut Dynamics,
+    derivatives: &mut Derivatives,
+    base: &BaseParams,
+    base_values: &[Id],
+) -> Vec<&'static str> {
+    let zero = g.zero();
+    let mut map: Vec<(Id, Id)> = terms.p.iter().map(|&p| (p, zero)).collect();
+    for (&k, &beta) in base.independent.iter().zip(base_values) {
+        map[k].1 = beta;
+    }
+    let id = g.compose(&terms.inverse_dynamics, &map);
+    let mut rng = dhgen_kernels::SplitMix64::new(base_params::SEED);
+    for _ in 0..8 {
+        let vars: Vec<f64> = (0..g.num_vars()).map(|_| rng.unit() * 4.0 - 2.0).collect();
+        let (want, got) = (g.eval(&terms.inverse_dynamics, &vars), g.eval(&id, &vars));
+        let scale = want.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        if want
+            .iter()
+            .zip(&got)
+            .any(|(a, b)| (a - b).abs().is_nan() || (a - b).abs() > 1e-12 * scale)
+        {
+            return Vec::new();
+        }
+    }
+    let mut names = Vec::new();
+    // `outputs` regrouped where that is cheaper.
+    let mut cheaper = |g: &mut Graph, name: &'static str, outputs: &[Id]| -> Option<Vec<Id>> {
+        let composed = g.compose(outputs, &map);
+        let fewer = g.count_ops(&composed).total() < g.count_ops(outputs).total();
+        fewer.then(|| {
+            names.push(name);
+            composed
+        })
+    };
+    let n = terms.q.len();
+    let rows = |flat: Vec<Id>| -> Vec<Vec<Id>> { flat.chunks(n).map(<[Id]>::to_vec).collect() };
+    if let Some(x) = cheaper(g, "inverse_dynamics", &terms.inverse_dynamics) {
+        terms.inverse_dynamics = x;
+    }
+    if let Some(x) = cheaper(g, "gravity_torques", &terms.gravity) {
+        terms.gravity = x;
+    }
+    if let Some(x) = cheaper(g, "mass_matrix", &terms.mass_matrix.concat()) {
+        terms.mass_matrix = rows(x);
+    }
+    if let Some(x) = cheaper(g, "coriolis_matrix", &terms.coriolis_matrix.concat()) {
+        terms.coriolis_matrix = rows(x);
+    }
+    let fd = [terms.forward_dynamics.clone(), terms.pivots.clone()].concat();
+    if let Some(x) = cheaper(g, "forward_dynamics", &fd) {
+        (terms.forward_dynamics, terms.pivots) = (x[..n].to_vec(), x[n..].to_vec());
+    }
+    let d = derivatives;
+    if let Some(x) = cheaper(g, "inverse_dynamics_derivatives", &d.id_outputs()) {
+        let (dq, dqd) = x.split_at(n * n);
+        (d.id_dq, d.id_dqd) = (rows(dq.to_vec()), rows(dqd.to_vec()));
+    }
+    let inverse = [d.mass_matrix_inverse.concat(), d.pivots.clone()].concat();
+    if let Some(x) = cheaper(g, "mass_matrix_inverse", &inverse) {
+        let (inverse, pivots) = x.split_at(n * n);
+        (d.mass_matrix_inverse, d.pivots) = (rows(inverse.to_vec()), pivots.to_vec());
+    }
+    if let Some(x) = cheaper(g, "forward_dynamics_derivatives", &d.fd_outputs()) {
+        let (inverse, rest) = x.split_at(n * n);
+        let (dq, rest) = rest.split_at(n * n);
+        let (dqd, pivots) = rest.split_at(n * n);
+        d.fd_inverse = rows(inverse.to_vec());
+        d.id_dq_at_fd = rows(dq.to_vec());
+        d.id_dqd_at_fd = rows(dqd.to_vec());
+        d.fd_pivots = pivots.to_vec();
+        let fd_dq = [d.fd_dq.concat(), d.fd_dqd.concat()].concat();
+        let x = g.compose(&fd_dq, &map);
+        (d.fd_dq, d.fd_dqd) = (rows(x[..n * n].to_vec()), rows(x[n * n..].to_vec()));
+    }
+    names
 }
 
 /// The standard vector that folds in most cheaply, with the same dynamics as

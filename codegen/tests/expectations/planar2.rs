@@ -318,55 +318,50 @@ pub type JointMatrix = [[f64; DOF]; DOF];
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 21 add, 16 mul, 1 sin, 1 cos (38 temporaries).
+/// Cost: 20 add, 12 mul, 1 sin, 1 cos (33 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn mass_matrix(q: &[f64; DOF], p: &[f64; NUM_PARAMS]) -> [[f64; DOF]; DOF] {
     let ([t0, _], [t1, _]) = sin_cos_joints([q[1], 0.0]);
     let t2 = t1 * 0.8;
     let t3 = t0 * 0.8;
-    let t4 = t1 * p[19];
-    let t5 = t0 * p[20];
-    let t6 = t4 - t5;
-    let t7 = t0 * p[19];
-    let t8 = t1 * p[20];
-    let t9 = t7 + t8;
-    let t10 = t2 * p[22];
-    let t11 = t3 * p[22];
-    let t12 = t6 + t10;
-    let t13 = t10 * 0.5;
-    let t14 = t11 * 0.5;
-    let t15 = t6 + t13;
-    let t16 = t9 + t14;
-    let t17 = t2 * t15;
-    let t18 = t3 * t16;
-    let t19 = t17 + t18;
-    let t20 = t19 + t19;
-    let t21 = p[18] + t20;
-    let t22 = p[9] + p[22];
-    let t23 = p[6] + t12;
-    let t24 = p[5] + t21;
-    let t25 = t22 + t23;
-    let t26 = t23 + t24;
-    let t27 = t25 + t26;
-    let t28 = p[10] + t27;
-    let t29 = 0.8 * p[22];
-    let t30 = 0.8 * p[19];
-    let t31 = p[19] + t29;
-    let t32 = p[18] + t30;
-    let t33 = 0.8 * t31;
-    let t34 = t32 + t33;
-    let t35 = p[23] + t34;
-    let t36 = t1 * t31;
-    let t37 = t36 - t5;
-    let t38 = t34 + t37;
-    [[t28, t38], [t38, t35]]
+    let t4 = t0 * p[20];
+    let t5 = t1 * p[20];
+    let t6 = 0.8 * p[22];
+    let t7 = p[19] + t6;
+    let t8 = 0.8 * t7;
+    let t9 = t0 * t7;
+    let t10 = t5 + t9;
+    let t11 = t1 * t7;
+    let t12 = t11 - t4;
+    let t13 = p[22] * 0.9999999999999997;
+    let t14 = p[5] - p[9];
+    let t15 = p[10] + t14;
+    let t16 = t15 - t13;
+    let t17 = p[6] + p[9];
+    let t18 = p[22] + t17;
+    let t19 = p[22] * 0.6400000000000001;
+    let t20 = p[18] - t19;
+    let t21 = t2 * t12;
+    let t22 = t3 * t10;
+    let t23 = t21 + t22;
+    let t24 = t23 + t23;
+    let t25 = t20 + t24;
+    let t26 = t12 + t18;
+    let t27 = t16 + t25;
+    let t28 = t26 + t27;
+    let t29 = t26 + t28;
+    let t30 = t8 + t20;
+    let t31 = t8 + t30;
+    let t32 = p[23] + t31;
+    let t33 = t12 + t31;
+    [[t29, t33], [t33, t32]]
 }
 /// The Christoffel-symbol Coriolis matrix C(q, qd): dD/dt - 2C is skew-symmetric.
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 7 add, 12 mul, 2 neg, 1 sin, 1 cos (22 temporaries).
+/// Cost: 4 add, 8 mul, 2 neg, 1 sin, 1 cos (15 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn coriolis_matrix(
@@ -375,64 +370,51 @@ pub fn coriolis_matrix(
     p: &[f64; NUM_PARAMS],
 ) -> [[f64; DOF]; DOF] {
     let ([t0, _], [t1, _]) = sin_cos_joints([q[1], 0.0]);
-    let t2 = t0 * 0.8;
-    let t3 = t0 * p[19];
-    let t4 = t1 * p[20];
-    let t5 = t3 + t4;
-    let t6 = t2 * p[22];
-    let t7 = t5 + t6;
-    let t8 = 0.8 * p[22];
-    let t9 = p[19] + t8;
-    let t10 = t0 * t9;
-    let t11 = t4 + t10;
-    let t12 = t7 + t7;
-    let t13 = qd[1] * t12;
-    let t14 = qd[0] * t12;
-    let t15 = t11 + t11;
-    let t16 = qd[1] * t15;
-    let t17 = t14 + t16;
-    let t18 = 0.5 * t13;
-    let t19 = -t18;
-    let t20 = 0.5 * t17;
-    let t21 = -t20;
-    let t22 = 0.5 * t14;
-    [[t19, t21], [t22, 0.0]]
+    let t2 = t1 * p[20];
+    let t3 = 0.8 * p[22];
+    let t4 = p[19] + t3;
+    let t5 = t0 * t4;
+    let t6 = t2 + t5;
+    let t7 = t6 + t6;
+    let t8 = qd[1] * t7;
+    let t9 = qd[0] * t7;
+    let t10 = t8 + t9;
+    let t11 = 0.5 * t8;
+    let t12 = -t11;
+    let t13 = 0.5 * t10;
+    let t14 = -t13;
+    let t15 = 0.5 * t9;
+    [[t12, t14], [t15, 0.0]]
 }
 /// The gravity torques G(q).
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 9 add, 16 mul, 2 sin, 2 cos (26 temporaries).
+/// Cost: 8 add, 11 mul, 2 sin, 2 cos (20 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn gravity_torques(q: &[f64; DOF], p: &[f64; NUM_PARAMS]) -> [f64; DOF] {
     let ([t0, t1], [t2, t3]) = sin_cos_joints([q[0], q[1]]);
     let t4 = t0 * 9.81;
     let t5 = t2 * 9.81;
-    let t6 = p[9] * t5;
-    let t7 = p[6] * t5;
-    let t8 = p[7] * t4;
-    let t9 = t7 - t8;
-    let t10 = t3 * t4;
-    let t11 = t1 * t5;
-    let t12 = t10 + t11;
-    let t13 = t1 * t4;
-    let t14 = t3 * t5;
-    let t15 = t14 - t13;
-    let t16 = p[22] * t12;
-    let t17 = p[22] * t15;
-    let t18 = p[19] * t15;
-    let t19 = p[20] * t12;
-    let t20 = t18 - t19;
-    let t21 = 0.8 * t17;
-    let t22 = t20 + t21;
-    let t23 = t1 * t16;
-    let t24 = t3 * t17;
-    let t25 = t23 + t24;
-    let t26 = t6 + t25;
-    let t27 = t9 + t22;
-    let t28 = t26 + t27;
-    [t28, t22]
+    let t6 = p[7] * t4;
+    let t7 = t3 * t4;
+    let t8 = t1 * t5;
+    let t9 = t7 + t8;
+    let t10 = t1 * t4;
+    let t11 = t3 * t5;
+    let t12 = t11 - t10;
+    let t13 = p[20] * t9;
+    let t14 = 0.8 * p[22];
+    let t15 = p[19] + t14;
+    let t16 = p[6] + p[9];
+    let t17 = p[22] + t16;
+    let t18 = t5 * t17;
+    let t19 = t18 - t6;
+    let t20 = t12 * t15;
+    let t21 = t20 - t13;
+    let t22 = t19 + t21;
+    [t22, t21]
 }
 /// Friction `FV qd + FC sign(qd)`, sign(0) = 0.
 ///
@@ -978,7 +960,7 @@ pub fn inverse_dynamics_nominal(
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 45 add, 49 mul, 2 div, 2 sin, 2 cos, 2 sign (99 temporaries).
+/// Cost: 41 add, 42 mul, 2 div, 2 sin, 2 cos, 2 sign (88 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn forward_dynamics(
@@ -1001,92 +983,81 @@ pub fn forward_dynamics(
     let t14 = qd[0] + qd[1];
     let t15 = t14 * t14;
     let t16 = 0.8 * t15;
-    let t17 = p[19] * t15;
-    let t18 = p[20] * t15;
-    let t19 = qd[0] * p[11];
-    let t20 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
-    let t21 = p[12] * t20;
-    let t22 = t19 + t21;
-    let t23 = qd[1] * p[24];
-    let t24 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
-    let t25 = p[25] * t24;
-    let t26 = t23 + t25;
-    let t27 = p[9] * t7;
-    let t28 = p[6] * t7;
-    let t29 = t1 * t7;
-    let t30 = t3 * t7;
-    let t31 = t3 * p[19];
-    let t32 = t1 * p[20];
-    let t33 = t31 - t32;
-    let t34 = t1 * p[19];
-    let t35 = t3 * p[20];
-    let t36 = t34 + t35;
-    let t37 = t4 * p[22];
-    let t38 = t5 * p[22];
-    let t39 = t33 + t37;
-    let t40 = t37 * 0.5;
-    let t41 = t38 * 0.5;
-    let t42 = t33 + t40;
-    let t43 = t36 + t41;
-    let t44 = t4 * t42;
-    let t45 = t5 * t43;
-    let t46 = t44 + t45;
-    let t47 = t46 + t46;
-    let t48 = p[18] + t47;
-    let t49 = p[9] + p[22];
-    let t50 = p[6] + t39;
-    let t51 = p[5] + t48;
-    let t52 = t49 + t50;
-    let t53 = t50 + t51;
-    let t54 = t52 + t53;
-    let t55 = p[10] + t54;
-    let t56 = 0.8 * p[22];
-    let t57 = 0.8 * p[19];
-    let t58 = p[19] + t56;
-    let t59 = p[18] + t57;
-    let t60 = 0.8 * t58;
-    let t61 = t59 + t60;
+    let t17 = p[20] * t15;
+    let t18 = qd[0] * p[11];
+    let t19 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
+    let t20 = p[12] * t19;
+    let t21 = t18 + t20;
+    let t22 = qd[1] * p[24];
+    let t23 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
+    let t24 = p[25] * t23;
+    let t25 = t22 + t24;
+    let t26 = t1 * t7;
+    let t27 = t3 * t7;
+    let t28 = t1 * p[20];
+    let t29 = t3 * p[20];
+    let t30 = 0.8 * p[22];
+    let t31 = p[19] + t30;
+    let t32 = 0.8 * t31;
+    let t33 = t1 * t31;
+    let t34 = t29 + t33;
+    let t35 = t3 * t31;
+    let t36 = t35 - t28;
+    let t37 = t12 + t26;
+    let t38 = t27 - t13;
+    let t39 = t37 - t16;
+    let t40 = p[20] * t39;
+    let t41 = p[22] * 0.9999999999999997;
+    let t42 = p[5] - p[9];
+    let t43 = p[10] + t42;
+    let t44 = t43 - t41;
+    let t45 = p[6] + p[9];
+    let t46 = p[22] + t45;
+    let t47 = p[22] * 0.6400000000000001;
+    let t48 = p[18] - t47;
+    let t49 = t15 * t31;
+    let t50 = t7 * t46;
+    let t51 = t4 * t36;
+    let t52 = t5 * t34;
+    let t53 = t51 + t52;
+    let t54 = t53 + t53;
+    let t55 = t48 + t54;
+    let t56 = t36 + t46;
+    let t57 = t44 + t55;
+    let t58 = t56 + t57;
+    let t59 = t56 + t58;
+    let t60 = t32 + t48;
+    let t61 = t32 + t60;
     let t62 = p[23] + t61;
-    let t63 = t3 * t58;
-    let t64 = t63 - t32;
-    let t65 = t61 + t64;
-    let t66 = t27 - t10;
-    let t67 = t28 - t11;
-    let t68 = t12 + t29;
-    let t69 = t30 - t13;
-    let t70 = t68 - t16;
-    let t71 = p[22] * t70;
-    let t72 = p[22] * t69;
-    let t73 = t71 - t17;
-    let t74 = t72 - t18;
-    let t75 = p[19] * t69;
-    let t76 = p[20] * t70;
-    let t77 = t75 - t76;
-    let t78 = 0.8 * t74;
-    let t79 = t77 + t78;
-    let t80 = t1 * t73;
-    let t81 = t3 * t74;
-    let t82 = t80 + t81;
-    let t83 = t66 + t82;
-    let t84 = t67 + t79;
-    let t85 = t83 + t84;
-    let t86 = t22 + t85;
-    let t87 = t26 + t79;
-    let t88 = tau[0] - t86;
-    let t89 = tau[1] - t87;
-    let t90 = 1.0 / t55;
-    let t91 = t65 * t90;
-    let t92 = t91 * t91;
-    let t93 = t55 * t92;
-    let t94 = t62 - t93;
-    let t95 = 1.0 / t94;
-    let t96 = t88 * t91;
-    let t97 = t89 - t96;
-    let t98 = t95 * t97;
-    let t99 = t88 * t90;
-    let t100 = t91 * t98;
-    let t101 = t99 - t100;
-    if t55 > 0.0 && t94 > 0.0 { [t101, t98] } else { [f64::NAN; DOF] }
+    let t63 = t36 + t61;
+    let t64 = t50 - t11;
+    let t65 = t31 * t38;
+    let t66 = t65 - t40;
+    let t67 = 0.8 * t17;
+    let t68 = t66 - t67;
+    let t69 = t1 * t49;
+    let t70 = t3 * t17;
+    let t71 = t69 + t70;
+    let t72 = t10 + t71;
+    let t73 = t64 + t68;
+    let t74 = t73 - t72;
+    let t75 = t21 + t74;
+    let t76 = t25 + t68;
+    let t77 = tau[0] - t75;
+    let t78 = tau[1] - t76;
+    let t79 = 1.0 / t59;
+    let t80 = t63 * t79;
+    let t81 = t80 * t80;
+    let t82 = t59 * t81;
+    let t83 = t62 - t82;
+    let t84 = 1.0 / t83;
+    let t85 = t77 * t80;
+    let t86 = t78 - t85;
+    let t87 = t84 * t86;
+    let t88 = t77 * t79;
+    let t89 = t80 * t87;
+    let t90 = t88 - t89;
+    if t59 > 0.0 && t83 > 0.0 { [t90, t87] } else { [f64::NAN; DOF] }
 }
 /// `forward_dynamics(q, qd, tau, &PARAMS)` with the description's parameters folded into the code.
 ///
@@ -1160,7 +1131,7 @@ pub fn forward_dynamics_nominal(
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 35 add, 48 mul, 3 neg, 2 sin, 2 cos (87 temporaries).
+/// Cost: 23 add, 29 mul, 5 neg, 2 sin, 2 cos (58 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn inverse_dynamics_derivatives(
@@ -1170,152 +1141,118 @@ pub fn inverse_dynamics_derivatives(
     p: &[f64; NUM_PARAMS],
 ) -> (JointMatrix, JointMatrix) {
     let ([t0, t1], [t2, t3]) = sin_cos_joints([q[0], q[1]]);
-    let t4 = t1 * 0.8;
-    let t5 = t0 * 9.81;
-    let t6 = t2 * 9.81;
-    let t7 = qd[0] * qd[0];
-    let t8 = t5 - t7;
-    let t9 = qdd[0] + t6;
-    let t10 = t3 * t8;
-    let t11 = t1 * t9;
-    let t12 = t10 + t11;
-    let t13 = t1 * t8;
-    let t14 = t3 * t9;
-    let t15 = t14 - t13;
-    let t16 = qd[0] + qd[1];
-    let t17 = qdd[0] + qdd[1];
-    let t18 = t16 * t16;
-    let t19 = 0.8 * t18;
-    let t20 = 0.8 * t17;
-    let t21 = t12 - t19;
-    let t22 = t15 + t20;
-    let t23 = p[22] * t21;
-    let t24 = p[22] * t22;
-    let t25 = p[19] * t18;
-    let t26 = p[20] * t17;
-    let t27 = t25 + t26;
-    let t28 = p[19] * t17;
-    let t29 = p[20] * t18;
-    let t30 = t28 - t29;
-    let t31 = t23 - t27;
-    let t32 = t24 + t30;
-    let t33 = t3 * t31;
-    let t34 = t1 * t32;
-    let t35 = p[9] * t5;
-    let t36 = t3 * t5;
-    let t37 = t1 * t6;
-    let t38 = t36 + t37;
-    let t39 = t1 * t5;
-    let t40 = t3 * t6;
-    let t41 = t40 - t39;
-    let t42 = p[22] * t38;
-    let t43 = p[22] * t41;
-    let t44 = t3 * t42;
-    let t45 = t1 * t43;
-    let t46 = t1 * p[19];
-    let t47 = t3 * p[20];
-    let t48 = t46 + t47;
-    let t49 = t4 * p[22];
-    let t50 = t48 + t49;
-    let t51 = 0.8 * p[22];
-    let t52 = p[19] + t51;
-    let t53 = t1 * t52;
-    let t54 = t47 + t53;
-    let t55 = t50 + t50;
-    let t56 = qd[1] * t55;
-    let t57 = qd[0] * t55;
-    let t58 = t54 + t54;
-    let t59 = qd[1] * t58;
-    let t60 = t57 + t59;
-    let t61 = -t60;
-    let t62 = p[6] * t5;
-    let t63 = p[7] * t6;
-    let t64 = t62 + t63;
-    let t65 = p[19] * t38;
-    let t66 = p[20] * t41;
-    let t67 = t65 + t66;
-    let t68 = 0.8 * t42;
-    let t69 = t67 + t68;
-    let t70 = -t69;
-    let t71 = t45 - t44;
-    let t72 = t71 - t35;
-    let t73 = t64 + t69;
-    let t74 = t72 - t73;
-    let t75 = p[22] * t15;
-    let t76 = p[22] * t12;
-    let t77 = p[19] * t12;
-    let t78 = p[20] * t15;
-    let t79 = t77 + t78;
-    let t80 = 0.8 * t76;
-    let t81 = t79 + t80;
-    let t82 = -t81;
-    let t83 = t1 * t75;
-    let t84 = t33 + t83;
-    let t85 = t3 * t76;
-    let t86 = t34 + t85;
-    let t87 = t84 - t86;
-    let t88 = t82 + t87;
-    let t89 = p[11] - t56;
-    ([[t74, t88], [t70, t82]], [[t89, t61], [t57, p[24]]])
+    let t4 = t0 * 9.81;
+    let t5 = t2 * 9.81;
+    let t6 = qd[0] * qd[0];
+    let t7 = t4 - t6;
+    let t8 = qdd[0] + t5;
+    let t9 = t3 * t7;
+    let t10 = t1 * t8;
+    let t11 = t9 + t10;
+    let t12 = t1 * t7;
+    let t13 = t3 * t8;
+    let t14 = t13 - t12;
+    let t15 = qd[0] + qd[1];
+    let t16 = qdd[0] + qdd[1];
+    let t17 = t15 * t15;
+    let t18 = p[20] * t16;
+    let t19 = p[20] * t17;
+    let t20 = t3 * t4;
+    let t21 = t1 * t5;
+    let t22 = t20 + t21;
+    let t23 = t1 * t4;
+    let t24 = t3 * t5;
+    let t25 = t24 - t23;
+    let t26 = t3 * p[20];
+    let t27 = 0.8 * p[22];
+    let t28 = p[19] + t27;
+    let t29 = t1 * t28;
+    let t30 = t26 + t29;
+    let t31 = t30 + t30;
+    let t32 = qd[1] * t31;
+    let t33 = p[6] + p[9];
+    let t34 = p[22] + t33;
+    let t35 = p[7] * t5;
+    let t36 = p[20] * t25;
+    let t37 = p[20] * t14;
+    let t38 = t16 * t28;
+    let t39 = t17 * t28;
+    let t40 = t18 + t39;
+    let t41 = t38 - t19;
+    let t42 = qd[0] * t31;
+    let t43 = t32 + t42;
+    let t44 = t3 * t40;
+    let t45 = t1 * t41;
+    let t46 = -t43;
+    let t47 = t4 * t34;
+    let t48 = t35 + t47;
+    let t49 = t22 * t28;
+    let t50 = t36 + t49;
+    let t51 = -t50;
+    let t52 = t48 + t50;
+    let t53 = -t52;
+    let t54 = t11 * t28;
+    let t55 = t37 + t54;
+    let t56 = -t55;
+    let t57 = t44 + t45;
+    let t58 = t55 + t57;
+    let t59 = -t58;
+    let t60 = p[11] - t32;
+    ([[t53, t59], [t51, t56]], [[t60, t46], [t42, p[24]]])
 }
 /// D(q)^-1, from the LDL^T factors of D in generated code; all NaN when D is not positive definite (non-physical p).
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 23 add, 21 mul, 2 div, 1 neg, 1 sin, 1 cos (48 temporaries).
+/// Cost: 22 add, 17 mul, 2 div, 1 neg, 1 sin, 1 cos (43 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn mass_matrix_inverse(q: &[f64; DOF], p: &[f64; NUM_PARAMS]) -> [[f64; DOF]; DOF] {
     let ([t0, _], [t1, _]) = sin_cos_joints([q[1], 0.0]);
     let t2 = t1 * 0.8;
     let t3 = t0 * 0.8;
-    let t4 = t1 * p[19];
-    let t5 = t0 * p[20];
-    let t6 = t4 - t5;
-    let t7 = t0 * p[19];
-    let t8 = t1 * p[20];
-    let t9 = t7 + t8;
-    let t10 = t2 * p[22];
-    let t11 = t3 * p[22];
-    let t12 = t6 + t10;
-    let t13 = t10 * 0.5;
-    let t14 = t11 * 0.5;
-    let t15 = t6 + t13;
-    let t16 = t9 + t14;
-    let t17 = t2 * t15;
-    let t18 = t3 * t16;
-    let t19 = t17 + t18;
-    let t20 = t19 + t19;
-    let t21 = p[18] + t20;
-    let t22 = p[9] + p[22];
-    let t23 = p[6] + t12;
-    let t24 = p[5] + t21;
-    let t25 = t22 + t23;
-    let t26 = t23 + t24;
-    let t27 = t25 + t26;
-    let t28 = p[10] + t27;
-    let t29 = 0.8 * p[22];
-    let t30 = 0.8 * p[19];
-    let t31 = p[19] + t29;
-    let t32 = p[18] + t30;
-    let t33 = 0.8 * t31;
-    let t34 = t32 + t33;
-    let t35 = p[23] + t34;
-    let t36 = t1 * t31;
-    let t37 = t36 - t5;
-    let t38 = t34 + t37;
-    let t39 = 1.0 / t28;
-    let t40 = t38 * t39;
-    let t41 = t40 * t40;
-    let t42 = t28 * t41;
-    let t43 = t35 - t42;
-    let t44 = 1.0 / t43;
-    let t45 = t41 * t44;
-    let t46 = t39 + t45;
-    let t47 = t40 * t44;
-    let t48 = -t47;
-    if t28 > 0.0 && t43 > 0.0 {
-        [[t46, t48], [t48, t44]]
+    let t4 = t0 * p[20];
+    let t5 = t1 * p[20];
+    let t6 = 0.8 * p[22];
+    let t7 = p[19] + t6;
+    let t8 = 0.8 * t7;
+    let t9 = t0 * t7;
+    let t10 = t5 + t9;
+    let t11 = t1 * t7;
+    let t12 = t11 - t4;
+    let t13 = p[22] * 0.9999999999999997;
+    let t14 = p[5] - p[9];
+    let t15 = p[10] + t14;
+    let t16 = t15 - t13;
+    let t17 = p[6] + p[9];
+    let t18 = p[22] + t17;
+    let t19 = p[22] * 0.6400000000000001;
+    let t20 = p[18] - t19;
+    let t21 = t2 * t12;
+    let t22 = t3 * t10;
+    let t23 = t21 + t22;
+    let t24 = t23 + t23;
+    let t25 = t20 + t24;
+    let t26 = t12 + t18;
+    let t27 = t16 + t25;
+    let t28 = t26 + t27;
+    let t29 = t26 + t28;
+    let t30 = t8 + t20;
+    let t31 = t8 + t30;
+    let t32 = p[23] + t31;
+    let t33 = t12 + t31;
+    let t34 = 1.0 / t29;
+    let t35 = t33 * t34;
+    let t36 = t35 * t35;
+    let t37 = t29 * t36;
+    let t38 = t32 - t37;
+    let t39 = 1.0 / t38;
+    let t40 = t36 * t39;
+    let t41 = t34 + t40;
+    let t42 = t35 * t39;
+    let t43 = -t42;
+    if t29 > 0.0 && t38 > 0.0 {
+        [[t41, t43], [t43, t39]]
     } else {
         [[f64::NAN; DOF]; DOF]
     }
@@ -1324,7 +1261,7 @@ pub fn mass_matrix_inverse(q: &[f64; DOF], p: &[f64; NUM_PARAMS]) -> [[f64; DOF]
 ///
 /// Non-finite input: a NaN or infinite argument gives NaN (or an infinity) in every output that depends on it, never a finite number (sign(NaN) is NaN); nothing panics.
 ///
-/// Cost: 77 add, 83 mul, 2 div, 4 neg, 2 sin, 2 cos, 2 sign (169 temporaries).
+/// Cost: 59 add, 60 mul, 2 div, 6 neg, 2 sin, 2 cos, 2 sign (130 temporaries).
 #[allow(clippy::approx_constant, clippy::excessive_precision, unused_variables)]
 #[must_use]
 pub fn forward_dynamics_derivatives(
@@ -1347,167 +1284,128 @@ pub fn forward_dynamics_derivatives(
     let t14 = qd[0] + qd[1];
     let t15 = t14 * t14;
     let t16 = 0.8 * t15;
-    let t17 = p[19] * t15;
-    let t18 = p[20] * t15;
-    let t19 = qd[0] * p[11];
-    let t20 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
-    let t21 = p[12] * t20;
-    let t22 = t19 + t21;
-    let t23 = qd[1] * p[24];
-    let t24 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
-    let t25 = p[25] * t24;
-    let t26 = t23 + t25;
-    let t27 = p[9] * t6;
-    let t28 = p[9] * t7;
-    let t29 = p[6] * t7;
-    let t30 = t3 * t6;
-    let t31 = t1 * t7;
-    let t32 = t30 + t31;
-    let t33 = t1 * t6;
-    let t34 = t3 * t7;
-    let t35 = t34 - t33;
-    let t36 = p[22] * t32;
-    let t37 = p[22] * t35;
-    let t38 = t3 * t36;
-    let t39 = t1 * t37;
-    let t40 = t3 * p[19];
-    let t41 = t1 * p[20];
-    let t42 = t40 - t41;
-    let t43 = t1 * p[19];
-    let t44 = t3 * p[20];
-    let t45 = t43 + t44;
-    let t46 = t4 * p[22];
-    let t47 = t5 * p[22];
-    let t48 = t42 + t46;
-    let t49 = t45 + t47;
-    let t50 = t46 * 0.5;
-    let t51 = t47 * 0.5;
-    let t52 = t42 + t50;
-    let t53 = t45 + t51;
-    let t54 = t4 * t52;
-    let t55 = t5 * t53;
-    let t56 = t54 + t55;
-    let t57 = t56 + t56;
-    let t58 = p[18] + t57;
-    let t59 = p[9] + p[22];
-    let t60 = p[6] + t48;
-    let t61 = p[5] + t58;
-    let t62 = t59 + t60;
-    let t63 = t60 + t61;
-    let t64 = t62 + t63;
-    let t65 = p[10] + t64;
-    let t66 = 0.8 * p[22];
-    let t67 = 0.8 * p[19];
-    let t68 = p[19] + t66;
-    let t69 = p[18] + t67;
-    let t70 = 0.8 * t68;
-    let t71 = t69 + t70;
-    let t72 = p[23] + t71;
-    let t73 = t1 * t68;
-    let t74 = t44 + t73;
-    let t75 = t3 * t68;
-    let t76 = t75 - t41;
-    let t77 = t71 + t76;
-    let t78 = t49 + t49;
-    let t79 = qd[1] * t78;
-    let t80 = qd[0] * t78;
-    let t81 = t74 + t74;
-    let t82 = qd[1] * t81;
-    let t83 = t80 + t82;
-    let t84 = -t83;
-    let t85 = t28 - t10;
-    let t86 = t29 - t11;
-    let t87 = t12 + t31;
-    let t88 = t34 - t13;
-    let t89 = t87 - t16;
-    let t90 = p[22] * t89;
-    let t91 = p[22] * t88;
-    let t92 = t90 - t17;
-    let t93 = t91 - t18;
-    let t94 = p[19] * t88;
-    let t95 = p[20] * t89;
-    let t96 = t94 - t95;
-    let t97 = 0.8 * t93;
-    let t98 = t96 + t97;
-    let t99 = t1 * t92;
-    let t100 = t3 * t93;
-    let t101 = t99 + t100;
-    let t102 = t85 + t101;
-    let t103 = t86 + t98;
-    let t104 = t102 + t103;
-    let t105 = t22 + t104;
-    let t106 = t26 + t98;
-    let t107 = tau[0] - t105;
-    let t108 = tau[1] - t106;
-    let t109 = 1.0 / t65;
-    let t110 = t77 * t109;
-    let t111 = t110 * t110;
-    let t112 = t65 * t111;
-    let t113 = t72 - t112;
-    let t114 = 1.0 / t113;
-    let t115 = t107 * t110;
-    let t116 = t108 - t115;
-    let t117 = t114 * t116;
-    let t118 = t107 * t109;
-    let t119 = t110 * t117;
-    let t120 = t118 - t119;
-    let t121 = p[6] * t6;
-    let t122 = p[7] * t7;
-    let t123 = t121 + t122;
-    let t124 = p[19] * t32;
-    let t125 = p[20] * t35;
-    let t126 = t124 + t125;
-    let t127 = 0.8 * t36;
+    let t17 = p[20] * t15;
+    let t18 = qd[0] * p[11];
+    let t19 = if qd[0] > 0.0 { 1.0 } else if qd[0] < 0.0 { -1.0 } else { qd[0] * 0.0 };
+    let t20 = p[12] * t19;
+    let t21 = t18 + t20;
+    let t22 = qd[1] * p[24];
+    let t23 = if qd[1] > 0.0 { 1.0 } else if qd[1] < 0.0 { -1.0 } else { qd[1] * 0.0 };
+    let t24 = p[25] * t23;
+    let t25 = t22 + t24;
+    let t26 = t3 * t6;
+    let t27 = t1 * t7;
+    let t28 = t26 + t27;
+    let t29 = t1 * t6;
+    let t30 = t3 * t7;
+    let t31 = t30 - t29;
+    let t32 = t1 * p[20];
+    let t33 = t3 * p[20];
+    let t34 = 0.8 * p[22];
+    let t35 = p[19] + t34;
+    let t36 = 0.8 * t35;
+    let t37 = t1 * t35;
+    let t38 = t33 + t37;
+    let t39 = t3 * t35;
+    let t40 = t39 - t32;
+    let t41 = t38 + t38;
+    let t42 = qd[1] * t41;
+    let t43 = t12 + t27;
+    let t44 = t30 - t13;
+    let t45 = t43 - t16;
+    let t46 = p[20] * t45;
+    let t47 = p[22] * 0.9999999999999997;
+    let t48 = p[5] - p[9];
+    let t49 = p[10] + t48;
+    let t50 = t49 - t47;
+    let t51 = p[6] + p[9];
+    let t52 = p[22] + t51;
+    let t53 = p[22] * 0.6400000000000001;
+    let t54 = p[18] - t53;
+    let t55 = p[7] * t7;
+    let t56 = p[20] * t31;
+    let t57 = t15 * t35;
+    let t58 = t7 * t52;
+    let t59 = t4 * t40;
+    let t60 = t5 * t38;
+    let t61 = t59 + t60;
+    let t62 = t61 + t61;
+    let t63 = t54 + t62;
+    let t64 = t40 + t52;
+    let t65 = t50 + t63;
+    let t66 = t64 + t65;
+    let t67 = t64 + t66;
+    let t68 = t36 + t54;
+    let t69 = t36 + t68;
+    let t70 = p[23] + t69;
+    let t71 = t40 + t69;
+    let t72 = qd[0] * t41;
+    let t73 = t42 + t72;
+    let t74 = t58 - t11;
+    let t75 = t35 * t44;
+    let t76 = t75 - t46;
+    let t77 = 0.8 * t17;
+    let t78 = t76 - t77;
+    let t79 = t1 * t57;
+    let t80 = t3 * t17;
+    let t81 = t79 + t80;
+    let t82 = t10 + t81;
+    let t83 = t74 + t78;
+    let t84 = t83 - t82;
+    let t85 = t21 + t84;
+    let t86 = t25 + t78;
+    let t87 = tau[0] - t85;
+    let t88 = tau[1] - t86;
+    let t89 = 1.0 / t67;
+    let t90 = t71 * t89;
+    let t91 = t90 * t90;
+    let t92 = t67 * t91;
+    let t93 = t70 - t92;
+    let t94 = 1.0 / t93;
+    let t95 = t87 * t90;
+    let t96 = t88 - t95;
+    let t97 = t94 * t96;
+    let t98 = t87 * t89;
+    let t99 = t90 * t97;
+    let t100 = t98 - t99;
+    let t101 = -t73;
+    let t102 = t6 * t52;
+    let t103 = t55 + t102;
+    let t104 = t28 * t35;
+    let t105 = t56 + t104;
+    let t106 = -t105;
+    let t107 = t103 + t105;
+    let t108 = -t107;
+    let t109 = p[11] - t42;
+    let t110 = t91 * t94;
+    let t111 = t89 + t110;
+    let t112 = t90 * t94;
+    let t113 = -t112;
+    let t114 = t7 + t100;
+    let t115 = t1 * t114;
+    let t116 = t12 + t115;
+    let t117 = t3 * t114;
+    let t118 = t117 - t13;
+    let t119 = t97 + t100;
+    let t120 = p[20] * t119;
+    let t121 = t57 + t120;
+    let t122 = t35 * t119;
+    let t123 = t122 - t17;
+    let t124 = t3 * t121;
+    let t125 = t1 * t123;
+    let t126 = t35 * t116;
+    let t127 = p[20] * t118;
     let t128 = t126 + t127;
     let t129 = -t128;
-    let t130 = t39 - t38;
-    let t131 = t130 - t27;
-    let t132 = t123 + t128;
-    let t133 = t131 - t132;
-    let t134 = p[11] - t79;
-    let t135 = t111 * t114;
-    let t136 = t109 + t135;
-    let t137 = t110 * t114;
-    let t138 = -t137;
-    let t139 = t7 + t120;
-    let t140 = t1 * t139;
-    let t141 = t12 + t140;
-    let t142 = t3 * t139;
-    let t143 = t142 - t13;
-    let t144 = t117 + t120;
-    let t145 = 0.8 * t144;
-    let t146 = t141 - t16;
-    let t147 = t143 + t145;
-    let t148 = p[22] * t146;
-    let t149 = p[22] * t147;
-    let t150 = p[20] * t144;
-    let t151 = t17 + t150;
-    let t152 = p[19] * t144;
-    let t153 = t152 - t18;
-    let t154 = t148 - t151;
-    let t155 = t149 + t153;
-    let t156 = t3 * t154;
-    let t157 = t1 * t155;
-    let t158 = p[22] * t143;
-    let t159 = p[22] * t141;
-    let t160 = p[19] * t141;
-    let t161 = p[20] * t143;
-    let t162 = t160 + t161;
-    let t163 = 0.8 * t159;
-    let t164 = t162 + t163;
-    let t165 = -t164;
-    let t166 = t1 * t158;
-    let t167 = t156 + t166;
-    let t168 = t3 * t159;
-    let t169 = t157 + t168;
-    let t170 = t167 - t169;
-    let t171 = t165 + t170;
-    if t65 > 0.0 && t113 > 0.0 {
+    let t130 = t124 + t125;
+    let t131 = t128 + t130;
+    let t132 = -t131;
+    if t67 > 0.0 && t93 > 0.0 {
         {
-            let inv: JointMatrix = [[t136, t138], [t138, t114]];
+            let inv: JointMatrix = [[t111, t113], [t113, t94]];
             (
-                kernels::dense::neg_product(&inv, &[[t133, t171], [t129, t165]]),
-                kernels::dense::neg_product(&inv, &[[t134, t84], [t80, p[24]]]),
+                kernels::dense::neg_product(&inv, &[[t108, t132], [t106, t129]]),
+                kernels::dense::neg_product(&inv, &[[t109, t101], [t72, p[24]]]),
                 inv,
             )
         }
