@@ -12,9 +12,9 @@ use dhgen_codegen::description::{Actuator, Convention, DhRow, Joint, JointKind, 
 use dhgen_codegen::ik::{Family, Solver, recognise};
 use dhgen_runtime::DhChain;
 use dhgen_runtime::ik::{
-    IK_GENERAL_SOLUTIONS, IkSolutionSet, ik_calibrated, ik_free, ik_general, ik_general_polish,
-    ik_pieper, ik_pieper_five, ik_pieper_position, ik_pieper_position_roll, ik_planar,
-    ik_three_parallel, ik_two_joint, ik_ur, ik_wrist,
+    IK_GENERAL_SOLUTIONS, IkGeneralTable, IkSolutionSet, ik_calibrated, ik_free, ik_general,
+    ik_general_polish, ik_pieper, ik_pieper_five, ik_pieper_position, ik_pieper_position_roll,
+    ik_planar, ik_three_parallel, ik_two_joint, ik_ur, ik_wrist,
 };
 use dhgen_runtime::nalgebra::SVector;
 use proptest::prelude::*;
@@ -790,7 +790,7 @@ fn calibrated<const MI: usize>(
     fk: &dyn Fn(&[f64; 6]) -> [[f64; 4]; 4],
     jacobian: &dyn Fn(&[f64; 6]) -> [[f64; 6]; 6],
     nominal: impl Fn(&[[f64; 4]; 4]) -> IkSolutionSet<6, MI>,
-    general: Option<&dhgen_runtime::ik::IkGeneralTable>,
+    general: Option<&IkGeneralTable>,
     nudge: bool,
     target: &[[f64; 4]; 4],
 ) -> Vec<[f64; 6]> {
@@ -927,9 +927,22 @@ proptest! {
 /// exact, and q is found in at least 19 of every 20 configurations (a root
 /// pair that meets near a singularity may be lost, never returned wrong).
 fn general_round_trip(r: &Robot, qs: &[Vec<f64>]) -> Result<(), String> {
+    general_round_trip_with(r, qs, true)
+}
+
+/// `general_round_trip`, with the generator's mirror map (where it found
+/// one) left out when `mirror` is false: an even eliminant then takes its
+/// own path (half the valleys' windows fitted, window and global roots
+/// mirrored, every root's candidates solved) and must find every solution
+/// as well.
+fn general_round_trip_with(r: &Robot, qs: &[Vec<f64>], mirror: bool) -> Result<(), String> {
     polished_round_trip(r, qs, 19, |solver, fk, jacobian, target| {
         let Solver::General(table) = solver else {
             return None;
+        };
+        let table = &IkGeneralTable {
+            mirror: table.mirror.filter(|_| mirror),
+            ..**table
         };
         let raw = ik_general(table, &FREE, target);
         // With the mirror images (an arm with a mirror symmetry), each on the
@@ -1020,6 +1033,8 @@ proptest! {
         prop_assert!(contains(&r, &[[image[1]]], &[-q0[1]]), "image {image:?} of {q0:?}");
         let res = general_round_trip(&r, &qs);
         prop_assert!(res.is_ok(), "{}", res.unwrap_err());
+        let res = general_round_trip_with(&r, &qs, false);
+        prop_assert!(res.is_ok(), "without the mirror map: {}", res.unwrap_err());
     }
 }
 

@@ -72,9 +72,8 @@ pub fn ik_ur<M: Math, const N: usize>(
     if t.slack > 0.0 {
         let n = c[0] * c[0] + c[1] * c[1];
         let up = c[2] - t.d[0];
-        // `ik_trig` gives the roots, or the reflected pair, while |h| <=
-        // sqrt(n) (1 + 1e-12 + slack).
-        let seeded = h * h <= n * (1.0 + 1e-12 + t.slack) * (1.0 + 1e-12 + t.slack);
+        // Seeded: `ik_trig` gave theta1's roots, or the reflected pair.
+        let seeded = n1 > 0;
         if ik_calibrated_doubtful::<M>(n, h * h, n + up * up, t.slack, seeded) {
             out.doubt();
         }
