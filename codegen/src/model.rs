@@ -199,6 +199,24 @@ fn derive_dynamics(g: &mut Graph, robot: &Robot) -> DynamicsModel {
     }
 }
 
+/// Whether the two torque vectors `pair` gives at a vector of the graph's
+/// variables (each drawn uniformly from [-2, 2], `pair` may set some) agree
+/// to `1e-12` of the first's largest entry, at 8 such vectors.
+fn agree_at_random_states(
+    g: &Graph,
+    mut pair: impl FnMut(&mut [f64]) -> (Vec<f64>, Vec<f64>),
+) -> bool {
+    let mut rng = dhgen_kernels::SplitMix64::new(base_params::SEED);
+    (0..8).all(|_| {
+        let mut vars: Vec<f64> = (0..g.num_vars()).map(|_| rng.unit() * 4.0 - 2.0).collect();
+        let (want, got) = pair(&mut vars);
+        let scale = want.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        want.iter()
+            .zip(&got)
+            .all(|(a, b)| (a - b).abs() <= 1e-12 * scale)
+    })
+}
+
 /// The parameters of the generic functions (those taking `p`) regrouped on
 /// the base parameters: `p_b` replaced by `beta_b = p_b + sum_d K_db p_d`
 /// in each kept slot and the grouped slots by zero, the Newton-Euler
@@ -222,18 +240,12 @@ fn regroup_generic(
         map[k].1 = beta;
     }
     let id = g.compose(&terms.inverse_dynamics, &map);
-    let mut rng = dhgen_kernels::SplitMix64::new(base_params::SEED);
-    for _ in 0..8 {
-        let vars: Vec<f64> = (0..g.num_vars()).map(|_| rng.unit() * 4.0 - 2.0).collect();
-        let (want, got) = (g.eval(&terms.inverse_dynamics, &vars), g.eval(&id, &vars));
-        let scale = want.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-        if want
-            .iter()
-            .zip(&got)
-            .any(|(a, b)| (a - b).abs().is_nan() || (a - b).abs() > 1e-12 * scale)
-        {
-            return Vec::new();
-        }
+    // The parameters random too: the same function of any p.
+    let agree = agree_at_random_states(g, |vars| {
+        (g.eval(&terms.inverse_dynamics, vars), g.eval(&id, vars))
+    });
+    if !agree {
+        return Vec::new();
     }
     let mut names = Vec::new();
     // `outputs` regrouped where that is cheaper.
@@ -302,24 +314,17 @@ fn regrouped(g: &Graph, terms: &Dynamics, base: &BaseParams, params: &[f64]) -> 
     for (&k, beta) in base.independent.iter().zip(base.values(params)) {
         folded[k] = beta;
     }
-    let mut rng = dhgen_kernels::SplitMix64::new(base_params::SEED);
-    for _ in 0..8 {
-        let mut vars: Vec<f64> = (0..g.num_vars()).map(|_| rng.unit() * 4.0 - 2.0).collect();
+    let agree = agree_at_random_states(g, |vars| {
         let mut at = |values: &[f64]| {
             for (&id, &v) in terms.p.iter().zip(values) {
                 vars[g.var_index(id)] = v;
             }
-            g.eval(&terms.inverse_dynamics, &vars)
+            g.eval(&terms.inverse_dynamics, vars)
         };
-        let (want, got) = (at(params), at(&folded));
-        let scale = want.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-        if want
-            .iter()
-            .zip(&got)
-            .any(|(a, b)| (a - b).abs().is_nan() || (a - b).abs() > 1e-12 * scale)
-        {
-            return None;
-        }
+        (at(params), at(&folded))
+    });
+    if !agree {
+        return None;
     }
     Some(folded)
 }
