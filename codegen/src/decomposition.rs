@@ -661,13 +661,20 @@ fn mirror_symmetry(
     let hidden = robot(table.hidden);
     let mut rng = dhgen_kernels::SplitMix64::new(0x3a11);
     let mut random = || -> [f64; 6] { core::array::from_fn(|_| rng.uniform(-3.0, 3.0)) };
-    let checks: Vec<[f64; 6]> = (0..EVEN_TRIES).map(|_| random()).collect();
+    // The check configurations with their poses (computed once: every
+    // candidate map is held to them).
+    let checks: Vec<([f64; 6], _)> = (0..EVEN_TRIES)
+        .map(|_| {
+            let q = random();
+            (q, poe.fk(&q))
+        })
+        .collect();
     // A map read off a solution a little off (a cluster's, to 1e-7) still
     // passes; a wrong one misses by far more.
     let holds = |map: &[[f64; 2]; 6]| {
-        checks.iter().all(|q| {
+        checks.iter().all(|(q, pose)| {
             let image: [f64; 6] = core::array::from_fn(|j| map[j][0] * q[j] + map[j][1]);
-            (poe.fk(&image) - poe.fk(q)).abs().max() < 1e-6
+            (poe.fk(&image) - pose).abs().max() < 1e-6
         })
     };
     for _ in 0..EVEN_TRIES {

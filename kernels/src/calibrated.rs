@@ -137,10 +137,12 @@ fn ik_add_polished<const MC: usize, const MO: usize>(
     target: &[[f64; 4]; 4],
     out: &mut IkSolutionSet<6, MO>,
 ) {
+    // Whole turns apart are the same angle on the revolute joints.
+    let turns = prismatic.map(|p| !p);
     let mut fresh: IkSolutionSet<6, MC> = IkSolutionSet::empty();
     for k in 0..candidates.len() {
         let q = candidates.as_slice()[k];
-        if !ik_near(out.as_slice(), &q, skip, &prismatic.map(|p| !p)) {
+        if !ik_near(out.as_slice(), &q, skip, &turns) {
             fresh.push(q, candidates.branch(k), 0.0, candidates.is_within_limits(k));
         }
     }
@@ -148,12 +150,7 @@ fn ik_add_polished<const MC: usize, const MO: usize>(
         ik_polish_deflating(fk, fk_jacobian, limits, prismatic, &fresh, target, false);
     for k in 0..more.len() {
         let q = more.as_slice()[k];
-        if !ik_near(
-            out.as_slice(),
-            &q,
-            IK_CALIBRATED_SAME,
-            &prismatic.map(|p| !p),
-        ) {
+        if !ik_near(out.as_slice(), &q, IK_CALIBRATED_SAME, &turns) {
             out.push(q, more.branch(k), 0.0, more.is_within_limits(k));
         }
     }
